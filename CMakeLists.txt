@@ -1,0 +1,50 @@
+cmake_minimum_required(VERSION 3.25)
+project(vacuumatics VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(VACUUMATICS_WERROR "Treat compiler warnings as errors (on in CI)" OFF)
+option(VACUUMATICS_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(VACUUMATICS_BENCH "Build the Google Benchmark programs in bench/" ON)
+option(VACUUMATICS_TESTS "Build the GoogleTest suites in tests/" ON)
+
+# Shared compile settings for every target of the project.
+add_library(vacuumatics_options INTERFACE)
+target_compile_options(vacuumatics_options INTERFACE
+  -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion
+  # The compensated sums in analytic/ rely on every operation being rounded on its own.
+  -ffp-contract=off)
+if(VACUUMATICS_WERROR)
+  target_compile_options(vacuumatics_options INTERFACE -Werror)
+endif()
+if(VACUUMATICS_SANITIZE)
+  target_compile_options(vacuumatics_options INTERFACE -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  target_link_options(vacuumatics_options INTERFACE -fsanitize=address,undefined)
+endif()
+target_include_directories(vacuumatics_options INTERFACE ${PROJECT_SOURCE_DIR})
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(GSL REQUIRED)
+find_package(NLopt REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(tomlplusplus REQUIRED)
+
+add_subdirectory(io)
+add_subdirectory(analytic)
+add_subdirectory(dem)
+add_subdirectory(verify)
+add_subdirectory(cli)
+
+if(VACUUMATICS_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  add_subdirectory(tests)
+endif()
+if(VACUUMATICS_BENCH)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(bench)
+endif()

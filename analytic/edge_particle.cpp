@@ -1,0 +1,130 @@
+#include "analytic/edge_particle.hpp"
+
+#include <cmath>
+#include <numbers>
+#include <string>
+
+#include "analytic/compensated.hpp"
+#include "analytic/input_error.hpp"
+#include "analytic/prestress_kernels.hpp"
+#include "analytic/triangle_angle.hpp"
+
+namespace vac {
+namespace {
+
+// pi = std::numbers::pi + pi_lo exactly to about 1e-32: the bits of pi that the double drops.
+constexpr double pi_lo = 1.2246467991473532e-16;
+
+}  // namespace
+
+AngleAndComplement skin_contact_angle(double R_i, double R_j, double d, double R_s, const char* pair) {
+  const std::string p(pair);
+  // Triangle i, j, c: sides a = |ic| = R_i + R_s and b = |ij| = d enclose beta; c = |jc| = R_j + R_s.
+  // The factors use the exact differences a - c = R_i - R_j and a + c - b = 2 R_s + (R_i + R_j - d).
+  HalfAngleFactors f;
+  f.c_minus_a_plus_b = accurate_sum(d, -R_i, R_j);
+  f.c_plus_a_minus_b = accurate_sum(2.0 * R_s, R_i, R_j, -d);
+  f.a_plus_b_minus_c = accurate_sum(d, R_i, -R_j);
+  f.a_plus_b_plus_c = d + R_i + R_j + 2.0 * R_s;
+  if (f.c_plus_a_minus_b < 0.0) {
+    throw InputError("gap " + p + " = " + format_number(d - R_i - R_j) + " mm is wider than 2 R_s;" + p + " = " +
+                     format_number(2.0 * R_s) + " mm: no skin arc of that radius touches both particles");
+  }
+  if (f.c_minus_a_plus_b < 0.0 || f.a_plus_b_minus_c < 0.0) {
+    throw InputError("centre distance " + p + " = " + format_number(d) + " mm is less than the difference of the radii (" +
+                     format_number(std::fabs(R_i - R_j)) + " mm): one particle lies inside the other");
+  }
+  // x^2 - y^2 = 2 (a^2 + b^2 - c^2) = 2 (d^2 + (R_i - R_j)(R_i + R_j + 2 R_s)), from exact products.
+  const SumWithError delta = two_sum(R_i, -R_j);
+  const double sigma = R_i + R_j + 2.0 * R_s;
+  const SumWithError dd = two_product(d, d);
+  const SumWithError ds = two_product(delta.sum, sigma);
+  const double cos_numerator = accurate_sum(dd.sum, ds.sum, dd.error + ds.error + delta.error * sigma);
+  return {angle_from_factors(f), complement_from_factors(f, 2.0 * cos_numerator)};
+}
+
+AngleAndComplement configuration_angle(double d_ij, double d_ik, double d_jk) {
+  HalfAngleFactors f;
+  f.c_minus_a_plus_b = accurate_sum(d_jk, -d_ij, d_ik);
+  f.c_plus_a_minus_b = accurate_sum(d_jk, d_ij, -d_ik);
+  f.a_plus_b_minus_c = accurate_sum(d_ij, d_ik, -d_jk);
+  f.a_plus_b_plus_c = d_ij + d_ik + d_jk;
+  if (!f.is_triangle()) {
+    throw InputError("distances d_ij = " + format_number(d_ij) + " mm, d_ik = " + format_number(d_ik) +
+                     " mm, d_jk = " + format_number(d_jk) + " mm violate the triangle inequality");
+  }
+  return {angle_from_factors(f), supplement_from_factors(f)};
+}
+
+CoveredAngle covered_angle(const AngleAndComplement& gamma, const AngleAndComplement& beta_ij,
+                           const AngleAndComplement& beta_ik) {
+  CoveredAngle a;
+  a.gamma = gamma.angle;
+  a.beta_ij = beta_ij.angle;
+  a.beta_ik = beta_ik.angle;
+  a.alpha = accurate_sum(gamma.complement, beta_ij.complement, beta_ik.complement);
+  a.uncovered = accurate_sum(gamma.angle, beta_ij.angle, beta_ik.angle);
+  // gamma itself is the better-known term when it is small, pi - (pi - gamma) when it is close to pi.
+  a.pi_minus_alpha = gamma.angle <= 0.5 * std::numbers::pi
+                         ? accurate_sum(gamma.angle, -beta_ij.complement, -beta_ik.complement)
+                         : accurate_sum(std::numbers::pi, -gamma.complement, -beta_ij.complement, -beta_ik.complement) + pi_lo;
+  if (!(a.alpha > 0.0)) {
+    throw InputError("the skin does not reach particle i: gamma + beta_ij + beta_ik = " +
+                     format_number(gamma.angle + beta_ij.angle + beta_ik.angle) + " rad >= 2 pi");
+  }
+  return a;
+}
+
+EdgeParticleForces forces_from_angles(const CoveredAngle& angles, double R_i, double Rs_ij, double Rs_ik,
+                                      double P_v) {
+  EdgeParticleForces f;
+  f.angles = angles;
+  const HalfAngle half = half_angle(angles.alpha, angles.pi_minus_alpha, angles.uncovered);
+  f.F_dir = direct_force(R_i, half, P_v);
+  f.F_s_ij = skin_force(Rs_ij, P_v);
+  f.F_s_ik = skin_force(Rs_ik, P_v);
+  f.F_indir = indirect_force(Rs_ij, Rs_ik, half, P_v);
+  f.F_v = f.F_dir + f.F_indir;
+  f.F_bisector = -f.F_v;
+  f.F_across = across_bisector_force(Rs_ij, Rs_ik, half, P_v);
+  f.M = skin_torque(R_i, Rs_ij, Rs_ik, P_v);
+  return f;
+}
+
+EdgeParticleForces evaluate_edge_particle(const EdgeParticleGeometry& g, double P_v) {
+  require_positive_finite("R_p;i", g.R_i, "mm");
+  require_positive_finite("R_p;j", g.R_j, "mm");
+  require_positive_finite("R_p;k", g.R_k, "mm");
+  require_positive_finite("d_ij", g.d_ij, "mm");
+  require_positive_finite("d_ik", g.d_ik, "mm");
+  require_positive_finite("d_jk", g.d_jk, "mm");
+  require_positive_finite("R_s;i-j", g.Rs_ij, "mm");
+  require_positive_finite("R_s;i-k", g.Rs_ik, "mm");
+  require_positive_finite("P_v", P_v, "MPa");
+  const CoveredAngle a = covered_angle(configuration_angle(g.d_ij, g.d_ik, g.d_jk),
+                                       skin_contact_angle(g.R_i, g.R_j, g.d_ij, g.Rs_ij, "i-j"),
+                                       skin_contact_angle(g.R_i, g.R_k, g.d_ik, g.Rs_ik, "i-k"));
+  return forces_from_angles(a, g.R_i, g.Rs_ij, g.Rs_ik, P_v);
+}
+
+RegularEdgeForces evaluate_regular_edge_particle(double R_p, double gamma, double R_s, double P_v) {
+  require_positive_finite("R_p", R_p, "mm");
+  require_positive_finite("R_s", R_s, "mm");
+  require_positive_finite("P_v", P_v, "MPa");
+  if (!std::isfinite(gamma) || !(gamma > 0.0) || !(gamma < 2.0 * std::numbers::pi)) {
+    throw InputError("gamma = " + format_number(gamma) + " rad: must lie strictly between 0 and 2 pi");
+  }
+  // Touching equal disks, d = 2 R_p: tan(beta/2) = y/x = sqrt(R_s / (2 R_p + R_s)), so x^2 - y^2 = 2 R_p
+  // exactly and neither beta nor pi/2 - beta suffers cancellation.
+  const double y = std::sqrt(R_s), x = std::sqrt(2.0 * R_p + R_s);
+  const AngleAndComplement beta{2.0 * std::atan2(y, x), 2.0 * std::atan2(2.0 * R_p, (x + y) * (x + y))};
+  // pi - gamma from the unevaluated sum pi = pi_hi + pi_lo; pi_hi - gamma is exact for gamma near pi.
+  const AngleAndComplement configuration{gamma, (std::numbers::pi - gamma) + pi_lo};
+  const CoveredAngle a = covered_angle(configuration, beta, beta);
+  RegularEdgeForces r;
+  r.forces = forces_from_angles(a, R_p, R_s, R_s, P_v);
+  r.F_n = r.forces.F_v / (2.0 * std::cos(0.5 * gamma));
+  return r;
+}
+
+}  // namespace vac

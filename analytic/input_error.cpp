@@ -1,0 +1,15 @@
+#include "analytic/input_error.hpp"
+
+#include <charconv>
+
+namespace vac {
+
+std::string format_number(double value) {
+  if (std::isnan(value)) return "nan";
+  if (std::isinf(value)) return value > 0 ? "inf" : "-inf";
+  char buffer[40];
+  const auto result = std::to_chars(buffer, buffer + sizeof buffer, value);  // shortest round-trip form
+  return std::string(buffer, result.ptr);
+}
+
+}  // namespace vac

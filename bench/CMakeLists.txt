@@ -1,0 +1,2 @@
+add_executable(bench_edge_particle bench_edge_particle.cpp)
+target_link_libraries(bench_edge_particle PRIVATE vacuumatics_analytic benchmark::benchmark benchmark::benchmark_main)

@@ -1,0 +1,134 @@
+// `vacuumatics calc`: the closed forms of one edge particle (eqs. 1-7), regular or general.
+#include <cmath>
+#include <iostream>
+#include <numbers>
+#include <string>
+#include <vector>
+
+#include "analytic/edge_particle.hpp"
+#include "analytic/input_error.hpp"
+#include "cli/commands.hpp"
+#include "io/text_table.hpp"
+#include "io/json_writer.hpp"
+
+namespace vac::cli {
+using io::TextTable;
+using io::fixed;
+namespace {
+
+struct CalcOptions {
+  // Regular form.
+  double rp = NAN, pv = NAN, gamma_deg = 60.0;
+  std::vector<double> rs;
+  // General form.
+  double ri = NAN, rj = NAN, rk = NAN, dij = NAN, dik = NAN, djk = NAN, rs_ij = NAN, rs_ik = NAN;
+  bool json = false;
+};
+
+void write_json_row(io::JsonWriter& w, const EdgeParticleForces& f, double Rs_ij, double Rs_ik, const double* F_n) {
+  w.begin_object()
+      .field("R_s_ij", Rs_ij).field("R_s_ik", Rs_ik)
+      .field("gamma", f.angles.gamma).field("beta_ij", f.angles.beta_ij).field("beta_ik", f.angles.beta_ik)
+      .field("alpha", f.angles.alpha)
+      .field("F_dir", f.F_dir).field("F_s_ij", f.F_s_ij).field("F_s_ik", f.F_s_ik)
+      .field("F_indir", f.F_indir).field("F_v", f.F_v)
+      .field("F_bisector", f.F_bisector).field("F_across", f.F_across)
+      .field("M", f.M);
+  if (F_n) w.field("F_n", *F_n);
+  w.end_object();
+}
+
+void run_regular(const CalcOptions& o) {
+  if (!std::isfinite(o.gamma_deg) || !(o.gamma_deg > 0.0) || !(o.gamma_deg < 180.0)) {
+    throw InputError("--gamma = " + format_number(o.gamma_deg) +
+                     " deg: must lie strictly between 0 and 180 (F_n = F_v / (2 cos(gamma/2)) needs gamma < 180)");
+  }
+  if (o.rs.empty()) throw InputError("--rs: give at least one skin radius in mm, e.g. --rs 5,50,250");
+  const double gamma = o.gamma_deg * std::numbers::pi / 180.0;
+  std::vector<RegularEdgeForces> rows;
+  for (double rs : o.rs) {
+    require_positive_finite("--rs", rs, "mm");
+    rows.push_back(evaluate_regular_edge_particle(o.rp, gamma, rs, o.pv));
+  }
+  if (o.json) {
+    io::JsonWriter w(std::cout);
+    w.begin_array();
+    for (std::size_t r = 0; r < rows.size(); ++r) write_json_row(w, rows[r].forces, o.rs[r], o.rs[r], &rows[r].F_n);
+    w.end_array();
+    std::cout << '\n';
+    return;
+  }
+  std::cout << "Regular edge particle: R_p = " << fixed(o.rp) << " mm, P_v = " << fixed(o.pv)
+            << " MPa, gamma = " << fixed(o.gamma_deg) << " deg\n";
+  TextTable t;
+  for (auto [h, u] : {std::pair{"R_s", "[mm]"}, {"α", "[rad]"}, {"F_v;dir", "[N/mm]"}, {"F_s", "[N/mm]"},
+                      {"F_v;indir", "[N/mm]"}, {"F_v", "[N/mm]"}, {"F_n", "[N/mm]"}})
+    t.add_column(h, u);
+  for (std::size_t r = 0; r < rows.size(); ++r) {
+    const auto& f = rows[r].forces;
+    t.add_row({fixed(o.rs[r]), fixed(f.angles.alpha), fixed(f.F_dir), fixed(f.F_s_ij), fixed(f.F_indir),
+               fixed(f.F_v), fixed(rows[r].F_n)});
+  }
+  t.print(std::cout);
+}
+
+void run_general(const CalcOptions& o) {
+  EdgeParticleGeometry g{o.ri, o.rj, o.rk, o.dij, o.dik, o.djk, o.rs_ij, o.rs_ik};
+  const EdgeParticleForces f = evaluate_edge_particle(g, o.pv);
+  if (o.json) {
+    io::JsonWriter w(std::cout);
+    w.begin_array();
+    write_json_row(w, f, o.rs_ij, o.rs_ik, nullptr);
+    w.end_array();
+    std::cout << '\n';
+    return;
+  }
+  TextTable t;
+  t.add_column("quantity", "");
+  t.add_column("value", "");
+  t.add_column("unit", "");
+  auto row = [&](const char* name, double v, const char* unit) { t.add_row({name, fixed(v, 10), unit}); };
+  row("γ", f.angles.gamma, "rad");
+  row("β_i-j", f.angles.beta_ij, "rad");
+  row("β_i-k", f.angles.beta_ik, "rad");
+  row("α", f.angles.alpha, "rad");
+  row("F_v;dir", f.F_dir, "N/mm");
+  row("F_s;i-j", f.F_s_ij, "N/mm");
+  row("F_s;i-k", f.F_s_ik, "N/mm");
+  row("F_v;indir", f.F_indir, "N/mm");
+  row("F_v", f.F_v, "N/mm");
+  row("F along bisector", f.F_bisector, "N/mm");
+  row("F across bisector", f.F_across, "N/mm");
+  row("M_s", f.M, "N·mm/mm");
+  t.print(std::cout);
+}
+
+}  // namespace
+
+void add_calc_command(CLI::App& app, int& exit_code) {
+  auto options = std::make_shared<CalcOptions>();
+  CLI::App* calc = app.add_subcommand(
+      "calc", "Closed forms (eqs. 1-7) for one edge particle: regular (--rp --rs [--gamma]) or general (--ri ...)");
+  auto* rp = calc->add_option("--rp", options->rp, "regular form: particle radius R_p [mm]");
+  calc->add_option("--rs", options->rs, "regular form: skin radii R_s [mm], comma separated")->delimiter(',');
+  calc->add_option("--gamma", options->gamma_deg, "regular form: configuration angle gamma [deg] (default 60)");
+  calc->add_option("--pv", options->pv, "vacuum pressure P_v [MPa]")->required();
+  auto* ri = calc->add_option("--ri", options->ri, "general form: radius R_p;i [mm]");
+  calc->add_option("--rj", options->rj, "general form: radius R_p;j [mm]");
+  calc->add_option("--rk", options->rk, "general form: radius R_p;k [mm]");
+  calc->add_option("--dij", options->dij, "general form: centre distance d_ij [mm]");
+  calc->add_option("--dik", options->dik, "general form: centre distance d_ik [mm]");
+  calc->add_option("--djk", options->djk, "general form: centre distance d_jk [mm]");
+  calc->add_option("--rs-ij", options->rs_ij, "general form: skin radius R_s;i-j [mm]");
+  calc->add_option("--rs-ik", options->rs_ik, "general form: skin radius R_s;i-k [mm]");
+  calc->add_flag("--json", options->json, "print a JSON array, numbers with 17 significant digits");
+  calc->callback([options, rp, ri, &exit_code] {
+    if (rp->count() > 0 && ri->count() > 0) throw InputError("--rp and --ri: give the regular form or the general form, not both");
+    if (rp->count() == 0 && ri->count() == 0) throw InputError("calc: give --rp (regular form) or --ri (general form)");
+    if (rp->count() > 0) run_regular(*options);
+    else run_general(*options);
+    exit_code = 0;
+  });
+}
+
+}  // namespace vac::cli

@@ -1,0 +1,11 @@
+#pragma once
+// Each subcommand registers itself on the app and runs through the callback it installs.
+// A command reports bad input by throwing vac::InputError; main() maps that to exit code 2.
+#include <CLI/CLI.hpp>
+
+namespace vac::cli {
+
+void add_calc_command(CLI::App& app, int& exit_code);
+void add_verify_command(CLI::App& app, int& exit_code);
+
+}  // namespace vac::cli

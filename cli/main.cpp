@@ -1,0 +1,33 @@
+// vacuumatics: the command-line front end. Exit codes: 0 success, 1 a verification check failed,
+// 2 bad input (one line on stderr naming the input), 3 an unexpected internal error.
+#include <CLI/CLI.hpp>
+#include <exception>
+#include <iostream>
+
+#include "analytic/input_error.hpp"
+#include "cli/commands.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"vacuumatics: mechanics of vacuumatic structures (closed forms, skin, packings)"};
+  app.require_subcommand(1);
+  int exit_code = 0;
+  vac::cli::add_calc_command(app, exit_code);
+  vac::cli::add_verify_command(app, exit_code);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::cerr << "vacuumatics: error: " << e.what() << '\n';
+    return 2;
+  } catch (const vac::InputError& e) {
+    std::cerr << "vacuumatics: error: " << e.what() << '\n';
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "vacuumatics: internal error: " << e.what() << '\n';
+    return 3;
+  }
+  return exit_code;
+}

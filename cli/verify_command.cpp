@@ -1,0 +1,29 @@
+// `vacuumatics verify`: every scenario in data/, a summary on the terminal, reports in --out.
+// Exit 0 when every check that must hold holds, 1 otherwise, 2 on a broken scenario or bad options.
+#include <iostream>
+
+#include "cli/commands.hpp"
+#include "verify/driver.hpp"
+#include "verify/reports.hpp"
+
+namespace vac::cli {
+
+void add_verify_command(CLI::App& app, int& exit_code) {
+  auto options = std::make_shared<verify::VerifyOptions>();
+  auto out_dir = std::make_shared<std::string>("verify-report");
+  CLI::App* cmd = app.add_subcommand("verify", "Run the verification scenarios in a data directory");
+  cmd->add_option("--data", options->data_dir, "directory of scenario files (*.toml)")->capture_default_str();
+  cmd->add_option("--out", *out_dir, "directory for report.md, report.json and junit.xml")->capture_default_str();
+  cmd->add_option("--only", options->only, "run only the scenario of this name");
+  cmd->add_flag("--fast", options->fast, "skip the expensive settings of DEM studies");
+  cmd->callback([options, out_dir, &exit_code] {
+    const verify::VerificationRun run = verify::run_verification(*options);
+    verify::print_summary(run, std::cout);
+    verify::write_reports(run, *out_dir);
+    std::cout << "reports: " << *out_dir << "/report.md, report.json, junit.xml\n";
+    for (const auto& e : run.input_errors) std::cerr << "vacuumatics: error: " << e.message << '\n';
+    exit_code = run.exit_code();
+  });
+}
+
+}  // namespace vac::cli

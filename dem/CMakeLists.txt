@@ -1,0 +1,1 @@
+# dem: added by its issue

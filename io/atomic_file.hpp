@@ -1,0 +1,15 @@
+#pragma once
+// Writes a file so that a reader never sees half of it and a failure never destroys the old one:
+// the content goes to "<path>.tmp.<pid>" in the same directory, and only a complete, flushed file is
+// renamed over the target (rename is atomic within one file system).
+#include <filesystem>
+#include <functional>
+#include <ostream>
+
+namespace vac::io {
+
+// Calls write(stream); on success renames into place. On any exception (or a stream error) the
+// temporary file is removed, the target is left untouched, and the exception propagates.
+void write_file_atomically(const std::filesystem::path& path, const std::function<void(std::ostream&)>& write);
+
+}  // namespace vac::io

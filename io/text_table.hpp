@@ -1,0 +1,53 @@
+#pragma once
+// Fixed-width text tables for the terminal: a header row, a unit row, then data rows.
+#include <algorithm>
+#include <cstdio>
+#include <ostream>
+#include <string>
+#include <vector>
+
+namespace vac::io {
+
+class TextTable {
+public:
+  void add_column(std::string header, std::string unit) {
+    headers_.push_back(std::move(header));
+    units_.push_back(std::move(unit));
+  }
+  void add_row(std::vector<std::string> cells) { rows_.push_back(std::move(cells)); }
+
+  void print(std::ostream& out) const {
+    std::vector<std::size_t> width(headers_.size());
+    for (std::size_t c = 0; c < headers_.size(); ++c) {
+      width[c] = std::max(display_width(headers_[c]), display_width(units_[c]));
+      for (const auto& r : rows_) width[c] = std::max(width[c], display_width(r[c]));
+    }
+    auto print_row = [&](const std::vector<std::string>& cells) {
+      for (std::size_t c = 0; c < cells.size(); ++c) {
+        out << std::string(width[c] - display_width(cells[c]) + (c ? 2 : 0), ' ') << cells[c];
+      }
+      out << '\n';
+    };
+    print_row(headers_);
+    print_row(units_);
+    for (const auto& r : rows_) print_row(r);
+  }
+
+private:
+  // Counts UTF-8 code points, so headers such as "α" line up.
+  static std::size_t display_width(const std::string& s) {
+    return static_cast<std::size_t>(std::count_if(s.begin(), s.end(), [](char ch) {
+      return (static_cast<unsigned char>(ch) & 0xC0) != 0x80;
+    }));
+  }
+  std::vector<std::string> headers_, units_;
+  std::vector<std::vector<std::string>> rows_;
+};
+
+inline std::string fixed(double value, int significant = 6) {
+  char buffer[40];
+  std::snprintf(buffer, sizeof buffer, "%.*g", significant, value);
+  return buffer;
+}
+
+}  // namespace vac::io

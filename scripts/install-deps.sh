@@ -1,0 +1,18 @@
+#!/usr/bin/env bash
+# Installs the Debian packages the build needs, only those that are missing.
+# Run as root (CI and the project machines are root); elsewhere it uses sudo.
+set -euo pipefail
+packages=(cmake make g++ libeigen3-dev libgsl-dev libnlopt-cxx-dev libgtest-dev libgmock-dev
+          libbenchmark-dev libcli11-dev libtomlplusplus-dev nlohmann-json3-dev
+          libboost-dev)  # libboost-dev: Boost.Multiprecision for the 50-digit reference tests
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+[ ${#missing[@]} -eq 0 ] && exit 0
+echo "installing: ${missing[*]}"
+sudo=""
+[ "$(id -u)" -eq 0 ] || sudo="sudo"
+export DEBIAN_FRONTEND=noninteractive
+$sudo apt-get update -qq
+$sudo apt-get install -y -qq --no-install-recommends "${missing[@]}"

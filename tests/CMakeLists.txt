@@ -1,0 +1,20 @@
+include(GoogleTest)
+function(vacuumatics_test name)
+  cmake_parse_arguments(T "" "" "SOURCES;LIBS;LABELS" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  target_link_libraries(${name} PRIVATE vacuumatics_options ${T_LIBS} GTest::gtest GTest::gtest_main)
+  gtest_discover_tests(${name} PROPERTIES LABELS "${T_LABELS}" DISCOVERY_TIMEOUT 60)
+endfunction()
+
+add_subdirectory(analytic)
+add_subdirectory(verify)
+
+# The CLI tests run the real program, as a user does.
+vacuumatics_test(test_cli
+  SOURCES cli/calc_command_test.cpp cli/verify_command_test.cpp
+  LIBS nlohmann_json::nlohmann_json
+  LABELS cli)
+target_compile_definitions(test_cli PRIVATE
+  VACUUMATICS_CLI="$<TARGET_FILE:vacuumatics>"
+  VACUUMATICS_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+add_dependencies(test_cli vacuumatics)

@@ -1,0 +1,4 @@
+vacuumatics_test(test_edge_particle
+  SOURCES edge_particle_test.cpp edge_particle_precision_test.cpp
+  LIBS vacuumatics_analytic
+  LABELS analytic)

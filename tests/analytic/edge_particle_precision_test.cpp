@@ -1,0 +1,148 @@
+// The closed forms against a 50-digit evaluation of the plain law of cosines (acos and all), on the
+// same double inputs. At 50 digits acos near +-1 still leaves > 30 correct digits, so the reference
+// is exact for our purpose; the double code must not lose what the plain formulas lose in double.
+//
+// Tolerances, as the issue sets them and why they are reachable: angles within 1e-14 rad (about 50
+// ulps of pi; the code's error is a few ulps); forces within 1e-12 relative, or 1e-14 (R_p + R_s) P_v
+// absolute where the force is smaller than that (a force that small is the product of a tiny angle
+// and a huge radius, and its absolute error is what matters to a sum of forces).
+#include <gtest/gtest.h>
+
+#include <boost/math/constants/constants.hpp>
+#include <boost/multiprecision/cpp_bin_float.hpp>
+#include <cmath>
+#include <vector>
+
+#include "analytic/edge_particle.hpp"
+#include "analytic/input_error.hpp"
+
+namespace vac {
+namespace {
+
+using Real = boost::multiprecision::cpp_bin_float_50;
+
+struct Reference {
+  bool valid = false;
+  Real gamma, beta_ij, beta_ik, alpha, F_dir, F_indir, F_v, F_across, M;
+};
+
+Real beta_reference(Real Ri, Real Rj, Real d, Real Rs) {
+  const Real a = Ri + Rs, c = Rj + Rs;
+  return acos((d * d + a * a - c * c) / (2 * d * a));
+}
+
+Reference reference(const EdgeParticleGeometry& g, double P_v) {
+  Reference r;
+  const Real Ri = g.R_i, Rj = g.R_j, Rk = g.R_k, dij = g.d_ij, dik = g.d_ik, djk = g.d_jk;
+  const Real Rsij = g.Rs_ij, Rsik = g.Rs_ik, P = P_v;
+  if (dij + dik < djk || dij + djk < dik || dik + djk < dij) return r;
+  if (Ri + Rj + 2 * Rsij < dij || Ri + Rk + 2 * Rsik < dik) return r;
+  if (abs(Ri - Rj) > dij || abs(Ri - Rk) > dik) return r;
+  r.gamma = acos((dij * dij + dik * dik - djk * djk) / (2 * dij * dik));
+  r.beta_ij = beta_reference(Ri, Rj, dij, Rsij);
+  r.beta_ik = beta_reference(Ri, Rk, dik, Rsik);
+  r.alpha = 2 * boost::math::constants::pi<Real>() - r.gamma - r.beta_ij - r.beta_ik;
+  if (r.alpha <= 0) return r;
+  r.valid = true;
+  const Real s = sin(r.alpha / 2);
+  r.F_dir = 2 * Ri * P * s;
+  r.F_indir = (Rsij + Rsik) * P * s;
+  r.F_v = r.F_dir + r.F_indir;
+  r.F_across = (Rsik - Rsij) * P * cos(r.alpha / 2);
+  r.M = (Rsik - Rsij) * P * Ri;
+  return r;
+}
+
+struct Stats {
+  int cases = 0, invalid_agreed = 0;
+  double worst_angle = 0, worst_force_rel = 0;
+};
+
+void compare(const EdgeParticleGeometry& g, double P_v, Stats& stats) {
+  const Reference ref = reference(g, P_v);
+  ++stats.cases;
+  if (!ref.valid) {
+    EXPECT_THROW(evaluate_edge_particle(g, P_v), InputError)
+        << "R=" << g.R_i << "," << g.R_j << "," << g.R_k << " d=" << g.d_ij << "," << g.d_ik << "," << g.d_jk
+        << " Rs=" << g.Rs_ij;
+    ++stats.invalid_agreed;
+    return;
+  }
+  const EdgeParticleForces f = evaluate_edge_particle(g, P_v);
+  auto angle_ok = [&](const char* what, double got, const Real& want) {
+    const double err = std::fabs(got - static_cast<double>(want));
+    stats.worst_angle = std::max(stats.worst_angle, err);
+    EXPECT_LE(err, 1e-14) << what << ": expected " << static_cast<double>(want) << " got " << got << " (R_i=" << g.R_i
+                          << " R_j=" << g.R_j << " R_k=" << g.R_k << " d_ij=" << g.d_ij << " d_jk=" << g.d_jk
+                          << " R_s=" << g.Rs_ij << ")";
+  };
+  angle_ok("gamma", f.angles.gamma, ref.gamma);
+  angle_ok("beta_ij", f.angles.beta_ij, ref.beta_ij);
+  angle_ok("beta_ik", f.angles.beta_ik, ref.beta_ik);
+  angle_ok("alpha", f.angles.alpha, ref.alpha);
+  const double scale = 1e-14 * (g.R_i + std::max(g.Rs_ij, g.Rs_ik)) * P_v;
+  auto force_ok = [&](const char* what, double got, const Real& want_real) {
+    const double want = static_cast<double>(want_real);
+    const double err = std::fabs(got - want);
+    if (std::fabs(want) < scale) {
+      EXPECT_LE(err, scale) << what << ": expected " << want << " got " << got;
+      return;
+    }
+    const double rel = err / std::fabs(want);
+    stats.worst_force_rel = std::max(stats.worst_force_rel, rel);
+    EXPECT_LE(rel, 1e-12) << what << ": expected " << want << " got " << got << " (R_i=" << g.R_i << " R_j=" << g.R_j
+                          << " R_k=" << g.R_k << " d_ij=" << g.d_ij << " d_jk=" << g.d_jk << " R_s=" << g.Rs_ij
+                          << " alpha=" << f.angles.alpha << ")";
+  };
+  force_ok("F_dir", f.F_dir, ref.F_dir);
+  force_ok("F_indir", f.F_indir, ref.F_indir);
+  force_ok("F_v", f.F_v, ref.F_v);
+  force_ok("F_across", f.F_across, ref.F_across);
+  force_ok("M", f.M, ref.M);
+}
+
+// d_jk for a configuration angle gamma between d_ij and d_ik, rounded once from 50 digits.
+double third_side(double d_ij, double d_ik, double gamma) {
+  const Real a = d_ij, b = d_ik;
+  return static_cast<double>(sqrt(a * a + b * b - 2 * a * b * cos(Real(gamma))));
+}
+
+TEST(EdgeParticlePrecision, SweepAgainstFiftyDigits) {
+  const double R_i = 50.0, P_v = 0.1;
+  std::vector<double> skin_ratios;
+  for (int e = -12; e <= 12; e += 2) skin_ratios.push_back(std::pow(10.0, e));
+  const double pi = 3.14159265358979323846;
+  const double gammas[] = {1e-6, 1e-3, 0.5, pi / 3, 2.0, 3.0, pi - 1e-6, pi - 1e-9};
+  const double radius_ratios[] = {1e-2, 1.0, 1e2};
+  const double contact[] = {0.0, -0.01, 0.01};  // touching, 1 % overlap, 1 % gap of R_i + R_j
+  Stats stats;
+  for (double rs_ratio : skin_ratios)
+    for (double gamma : gammas)
+      for (double rj_ratio : radius_ratios)
+        for (double rk_ratio : {1.0, 0.5, 3.0})
+          for (double c : contact) {
+            EdgeParticleGeometry g;
+            g.R_i = R_i;
+            g.R_j = R_i * rj_ratio;
+            g.R_k = R_i * rk_ratio;
+            g.d_ij = (g.R_i + g.R_j) * (1 + c);
+            g.d_ik = (g.R_i + g.R_k) * (1 + c);
+            g.d_jk = third_side(g.d_ij, g.d_ik, gamma);
+            g.Rs_ij = g.Rs_ik = R_i * rs_ratio;
+            compare(g, P_v, stats);
+          }
+  // Unequal skin radii on the two sides, for the torque and the across-bisector force.
+  for (double rs_ratio : skin_ratios)
+    for (double gamma : gammas) {
+      EdgeParticleGeometry g{R_i, R_i, R_i, 2 * R_i, 2 * R_i, third_side(2 * R_i, 2 * R_i, gamma), R_i * rs_ratio,
+                             R_i * rs_ratio * 3.7};
+      compare(g, P_v, stats);
+    }
+  std::printf("%d cases (%d invalid, refused as the reference says); worst angle error %.3g rad, worst force "
+              "relative error %.3g\n",
+              stats.cases, stats.invalid_agreed, stats.worst_angle, stats.worst_force_rel);
+  EXPECT_GT(stats.cases - stats.invalid_agreed, 1000);
+}
+
+}  // namespace
+}  // namespace vac

@@ -1,0 +1,71 @@
+// `vacuumatics verify` on data/ and on altered copies of it: a check that can fail, JUnit XML, and
+// broken scenario files.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "tests/cli/run_command.hpp"
+
+namespace vac::test {
+namespace {
+
+namespace fs = std::filesystem;
+
+fs::path copy_of_data(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("vac_data_" + name + "_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::copy(VACUUMATICS_DATA_DIR, dir, fs::copy_options::recursive);
+  return dir;
+}
+
+void replace_in_file(const fs::path& file, const std::string& from, const std::string& to) {
+  std::string text = slurp(file);
+  const auto at = text.find(from);
+  ASSERT_NE(at, std::string::npos) << from;
+  text.replace(at, from.size(), to);
+  std::ofstream(file) << text;
+}
+
+TEST(VerifyCommand, ShippedDataPassesAndReportsTheKnownDiscrepancy) {
+  const fs::path out = fs::temp_directory_path() / ("vac_report_" + std::to_string(::getpid()));
+  const CommandResult r = run_vacuumatics(std::string("verify --data ") + VACUUMATICS_DATA_DIR + " --out " + out.string());
+  EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
+  EXPECT_NE(r.out.find("F_n @ R_s = 50 mm"), std::string::npos);
+  EXPECT_NE(r.out.find("discrepancy"), std::string::npos);
+  for (const char* f : {"report.md", "report.json", "junit.xml"}) EXPECT_TRUE(fs::exists(out / f)) << f;
+  const std::string junit = slurp(out / "junit.xml");
+  EXPECT_NE(junit.find("<testsuites"), std::string::npos);
+  EXPECT_NE(junit.find("<testsuite name=\"table1\""), std::string::npos);
+  // Every check of the summary is a testcase: 15 Table 1 cells.
+  int testcases = 0;
+  for (auto at = junit.find("<testcase "); at != std::string::npos; at = junit.find("<testcase ", at + 1)) ++testcases;
+  EXPECT_EQ(testcases, 15);
+  fs::remove_all(out);
+}
+
+TEST(VerifyCommand, AChangedTabulatedCellFailsAndIsNamed) {
+  const fs::path data = copy_of_data("changed");
+  replace_in_file(data / "paper" / "table1.csv", "F_v;dir,N/mm,8.2,", "F_v;dir,N/mm,8.3,");
+  const CommandResult r = run_vacuumatics("verify --data " + data.string() + " --out " + (data / "out").string());
+  EXPECT_EQ(r.exit_code, 1) << r.out << r.err;
+  EXPECT_NE(r.out.find("FAIL: table1: F_v;dir @ R_s = 5 mm"), std::string::npos) << r.out;
+  const std::string junit = slurp(data / "out" / "junit.xml");
+  EXPECT_NE(junit.find("<failure"), std::string::npos);
+  fs::remove_all(data);
+}
+
+TEST(VerifyCommand, ABrokenScenarioNamesFileLineAndKeyAndTheOthersStillRun) {
+  const fs::path data = copy_of_data("broken");
+  fs::copy_file(data / "table1.toml", data / "table1_copy.toml");
+  replace_in_file(data / "table1_copy.toml", "name = \"table1\"", "name = \"table1_copy\"");
+  replace_in_file(data / "table1_copy.toml", "P_v_MPa = 0.1", "P_v_MPa = \"a lot\"");
+  const CommandResult r = run_vacuumatics("verify --data " + data.string() + " --out " + (data / "out").string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("table1_copy.toml:10: key 'case.P_v_MPa': must be a number"), std::string::npos) << r.err;
+  EXPECT_NE(r.out.find("14 passed"), std::string::npos) << r.out;  // table1 itself still ran
+  fs::remove_all(data);
+}
+
+}  // namespace
+}  // namespace vac::test

@@ -1,0 +1,8 @@
+add_library(vacuumatics_verify
+  printed_value.cpp
+  printed_table.cpp
+  scenario.cpp
+  checks.cpp
+  driver.cpp
+  reports.cpp)
+target_link_libraries(vacuumatics_verify PUBLIC vacuumatics_analytic vacuumatics_io tomlplusplus::tomlplusplus)

@@ -1,0 +1,100 @@
+#include "verify/checks.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <numbers>
+
+#include "analytic/edge_particle.hpp"
+#include "analytic/input_error.hpp"
+#include "verify/printed_table.hpp"
+
+namespace vac::verify {
+namespace {
+
+// Cells printed as a symbol are exact; 1e-12 is far above the closed form's own error (< 1e-15).
+constexpr double symbolic_tolerance = 1e-12;
+
+double regular_quantity(const RegularEdgeForces& r, const std::string& quantity, const Scenario& s, int line) {
+  if (quantity == "alpha") return r.forces.angles.alpha;
+  if (quantity == "F_v;dir") return r.forces.F_dir;
+  if (quantity == "F_s") return r.forces.F_s_ij;
+  if (quantity == "F_v;indir") return r.forces.F_indir;
+  if (quantity == "F_v") return r.forces.F_v;
+  if (quantity == "F_n") return r.F_n;
+  throw ScenarioError(s.file.string() + ": table line " + std::to_string(line) + ": unknown quantity '" + quantity +
+                      "' (known: alpha, F_v;dir, F_s, F_v;indir, F_v, F_n)");
+}
+
+// Table cells of a regular edge particle, one column per skin radius, against the closed forms.
+std::vector<CheckResult> printed_cells_match_closed_form(const Scenario& s, const toml::table& spec) {
+  const toml::table& c = s.table(s.document, "case", "case");
+  const double R_p = s.number(c, "R_p_mm", "case.R_p_mm");
+  const double P_v = s.number(c, "P_v_MPa", "case.P_v_MPa");
+  const double gamma = s.number(c, "gamma_deg", "case.gamma_deg") * std::numbers::pi / 180.0;
+  const toml::table& t = s.table(s.document, "table", "table");
+  const PrintedTable table = read_printed_table(s.file.parent_path() / s.string(t, "file", "table.file"));
+  const std::string reason = spec.get("tolerance") ? s.string(spec, "tolerance", "checks.tolerance") : "";
+
+  struct Known { std::string quantity; double R_s; std::string cause; };
+  std::vector<Known> known;
+  if (const toml::array* list = s.document["known_discrepancy"].as_array()) {
+    for (const toml::node& n : *list) {
+      const toml::table* k = n.as_table();
+      if (!k) s.fail(n, "known_discrepancy", "must be an array of tables");
+      known.push_back({s.string(*k, "quantity", "known_discrepancy.quantity"),
+                       s.number(*k, "R_s_mm", "known_discrepancy.R_s_mm"),
+                       s.string(*k, "cause", "known_discrepancy.cause")});
+    }
+  }
+
+  std::vector<CheckResult> results;
+  for (std::size_t col = 0; col < table.column_labels.size(); ++col) {
+    double R_s = 0;
+    try {
+      R_s = parse_printed_value(table.column_labels[col]).value;
+    } catch (const std::invalid_argument& e) {
+      throw ScenarioError(s.file.string() + ": table column '" + table.column_labels[col] + "' is not a skin radius");
+    }
+    const auto start = std::chrono::steady_clock::now();
+    const RegularEdgeForces r = evaluate_regular_edge_particle(R_p, gamma, R_s, P_v);
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    for (const auto& row : table.rows) {
+      const PrintedValue& cell = row.cells[col];
+      CheckResult res;
+      res.scenario = s.name;
+      res.check = "printed_cells_match_closed_form";
+      res.item = row.quantity + " @ R_s = " + table.column_labels[col] + " mm";
+      res.expected = cell.value;
+      res.expected_text = cell.text;
+      res.got = regular_quantity(r, row.quantity, s, row.line);
+      res.tolerance = cell.symbolic ? symbolic_tolerance : cell.half_unit;
+      res.unit = row.unit;
+      res.seconds = seconds;
+      res.note = reason;
+      const bool within = std::fabs(res.deviation()) <= res.tolerance;
+      const Known* declared = nullptr;
+      for (const auto& k : known)
+        if (k.quantity == row.quantity && k.R_s == R_s) declared = &k;
+      if (within) {
+        res.outcome = declared ? Outcome::fail : Outcome::pass;
+        if (declared) res.note = "declared a known discrepancy, but it matches: remove the declaration";
+      } else {
+        res.outcome = declared ? Outcome::known_discrepancy : Outcome::fail;
+        if (declared) res.note = declared->cause;
+      }
+      results.push_back(res);
+    }
+  }
+  return results;
+}
+
+}  // namespace
+
+const std::map<std::string, CheckFunction>& check_registry() {
+  static const std::map<std::string, CheckFunction> registry = {
+      {"printed_cells_match_closed_form", printed_cells_match_closed_form},
+  };
+  return registry;
+}
+
+}  // namespace vac::verify

@@ -1,0 +1,35 @@
+#pragma once
+// The one driver: loads every scenario in a data directory, runs each named check from the registry,
+// and collects the results. A broken scenario is recorded as an input error; the others still run.
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "verify/check_result.hpp"
+
+namespace vac::verify {
+
+struct VerifyOptions {
+  std::filesystem::path data_dir = "data";
+  std::string only;   // run only the scenario of this name (empty: all)
+  bool fast = false;  // skip the expensive settings of DEM studies
+};
+
+struct ScenarioInputError {
+  std::filesystem::path file;
+  std::string message;  // names the file, the line and the key
+};
+
+struct VerificationRun {
+  std::vector<CheckResult> results;
+  std::vector<ScenarioInputError> input_errors;
+  double seconds = 0;
+  int scenarios_run = 0;
+
+  bool all_must_hold_pass() const;
+  int exit_code() const;  // 2 on any input error, else 1 on any failed check, else 0
+};
+
+VerificationRun run_verification(const VerifyOptions& options);
+
+}  // namespace vac::verify

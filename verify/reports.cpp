@@ -1,0 +1,154 @@
+#include "verify/reports.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <sstream>
+
+#include "io/atomic_file.hpp"
+#include "io/json_writer.hpp"
+#include "io/text_table.hpp"
+
+namespace vac::verify {
+namespace {
+
+const char* outcome_name(Outcome o) {
+  switch (o) {
+    case Outcome::pass: return "pass";
+    case Outcome::fail: return "FAIL";
+    case Outcome::known_discrepancy: return "discrepancy";
+  }
+  return "?";
+}
+
+std::string number(double v, int digits = 6) {
+  char buffer[40];
+  std::snprintf(buffer, sizeof buffer, "%.*g", digits, v);
+  return buffer;
+}
+
+std::string xml_escape(const std::string& s) {
+  std::string out;
+  for (char c : s) {
+    switch (c) {
+      case '<': out += "&lt;"; break;
+      case '>': out += "&gt;"; break;
+      case '&': out += "&amp;"; break;
+      case '"': out += "&quot;"; break;
+      default: out += c;
+    }
+  }
+  return out;
+}
+
+int count(const VerificationRun& run, Outcome o) {
+  int n = 0;
+  for (const auto& r : run.results) n += r.outcome == o;
+  return n;
+}
+
+}  // namespace
+
+void print_summary(const VerificationRun& run, std::ostream& out) {
+  io::TextTable t;
+  for (auto [h, u] : {std::pair{"scenario", ""}, {"check", ""}, {"item", ""}, {"outcome", ""}, {"computed", ""},
+                      {"reference", ""}, {"deviation", ""}, {"tolerance", ""}, {"unit", ""}})
+    t.add_column(h, u);
+  for (const auto& r : run.results) {
+    t.add_row({r.scenario, r.check, r.item, outcome_name(r.outcome), number(r.got),
+               r.expected_text.empty() ? number(r.expected) : r.expected_text, number(r.deviation(), 3),
+               number(r.tolerance, 3), r.unit});
+  }
+  t.print(out);
+  for (const auto& r : run.results)
+    if (r.outcome != Outcome::pass) out << outcome_name(r.outcome) << ": " << r.scenario << ": " << r.item << ": " << r.note << '\n';
+  for (const auto& e : run.input_errors) out << "input error: " << e.message << '\n';
+  out << count(run, Outcome::pass) << " passed, " << count(run, Outcome::fail) << " failed, "
+      << count(run, Outcome::known_discrepancy) << " known discrepancies, " << run.input_errors.size()
+      << " broken scenarios; " << run.scenarios_run << " scenarios in " << number(run.seconds, 3) << " s\n";
+}
+
+void write_reports(const VerificationRun& run, const std::filesystem::path& directory) {
+  std::filesystem::create_directories(directory);
+  io::write_file_atomically(directory / "report.md", [&](std::ostream& out) {
+    out << "# vacuumatics verification report\n\n"
+        << count(run, Outcome::pass) << " checks pass, " << count(run, Outcome::fail) << " fail, "
+        << count(run, Outcome::known_discrepancy) << " are known discrepancies; " << run.input_errors.size()
+        << " scenario files are broken. Wall time " << number(run.seconds, 3) << " s.\n\n"
+        << "Tolerance policy: a tabulated value matches when the computed value lies within half a unit of its "
+           "last printed digit. Anything outside is a discrepancy, shown with its size; none is widened.\n\n";
+    std::string scenario;
+    for (const auto& r : run.results) {
+      if (r.scenario != scenario) {
+        scenario = r.scenario;
+        out << "\n## " << scenario << "\n\n| check | item | outcome | computed | reference | deviation | tolerance | "
+               "note |\n|---|---|---|---|---|---|---|---|\n";
+      }
+      out << "| " << r.check << " | " << r.item << " | " << outcome_name(r.outcome) << " | " << number(r.got, 8)
+          << " | " << (r.expected_text.empty() ? number(r.expected, 8) : r.expected_text) << " | "
+          << number(r.deviation(), 3) << " | " << number(r.tolerance, 3) << " " << r.unit << " | " << r.note << " |\n";
+    }
+    if (!run.input_errors.empty()) {
+      out << "\n## Broken scenario files\n\n";
+      for (const auto& e : run.input_errors) out << "- " << e.message << '\n';
+    }
+  });
+  io::write_file_atomically(directory / "report.json", [&](std::ostream& out) {
+    io::JsonWriter w(out);
+    w.begin_object().field("seconds", run.seconds).field("scenarios_run", run.scenarios_run);
+    w.key("results").begin_array();
+    for (const auto& r : run.results) {
+      w.begin_object()
+          .field("scenario", r.scenario).field("check", r.check).field("item", r.item)
+          .field("outcome", outcome_name(r.outcome)).field("computed", r.got).field("reference", r.expected)
+          .field("reference_as_printed", r.expected_text).field("deviation", r.deviation())
+          .field("tolerance", r.tolerance).field("unit", r.unit).field("note", r.note).field("seconds", r.seconds)
+          .end_object();
+    }
+    w.end_array();
+    w.key("input_errors").begin_array();
+    for (const auto& e : run.input_errors) w.value(e.message);
+    w.end_array().end_object();
+    out << '\n';
+  });
+  io::write_file_atomically(directory / "junit.xml", [&](std::ostream& out) {
+    std::map<std::string, std::vector<const CheckResult*>> by_scenario;
+    for (const auto& r : run.results) by_scenario[r.scenario].push_back(&r);
+    const int failures = count(run, Outcome::fail) + static_cast<int>(run.input_errors.size());
+    out << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<testsuites name=\"vacuumatics verify\" tests=\""
+        << run.results.size() + run.input_errors.size() << "\" failures=\"" << failures << "\" time=\"" << run.seconds
+        << "\">\n";
+    for (const auto& [scenario, results] : by_scenario) {
+      int f = 0;
+      for (const auto* r : results) f += r->outcome == Outcome::fail;
+      out << "  <testsuite name=\"" << xml_escape(scenario) << "\" tests=\"" << results.size() << "\" failures=\"" << f
+          << "\">\n";
+      for (const auto* r : results) {
+        out << "    <testcase classname=\"" << xml_escape(scenario + "." + r->check) << "\" name=\""
+            << xml_escape(r->item) << "\" time=\"" << r->seconds << "\">";
+        const std::string detail = "computed " + number(r->got, 10) + ", reference " +
+                                   (r->expected_text.empty() ? number(r->expected, 10) : r->expected_text) +
+                                   ", deviation " + number(r->deviation(), 3) + ", tolerance " + number(r->tolerance, 3) +
+                                   " " + r->unit;
+        if (r->outcome == Outcome::fail) {
+          out << "<failure message=\"" << xml_escape(detail) << "\">" << xml_escape(r->note) << "</failure>";
+        } else if (r->outcome == Outcome::known_discrepancy) {
+          out << "<system-out>" << xml_escape("known discrepancy: " + detail + ". " + r->note) << "</system-out>";
+        }
+        out << "</testcase>\n";
+      }
+      out << "  </testsuite>\n";
+    }
+    if (!run.input_errors.empty()) {
+      out << "  <testsuite name=\"scenario-files\" tests=\"" << run.input_errors.size() << "\" failures=\""
+          << run.input_errors.size() << "\">\n";
+      for (const auto& e : run.input_errors)
+        out << "    <testcase classname=\"scenario-files\" name=\"" << xml_escape(e.file.filename().string())
+            << "\"><failure message=\"" << xml_escape(e.message) << "\"/></testcase>\n";
+      out << "  </testsuite>\n";
+    }
+    out << "</testsuites>\n";
+  });
+}
+
+}  // namespace vac::verify

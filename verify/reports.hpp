@@ -1,0 +1,15 @@
+#pragma once
+// Reports of a verification run: a summary for the terminal, and Markdown, JSON and JUnit XML files.
+#include <filesystem>
+#include <ostream>
+
+#include "verify/driver.hpp"
+
+namespace vac::verify {
+
+void print_summary(const VerificationRun& run, std::ostream& out);
+
+// Writes report.md, report.json and junit.xml into `directory` (created if missing), each atomically.
+void write_reports(const VerificationRun& run, const std::filesystem::path& directory);
+
+}  // namespace vac::verify
