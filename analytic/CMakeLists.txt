@@ -1,4 +1,8 @@
 add_library(vacuumatics_analytic
   input_error.cpp
-  edge_particle.cpp)
-target_link_libraries(vacuumatics_analytic PUBLIC vacuumatics_options)
+  edge_particle.cpp
+  disk_csv.cpp
+  skin_trace.cpp
+  skin_evaluate.cpp
+  skin_length_solve.cpp)
+target_link_libraries(vacuumatics_analytic PUBLIC vacuumatics_options GSL::gsl)

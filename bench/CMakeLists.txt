@@ -1,2 +1,4 @@
 add_executable(bench_edge_particle bench_edge_particle.cpp)
 target_link_libraries(bench_edge_particle PRIVATE vacuumatics_analytic benchmark::benchmark benchmark::benchmark_main)
+add_executable(bench_skin bench_skin.cpp)
+target_link_libraries(bench_skin PRIVATE vacuumatics_analytic vacuumatics_options benchmark::benchmark benchmark::benchmark_main)

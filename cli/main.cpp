@@ -12,6 +12,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   int exit_code = 0;
   vac::cli::add_calc_command(app, exit_code);
+  vac::cli::add_skin_command(app, exit_code);
   vac::cli::add_verify_command(app, exit_code);
   try {
     app.parse(argc, argv);

@@ -2,3 +2,7 @@ vacuumatics_test(test_edge_particle
   SOURCES edge_particle_test.cpp edge_particle_precision_test.cpp
   LIBS vacuumatics_analytic
   LABELS analytic)
+vacuumatics_test(test_skin
+  SOURCES skin_test.cpp
+  LIBS vacuumatics_analytic
+  LABELS analytic)

@@ -1,0 +1,68 @@
+#pragma once
+// A uniform cell grid over points, stored as a counting sort (cell -> contiguous items). Built in
+// O(N); neighbours within one cell size are in the 3 x 3 block around a point's cell.
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <vector>
+
+#include "analytic/vec2.hpp"
+
+namespace vac {
+
+class CellGrid {
+public:
+  // `positions` of the items; `cell_size` > 0 (mm). Items keep their index order within a cell, so
+  // every traversal is deterministic.
+  CellGrid(const std::vector<Vec2>& positions, double cell_size) : cell_(cell_size) {
+    if (positions.empty()) return;
+    Vec2 lo = positions[0], hi = positions[0];
+    for (const Vec2& p : positions) {
+      lo = {std::min(lo.x, p.x), std::min(lo.y, p.y)};
+      hi = {std::max(hi.x, p.x), std::max(hi.y, p.y)};
+    }
+    origin_ = lo;
+    // Cap the cell count near the item count: for a huge spread, fewer cells than that only means more
+    // items per cell, never a wrong neighbour set.
+    const double max_cells = 4.0 * static_cast<double>(positions.size()) + 16.0;
+    while ((std::floor((hi.x - lo.x) / cell_) + 1) * (std::floor((hi.y - lo.y) / cell_) + 1) > max_cells) cell_ *= 2;
+    nx_ = static_cast<long>(std::floor((hi.x - lo.x) / cell_)) + 1;
+    ny_ = static_cast<long>(std::floor((hi.y - lo.y) / cell_)) + 1;
+    start_.assign(static_cast<std::size_t>(nx_ * ny_) + 1, 0);
+    std::vector<std::size_t> cell_of(positions.size());
+    for (std::size_t i = 0; i < positions.size(); ++i) {
+      cell_of[i] = index(cx(positions[i].x), cy(positions[i].y));
+      ++start_[cell_of[i] + 1];
+    }
+    for (std::size_t c = 1; c < start_.size(); ++c) start_[c] += start_[c - 1];
+    items_.resize(positions.size());
+    std::vector<std::size_t> fill(start_.begin(), start_.end() - 1);
+    for (std::size_t i = 0; i < positions.size(); ++i) items_[fill[cell_of[i]]++] = i;
+  }
+
+  double cell_size() const { return cell_; }
+
+  // Calls f(j) for every item in the 3 x 3 block of cells around p.
+  template <class F>
+  void for_each_near(Vec2 p, F&& f) const {
+    if (items_.empty()) return;
+    const long x0 = cx(p.x), y0 = cy(p.y);
+    for (long y = std::max(0L, y0 - 1); y <= std::min(ny_ - 1, y0 + 1); ++y)
+      for (long x = std::max(0L, x0 - 1); x <= std::min(nx_ - 1, x0 + 1); ++x) {
+        const std::size_t c = index(x, y);
+        for (std::size_t k = start_[c]; k < start_[c + 1]; ++k) f(items_[k]);
+      }
+  }
+
+private:
+  long cx(double x) const { return std::clamp(static_cast<long>(std::floor((x - origin_.x) / cell_)), 0L, nx_ - 1); }
+  long cy(double y) const { return std::clamp(static_cast<long>(std::floor((y - origin_.y) / cell_)), 0L, ny_ - 1); }
+  std::size_t index(long x, long y) const { return static_cast<std::size_t>(y * nx_ + x); }
+
+  double cell_;
+  Vec2 origin_;
+  long nx_ = 1, ny_ = 1;
+  std::vector<std::size_t> start_, items_;
+};
+
+}  // namespace vac

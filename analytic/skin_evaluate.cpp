@@ -1,0 +1,153 @@
+// evaluate_skin: from the cyclic edge sequence and one radius per gap to covered arcs, skin arcs,
+// prestress forces, skin length and enclosed area.
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <numbers>
+#include <string>
+
+#include "analytic/compensated.hpp"
+#include "analytic/edge_particle.hpp"
+#include "analytic/input_error.hpp"
+#include "analytic/skin.hpp"
+
+namespace vac {
+namespace {
+
+constexpr double two_pi = 2.0 * std::numbers::pi;
+
+// The segment area of an arc, r^2 (w - sin w)/2,
+// by its series where w is small: w - sin w = w^3/6 (1 - w^2/20 (1 - w^2/42 (1 - w^2/72))).
+double segment_area(double r, double w) {
+  double w_minus_sin;
+  if (w < 1e-2) {
+    const double w2 = w * w;
+    w_minus_sin = w * w2 / 6.0 * (1.0 - w2 / 20.0 * (1.0 - w2 / 42.0 * (1.0 - w2 / 72.0)));
+  } else {
+    w_minus_sin = w - std::sin(w);
+  }
+  return 0.5 * r * r * w_minus_sin;
+}
+
+}  // namespace
+
+Skin evaluate_skin(const Packing& disks, const SkinTopology& topology, double skin_radius, double pressure,
+                   const std::vector<double>& gap_radius) {
+  require_positive_finite("P_v", pressure, "MPa");
+  require_positive_finite("R_s", skin_radius, "mm");
+  const std::size_t n = topology.particle.size();
+  if (n == 0) throw InputError("the skin topology has no visits");
+  if (!gap_radius.empty() && gap_radius.size() != topology.gap_count())
+    throw InputError("per-gap skin radii: " + std::to_string(gap_radius.size()) + " given, the skin has " +
+                     std::to_string(topology.gap_count()) + " gaps");
+  for (std::size_t k = 0; k < gap_radius.size(); ++k)
+    require_positive_finite("R_s of gap " + std::to_string(k), gap_radius[k], "mm");
+  auto radius_of_gap = [&](std::size_t k) { return gap_radius.empty() ? skin_radius : gap_radius[k]; };
+
+  Skin skin;
+  skin.topology = topology;
+  skin.pressure = pressure;
+  // Reference point for the area, near the packing, so Green's sums do not grow with |x|.
+  const Vec2 origin = disks[topology.particle[0]].centre;
+
+  if (n == 1) {  // one disk: fully covered, the pressure cancels around it
+    const Disk& d = disks[topology.particle[0]];
+    CoveredArc arc;
+    arc.particle = topology.particle[0];
+    arc.alpha = two_pi;
+    arc.start_point = arc.end_point = d.centre + Vec2{d.radius, 0};
+    skin.covered.push_back(arc);
+    skin.edge_particles.push_back({arc.particle, two_pi, {}, {}, {}, 0});
+    skin.perimeter = two_pi * d.radius;
+    skin.area = std::numbers::pi * d.radius * d.radius;
+    return skin;
+  }
+
+  // Angles at both ends of every gap: beta on the "from" side and on the "to" side.
+  struct GapAngles {
+    double phi_from, phi_to;  // direction from -> to, and to -> from
+    AngleAndComplement beta_from, beta_to;
+  };
+  std::vector<GapAngles> gaps(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    const Disk& a = disks[topology.particle[k]];
+    const Disk& b = disks[topology.particle[(k + 1) % n]];
+    const Vec2 v = b.centre - a.centre;
+    const double d = norm(v);
+    const double rs = radius_of_gap(k);
+    const std::string pair = std::to_string(topology.particle[k]) + "-" + std::to_string(topology.particle[(k + 1) % n]);
+    gaps[k] = {std::atan2(v.y, v.x), std::atan2(-v.y, -v.x), skin_contact_angle(a.radius, b.radius, d, rs, pair.c_str()),
+               skin_contact_angle(b.radius, a.radius, d, rs, pair.c_str())};
+  }
+
+  double perimeter = 0, area = 0;
+  skin.covered.resize(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::size_t i = topology.particle[k];
+    const Disk& d = disks[i];
+    const GapAngles& before = gaps[(k + n - 1) % n];  // gap into visit k (visit k is its "to" side)
+    const GapAngles& after = gaps[k];                 // gap out of visit k (its "from" side)
+    const double theta_start = before.phi_to + before.beta_to.angle;
+    const double theta_end = after.phi_from - after.beta_from.angle;
+    double alpha = std::fmod(theta_end - theta_start, two_pi);
+    if (alpha < 0) alpha += two_pi;
+    if (!(alpha > 0))
+      throw InputError("particle " + std::to_string(i) + ": its covered angle is not positive at these skin radii "
+                       "(the skin does not reach it)");
+    CoveredArc& arc = skin.covered[k];
+    arc.particle = i;
+    arc.theta_start = theta_start;
+    arc.alpha = alpha;
+    arc.start_point = d.centre + d.radius * unit_at_angle(theta_start);
+    arc.end_point = d.centre + d.radius * unit_at_angle(theta_start + alpha);
+    arc.prestress = covered_arc_prestress(d.radius, theta_start, alpha, radius_of_gap((k + n - 1) % n),
+                                          radius_of_gap(k), pressure);
+    perimeter += d.radius * alpha;
+    // Green's theorem, arc by arc: the chord's triangle with the origin, plus the circular segment
+    // between chord and arc (outward bulge of the particle: added).
+    area += 0.5 * cross(arc.start_point - origin, arc.end_point - origin) + segment_area(d.radius, alpha);
+  }
+  skin.arcs.resize(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    const GapAngles& g = gaps[k];
+    SkinArc& s = skin.arcs[k];
+    s.from = topology.particle[k];
+    s.to = topology.particle[(k + 1) % n];
+    s.radius = radius_of_gap(k);
+    // The angle at the probe centre: pi - beta_from - beta_to = (pi/2 - beta_from) + (pi/2 - beta_to),
+    // small and accurate under a huge R_s.
+    s.angle = g.beta_from.complement + g.beta_to.complement;
+    const Disk& a = disks[s.from];
+    s.centre = a.centre + (a.radius + s.radius) * unit_at_angle(skin.covered[k].theta_start + skin.covered[k].alpha);
+    s.tension = skin_force(s.radius, pressure);
+    perimeter += s.radius * s.angle;
+    const Vec2 p = skin.covered[k].end_point, q = skin.covered[(k + 1) % n].start_point;
+    // The skin arc bulges into the packing: its segment is taken off.
+    area += 0.5 * cross(p - origin, q - origin) - segment_area(s.radius, s.angle);
+  }
+  skin.perimeter = perimeter;
+  skin.area = area;
+
+  std::map<std::size_t, ParticlePrestress> per_particle;
+  for (const CoveredArc& arc : skin.covered) {
+    ParticlePrestress& p = per_particle[arc.particle];
+    p.particle = arc.particle;
+    p.alpha += arc.alpha;
+    p.direct += arc.prestress.direct;
+    p.skin += arc.prestress.skin_start + arc.prestress.skin_end;
+    p.total += arc.prestress.total;
+    p.torque += arc.prestress.torque;
+  }
+  for (auto& [i, p] : per_particle) skin.edge_particles.push_back(p);
+  return skin;
+}
+
+Skin compute_skin(const Packing& disks, double skin_radius, double pressure) {
+  return evaluate_skin(disks, trace_skin(disks, skin_radius), skin_radius, pressure);
+}
+
+double skin_length(const Packing& disks, double skin_radius) {
+  return evaluate_skin(disks, trace_skin(disks, skin_radius), skin_radius, 1.0).perimeter;
+}
+
+}  // namespace vac

@@ -1,0 +1,112 @@
+#include "analytic/skin_length_solve.hpp"
+
+#include <gsl/gsl_errno.h>
+#include <gsl/gsl_roots.h>
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <memory>
+
+#include "analytic/input_error.hpp"
+#include "analytic/skin.hpp"
+
+namespace vac {
+namespace {
+
+// Brent on x = ln R_s, f(x) decreasing, f(lo) > 0 > f(hi). Stops when the bracket is 1e-13 relative in
+// R_s wide (the answer then holds to 1e-12) or f is exactly zero.
+SkinRadiusSolution brent_on_log_radius(const std::function<double(double)>& f, double lo, double hi) {
+  struct Context {
+    const std::function<double(double)>* f;
+  } context{&f};
+  gsl_function F;
+  F.function = [](double x, void* p) { return (*static_cast<Context*>(p)->f)(std::exp(x)); };
+  F.params = &context;
+  gsl_set_error_handler_off();
+  std::unique_ptr<gsl_root_fsolver, decltype(&gsl_root_fsolver_free)> solver(
+      gsl_root_fsolver_alloc(gsl_root_fsolver_brent), gsl_root_fsolver_free);
+  gsl_root_fsolver_set(solver.get(), &F, std::log(lo), std::log(hi));
+  SkinRadiusSolution s;
+  for (s.iterations = 1; s.iterations <= 300; ++s.iterations) {
+    gsl_root_fsolver_iterate(solver.get());
+    const double a = gsl_root_fsolver_x_lower(solver.get()), b = gsl_root_fsolver_x_upper(solver.get());
+    if (b - a < 1e-13 || f(std::exp(gsl_root_fsolver_root(solver.get()))) == 0.0) break;
+  }
+  s.skin_radius = std::exp(gsl_root_fsolver_root(solver.get()));
+  return s;
+}
+
+}  // namespace
+
+SkinLengthRange skin_length_range(const Packing& disks) {
+  if (disks.empty()) throw InputError("the packing has no disks");
+  double r_min = INFINITY, r_max = 0;
+  for (const Disk& d : disks) r_min = std::min(r_min, d.radius), r_max = std::max(r_max, d.radius);
+  SkinLengthRange range;
+  range.largest_radius = 1e12 * r_max;
+  // The smallest closing radius: half the widest gap of the cheapest connection, found by bisection on
+  // connectivity (trace_skin refuses a disconnected packing), starting from 1e-9 r_min.
+  double lo = 1e-9 * r_min;
+  auto closes = [&](double rs) {
+    try {
+      trace_skin(disks, rs);
+      return true;
+    } catch (const InputError&) {
+      return false;
+    }
+  };
+  if (!closes(lo)) {
+    double hi = lo;
+    while (!closes(hi)) {
+      hi *= 2;
+      if (hi > range.largest_radius) throw InputError("no skin radius up to 1e12 r_max closes this packing");
+    }
+    lo = hi / 2;
+    for (int k = 0; k < 200 && hi - lo > 1e-15 * hi; ++k) {
+      const double mid = 0.5 * (lo + hi);
+      (closes(mid) ? hi : lo) = mid;
+    }
+    lo = hi;
+  }
+  range.smallest_radius = lo;
+  range.tight_wrap_length = skin_length(disks, range.smallest_radius);
+  range.hull_length = skin_length(disks, range.largest_radius);
+  return range;
+}
+
+SkinRadiusSolution skin_radius_for_length(const Packing& disks, double target_length) {
+  require_positive_finite("skin length L", target_length, "mm");
+  const SkinLengthRange range = skin_length_range(disks);
+  if (target_length < range.hull_length)
+    throw InputError("skin length L = " + format_number(target_length) + " mm is below the convex-hull limit " +
+                     format_number(range.hull_length) + " mm: no skin radius gives it");
+  if (target_length > range.tight_wrap_length)
+    throw InputError("skin length L = " + format_number(target_length) + " mm is above the tight wrap " +
+                     format_number(range.tight_wrap_length) + " mm (at R_s = " + format_number(range.smallest_radius) +
+                     " mm): the skin would be slack");
+  SkinRadiusSolution s = brent_on_log_radius(
+      [&](double rs) { return skin_length(disks, rs) - target_length; }, range.smallest_radius, range.largest_radius);
+  s.length = skin_length(disks, s.skin_radius);
+  return s;
+}
+
+SkinRadiusSolution skin_radius_for_elastic_skin(const Packing& disks, double axial_stiffness, double rest_length,
+                                                double pressure) {
+  require_positive_finite("EA", axial_stiffness, "N/mm");
+  require_positive_finite("rest length L0", rest_length, "mm");
+  require_positive_finite("P_v", pressure, "MPa");
+  const SkinLengthRange range = skin_length_range(disks);
+  if (rest_length >= range.tight_wrap_length)
+    throw InputError("rest length L0 = " + format_number(rest_length) + " mm is at least the tight-wrap length " +
+                     format_number(range.tight_wrap_length) + " mm: the skin is slack and carries no tension");
+  // g(R_s) = EA (L - L0)/L0 - R_s P_v: positive at the tight wrap, decreasing, -> -infinity.
+  const auto g = [&](double rs) { return axial_stiffness * (skin_length(disks, rs) - rest_length) / rest_length - rs * pressure; };
+  double hi = range.smallest_radius;
+  while (g(hi) > 0) hi *= 4;  // T = R_s P_v overtakes the bounded EA strain
+  SkinRadiusSolution s = brent_on_log_radius(g, range.smallest_radius, hi);
+  s.length = skin_length(disks, s.skin_radius);
+  return s;
+}
+
+}  // namespace vac

@@ -1,0 +1,256 @@
+// trace_skin: validation, the connectivity of the inflated disks, and the walk around the outer
+// boundary of their union.
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <numeric>
+#include <string>
+
+#include "analytic/cell_grid.hpp"
+#include "analytic/edge_particle.hpp"
+#include "analytic/input_error.hpp"
+#include "analytic/skin.hpp"
+
+namespace vac {
+namespace {
+
+constexpr double two_pi = 2.0 * std::numbers::pi;
+
+double wrap_positive(double angle) {  // into [0, 2 pi)
+  double a = std::fmod(angle, two_pi);
+  if (a < 0) a += two_pi;
+  return a >= two_pi ? 0.0 : a;
+}
+
+std::vector<Vec2> centres_of(const Packing& disks) {
+  std::vector<Vec2> c(disks.size());
+  for (std::size_t i = 0; i < disks.size(); ++i) c[i] = disks[i].centre;
+  return c;
+}
+
+struct UnionFind {
+  std::vector<std::size_t> parent;
+  explicit UnionFind(std::size_t n) : parent(n) { std::iota(parent.begin(), parent.end(), 0); }
+  std::size_t find(std::size_t i) {
+    while (parent[i] != i) i = parent[i] = parent[parent[i]];
+    return i;
+  }
+  void unite(std::size_t a, std::size_t b) { parent[find(a)] = find(b); }
+};
+
+void validate(const Packing& disks, double skin_radius) {
+  if (disks.empty()) throw InputError("the packing has no disks");
+  require_positive_finite("R_s", skin_radius, "mm");
+  for (std::size_t i = 0; i < disks.size(); ++i) {
+    const Disk& d = disks[i];
+    if (!std::isfinite(d.centre.x) || !std::isfinite(d.centre.y))
+      throw InputError("disk " + std::to_string(i) + ": centre (" + format_number(d.centre.x) + ", " +
+                       format_number(d.centre.y) + ") mm is not finite");
+    require_positive_finite("disk " + std::to_string(i) + " radius", d.radius, "mm");
+  }
+}
+
+// Components of the graph "inflated disks i and j overlap" (d <= r_i + r_j + 2 s), at inflation s.
+// Also refuses two disks at the same centre. O(N) for s up to a few radii.
+UnionFind components_at(const Packing& disks, double s, double r_max) {
+  UnionFind uf(disks.size());
+  const CellGrid grid(centres_of(disks), 2.0 * (r_max + s));
+  for (std::size_t i = 0; i < disks.size(); ++i) {
+    grid.for_each_near(disks[i].centre, [&](std::size_t j) {
+      if (j <= i) return;
+      const Vec2 d = disks[j].centre - disks[i].centre;
+      if (d.x == 0.0 && d.y == 0.0)
+        throw InputError("disks " + std::to_string(i) + " and " + std::to_string(j) + " have the same centre (" +
+                         format_number(disks[i].centre.x) + ", " + format_number(disks[i].centre.y) + ") mm");
+      if (norm(d) <= disks[i].radius + disks[j].radius + 2.0 * s) uf.unite(i, j);
+    });
+  }
+  return uf;
+}
+
+// The narrowest gap between the cluster of `seed` and any other disk, named in the error.
+[[noreturn]] void throw_not_connected(const Packing& disks, UnionFind& uf, std::size_t seed, double skin_radius) {
+  const std::size_t root = uf.find(seed);
+  double best_gap = INFINITY;
+  std::size_t best_i = 0, best_j = 0;
+  std::vector<std::size_t> inside, outside;
+  for (std::size_t i = 0; i < disks.size(); ++i) (uf.find(i) == root ? inside : outside).push_back(i);
+  for (std::size_t i : inside)
+    for (std::size_t j : outside) {
+      const double gap = norm(disks[j].centre - disks[i].centre) - disks[i].radius - disks[j].radius;
+      if (gap < best_gap) best_gap = gap, best_i = i, best_j = j;
+    }
+  const auto [a, b] = std::minmax(best_i, best_j);
+  throw InputError("the inflated disks are not one connected cluster at R_s = " + format_number(skin_radius) +
+                   " mm, so one skin cannot close the packing: the gap between disks " + std::to_string(a) + " and " +
+                   std::to_string(b) + " is " + format_number(best_gap) + " mm > 2 R_s = " +
+                   format_number(2.0 * skin_radius) + " mm (R_s >= " + format_number(0.5 * best_gap) +
+                   " mm would close it)");
+}
+
+// Disks that can touch the outer boundary, found by flood-filling the exterior of the union of disks
+// inflated by `s` on a grid. A cell is a wall only if one inflated disk covers it whole, so every
+// exterior point's cell is reached, and every disk on the outer boundary at any R_s >= s is kept: a
+// probe that touches disk i from outside at R_s fits, tangent at the same point, at any smaller radius
+// (the small probe inside the large one), so the edge set at R_s is a subset of the edge set at s.
+std::vector<std::size_t> exterior_candidates(const Packing& disks, double s, double r_min) {
+  Vec2 lo = disks[0].centre, hi = lo;
+  for (const Disk& d : disks) {
+    lo = {std::min(lo.x, d.centre.x - d.radius - s), std::min(lo.y, d.centre.y - d.radius - s)};
+    hi = {std::max(hi.x, d.centre.x + d.radius + s), std::max(hi.y, d.centre.y + d.radius + s)};
+  }
+  const double h = 0.5 * (r_min + s);
+  lo = lo - Vec2{h, h};  // one free ring of cells around the packing, where the flood starts
+  const long nx = static_cast<long>(std::ceil((hi.x - lo.x) / h)) + 2;
+  const long ny = static_cast<long>(std::ceil((hi.y - lo.y) / h)) + 2;
+  if (static_cast<double>(nx) * static_cast<double>(ny) > 64.0 * static_cast<double>(disks.size()) + 4096.0) {
+    std::vector<std::size_t> all(disks.size());  // a sparse spread: the filter would cost more than it saves
+    std::iota(all.begin(), all.end(), 0);
+    return all;
+  }
+  enum : unsigned char { open = 0, wall = 1, reached = 2 };
+  std::vector<unsigned char> cell(static_cast<std::size_t>(nx * ny), open);
+  auto at = [&](long x, long y) -> unsigned char& { return cell[static_cast<std::size_t>(y * nx + x)]; };
+  const double half_diagonal = h * std::numbers::sqrt2 / 2;
+  for (const Disk& d : disks) {
+    const double reach = d.radius + s - half_diagonal;  // cell centres within this are covered whole
+    if (reach <= 0) continue;
+    const long x0 = static_cast<long>(std::floor((d.centre.x - reach - lo.x) / h));
+    const long x1 = static_cast<long>(std::floor((d.centre.x + reach - lo.x) / h));
+    const long y0 = static_cast<long>(std::floor((d.centre.y - reach - lo.y) / h));
+    const long y1 = static_cast<long>(std::floor((d.centre.y + reach - lo.y) / h));
+    for (long y = std::max(0L, y0); y <= std::min(ny - 1, y1); ++y)
+      for (long x = std::max(0L, x0); x <= std::min(nx - 1, x1); ++x) {
+        const Vec2 c{lo.x + (static_cast<double>(x) + 0.5) * h, lo.y + (static_cast<double>(y) + 0.5) * h};
+        if (norm(c - d.centre) <= reach) at(x, y) = wall;
+      }
+  }
+  std::vector<long> stack;
+  auto push = [&](long x, long y) {
+    if (x < 0 || y < 0 || x >= nx || y >= ny || at(x, y) != open) return;
+    at(x, y) = reached;
+    stack.push_back(y * nx + x);
+  };
+  push(0, 0);
+  while (!stack.empty()) {
+    const long c = stack.back();
+    stack.pop_back();
+    const long x = c % nx, y = c / nx;
+    for (long dy = -1; dy <= 1; ++dy)
+      for (long dx = -1; dx <= 1; ++dx) push(x + dx, y + dy);  // 8-connected: paths may cross at corners
+  }
+  std::vector<std::size_t> candidates;
+  for (std::size_t i = 0; i < disks.size(); ++i) {
+    const Disk& d = disks[i];
+    const double reach = d.radius + s;
+    const long x0 = static_cast<long>(std::floor((d.centre.x - reach - lo.x) / h));
+    const long x1 = static_cast<long>(std::floor((d.centre.x + reach - lo.x) / h));
+    const long y0 = static_cast<long>(std::floor((d.centre.y - reach - lo.y) / h));
+    const long y1 = static_cast<long>(std::floor((d.centre.y + reach - lo.y) / h));
+    bool touches = false;
+    for (long y = std::max(0L, y0); y <= std::min(ny - 1, y1) && !touches; ++y)
+      for (long x = std::max(0L, x0); x <= std::min(nx - 1, x1) && !touches; ++x) {
+        if (at(x, y) != reached) continue;
+        // Distance from the centre to the cell's rectangle.
+        const double qx = std::clamp(d.centre.x, lo.x + static_cast<double>(x) * h, lo.x + static_cast<double>(x + 1) * h);
+        const double qy = std::clamp(d.centre.y, lo.y + static_cast<double>(y) * h, lo.y + static_cast<double>(y + 1) * h);
+        touches = norm(Vec2{qx, qy} - d.centre) <= reach;
+      }
+    if (touches) candidates.push_back(i);
+  }
+  return candidates;
+}
+
+}  // namespace
+
+SkinTopology trace_skin(const Packing& disks, double skin_radius) {
+  validate(disks, skin_radius);
+  double r_min = INFINITY, r_max = 0;
+  for (const Disk& d : disks) r_min = std::min(r_min, d.radius), r_max = std::max(r_max, d.radius);
+
+  // The start: the disk reaching furthest in +x is on the outer boundary, at angle 0.
+  std::size_t start = 0;
+  for (std::size_t i = 1; i < disks.size(); ++i)
+    if (disks[i].centre.x + disks[i].radius > disks[start].centre.x + disks[start].radius) start = i;
+
+  // Connected at a smaller inflation implies connected at R_s, so test cheaply first.
+  const double s_check = std::min(skin_radius, r_max);
+  UnionFind uf = components_at(disks, s_check, r_max);
+  bool connected = true;
+  for (std::size_t i = 0; i < disks.size() && connected; ++i) connected = uf.find(i) == uf.find(start);
+  if (!connected && s_check < skin_radius) {
+    uf = components_at(disks, skin_radius, r_max);
+    connected = true;
+    for (std::size_t i = 0; i < disks.size() && connected; ++i) connected = uf.find(i) == uf.find(start);
+  }
+  if (!connected) throw_not_connected(disks, uf, start, skin_radius);
+
+  SkinTopology topology;
+  if (disks.size() == 1) {
+    topology.particle = {0};
+    return topology;
+  }
+
+  // Beyond a few radii, the walk's neighbour cells hold most of the packing; restrict them to the disks
+  // that can reach the outer boundary at all.
+  std::vector<std::size_t> candidates;
+  if (skin_radius > 2.0 * r_max && disks.size() > 256) {
+    candidates = exterior_candidates(disks, r_max, r_min);
+  } else {
+    candidates.resize(disks.size());
+    std::iota(candidates.begin(), candidates.end(), 0);
+  }
+  std::vector<Vec2> candidate_centres(candidates.size());
+  for (std::size_t k = 0; k < candidates.size(); ++k) candidate_centres[k] = disks[candidates[k]].centre;
+  const CellGrid grid(candidate_centres, 2.0 * (r_max + skin_radius));
+
+  // From angle `theta` on the inflated circle of disk i, walking counter-clockwise, the first point
+  // where the circle enters another inflated disk j: at phi_ij - beta_ij (beta = skin_contact_angle).
+  struct Step {
+    std::size_t next;
+    double exit_angle;
+  };
+  auto next_step = [&](std::size_t i, double theta) -> Step {
+    Step best{i, 0};
+    double best_turn = INFINITY;
+    const Disk& di = disks[i];
+    grid.for_each_near(di.centre, [&](std::size_t k) {
+      const std::size_t j = candidates[k];
+      if (j == i) return;
+      const Disk& dj = disks[j];
+      const Vec2 v = dj.centre - di.centre;
+      const double d = norm(v);
+      if (d >= di.radius + dj.radius + 2.0 * skin_radius) return;  // inflated disks apart (or just touching)
+      if (d <= std::fabs(di.radius - dj.radius)) return;           // one inflated disk inside the other
+      const double entry = std::atan2(v.y, v.x) - skin_contact_angle(di.radius, dj.radius, d, skin_radius).angle;
+      const double turn = wrap_positive(entry - theta);
+      if (turn < best_turn) best_turn = turn, best = {j, entry};
+    });
+    return best;
+  };
+
+  const Step first = next_step(start, 0.0);
+  if (first.next == start) throw InputError("disk " + std::to_string(start) + " touches no other inflated disk");
+  topology.particle.push_back(start);
+  std::size_t current = first.next;
+  std::size_t previous = start;
+  const std::size_t step_limit = 4 * disks.size() + 16;
+  while (true) {
+    // Enter `current` where it leaves the inflated disk of `previous`: at phi_ji + beta_ji.
+    const Disk& dc = disks[current];
+    const Vec2 back = disks[previous].centre - dc.centre;
+    const double enter = std::atan2(back.y, back.x) +
+                         skin_contact_angle(dc.radius, disks[previous].radius, norm(back), skin_radius).angle;
+    const Step s = next_step(current, enter);
+    if (current == start && s.next == first.next) break;  // the first transition again: closed
+    topology.particle.push_back(current);
+    if (topology.particle.size() > step_limit)
+      throw InputError("the skin walk did not close after " + std::to_string(step_limit) +
+                       " visits (degenerate packing: several disks touch the probe at once?)");
+    previous = current;
+    current = s.next;
+  }
+  return topology;
+}
+
+}  // namespace vac

@@ -1,0 +1,139 @@
+// `vacuumatics skin DISKS.csv --pv P (--rs R | --length L | --ea EA --rest-length L0)`: the skin of a
+// packing, its edge particles and their prestress, as a table, JSON or an SVG like Fig. 4.
+#include <algorithm>
+#include <cmath>
+#include <iostream>
+
+#include "analytic/disk_csv.hpp"
+#include "analytic/input_error.hpp"
+#include "analytic/skin.hpp"
+#include "analytic/skin_length_solve.hpp"
+#include "cli/commands.hpp"
+#include "io/atomic_file.hpp"
+#include "io/json_writer.hpp"
+#include "io/svg_writer.hpp"
+#include "io/text_table.hpp"
+
+namespace vac::cli {
+namespace {
+
+struct SkinOptions {
+  std::string disks_file;
+  double pv = NAN, rs = NAN, length = NAN, ea = NAN, rest_length = NAN;
+  bool json = false;
+  std::string svg;
+};
+
+void write_svg(const std::string& file, const Packing& disks, const Skin& skin) {
+  io::BoundingBox box{INFINITY, INFINITY, -INFINITY, -INFINITY};
+  double r_mean = 0;
+  for (const Disk& d : disks) {
+    box = {std::min(box.x_min, d.centre.x - d.radius), std::min(box.y_min, d.centre.y - d.radius),
+           std::max(box.x_max, d.centre.x + d.radius), std::max(box.y_max, d.centre.y + d.radius)};
+    r_mean += d.radius / static_cast<double>(disks.size());
+  }
+  const double pad = 2 * r_mean;
+  box = {box.x_min - pad, box.y_min - pad, box.x_max + pad, box.y_max + pad};
+  io::SvgWriter svg(box, 900);
+  for (const Disk& d : disks) svg.circle(d.centre.x, d.centre.y, d.radius, "#888", "#eee", 0.7);
+  const std::size_t n = skin.covered.size();
+  double f_max = 0;
+  for (const CoveredArc& a : skin.covered)
+    f_max = std::max({f_max, norm(a.prestress.direct), norm(a.prestress.skin_start), norm(a.prestress.skin_end)});
+  const double scale = f_max > 0 ? 1.5 * r_mean / f_max : 0;  // the largest vector is 1.5 mean radii long
+  for (std::size_t k = 0; k < n; ++k) {
+    const CoveredArc& a = skin.covered[k];
+    const Disk& d = disks[a.particle];
+    svg.arc(d.centre.x, d.centre.y, d.radius, a.theta_start, a.theta_start + a.alpha, "black", 1.5);
+    if (n > 1) {
+      const SkinArc& s = skin.arcs[k];
+      const Vec2 p = a.end_point - s.centre;
+      const double t0 = std::atan2(p.y, p.x);
+      if (s.radius * s.angle < 1e6 * r_mean) svg.arc(s.centre.x, s.centre.y, s.radius, t0, t0 - s.angle, "black", 1.5);
+      else svg.line(a.end_point.x, a.end_point.y, skin.covered[(k + 1) % n].start_point.x,
+                    skin.covered[(k + 1) % n].start_point.y, "black", 1.5);
+    }
+    const Vec2 mid = d.centre + d.radius * unit_at_angle(a.theta_start + 0.5 * a.alpha);
+    svg.arrow(mid.x, mid.y, scale * a.prestress.direct.x, scale * a.prestress.direct.y, "red", 1.5);
+    svg.arrow(a.start_point.x, a.start_point.y, scale * a.prestress.skin_start.x, scale * a.prestress.skin_start.y, "blue", 1.5);
+    svg.arrow(a.end_point.x, a.end_point.y, scale * a.prestress.skin_end.x, scale * a.prestress.skin_end.y, "blue", 1.5);
+  }
+  svg.text_px(10, 18, "skin at R_s = " + io::fixed(skin.arcs.empty() ? 0 : skin.arcs[0].radius) +
+                          " mm; red: direct forces, blue: skin forces (N/mm, to scale)");
+  io::write_file_atomically(file, [&](std::ostream& out) { svg.write(out); });
+}
+
+void run_skin(const SkinOptions& o) {
+  const int modes = std::isfinite(o.rs) + std::isfinite(o.length) + (std::isfinite(o.ea) || std::isfinite(o.rest_length));
+  if (modes != 1) throw InputError("skin: give exactly one of --rs, --length, or --ea with --rest-length");
+  require_positive_finite("--pv", o.pv, "MPa");
+  const Packing disks = read_disks_csv(o.disks_file);
+  double rs = o.rs;
+  std::string how = "given";
+  if (std::isfinite(o.length)) {
+    const SkinRadiusSolution s = skin_radius_for_length(disks, o.length);
+    rs = s.skin_radius;
+    how = "from --length " + io::fixed(o.length, 10) + " mm in " + std::to_string(s.iterations) + " Brent steps";
+  } else if (std::isfinite(o.ea) || std::isfinite(o.rest_length)) {
+    if (!std::isfinite(o.ea) || !std::isfinite(o.rest_length))
+      throw InputError("skin: --ea and --rest-length go together");
+    const SkinRadiusSolution s = skin_radius_for_elastic_skin(disks, o.ea, o.rest_length, o.pv);
+    rs = s.skin_radius;
+    how = "elastic skin, T = EA (L - L0)/L0 = R_s P_v, in " + std::to_string(s.iterations) + " Brent steps";
+  } else {
+    require_positive_finite("--rs", rs, "mm");
+  }
+  const Skin skin = compute_skin(disks, rs, o.pv);
+  if (!o.svg.empty()) write_svg(o.svg, disks, skin);
+  if (o.json) {
+    io::JsonWriter w(std::cout);
+    w.begin_object().field("R_s", rs).field("perimeter", skin.perimeter).field("area", skin.area);
+    w.key("edges").begin_array();
+    for (const ParticlePrestress& p : skin.edge_particles)
+      w.begin_object().field("i", p.particle).field("alpha", p.alpha).field("fx", p.total.x).field("fy", p.total.y)
+          .field("torque", p.torque).end_object();
+    w.end_array().end_object();
+    std::cout << '\n';
+    return;
+  }
+  std::cout << disks.size() << " disks, " << skin.edge_particles.size() << " edge particles, " << skin.covered.size()
+            << " covered arcs; R_s = " << io::fixed(rs, 10) << " mm (" << how << "), P_v = " << io::fixed(o.pv)
+            << " MPa\n";
+  io::TextTable t;
+  for (auto [h, u] : {std::pair{"i", ""}, {"α", "[rad]"}, {"F_v;dir", "[N/mm]"}, {"F_v;indir", "[N/mm]"},
+                      {"|F|", "[N/mm]"}, {"M_s", "[N·mm/mm]"}})
+    t.add_column(h, u);
+  Vec2 sum;
+  double magnitude = 0;
+  for (const ParticlePrestress& p : skin.edge_particles) {
+    t.add_row({std::to_string(p.particle), io::fixed(p.alpha), io::fixed(norm(p.direct)), io::fixed(norm(p.skin)),
+               io::fixed(norm(p.total)), io::fixed(p.torque)});
+    sum += p.total;
+    magnitude += norm(p.total);
+  }
+  t.print(std::cout);
+  std::cout << "totals: sum F = (" << io::fixed(sum.x, 3) << ", " << io::fixed(sum.y, 3) << ") N/mm, sum |F| = "
+            << io::fixed(magnitude) << " N/mm, skin length = " << io::fixed(skin.perimeter, 10)
+            << " mm, enclosed area = " << io::fixed(skin.area, 10) << " mm^2\n";
+}
+
+}  // namespace
+
+void add_skin_command(CLI::App& app, int& exit_code) {
+  auto o = std::make_shared<SkinOptions>();
+  CLI::App* cmd = app.add_subcommand("skin", "The skin of a disk packing (CSV x,y,r in mm) and its prestress forces");
+  cmd->add_option("disks", o->disks_file, "CSV file with header x,y,r (mm)")->required();
+  cmd->add_option("--pv", o->pv, "vacuum pressure P_v [MPa]")->required();
+  cmd->add_option("--rs", o->rs, "uniform skin radius R_s [mm]");
+  cmd->add_option("--length", o->length, "skin length L [mm]: solve for R_s (inextensible skin)");
+  cmd->add_option("--ea", o->ea, "elastic skin: axial stiffness EA [N/mm per mm of depth]");
+  cmd->add_option("--rest-length", o->rest_length, "elastic skin: rest length L0 [mm]");
+  cmd->add_flag("--json", o->json, "print {R_s, perimeter, area, edges: [{i, alpha, fx, fy, torque}]}");
+  cmd->add_option("--svg", o->svg, "draw particles, skin, direct (red) and skin (blue) forces");
+  cmd->callback([o, &exit_code] {
+    run_skin(*o);
+    exit_code = 0;
+  });
+}
+
+}  // namespace vac::cli

@@ -1,0 +1,241 @@
+// The skin of any packing against the closed forms, its conservation laws, an independent polygonal
+// measure of length and area, the root finds, and the extremes.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <set>
+
+#include "analytic/edge_particle.hpp"
+#include "analytic/input_error.hpp"
+#include "analytic/skin.hpp"
+#include "analytic/skin_length_solve.hpp"
+#include "tests/support/random_packing.hpp"
+
+namespace vac {
+namespace {
+
+constexpr double pi = std::numbers::pi;
+
+Packing triangle(double r) {
+  return {{{0, 0}, r}, {{2 * r, 0}, r}, {{r, r * std::sqrt(3.0)}, r}};
+}
+
+Packing hexagon(double r) {
+  Packing p{{{0, 0}, r}};
+  for (int k = 0; k < 6; ++k) p.push_back({2 * r * unit_at_angle(k * pi / 3), r});
+  return p;
+}
+
+TEST(Skin, TriangleMatchesTheClosedFormOfTable1) {
+  for (double rs : {5.0, 50.0, 250.0}) {
+    const Skin skin = compute_skin(triangle(50), rs, 0.1);
+    const RegularEdgeForces closed = evaluate_regular_edge_particle(50, pi / 3, rs, 0.1);
+    ASSERT_EQ(skin.edge_particles.size(), 3u);
+    for (const ParticlePrestress& p : skin.edge_particles) {
+      EXPECT_NEAR(p.alpha, closed.forces.angles.alpha, 1e-12);
+      EXPECT_NEAR(norm(p.total), closed.forces.F_v, 1e-12 * closed.forces.F_v);
+      EXPECT_NEAR(norm(p.direct), closed.forces.F_dir, 1e-12 * closed.forces.F_v);
+      EXPECT_NEAR(p.torque, 0.0, 1e-12 * closed.forces.F_v * 50);
+    }
+  }
+}
+
+TEST(Skin, SevenDiskHexagonMatchesTheGeneralClosedForm) {
+  const double r = 50, rs = 20, P = 0.1;
+  const Skin skin = compute_skin(hexagon(r), rs, P);
+  ASSERT_EQ(skin.edge_particles.size(), 6u);  // the centre disk is not reached
+  // An outer particle: ring neighbours at 2r, 120 degrees apart, so d_jk = 2 r sqrt(3).
+  const EdgeParticleForces closed = evaluate_edge_particle({r, r, r, 2 * r, 2 * r, 2 * r * std::sqrt(3.0), rs, rs}, P);
+  for (const ParticlePrestress& p : skin.edge_particles) {
+    EXPECT_NE(p.particle, 0u);
+    EXPECT_NEAR(p.alpha, closed.angles.alpha, 1e-12);
+    EXPECT_NEAR(norm(p.total), closed.F_v, 1e-12 * closed.F_v);
+    // Inward, along the line to the centre disk.
+    const Vec2 to_centre = -1.0 / (2 * r) * (hexagon(r)[p.particle].centre);
+    EXPECT_NEAR(dot(p.total, to_centre), closed.F_v, 1e-12 * closed.F_v);
+  }
+}
+
+// Length and area of the skin by polygons: every covered arc and skin arc cut into `segments` chords.
+// Independent of evaluate_skin's closed-form sums; converges as O(1/segments^2).
+std::pair<double, double> polygon_length_and_area(const Packing& disks, const Skin& skin, int segments) {
+  std::vector<Vec2> points;
+  const std::size_t n = skin.covered.size();
+  for (std::size_t k = 0; k < n; ++k) {
+    const CoveredArc& a = skin.covered[k];
+    const Disk& d = disks[a.particle];
+    for (int s = 0; s < segments; ++s)
+      points.push_back(d.centre + d.radius * unit_at_angle(a.theta_start + a.alpha * s / segments));
+    if (n == 1) break;
+    const SkinArc& g = skin.arcs[k];
+    // The skin arc runs clockwise around its centre, from the end of this covered arc to the next start.
+    const Vec2 p = a.end_point - g.centre;
+    const double t0 = std::atan2(p.y, p.x);
+    for (int s = 0; s < segments; ++s) points.push_back(g.centre + g.radius * unit_at_angle(t0 - g.angle * s / segments));
+  }
+  double length = 0, area = 0;
+  for (std::size_t k = 0; k < points.size(); ++k) {
+    const Vec2 a = points[k] - points[0], b = points[(k + 1) % points.size()] - points[0];
+    length += norm(points[(k + 1) % points.size()] - points[k]);
+    area += 0.5 * cross(a, b);
+  }
+  return {length, area};
+}
+
+void expect_closed_skin_balances(const Packing& disks, const Skin& skin, const std::string& what) {
+  Vec2 sum;
+  double moment = 0, magnitude = 0;
+  for (const ParticlePrestress& p : skin.edge_particles) {
+    sum += p.total;
+    moment += cross(disks[p.particle].centre - disks[0].centre, p.total) + p.torque;
+    magnitude += norm(p.total);
+  }
+  double lever = 0;
+  for (const Disk& d : disks) lever = std::max(lever, norm(d.centre - disks[0].centre) + d.radius);
+  EXPECT_LE(norm(sum), 1e-10 * magnitude) << what;
+  EXPECT_LE(std::fabs(moment), 1e-10 * magnitude * lever) << what;
+}
+
+TEST(Skin, RandomPolydispersePackingsAreInEquilibriumAndMeasureRight) {
+  int with_several_arcs = 0, with_unreached_particles = 0;
+  for (std::size_t n : {10u, 100u, 1000u, 10000u}) {
+    const Packing disks = test::grown_cluster(n, 1.0, 5.0, 17 + n);
+    for (double rs : {0.05, 1.0, 10.0, 1000.0}) {
+      const Skin skin = compute_skin(disks, rs, 0.1);
+      const std::string what = "N = " + std::to_string(n) + ", R_s = " + std::to_string(rs);
+      expect_closed_skin_balances(disks, skin, what);
+      std::set<std::size_t> seen;
+      for (const CoveredArc& a : skin.covered) with_several_arcs += !seen.insert(a.particle).second;
+      with_unreached_particles += skin.edge_particles.size() < disks.size();
+      if (n > 1000) continue;  // the polygon check is O(N segments)
+      // Independent polygons converge as 1/m^2: the error at 4096 chords per arc is below 1e-5 of the
+      // value and at least 30x smaller than at 256 chords (ideal: 256x).
+      const auto coarse = polygon_length_and_area(disks, skin, 256);
+      const auto fine = polygon_length_and_area(disks, skin, 4096);
+      EXPECT_LT(std::fabs(fine.first - skin.perimeter), 1e-5 * skin.perimeter) << what;
+      EXPECT_LT(std::fabs(fine.second - skin.area), 1e-5 * skin.area) << what;
+      EXPECT_LT(std::fabs(fine.first - skin.perimeter) * 30, std::fabs(coarse.first - skin.perimeter) + 1e-12) << what;
+      EXPECT_LT(std::fabs(fine.second - skin.area) * 30, std::fabs(coarse.second - skin.area) + 1e-12) << what;
+    }
+  }
+  EXPECT_GT(with_several_arcs, 0) << "no concave outline with a particle covered twice was exercised";
+  EXPECT_GT(with_unreached_particles, 0);
+}
+
+TEST(Skin, OneAndTwoDisks) {
+  const Skin one = compute_skin({{{3, 4}, 2}}, 1.0, 0.1);
+  EXPECT_DOUBLE_EQ(one.perimeter, 4 * pi);
+  EXPECT_DOUBLE_EQ(one.area, 4 * pi);
+  EXPECT_EQ(norm(one.edge_particles[0].total), 0.0);
+  const Packing two{{{0, 0}, 1}, {{3, 0}, 2}};
+  const Skin skin = compute_skin(two, 0.5, 0.1);
+  ASSERT_EQ(skin.covered.size(), 2u);
+  expect_closed_skin_balances(two, skin, "two disks");
+  const auto poly = polygon_length_and_area(two, skin, 8192);
+  EXPECT_NEAR(poly.first, skin.perimeter, 1e-6 * skin.perimeter);
+  EXPECT_NEAR(poly.second, skin.area, 1e-6 * skin.area);
+  // Each is pulled towards the other, along the line of centres.
+  EXPECT_GT(skin.edge_particles[0].total.x, 0);
+  EXPECT_LT(skin.edge_particles[1].total.x, 0);
+  EXPECT_NEAR(skin.edge_particles[0].total.y, 0, 1e-15);
+}
+
+TEST(Skin, PerGapRadiiBalanceAndGiveTorque) {
+  const Packing disks = test::grown_cluster(50, 1.0, 5.0, 3);
+  const SkinTopology topology = trace_skin(disks, 2.0);
+  std::vector<double> radii(topology.gap_count());
+  // Only larger than the uniform 2 mm, so every gap the probe closed stays closed.
+  for (std::size_t k = 0; k < radii.size(); ++k) radii[k] = 2.0 + 0.25 * (1 + std::sin(static_cast<double>(k)));
+  const Skin skin = evaluate_skin(disks, topology, 2.0, 0.1, radii);
+  expect_closed_skin_balances(disks, skin, "per-gap radii");
+  double torque = 0;
+  for (const auto& p : skin.edge_particles) torque += std::fabs(p.torque);
+  EXPECT_GT(torque, 0.0);
+}
+
+TEST(Skin, LengthFallsWithSkinRadiusAndTheRootFindsConverge) {
+  const Packing disks = test::grown_cluster(200, 1.0, 5.0, 11);
+  double previous = INFINITY;
+  for (double rs = 1e-3; rs < 1e4; rs *= 1.5) {
+    const double L = skin_length(disks, rs);
+    EXPECT_LT(L, previous) << rs;
+    previous = L;
+  }
+  for (double rs0 : {0.3, 4.0, 70.0}) {
+    const SkinRadiusSolution s = skin_radius_for_length(disks, skin_length(disks, rs0));
+    EXPECT_NEAR(s.skin_radius, rs0, 1e-12 * rs0) << rs0;
+    // Elastic: choose L0 so that EA (L - L0)/L0 = rs0 P_v holds at rs0. EA is set for a strain near 1 %:
+    // the check forms L - L0 itself, which a strain of 1e-5 would leave with only 11 digits.
+    const double P = 0.1, EA = 100 * rs0 * P, L = skin_length(disks, rs0);
+    const double L0 = EA * L / (EA + rs0 * P);
+    const SkinRadiusSolution e = skin_radius_for_elastic_skin(disks, EA, L0, P);
+    EXPECT_NEAR(e.skin_radius, rs0, 1e-12 * rs0) << rs0;
+    EXPECT_NEAR(EA * (e.length - L0) / L0, e.skin_radius * P, 1e-12 * e.skin_radius * P);
+  }
+  const SkinLengthRange range = skin_length_range(disks);
+  EXPECT_THROW(skin_radius_for_length(disks, 0.99 * range.hull_length), InputError);
+  EXPECT_THROW(skin_radius_for_length(disks, 1.01 * range.tight_wrap_length), InputError);
+  EXPECT_THROW(skin_radius_for_elastic_skin(disks, 100, 1.01 * range.tight_wrap_length, 0.1), InputError);
+}
+
+std::set<std::size_t> hull_of_centres(const Packing& disks) {  // Andrew's monotone chain, strict turns
+  std::vector<std::size_t> idx(disks.size());
+  for (std::size_t i = 0; i < idx.size(); ++i) idx[i] = i;
+  std::sort(idx.begin(), idx.end(), [&](auto a, auto b) {
+    return disks[a].centre.x < disks[b].centre.x || (disks[a].centre.x == disks[b].centre.x && disks[a].centre.y < disks[b].centre.y);
+  });
+  std::vector<std::size_t> h;
+  for (int pass = 0; pass < 2; ++pass) {
+    const std::size_t base = h.size();
+    for (std::size_t i : idx) {
+      while (h.size() >= base + 2 &&
+             cross(disks[h[h.size() - 1]].centre - disks[h[h.size() - 2]].centre, disks[i].centre - disks[h[h.size() - 2]].centre) <= 0)
+        h.pop_back();
+      h.push_back(i);
+    }
+    h.pop_back();
+    std::reverse(idx.begin(), idx.end());
+  }
+  return {h.begin(), h.end()};
+}
+
+TEST(Skin, ExtremeRatiosAreFiniteAndContinuousAndTendToTheHull) {
+  const Packing disks = test::grown_cluster(300, 1.0, 1.0, 5);  // equal radii: the hull is that of the centres
+  for (double ratio = 1e-9; ratio <= 1e9; ratio *= 10) {
+    const Skin a = compute_skin(disks, ratio, 0.1);
+    const Skin b = compute_skin(disks, ratio * (1 + 1e-7), 0.1);
+    EXPECT_TRUE(std::isfinite(a.perimeter) && std::isfinite(a.area)) << ratio;
+    EXPECT_NEAR(a.perimeter, b.perimeter, 1e-6 * a.perimeter) << ratio;
+    EXPECT_NEAR(a.area, b.area, 1e-6 * a.area) << ratio;
+    for (const auto& p : a.edge_particles) EXPECT_TRUE(std::isfinite(p.total.x) && std::isfinite(p.torque)) << ratio;
+    expect_closed_skin_balances(disks, a, "ratio " + std::to_string(ratio));
+  }
+  std::set<std::size_t> edges;
+  for (const auto& p : compute_skin(disks, 1e9, 0.1).edge_particles) edges.insert(p.particle);
+  EXPECT_EQ(edges, hull_of_centres(disks));
+}
+
+TEST(Skin, BadPackingsAreRefusedWithTheCause) {
+  auto message = [](const Packing& p, double rs) -> std::string {
+    try {
+      compute_skin(p, rs, 0.1);
+    } catch (const InputError& e) {
+      return e.what();
+    }
+    return "(no error)";
+  };
+  const Packing apart{{{0, 0}, 1}, {{2, 0}, 1}, {{10, 0}, 1}};
+  EXPECT_EQ(message(apart, 0.5),
+            "the inflated disks are not one connected cluster at R_s = 0.5 mm, so one skin cannot close the packing: "
+            "the gap between disks 1 and 2 is 6 mm > 2 R_s = 1 mm (R_s >= 3 mm would close it)");
+  EXPECT_NE(message({{{0, 0}, 1}, {{0, 0}, 2}}, 1).find("disks 0 and 1 have the same centre"), std::string::npos);
+  EXPECT_NE(message({{{0, 0}, -1}}, 1).find("disk 0 radius = -1 mm"), std::string::npos);
+  EXPECT_NE(message({{{NAN, 0}, 1}}, 1).find("disk 0: centre (nan, 0)"), std::string::npos);
+  EXPECT_NE(message(apart, -2).find("R_s = -2 mm"), std::string::npos);
+  EXPECT_NE(message({}, 1).find("no disks"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace vac
