@@ -4,5 +4,8 @@ add_library(vacuumatics_analytic
   disk_csv.cpp
   skin_trace.cpp
   skin_evaluate.cpp
-  skin_length_solve.cpp)
-target_link_libraries(vacuumatics_analytic PUBLIC vacuumatics_options GSL::gsl)
+  skin_length_solve.cpp
+  packing_generators.cpp
+  contact_network.cpp
+  truss_solve.cpp)
+target_link_libraries(vacuumatics_analytic PUBLIC vacuumatics_options GSL::gsl Eigen3::Eigen)

@@ -243,6 +243,15 @@ SkinTopology trace_skin(const Packing& disks, double skin_radius) {
                          skin_contact_angle(dc.radius, disks[previous].radius, norm(back), skin_radius).angle;
     const Step s = next_step(current, enter);
     if (current == start && s.next == first.next) break;  // the first transition again: closed
+    // A probe that touches three disks at once (exact lattices at special R_s) may hand us a disk whose
+    // covered arc is empty, or a rounding error below zero. Such a disk carries no skin: go on from the
+    // disk before it. 1e-13 rad is ~100x the angles' rounding, and a genuine arc that small carries at
+    // most 1e-13 (R_p + R_s) P_v.
+    const double covered = wrap_positive(s.exit_angle - enter);
+    if ((covered < 1e-13 || covered > two_pi - 1e-13) && current != start && s.next != previous) {
+      current = s.next;
+      continue;
+    }
     topology.particle.push_back(current);
     if (topology.particle.size() > step_limit)
       throw InputError("the skin walk did not close after " + std::to_string(step_limit) +

@@ -6,3 +6,7 @@ vacuumatics_test(test_skin
   SOURCES skin_test.cpp
   LIBS vacuumatics_analytic
   LABELS analytic)
+vacuumatics_test(test_truss_solve
+  SOURCES truss_solve_test.cpp
+  LIBS vacuumatics_analytic
+  LABELS analytic)

@@ -1,0 +1,23 @@
+#pragma once
+// Regular packings of equal disks of radius r (mm), touching exactly: centres 2r apart.
+#include <cstddef>
+
+#include "analytic/disk.hpp"
+
+namespace vac {
+
+// Three disks in an equilateral triangle.
+Packing triangle_packing(double radius);
+
+// A hexagonal cluster: a centre disk and `rings` rings around it (rings = 1: 7 disks, 2: 19, 3: 37).
+Packing hexagon_packing(std::size_t rings, double radius);
+
+// A hex-packed beam of rows x columns along x. Odd rows are shifted by +r (offset = shift_odd_rows) or
+// even rows are (shift_even_rows): the two ways to start the stacking.
+enum class RowOffset { shift_odd_rows, shift_even_rows };
+Packing beam_packing(std::size_t rows, std::size_t columns, double radius, RowOffset offset = RowOffset::shift_odd_rows);
+
+// A square packing: not triangulated, so a mechanism under any load. Only built when asked for.
+Packing square_packing(std::size_t rows, std::size_t columns, double radius);
+
+}  // namespace vac

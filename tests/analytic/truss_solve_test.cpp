@@ -1,0 +1,96 @@
+// Contact forces of regular packings by truss equilibrium.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "analytic/edge_particle.hpp"
+#include "analytic/input_error.hpp"
+#include "analytic/packing_generators.hpp"
+#include "analytic/truss_solve.hpp"
+
+namespace vac {
+namespace {
+
+NetworkSolution solve(const Packing& p, double rs, double pv = 0.1) {
+  return solve_linear_network(p, find_contacts(p), skin_prestress_loads(p, rs, pv));
+}
+
+TEST(TrussSolve, TriangleReproducesTable1ContactForces) {
+  // Printed F_n (N/mm) and half a unit of the last digit; R_s = 50 is the paper's known discrepancy.
+  const struct { double rs, printed; } rows[] = {{5, 5.2}, {50, 11.6}, {250, 32.5}};
+  for (const auto& row : rows) {
+    const NetworkSolution s = solve(triangle_packing(50), row.rs);
+    const double closed = evaluate_regular_edge_particle(50, std::numbers::pi / 3, row.rs, 0.1).F_n;  // F_v / sqrt 3
+    ASSERT_EQ(s.contacts.size(), 3u);
+    for (const ContactForce& c : s.contacts) {
+      EXPECT_NEAR(c.normal_force, closed, 1e-12 * closed);
+      if (row.rs != 50) EXPECT_LE(std::fabs(c.normal_force - row.printed), 0.05) << row.rs;
+      else EXPECT_GT(std::fabs(c.normal_force - row.printed), 0.05);  // 11.547 vs 11.6: shown, not hidden
+    }
+    EXPECT_LE(s.max_residual, 1e-10 * s.max_contact_force);
+  }
+}
+
+TEST(TrussSolve, SevenDiskHexagonCarriesFvOverTwoInEveryContact) {
+  // Outer particle, radially: F_v = F_spoke + 2 F_ring cos 60 deg. Equal stiffness and a uniform radial
+  // contraction delta shorten spokes and ring sides alike (a regular hexagon's side equals its radius),
+  // so F_spoke = F_ring = F_v / 2.
+  const double r = 50, rs = 50;
+  const double F_v = evaluate_edge_particle({r, r, r, 2 * r, 2 * r, 2 * r * std::sqrt(3.0), rs, rs}, 0.1).F_v;
+  const NetworkSolution s = solve(hexagon_packing(1, r), rs);
+  ASSERT_EQ(s.contacts.size(), 12u);
+  for (const ContactForce& c : s.contacts) EXPECT_NEAR(c.normal_force, F_v / 2, 1e-10 * F_v);
+  EXPECT_LE(s.max_residual, 1e-10 * s.max_contact_force);
+}
+
+TEST(TrussSolve, BeamsAndLargerHexagonsBalanceAndAreSymmetric) {
+  for (const Packing& p : {hexagon_packing(3, 50), beam_packing(4, 20, 50), beam_packing(5, 9, 50, RowOffset::shift_even_rows)}) {
+    const NetworkSolution s = solve(p, 50);
+    EXPECT_LE(s.max_residual, 1e-10 * s.max_contact_force);
+    // Symmetry: under each reflection (about the vertical or the horizontal mid-line, or the point
+    // reflection through the centre) that maps the packing onto itself, mapped contacts carry the same
+    // force.
+    double x_min = INFINITY, x_max = -INFINITY, y_min = INFINITY, y_max = -INFINITY;
+    for (const Disk& d : p) {
+      x_min = std::min(x_min, d.centre.x), x_max = std::max(x_max, d.centre.x);
+      y_min = std::min(y_min, d.centre.y), y_max = std::max(y_max, d.centre.y);
+    }
+    int compared = 0;
+    for (int map = 0; map < 3; ++map) {
+      auto image = [&](Vec2 c) {
+        return Vec2{map != 1 ? x_min + x_max - c.x : c.x, map != 0 ? y_min + y_max - c.y : c.y};
+      };
+      std::vector<std::size_t> to(p.size(), p.size());
+      for (std::size_t i = 0; i < p.size(); ++i)
+        for (std::size_t j = 0; j < p.size(); ++j)
+          if (norm(p[j].centre - image(p[i].centre)) < 1e-9) to[i] = j;
+      if (std::count(to.begin(), to.end(), p.size()) > 0) continue;  // not a symmetry of this packing
+      for (const ContactForce& c : s.contacts)
+        for (const ContactForce& m : s.contacts)
+          if (m.i == std::min(to[c.i], to[c.j]) && m.j == std::max(to[c.i], to[c.j])) {
+            EXPECT_NEAR(c.normal_force, m.normal_force, 1e-10 * s.max_contact_force);
+            ++compared;
+          }
+    }
+    EXPECT_GT(compared, 0);
+  }
+}
+
+TEST(TrussSolve, SquarePackingIsAMechanismAndBadInputIsRefused) {
+  const Packing square = square_packing(3, 3, 50);
+  EXPECT_THROW(solve(square, 50), InputError);
+  try {
+    solve(square, 50);
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("mechanism"), std::string::npos);
+  }
+  const Packing apart{{{0, 0}, 1}, {{2.5, 0}, 1}};
+  EXPECT_THROW(solve_linear_network(apart, find_contacts(apart), {{}, {}}), InputError);
+  EXPECT_THROW(beam_packing(0, 3, 50), InputError);
+  EXPECT_THROW(hexagon_packing(0, 50), InputError);
+}
+
+}  // namespace
+}  // namespace vac
