@@ -13,6 +13,7 @@ int main(int argc, char** argv) {
   int exit_code = 0;
   vac::cli::add_calc_command(app, exit_code);
   vac::cli::add_skin_command(app, exit_code);
+  vac::cli::add_packing_command(app, exit_code);
   vac::cli::add_verify_command(app, exit_code);
   try {
     app.parse(argc, argv);
