@@ -7,5 +7,6 @@ add_library(vacuumatics_analytic
   skin_length_solve.cpp
   packing_generators.cpp
   contact_network.cpp
-  truss_solve.cpp)
+  truss_solve.cpp
+  hertz_network.cpp)
 target_link_libraries(vacuumatics_analytic PUBLIC vacuumatics_options GSL::gsl Eigen3::Eigen)

@@ -5,6 +5,7 @@
 
 #include "analytic/disk_csv.hpp"
 #include "analytic/input_error.hpp"
+#include "analytic/contact_laws.hpp"
 #include "analytic/packing_generators.hpp"
 #include "analytic/truss_solve.hpp"
 #include "cli/commands.hpp"
@@ -19,7 +20,8 @@ namespace {
 struct PackingOptions {
   std::string kind;
   std::size_t rings = 1, rows = 0, cols = 0;
-  bool shift_even_rows = false, json = false;
+  bool shift_even_rows = false, json = false, allow_square = false;
+  double kn = 1e4, young = 3000, poisson = 0.35, depth = 0;
   double rp = 50, pv = 0.1, rs = 50;
   std::string law = "rigid", svg, csv;
 };
@@ -30,7 +32,12 @@ Packing make_packing(const PackingOptions& o) {
   if (o.kind == "beam" || o.kind == "square") {
     if (o.rows < 1) throw InputError("--rows = " + std::to_string(o.rows) + ": must be at least 1");
     if (o.cols < 1) throw InputError("--cols = " + std::to_string(o.cols) + ": must be at least 1");
-    if (o.kind == "square") return square_packing(o.rows, o.cols, o.rp);
+    if (o.kind == "square") {
+      if (!o.allow_square)
+        throw InputError("square packing: it is not triangulated, so the truss solve cannot give its forces; it is "
+                         "built only when asked for explicitly with --allow-square");
+      return square_packing(o.rows, o.cols, o.rp);
+    }
     return beam_packing(o.rows, o.cols, o.rp, o.shift_even_rows ? RowOffset::shift_even_rows : RowOffset::shift_odd_rows);
   }
   throw InputError("packing kind '" + o.kind + "': use triangle, hexagon, beam or square");
@@ -52,34 +59,87 @@ void write_svg(const std::string& file, const Packing& p, const NetworkSolution&
   io::write_file_atomically(file, [&](std::ostream& out) { svg.write(out); });
 }
 
+// The contact forces of the chosen law, plus, for Hertz, the linear network with the Hertz tangent
+// stiffness of the solved state on the undeformed geometry (identical to the linear solve where the
+// packing is statically determinate).
+struct Solved {
+  Packing geometry;  // undeformed, or the Hertz static state
+  NetworkSolution network;
+  std::vector<double> linearized;  // Hertz only: F_n of the linearised network
+  int iterations = 0;
+};
+
+Solved solve(const PackingOptions& o, const Packing& p, const std::vector<Contact>& contacts) {
+  Solved out;
+  out.geometry = p;
+  const std::vector<Vec2> loads = skin_prestress_loads(p, o.rs, o.pv);
+  if (o.law == "rigid") {
+    out.network = solve_linear_network(p, contacts, loads);
+  } else if (o.law == "linear") {
+    require_positive_finite("--kn", o.kn, "MPa");
+    out.network = solve_linear_network(p, contacts, loads, std::vector<double>(contacts.size(), o.kn));
+  } else {
+    HertzContactLaw law{o.young, o.poisson, o.depth};
+    const HertzSolution h = solve_hertz_network(p, contacts, o.rs, o.pv, law);
+    out.geometry = h.deformed;
+    out.network = h.network;
+    out.iterations = h.iterations;
+    std::vector<double> tangent(contacts.size());
+    for (std::size_t c = 0; c < contacts.size(); ++c) {
+      const double overlap = p[contacts[c].i].radius + p[contacts[c].j].radius -
+                             norm(h.deformed[contacts[c].j].centre - h.deformed[contacts[c].i].centre);
+      tangent[c] = hertz_tangent_stiffness(hertz_coefficient(law, p[contacts[c].i].radius, p[contacts[c].j].radius), overlap);
+    }
+    for (const ContactForce& f : solve_linear_network(p, contacts, loads, tangent).contacts) out.linearized.push_back(f.normal_force);
+  }
+  return out;
+}
+
 void run_packing(const PackingOptions& o) {
   require_positive_finite("--pv", o.pv, "MPa");
   require_positive_finite("--rs", o.rs, "mm");
   const Packing p = make_packing(o);
-  const std::vector<Contact> contacts = find_contacts(p);
-  const NetworkSolution s = solve_linear_network(p, contacts, skin_prestress_loads(p, o.rs, o.pv));
   if (!o.csv.empty()) io::write_file_atomically(o.csv, [&](std::ostream& out) { write_disks_csv(out, p); });
-  if (!o.svg.empty()) write_svg(o.svg, p, s);
+  const std::vector<Contact> contacts = find_contacts(p);
+  const Solved solved = solve(o, p, contacts);
+  const NetworkSolution& s = solved.network;
+  if (!o.svg.empty()) write_svg(o.svg, solved.geometry, s);
   if (o.json) {
     io::JsonWriter w(std::cout);
-    w.begin_object().key("particles").begin_array();
+    w.begin_object().field("law", o.law).key("particles").begin_array();
     for (std::size_t i = 0; i < p.size(); ++i)
-      w.begin_object().field("i", i).field("x", p[i].centre.x).field("y", p[i].centre.y).field("r", p[i].radius)
-          .field("fx", s.prestress[i].x).field("fy", s.prestress[i].y).end_object();
+      w.begin_object().field("i", i).field("x", solved.geometry[i].centre.x).field("y", solved.geometry[i].centre.y)
+          .field("r", p[i].radius).field("fx", s.prestress[i].x).field("fy", s.prestress[i].y).end_object();
     w.end_array().key("contacts").begin_array();
-    for (const ContactForce& c : s.contacts)
-      w.begin_object().field("i", c.i).field("j", c.j).field("F_n", c.normal_force).end_object();
-    w.end_array().end_object();
+    for (std::size_t c = 0; c < s.contacts.size(); ++c) {
+      w.begin_object().field("i", s.contacts[c].i).field("j", s.contacts[c].j).field("F_n", s.contacts[c].normal_force);
+      if (!solved.linearized.empty()) w.field("F_n_linearized", solved.linearized[c]);
+      w.field("tension", s.contacts[c].tension).end_object();
+    }
+    w.end_array().field("max_residual", s.max_residual).end_object();
     std::cout << '\n';
     return;
   }
   std::cout << o.kind << ": " << p.size() << " particles, " << s.contacts.size() << " contacts; R_p = "
-            << io::fixed(o.rp) << " mm, R_s = " << io::fixed(o.rs) << " mm, P_v = " << io::fixed(o.pv)
-            << " MPa; law " << o.law << " (linear network)\n";
+            << io::fixed(o.rp) << " mm, R_s = " << io::fixed(o.rs) << " mm, P_v = " << io::fixed(o.pv) << " MPa; law "
+            << o.law
+            << (o.law == "hertz" ? " (static state on the deformed geometry, " + std::to_string(solved.iterations) +
+                                       " Newton steps; also the linearised network on the undeformed geometry)"
+                                 : " (linear network on the undeformed geometry)")
+            << '\n';
   io::TextTable t;
-  for (auto [h, u] : {std::pair{"i", ""}, {"j", ""}, {"F_n", "[N/mm]"}, {"", ""}}) t.add_column(h, u);
-  for (const ContactForce& c : s.contacts)
-    t.add_row({std::to_string(c.i), std::to_string(c.j), io::fixed(c.normal_force), c.tension ? "TENSION" : ""});
+  t.add_column("i", "");
+  t.add_column("j", "");
+  t.add_column("F_n", "[N/mm]");
+  if (!solved.linearized.empty()) t.add_column("F_n linearised", "[N/mm]");
+  t.add_column("", "");
+  for (std::size_t c = 0; c < s.contacts.size(); ++c) {
+    std::vector<std::string> row{std::to_string(s.contacts[c].i), std::to_string(s.contacts[c].j),
+                                 io::fixed(s.contacts[c].normal_force)};
+    if (!solved.linearized.empty()) row.push_back(io::fixed(solved.linearized[c]));
+    row.push_back(s.contacts[c].tension ? "TENSION" : "");
+    t.add_row(row);
+  }
   t.print(std::cout);
   io::TextTable q;
   for (auto [h, u] : {std::pair{"i", ""}, {"fx", "[N/mm]"}, {"fy", "[N/mm]"}}) q.add_column(h, u);
@@ -89,7 +149,10 @@ void run_packing(const PackingOptions& o) {
   q.print(std::cout);
   std::cout << "largest force residual " << io::fixed(s.max_residual, 3) << " N/mm ("
             << io::fixed(s.max_residual / s.max_contact_force, 3) << " of the largest contact force)"
-            << (s.has_tension ? "; WARNING: some contacts would have to carry tension" : "") << '\n';
+            << (s.has_tension ? "; WARNING: some contacts would have to carry tension: the skin cannot hold the "
+                                "packing together there"
+                              : "")
+            << '\n';
 }
 
 }  // namespace
@@ -105,8 +168,14 @@ void add_packing_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--rp", o->rp, "particle radius R_p [mm]")->capture_default_str();
   cmd->add_option("--pv", o->pv, "vacuum pressure P_v [MPa]")->capture_default_str();
   cmd->add_option("--rs", o->rs, "skin radius R_s [mm]")->capture_default_str();
-  cmd->add_option("--law", o->law, "rigid (equal axial stiffness) or linear (a linear contact law's stiffness)")
-      ->check(CLI::IsMember({"rigid", "linear"}))->capture_default_str();
+  cmd->add_option("--law", o->law,
+                  "rigid (equal axial stiffness), linear (spring k_n), or hertz (static state on the deformed geometry)")
+      ->check(CLI::IsMember({"rigid", "linear", "hertz"}))->capture_default_str();
+  cmd->add_option("--kn", o->kn, "linear law: normal stiffness k_n [N/mm per mm of overlap = MPa]")->capture_default_str();
+  cmd->add_option("--young", o->young, "hertz: Young's modulus E [MPa]")->capture_default_str();
+  cmd->add_option("--poisson", o->poisson, "hertz: Poisson's ratio")->capture_default_str();
+  cmd->add_option("--depth", o->depth, "hertz: layer depth [mm] (0: the pair's mean diameter)")->capture_default_str();
+  cmd->add_flag("--allow-square", o->allow_square, "build the square packing (a mechanism: the solver says so)");
   cmd->add_flag("--json", o->json, "print {particles: [...], contacts: [{i, j, F_n}]}, compression positive");
   cmd->add_option("--svg", o->svg, "draw the centre-line grid, line width proportional to force");
   cmd->add_option("--csv", o->csv, "write the disks as x,y,r (the input of `vacuumatics skin`)");

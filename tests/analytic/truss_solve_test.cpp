@@ -5,6 +5,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "analytic/contact_laws.hpp"
 #include "analytic/edge_particle.hpp"
 #include "analytic/input_error.hpp"
 #include "analytic/packing_generators.hpp"
@@ -90,6 +91,46 @@ TEST(TrussSolve, SquarePackingIsAMechanismAndBadInputIsRefused) {
   EXPECT_THROW(solve_linear_network(apart, find_contacts(apart), {{}, {}}), InputError);
   EXPECT_THROW(beam_packing(0, 3, 50), InputError);
   EXPECT_THROW(hexagon_packing(0, 50), InputError);
+}
+
+}  // namespace
+}  // namespace vac
+
+namespace vac {
+namespace {
+
+TEST(HertzNetwork, TriangleTendsToTheRigidForcesAsTheMaterialStiffens) {
+  // The deformed triangle stays equilateral; its overlaps change beta a little, so F_n differs from
+  // the rigid F_v / sqrt(3) by O(delta / R_p), with delta ~ (F/K)^(2/3) ~ E^(-2/3).
+  const Packing p = triangle_packing(50);
+  const double rigid = evaluate_regular_edge_particle(50, std::numbers::pi / 3, 50, 0.1).F_n;
+  double previous = INFINITY;
+  for (double E : {3e2, 3e3, 3e4, 3e5, 3e6}) {
+    HertzContactLaw law;
+    law.young_modulus_MPa = E;
+    const HertzSolution h = solve_hertz_network(p, find_contacts(p), 50, 0.1, law);
+    EXPECT_LE(h.network.max_residual, 1e-10 * h.network.max_contact_force) << E;
+    for (const ContactForce& c : h.network.contacts) EXPECT_NEAR(c.normal_force, h.network.contacts[0].normal_force, 1e-10 * rigid);
+    const double gap = std::fabs(h.network.contacts[0].normal_force - rigid);
+    EXPECT_LT(gap, previous) << E;
+    // The overlap of the solution carries that force by the Hertz law.
+    const double d = norm(h.deformed[1].centre - h.deformed[0].centre);
+    EXPECT_NEAR(hertz_force(hertz_coefficient(law, 50, 50), 100 - d), h.network.contacts[0].normal_force, 1e-9 * rigid);
+    previous = gap;
+  }
+  EXPECT_LT(previous, 1e-3 * rigid);
+}
+
+TEST(HertzNetwork, HexagonAndBeamReachEquilibriumOnTheDeformedGeometry) {
+  for (const Packing& p : {hexagon_packing(2, 50), beam_packing(4, 20, 50)}) {
+    const HertzSolution h = solve_hertz_network(p, find_contacts(p), 50, 0.1, HertzContactLaw{});
+    EXPECT_LE(h.network.max_residual, 1e-10 * h.network.max_contact_force);
+    EXPECT_LT(h.iterations, 100);
+    // Close to the rigid network: overlaps are a fraction of a percent of R_p.
+    const NetworkSolution rigid = solve(p, 50);
+    for (std::size_t c = 0; c < rigid.contacts.size(); ++c)
+      EXPECT_NEAR(h.network.contacts[c].normal_force, rigid.contacts[c].normal_force, 0.05 * rigid.max_contact_force);
+  }
 }
 
 }  // namespace

@@ -1,0 +1,68 @@
+// `vacuumatics packing` as a user runs it.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+
+#include "tests/cli/run_command.hpp"
+
+namespace vac::test {
+namespace {
+
+TEST(PackingCommand, HexagonJsonHasParticlesAndTwelveEqualContacts) {
+  const CommandResult r = run_vacuumatics("packing hexagon --rings 1 --rp 50 --pv 0.1 --rs 50 --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  ASSERT_EQ(j["particles"].size(), 7u);
+  for (const char* key : {"i", "x", "y", "r", "fx", "fy"}) EXPECT_TRUE(j["particles"][0].contains(key)) << key;
+  ASSERT_EQ(j["contacts"].size(), 12u);
+  const double first = j["contacts"][0]["F_n"].get<double>();
+  EXPECT_GT(first, 0);  // compression positive
+  for (const auto& c : j["contacts"]) EXPECT_NEAR(c["F_n"].get<double>(), first, 1e-10 * first);
+}
+
+TEST(PackingCommand, HertzReportsTheLinearisedNetworkToo) {
+  const CommandResult r = run_vacuumatics("packing triangle --rs 250 --law hertz --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  for (const auto& c : j["contacts"]) {
+    // Determinate: the linearised network equals the rigid F_v / sqrt(3) = 32.4672 N/mm.
+    EXPECT_NEAR(c["F_n_linearized"].get<double>(), 32.46717, 1e-4);
+    EXPECT_NEAR(c["F_n"].get<double>(), 32.46717, 0.05);  // the deformed state: overlaps of ~0.3 mm
+  }
+}
+
+TEST(PackingCommand, CsvFeedsTheSkinCommand) {
+  const auto csv = std::filesystem::temp_directory_path() / ("vac_beam_" + std::to_string(::getpid()) + ".csv");
+  ASSERT_EQ(run_vacuumatics("packing beam --rows 3 --cols 5 --csv " + csv.string()).exit_code, 0);
+  const CommandResult r = run_vacuumatics("skin " + csv.string() + " --pv 0.1 --rs 50 --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  // 15 disks; of the middle row only its protruding right end is reached: at R_s = R_p exactly the
+  // probe that spans the left end's two outer disks just touches the recessed one (zero covered angle).
+  EXPECT_EQ(nlohmann::json::parse(r.out)["edges"].size(), 11u);
+  std::filesystem::remove(csv);
+}
+
+TEST(PackingCommand, BadInputExitsTwo) {
+  struct Case { const char* arguments; const char* names; };
+  const Case cases[] = {
+      {"packing beam --rows 0 --cols 3", "--rows = 0"},
+      {"packing beam --rows 2 --cols 0", "--cols = 0"},
+      {"packing beam --rows 1 --cols 1", "no contacts"},
+      {"packing square --rows 3 --cols 3", "--allow-square"},
+      {"packing square --rows 3 --cols 3 --allow-square", "mechanism"},
+      {"packing hexagon --rings 0", "rings = 0"},
+      {"packing pentagon", "packing kind 'pentagon'"},
+      {"packing triangle --rp -1", "R_p = -1 mm"},
+  };
+  for (const Case& c : cases) {
+    const CommandResult r = run_vacuumatics(c.arguments);
+    EXPECT_EQ(r.exit_code, 2) << c.arguments;
+    EXPECT_EQ(line_count(r.err), 1) << r.err;
+    EXPECT_NE(r.err.find(c.names), std::string::npos) << c.arguments << " -> " << r.err;
+  }
+}
+
+}  // namespace
+}  // namespace vac::test
