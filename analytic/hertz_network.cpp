@@ -139,6 +139,7 @@ HertzSolution solve_hertz_network(const Packing& disks, const std::vector<Contac
     s.contacts.push_back(cf);
   }
   s.max_residual = state.max_residual;
+  s.statically_determinate = rigid.statically_determinate;
   return out;
 }
 

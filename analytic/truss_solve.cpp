@@ -90,6 +90,7 @@ NetworkSolution solve_linear_network(const Packing& disks, const std::vector<Con
     s.has_tension = s.has_tension || cf.tension;
   }
   for (const Vec2& r : net) s.max_residual = std::max(s.max_residual, norm(r));
+  s.statically_determinate = contacts.size() + 3 == 2 * n;
   return s;
 }
 

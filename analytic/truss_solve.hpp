@@ -32,6 +32,8 @@ struct NetworkSolution {
   double max_residual = 0;        // N/mm, the largest per-particle force imbalance
   double max_contact_force = 0;   // N/mm
   bool has_tension = false;
+  // 2N - 3 contacts and no mechanism: equilibrium alone fixes the forces, whatever the stiffness.
+  bool statically_determinate = false;
 };
 
 // `stiffness[c]` for contact c (N/mm per mm); empty means equal stiffness (the "rigid" geometry, whose

@@ -116,7 +116,7 @@ void run_packing(const PackingOptions& o) {
       if (!solved.linearized.empty()) w.field("F_n_linearized", solved.linearized[c]);
       w.field("tension", s.contacts[c].tension).end_object();
     }
-    w.end_array().field("max_residual", s.max_residual).end_object();
+    w.end_array().field("max_residual", s.max_residual).field("statically_determinate", s.statically_determinate).end_object();
     std::cout << '\n';
     return;
   }
@@ -126,7 +126,9 @@ void run_packing(const PackingOptions& o) {
             << (o.law == "hertz" ? " (static state on the deformed geometry, " + std::to_string(solved.iterations) +
                                        " Newton steps; also the linearised network on the undeformed geometry)"
                                  : " (linear network on the undeformed geometry)")
-            << '\n';
+            << '\n'
+            << (s.statically_determinate ? "statically determinate (2N - 3 contacts): equilibrium alone fixes the forces\n"
+                                         : "hyperstatic: the forces depend on the contact stiffnesses\n");
   io::TextTable t;
   t.add_column("i", "");
   t.add_column("j", "");

@@ -31,7 +31,9 @@ TEST(TrussSolve, TriangleReproducesTable1ContactForces) {
       else EXPECT_GT(std::fabs(c.normal_force - row.printed), 0.05);  // 11.547 vs 11.6: shown, not hidden
     }
     EXPECT_LE(s.max_residual, 1e-10 * s.max_contact_force);
+    EXPECT_TRUE(s.statically_determinate);
   }
+  EXPECT_FALSE(solve(hexagon_packing(1, 50), 50).statically_determinate);
 }
 
 TEST(TrussSolve, SevenDiskHexagonCarriesFvOverTwoInEveryContact) {
