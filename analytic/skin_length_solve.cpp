@@ -7,6 +7,7 @@
 #include <cmath>
 #include <functional>
 #include <memory>
+#include <string>
 
 #include "analytic/input_error.hpp"
 #include "analytic/skin.hpp"
@@ -37,7 +38,45 @@ SkinRadiusSolution brent_on_log_radius(const std::function<double(double)>& f, d
   return s;
 }
 
+// Brackets the root of a decreasing f by doubling away from `guess`, then refines it with Brent.
+SkinRadiusSolution solve_near(const std::function<double(double)>& f, double guess, const char* what) {
+  double lo = guess, hi = guess;
+  double f_lo = f(lo);
+  if (f_lo == 0.0) return {guess, 0, 0};
+  for (int k = 0; k < 200; ++k) {
+    if (f_lo > 0) {
+      hi = lo * 2;
+      const double f_hi = f(hi);
+      if (f_hi <= 0) break;
+      lo = hi, f_lo = f_hi;
+    } else {
+      hi = lo;
+      lo = lo / 2;
+      f_lo = f(lo);
+      if (f_lo > 0) break;
+    }
+    if (k == 199) throw InputError(std::string(what) + ": no skin radius within 2^200 of " + format_number(guess) + " mm");
+  }
+  return brent_on_log_radius(f, lo, hi);
+}
+
 }  // namespace
+
+SkinRadiusSolution skin_radius_for_length_near(const Packing& disks, double target_length, double guess) {
+  require_positive_finite("skin length L", target_length, "mm");
+  SkinRadiusSolution s =
+      solve_near([&](double rs) { return skin_length(disks, rs) - target_length; }, guess, "constant skin length");
+  s.length = skin_length(disks, s.skin_radius);
+  return s;
+}
+
+SkinRadiusSolution skin_radius_for_elastic_skin_near(const Packing& disks, double axial_stiffness, double rest_length,
+                                                     double pressure, double guess) {
+  const auto g = [&](double rs) { return axial_stiffness * (skin_length(disks, rs) - rest_length) / rest_length - rs * pressure; };
+  SkinRadiusSolution s = solve_near(g, guess, "elastic skin");
+  s.length = skin_length(disks, s.skin_radius);
+  return s;
+}
 
 SkinLengthRange skin_length_range(const Packing& disks) {
   if (disks.empty()) throw InputError("the packing has no disks");

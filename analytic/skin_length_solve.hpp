@@ -29,4 +29,10 @@ SkinRadiusSolution skin_radius_for_length(const Packing& disks, double target_le
 SkinRadiusSolution skin_radius_for_elastic_skin(const Packing& disks, double axial_stiffness, double rest_length,
                                                 double pressure);
 
+// The same two solves started from a nearby radius (the DEM's previous update): the bracket grows from
+// `guess` by factors of 2 until the sign changes, so no range search over all R_s is needed.
+SkinRadiusSolution skin_radius_for_length_near(const Packing& disks, double target_length, double guess);
+SkinRadiusSolution skin_radius_for_elastic_skin_near(const Packing& disks, double axial_stiffness, double rest_length,
+                                                     double pressure, double guess);
+
 }  // namespace vac

@@ -1,0 +1,91 @@
+#pragma once
+// The force of one contact: a stateless kernel over the pair's geometry, velocities and tangential
+// history. The normal laws are analytic/contact_laws.hpp's, shared with the network solves.
+//
+// Normal: F = F_elastic(delta) - c v_n (compression positive, never tensile), v_n the separating speed,
+// c = 2 zeta sqrt(m* k(delta)) with k the law's tangent stiffness and zeta = -ln e / sqrt(pi^2 + ln^2 e)
+// (exact restitution e for the linear law; for Hertz the same zeta on the tangent stiffness gives e
+// only approximately, within a few % for e >= 0.5).
+// Tangential (friction mu > 0): a spring k_t = ratio * k(delta) on the accumulated tangential slip,
+// kept in the current tangent plane, capped at Coulomb's mu F (the spring then slides back to the cap).
+#include <cmath>
+
+#include "analytic/contact_laws.hpp"
+#include "analytic/vec2.hpp"
+
+namespace vac::dem {
+
+enum class NormalLaw { linear, hertz };
+
+struct ContactLawParameters {
+  NormalLaw law = NormalLaw::hertz;
+  double linear_stiffness_MPa = 1e4;  // k_n of the linear law [N/mm per mm of overlap]
+  HertzContactLaw hertz;
+  double damping_ratio = 0;            // zeta, from the restitution coefficient
+  double friction = 0;                 // mu
+  double tangential_stiffness_ratio = 0.79;  // k_t / k_n; Mindlin's 2(1 - nu)/(2 - nu) for nu = 0.35
+};
+
+inline double damping_ratio_from_restitution(double e) {
+  if (e >= 1.0) return 0.0;
+  const double l = std::log(e);
+  return -l / std::sqrt(3.14159265358979323846 * 3.14159265358979323846 + l * l);
+}
+
+struct PairInput {
+  Vec2 normal;        // unit, i -> j
+  double overlap;     // mm, > 0
+  double radius_i, radius_j, reduced_mass;
+  Vec2 relative_velocity;   // v_j - v_i at the centres, mm/s
+  double omega_i, omega_j;  // rad/s
+  double time_step;         // s
+};
+
+struct PairOutput {
+  double normal_force;  // N/mm, compression positive
+  double stiffness;     // N/mm per mm, the normal tangent stiffness (for the time-step check)
+  Vec2 force_on_j;      // N/mm
+  double torque_on_i, torque_on_j;  // N mm/mm
+};
+
+inline PairOutput contact_force(const ContactLawParameters& p, const PairInput& in, Vec2& tangential_spring) {
+  double elastic, k;
+  if (p.law == NormalLaw::linear) {
+    k = p.linear_stiffness_MPa;
+    elastic = k * in.overlap;
+  } else {
+    const double K = hertz_coefficient(p.hertz, in.radius_i, in.radius_j);
+    elastic = hertz_force(K, in.overlap);
+    k = hertz_tangent_stiffness(K, in.overlap);
+  }
+  const double v_n = dot(in.relative_velocity, in.normal);
+  double fn = elastic;
+  if (p.damping_ratio > 0) fn -= 2.0 * p.damping_ratio * std::sqrt(in.reduced_mass * k) * v_n;
+  if (fn < 0) fn = 0;
+  PairOutput out{fn, k, fn * in.normal, 0.0, 0.0};
+  if (p.friction > 0) {
+    const Vec2 t{-in.normal.y, in.normal.x};
+    // Slip velocity of j's contact point relative to i's: (v_j - v_i) - (w_i r_i + w_j r_j) t, tangential part.
+    const double v_t = dot(in.relative_velocity, t) - (in.omega_i * in.radius_i + in.omega_j * in.radius_j);
+    // Keep the spring in the tangent plane as the contact turns, at its length.
+    const double along_t = dot(tangential_spring, t);
+    const double length = norm(tangential_spring);
+    Vec2 spring = (along_t >= 0 ? length : -length) * t;
+    spring += v_t * in.time_step * t;
+    const double kt = p.tangential_stiffness_ratio * k;
+    Vec2 ft = -kt * spring;  // on j
+    const double cap = p.friction * fn;
+    const double ft_norm = norm(ft);
+    if (ft_norm > cap) {
+      ft = (ft_norm > 0 ? cap / ft_norm : 0.0) * ft;
+      spring = kt > 0 ? (-1.0 / kt) * ft : Vec2{};
+    }
+    tangential_spring = spring;
+    out.force_on_j += ft;
+    out.torque_on_i = cross(in.radius_i * in.normal, -1.0 * ft);
+    out.torque_on_j = cross(-in.radius_j * in.normal, ft);
+  }
+  return out;
+}
+
+}  // namespace vac::dem

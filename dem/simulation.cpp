@@ -1,0 +1,182 @@
+#include "dem/simulation.hpp"
+
+#include <omp.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "analytic/input_error.hpp"
+
+namespace vac::dem {
+namespace {
+
+constexpr double fire_f_inc = 1.1, fire_f_dec = 0.5, fire_alpha_start = 0.1, fire_f_alpha = 0.99;
+constexpr std::uint64_t fire_n_min = 5;
+
+}  // namespace
+
+Simulation::Simulation(World world, std::vector<std::unique_ptr<Model>> models, RunControls controls,
+                       const ContactLawParameters* law)
+    : world_(std::move(world)), models_(std::move(models)), controls_(controls) {
+  world_.threads = controls_.threads > 0 ? controls_.threads : omp_get_num_procs();
+  min_mass_ = INFINITY;
+  for (double m : world_.particles.mass) min_mass_ = std::min(min_mass_, m);
+  // The stiffest contact expected: the law's tangent stiffness at 10x the largest Model force.
+  double k = 0;
+  if (law) {
+    double scale = 0;
+    for (const auto& m : models_) scale = std::max(scale, m->force_scale(world_));
+    if (law->law == NormalLaw::linear) {
+      k = law->linear_stiffness_MPa;
+    } else {
+      double r_max = 0;
+      for (double r : world_.particles.radius) r_max = std::max(r_max, r);
+      const double K = hertz_coefficient(law->hertz, r_max, r_max);
+      k = hertz_tangent_stiffness(K, hertz_overlap_for_force(K, 10 * std::max(scale, 1e-12)));
+    }
+  }
+  const double automatic = k > 0 ? controls_.time_step_safety * stable_time_step(k) : 1e-6;
+  if (controls_.time_step_s > 0) {
+    if (k > 0 && controls_.time_step_s > stable_time_step(k) && !controls_.force_time_step)
+      throw InputError("run.time_step_s = " + format_number(controls_.time_step_s) +
+                       " s is above the stable limit " + format_number(stable_time_step(k)) +
+                       " s of the stiffest expected contact (set run.force_time_step = true to run it anyway)");
+    world_.time_step = controls_.time_step_s;
+  } else {
+    world_.time_step = automatic;
+  }
+  initial_time_step_ = world_.time_step;
+  fire_.time_step = world_.time_step;
+  fire_.alpha = fire_alpha_start;
+  compute_forces();  // forces at t = 0, for the first half kick
+}
+
+double Simulation::stable_time_step(double stiffness) const { return 2.0 / std::sqrt(2.0 * stiffness / min_mass_); }
+
+void Simulation::compute_forces() {
+  ParticleState& s = world_.particles;
+  std::fill(s.force.begin(), s.force.end(), Vec2{});
+  std::fill(s.torque.begin(), s.torque.end(), 0.0);
+  for (ModelStage stage : {ModelStage::force, ModelStage::support}) {
+    for (auto& m : models_)
+      if (m->stage() == stage) m->add_forces(world_);
+  }
+  measure_residual();
+  for (auto& m : models_)
+    if (m->stage() == ModelStage::damping) m->add_forces(world_);
+}
+
+void Simulation::measure_residual() {
+  const ParticleState& s = world_.particles;
+  double max_f = 0, sum_f = 0;
+  std::size_t count = 0;
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    if ((s.constraint[i] & (hold_x | hold_y)) == (hold_x | hold_y)) continue;
+    const double f = norm(s.force[i]);
+    max_f = std::max(max_f, f);
+    sum_f += f;
+    ++count;
+  }
+  double sum_contact = 0;
+  std::size_t contacts = 0;
+  for (const ContactPair& p : world_.contacts.pairs())
+    if (p.normal_force > 0) sum_contact += p.normal_force, ++contacts;
+  residual_.mean_contact_force = contacts ? sum_contact / static_cast<double>(contacts) : 0.0;
+  const double scale = residual_.mean_contact_force > 0 ? residual_.mean_contact_force : 1.0;
+  residual_.max_relative = max_f / scale;
+  residual_.mean_relative = count ? sum_f / static_cast<double>(count) / scale : 0.0;
+}
+
+void Simulation::check_health() const {
+  const std::string at = "step " + std::to_string(world_.step) + ": ";
+  const ParticleState& s = world_.particles;
+  for (std::size_t i = 0; i < s.size(); ++i)
+    if (!std::isfinite(s.position[i].x) || !std::isfinite(s.position[i].y) || !std::isfinite(s.force[i].x) ||
+        !std::isfinite(s.force[i].y))
+      throw SimulationError(at + "particle " + std::to_string(i) + " has a non-finite position or force (NaN): the run blew up");
+  if (world_.largest_overlap_fraction > controls_.runaway_overlap_fraction)
+    throw SimulationError(at + "runaway overlap: a contact overlaps by " + format_number(world_.largest_overlap_fraction) +
+                          " of the smaller radius (limit " + format_number(controls_.runaway_overlap_fraction) +
+                          "); the contacts are too soft for the loads, or the time step too large");
+  if (!controls_.force_time_step && world_.stiffest_contact > 0 &&
+      world_.time_step > stable_time_step(world_.stiffest_contact))
+    throw SimulationError(at + "time step " + format_number(world_.time_step) + " s is too large for the contacts: the "
+                          "stiffest (k = " + format_number(world_.stiffest_contact) + " N/mm per mm) needs at most " +
+                          format_number(stable_time_step(world_.stiffest_contact)) + " s");
+}
+
+void Simulation::fire_mix() {
+  ParticleState& s = world_.particles;
+  double power = 0, v2 = 0, f2 = 0;
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    power += dot(s.force[i], s.velocity[i]) + s.torque[i] * s.angular_velocity[i];
+    v2 += dot(s.velocity[i], s.velocity[i]);
+    f2 += dot(s.force[i], s.force[i]);
+  }
+  if (power > 0) {
+    const double mix = f2 > 0 ? fire_.alpha * std::sqrt(v2 / f2) : 0.0;
+    for (std::size_t i = 0; i < s.size(); ++i) s.velocity[i] = (1 - fire_.alpha) * s.velocity[i] + mix * s.force[i];
+    if (++fire_.positive_steps > fire_n_min) {
+      const double cap = std::min(10 * initial_time_step_,
+                                  world_.stiffest_contact > 0 ? 0.5 * stable_time_step(world_.stiffest_contact) : INFINITY);
+      fire_.time_step = std::min(fire_.time_step * fire_f_inc, std::max(cap, initial_time_step_));
+      fire_.alpha *= fire_f_alpha;
+    }
+  } else {
+    fire_.time_step *= fire_f_dec;
+    fire_.alpha = fire_alpha_start;
+    fire_.positive_steps = 0;
+    std::fill(s.velocity.begin(), s.velocity.end(), Vec2{});
+    std::fill(s.angular_velocity.begin(), s.angular_velocity.end(), 0.0);
+  }
+  world_.time_step = fire_.time_step;
+}
+
+void Simulation::step() {
+  ParticleState& s = world_.particles;
+  const double dt = world_.time_step;
+  const std::size_t n = s.size();
+  auto kick = [&](double h) {
+    for (std::size_t i = 0; i < n; ++i) {
+      const std::uint8_t c = s.constraint[i];
+      if (!(c & hold_x)) s.velocity[i].x += h * s.force[i].x / s.mass[i];
+      else s.velocity[i].x = 0;
+      if (!(c & hold_y)) s.velocity[i].y += h * s.force[i].y / s.mass[i];
+      else s.velocity[i].y = 0;
+      if (!(c & hold_rotation)) s.angular_velocity[i] += h * s.torque[i] / s.inertia[i];
+      else s.angular_velocity[i] = 0;
+    }
+  };
+  kick(0.5 * dt);
+  for (std::size_t i = 0; i < n; ++i) {
+    s.position[i] += dt * s.velocity[i];
+    s.angle[i] += dt * s.angular_velocity[i];
+  }
+  world_.time += dt;
+  ++world_.step;
+  compute_forces();
+  kick(0.5 * dt);
+  check_health();
+  if (controls_.relaxation == Relaxation::fire) fire_mix();
+}
+
+RunReport Simulation::run(const std::function<void(const Simulation&)>& on_step) {
+  const auto start = std::chrono::steady_clock::now();
+  RunReport report;
+  const std::uint64_t first = world_.step;
+  while (world_.step - first < controls_.max_steps) {
+    step();
+    if (on_step) on_step(*this);
+    if (controls_.relaxation != Relaxation::none && world_.step % controls_.residual_interval == 0 &&
+        residual_.max_relative <= controls_.tolerance && residual_.mean_relative <= controls_.tolerance) {
+      report.converged = true;
+      break;
+    }
+  }
+  report.steps = world_.step - first;
+  report.residual = residual_;
+  report.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return report;
+}
+
+}  // namespace vac::dem

@@ -1,0 +1,191 @@
+// The DEM against closed forms: a two-disk impact for both laws, the triangle and beam under vacuum
+// against the Newton solve of the deformed packing, conservation of the prestress, thread-count
+// independence.
+#include <gtest/gtest.h>
+#include <gsl/gsl_sf_gamma.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "analytic/edge_particle.hpp"
+#include "analytic/packing_generators.hpp"
+#include "analytic/truss_solve.hpp"
+#include "dem/contact_model.hpp"
+#include "dem/pressure_model.hpp"
+#include "dem/simple_models.hpp"
+#include "dem/simulation.hpp"
+
+namespace vac::dem {
+namespace {
+
+constexpr double density = 1000e-12;  // 1000 kg/m^3 in t/mm^3
+
+World world_of(const Packing& p) {
+  World w;
+  for (const Disk& d : p) w.particles.add(d.centre, d.radius, density);
+  return w;
+}
+
+struct Impact {
+  double duration = 0, max_overlap = 0, energy_before = 0, energy_after = 0;
+};
+
+// Two disks of radius 10 mm approach at v0 each way; measure the contact from first to last overlap.
+Impact collide(const ContactLawParameters& law, double v0, double dt) {
+  World w = world_of({{{0, 0}, 10}, {{20.0 + 1e-9, 0}, 10}});
+  w.particles.velocity[0] = {v0, 0};
+  w.particles.velocity[1] = {-v0, 0};
+  std::vector<std::unique_ptr<Model>> models;
+  models.push_back(std::make_unique<ContactModel>(law));
+  RunControls rc;
+  rc.relaxation = Relaxation::none;
+  rc.time_step_s = dt;
+  rc.max_steps = 1;
+  rc.threads = 1;
+  Simulation sim(std::move(w), std::move(models), rc, &law);
+  auto energy = [&] {
+    const auto& s = sim.world().particles;
+    return 0.5 * s.mass[0] * dot(s.velocity[0], s.velocity[0]) + 0.5 * s.mass[1] * dot(s.velocity[1], s.velocity[1]);
+  };
+  Impact r;
+  r.energy_before = energy();
+  double first = -1, last = -1;
+  for (int k = 0; k < 2000000; ++k) {
+    sim.step();
+    const auto& pairs = sim.world().contacts.pairs();
+    const bool touching = !pairs.empty() && pairs[0].overlap > 0;
+    if (touching) {
+      if (first < 0) first = sim.world().time - 0.5 * dt;
+      last = sim.world().time + 0.5 * dt;
+      r.max_overlap = std::max(r.max_overlap, pairs[0].overlap);
+    } else if (first >= 0) {
+      break;
+    }
+  }
+  r.duration = last - first;
+  r.energy_after = energy();
+  return r;
+}
+
+TEST(TwoDiskImpact, LinearLawMatchesItsClosedForm) {
+  ContactLawParameters law;
+  law.law = NormalLaw::linear;
+  law.linear_stiffness_MPa = 1e3;
+  const double m = density * std::numbers::pi * 100, m_star = m / 2, v0 = 100;  // mm/s each way
+  const double omega = std::sqrt(law.linear_stiffness_MPa / m_star);
+  const double duration = std::numbers::pi / omega;  // half a period of the pair's oscillation
+  const Impact r = collide(law, v0, duration / 2000);
+  EXPECT_NEAR(r.duration, duration, 0.01 * duration);
+  EXPECT_NEAR(r.max_overlap, 2 * v0 / omega, 0.01 * 2 * v0 / omega);  // approach speed 2 v0
+  EXPECT_NEAR(r.energy_after, r.energy_before, 1e-6 * r.energy_before);
+}
+
+TEST(TwoDiskImpact, HertzLawMatchesItsClosedForm) {
+  ContactLawParameters law;  // Hertz, default material
+  const double m = density * std::numbers::pi * 100, m_star = m / 2, v = 200;  // approach speed
+  const double K = hertz_coefficient(law.hertz, 10, 10);
+  // Energy: m* v^2 / 2 = (2/5) K delta^(5/2); duration 2 (delta/v) int_0^1 (1 - x^(5/2))^(-1/2) dx
+  // = (4/5) B(2/5, 1/2) delta / v = 2.943 delta / v.
+  const double delta = std::pow(5 * m_star * v * v / (4 * K), 0.4);
+  const double duration = 0.8 * gsl_sf_beta(0.4, 0.5) * delta / v;
+  const Impact r = collide(law, v / 2, duration / 4000);
+  EXPECT_NEAR(r.max_overlap, delta, 0.01 * delta);
+  EXPECT_NEAR(r.duration, duration, 0.01 * duration);
+  EXPECT_NEAR(r.energy_after, r.energy_before, 1e-6 * r.energy_before);
+}
+
+struct Relaxed {
+  World world;
+  RunReport report;
+};
+
+Relaxed relax(const Packing& p, double rs, const ContactLawParameters& law, int threads, Relaxation how = Relaxation::fire,
+              double tolerance = 1e-9) {
+  std::vector<std::unique_ptr<Model>> models;
+  models.push_back(std::make_unique<ContactModel>(law));
+  models.push_back(std::make_unique<PressureModel>(PressureModelParameters{0.1, rs}));
+  if (how == Relaxation::damped) models.push_back(std::make_unique<DampingModel>(DampingKind::cundall, 0.7));
+  RunControls rc;
+  rc.relaxation = how;
+  rc.tolerance = tolerance;
+  rc.threads = threads;
+  rc.max_steps = 400000;
+  Simulation sim(world_of(p), std::move(models), rc, &law);
+  Relaxed r;
+  r.report = sim.run([](const Simulation& s) {
+    // Conservation: the prestress forces sum to zero at every step.
+    Vec2 sum;
+    double magnitude = 0;
+    for (const Vec2& f : s.world().prestress) sum += f, magnitude += norm(f);
+    ASSERT_LE(norm(sum), 1e-12 * magnitude) << "step " << s.world().step;
+  });
+  r.world = sim.world();
+  return r;
+}
+
+TEST(DemUnderVacuum, TriangleMatchesTheNewtonSolveAndTendsToTable1) {
+  const Packing p = triangle_packing(50);
+  double previous = INFINITY;
+  const double table1 = evaluate_regular_edge_particle(50, std::numbers::pi / 3, 50, 0.1).F_n;
+  for (double E : {3e2, 3e3, 3e4}) {
+    ContactLawParameters law;
+    law.hertz.young_modulus_MPa = E;
+    const Relaxed r = relax(p, 50, law, 1);
+    ASSERT_TRUE(r.report.converged) << E;
+    const HertzSolution newton = solve_hertz_network(p, find_contacts(p), 50, 0.1, law.hertz);
+    ASSERT_EQ(r.world.contacts.pairs().size(), 3u);
+    for (const ContactPair& c : r.world.contacts.pairs())
+      EXPECT_NEAR(c.normal_force, newton.network.contacts[0].normal_force, 1e-6 * newton.network.contacts[0].normal_force);
+    const double gap = std::fabs(r.world.contacts.pairs()[0].normal_force - table1);
+    std::printf("E = %g MPa: DEM F_n = %.9f N/mm, Newton %.9f, closed form %.9f, steps %llu\n", E,
+                r.world.contacts.pairs()[0].normal_force, newton.network.contacts[0].normal_force, table1,
+                static_cast<unsigned long long>(r.report.steps));
+    EXPECT_LT(gap, previous);
+    previous = gap;
+  }
+}
+
+TEST(DemUnderVacuum, HexagonAndBeamMatchTheHertzNetwork) {
+  for (const Packing& p : {hexagon_packing(1, 50), beam_packing(3, 8, 50)}) {
+    ContactLawParameters law;
+    const Relaxed r = relax(p, 50, law, 2);
+    ASSERT_TRUE(r.report.converged);
+    const HertzSolution newton = solve_hertz_network(p, find_contacts(p), 50, 0.1, law.hertz);
+    ASSERT_EQ(r.world.contacts.pairs().size(), newton.network.contacts.size());
+    for (std::size_t c = 0; c < newton.network.contacts.size(); ++c) {
+      const auto& d = r.world.contacts.pairs()[c];
+      const auto& e = newton.network.contacts[c];
+      ASSERT_EQ(d.i, e.i);
+      ASSERT_EQ(d.j, e.j);
+      EXPECT_NEAR(d.normal_force, e.normal_force, 1e-4 * newton.network.max_contact_force);
+    }
+  }
+}
+
+TEST(DemUnderVacuum, ResultsDoNotDependOnTheThreadCount) {
+  const Packing p = beam_packing(6, 30, 50);
+  ContactLawParameters law;
+  law.friction = 0.3;
+  law.damping_ratio = damping_ratio_from_restitution(0.5);
+  auto run = [&](int threads) {
+    std::vector<std::unique_ptr<Model>> models;
+    models.push_back(std::make_unique<ContactModel>(law));
+    models.push_back(std::make_unique<PressureModel>(PressureModelParameters{0.1, 50}));
+    RunControls rc;
+    rc.relaxation = Relaxation::none;
+    rc.max_steps = 300;
+    rc.threads = threads;
+    Simulation sim(world_of(p), std::move(models), rc, &law);
+    sim.run();
+    return sim.world();
+  };
+  const World one = run(1), two = run(2);
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    EXPECT_EQ(one.particles.position[i].x, two.particles.position[i].x);
+    EXPECT_EQ(one.particles.position[i].y, two.particles.position[i].y);
+    EXPECT_EQ(one.particles.angular_velocity[i], two.particles.angular_velocity[i]);
+  }
+}
+
+}  // namespace
+}  // namespace vac::dem
