@@ -14,6 +14,7 @@ int main(int argc, char** argv) {
   vac::cli::add_calc_command(app, exit_code);
   vac::cli::add_skin_command(app, exit_code);
   vac::cli::add_packing_command(app, exit_code);
+  vac::cli::add_simulate_command(app, exit_code);
   vac::cli::add_verify_command(app, exit_code);
   try {
     app.parse(argc, argv);

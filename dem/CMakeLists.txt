@@ -3,5 +3,8 @@ add_library(vacuumatics_dem
   contact_list.cpp
   contact_model.cpp
   pressure_model.cpp
-  simulation.cpp)
-target_link_libraries(vacuumatics_dem PUBLIC vacuumatics_analytic OpenMP::OpenMP_CXX)
+  simulation.cpp
+  scene.cpp
+  run_output.cpp
+  restart.cpp)
+target_link_libraries(vacuumatics_dem PUBLIC vacuumatics_analytic vacuumatics_io OpenMP::OpenMP_CXX)

@@ -78,7 +78,11 @@ public:
   const RunControls& controls() const { return controls_; }
   const Residual& residual() const { return residual_; }
   const FireState& fire() const { return fire_; }
-  void restore_fire(const FireState& f) { fire_ = f; }
+  double initial_time_step() const { return initial_time_step_; }
+  // Restart: the integrator's own state.
+  void restore_clock(const FireState& f, double initial_time_step, const Residual& r) {
+    fire_ = f, initial_time_step_ = initial_time_step, residual_ = r;
+  }
   double stable_time_step(double stiffness) const;  // 2 / omega for a contact of that stiffness
   const std::vector<std::unique_ptr<Model>>& models() const { return models_; }
 
