@@ -14,7 +14,13 @@ class CellGrid {
 public:
   // `positions` of the items; `cell_size` > 0 (mm). Items keep their index order within a cell, so
   // every traversal is deterministic.
-  CellGrid(const std::vector<Vec2>& positions, double cell_size) : cell_(cell_size) {
+  CellGrid() = default;
+  CellGrid(const std::vector<Vec2>& positions, double cell_size) { rebuild(positions, cell_size); }
+
+  // Rebuilds in place, reusing the buffers (the DEM rebuilds every step).
+  void rebuild(const std::vector<Vec2>& positions, double cell_size) {
+    cell_ = cell_size;
+    items_.clear();
     if (positions.empty()) return;
     Vec2 lo = positions[0], hi = positions[0];
     for (const Vec2& p : positions) {
@@ -29,15 +35,15 @@ public:
     nx_ = static_cast<long>(std::floor((hi.x - lo.x) / cell_)) + 1;
     ny_ = static_cast<long>(std::floor((hi.y - lo.y) / cell_)) + 1;
     start_.assign(static_cast<std::size_t>(nx_ * ny_) + 1, 0);
-    std::vector<std::size_t> cell_of(positions.size());
+    cell_of_.resize(positions.size());
     for (std::size_t i = 0; i < positions.size(); ++i) {
-      cell_of[i] = index(cx(positions[i].x), cy(positions[i].y));
-      ++start_[cell_of[i] + 1];
+      cell_of_[i] = index(cx(positions[i].x), cy(positions[i].y));
+      ++start_[cell_of_[i] + 1];
     }
     for (std::size_t c = 1; c < start_.size(); ++c) start_[c] += start_[c - 1];
     items_.resize(positions.size());
-    std::vector<std::size_t> fill(start_.begin(), start_.end() - 1);
-    for (std::size_t i = 0; i < positions.size(); ++i) items_[fill[cell_of[i]]++] = i;
+    fill_.assign(start_.begin(), start_.end() - 1);
+    for (std::size_t i = 0; i < positions.size(); ++i) items_[fill_[cell_of_[i]]++] = i;
   }
 
   double cell_size() const { return cell_; }
@@ -59,10 +65,10 @@ private:
   long cy(double y) const { return std::clamp(static_cast<long>(std::floor((y - origin_.y) / cell_)), 0L, ny_ - 1); }
   std::size_t index(long x, long y) const { return static_cast<std::size_t>(y * nx_ + x); }
 
-  double cell_;
+  double cell_ = 1;
   Vec2 origin_;
   long nx_ = 1, ny_ = 1;
-  std::vector<std::size_t> start_, items_;
+  std::vector<std::size_t> start_, items_, cell_of_, fill_;
 };
 
 }  // namespace vac

@@ -18,7 +18,9 @@ constexpr Vec2& operator+=(Vec2& a, Vec2 b) { a.x += b.x; a.y += b.y; return a; 
 constexpr Vec2& operator-=(Vec2& a, Vec2 b) { a.x -= b.x; a.y -= b.y; return a; }
 constexpr double dot(Vec2 a, Vec2 b) { return a.x * b.x + a.y * b.y; }
 constexpr double cross(Vec2 a, Vec2 b) { return a.x * b.y - a.y * b.x; }
-inline double norm(Vec2 a) { return std::hypot(a.x, a.y); }
+// sqrt of the sum of squares, not hypot: hypot's overflow guard costs a third of a DEM step, and squares
+// of lengths up to 1e150 mm stay finite.
+inline double norm(Vec2 a) { return std::sqrt(a.x * a.x + a.y * a.y); }
 inline Vec2 unit_at_angle(double theta) { return {std::cos(theta), std::sin(theta)}; }
 
 }  // namespace vac

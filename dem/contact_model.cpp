@@ -7,7 +7,7 @@ namespace vac::dem {
 void ContactModel::add_forces(World& w) {
   ParticleState& s = w.particles;
   w.contacts.update(s, w.threads);
-  auto& pairs = w.contacts.pairs();
+  auto& pairs = w.contacts.candidates();
   const long count = static_cast<long>(pairs.size());
   double stiffest = 0, deepest = 0;
 #pragma omp parallel for schedule(static) num_threads(w.threads) reduction(max : stiffest, deepest)
@@ -17,6 +17,13 @@ void ContactModel::add_forces(World& w) {
     const double distance = norm(d);
     p.normal = (1.0 / distance) * d;
     p.overlap = s.radius[p.i] + s.radius[p.j] - distance;
+    if (p.overlap <= 0) {  // a candidate not (or no longer) in contact: no force, no history
+      p.tangential_spring = {};
+      p.normal_force = 0;
+      p.force_on_j = {};
+      p.torque_on_i = p.torque_on_j = 0;
+      continue;
+    }
     const double mi = s.mass[p.i], mj = s.mass[p.j];
     const PairInput in{p.normal, p.overlap, s.radius[p.i], s.radius[p.j], mi * mj / (mi + mj),
                        s.velocity[p.j] - s.velocity[p.i], s.angular_velocity[p.i], s.angular_velocity[p.j],
@@ -29,6 +36,7 @@ void ContactModel::add_forces(World& w) {
     stiffest = std::max(stiffest, out.stiffness);
     deepest = std::max(deepest, p.overlap / std::min(s.radius[p.i], s.radius[p.j]));
   }
+  w.contacts.forces_changed();
   w.stiffest_contact = stiffest;
   w.largest_overlap_fraction = deepest;
   const auto& start = w.contacts.incident_start();

@@ -120,7 +120,7 @@ Scene load_scene(const std::filesystem::path& file) {
   {
     ContactList probe;
     probe.update(scene.world.particles, 1);
-    for (const ContactPair& c : probe.pairs()) {
+    for (const ContactPair& c : probe.candidates()) {
       const auto& s = scene.world.particles;
       const double overlap = s.radius[c.i] + s.radius[c.j] - norm(s.position[c.j] - s.position[c.i]);
       if (overlap > overlap_limit * std::min(s.radius[c.i], s.radius[c.j]))

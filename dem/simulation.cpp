@@ -57,13 +57,22 @@ void Simulation::compute_forces() {
   ParticleState& s = world_.particles;
   std::fill(s.force.begin(), s.force.end(), Vec2{});
   std::fill(s.torque.begin(), s.torque.end(), 0.0);
-  for (ModelStage stage : {ModelStage::force, ModelStage::support}) {
-    for (auto& m : models_)
-      if (m->stage() == stage) m->add_forces(world_);
-  }
+  // A Model that cannot evaluate (a skin that no longer closes around particles that flew apart) stops
+  // the run, naming the step and the Model.
+  auto run_stage = [&](ModelStage stage) {
+    for (auto& m : models_) {
+      if (m->stage() != stage) continue;
+      try {
+        m->add_forces(world_);
+      } catch (const InputError& e) {
+        throw SimulationError("step " + std::to_string(world_.step) + ": the " + m->name() + " Model failed: " + e.what());
+      }
+    }
+  };
+  run_stage(ModelStage::force);
+  run_stage(ModelStage::support);
   measure_residual();
-  for (auto& m : models_)
-    if (m->stage() == ModelStage::damping) m->add_forces(world_);
+  run_stage(ModelStage::damping);
 }
 
 void Simulation::measure_residual() {
@@ -79,7 +88,7 @@ void Simulation::measure_residual() {
   }
   double sum_contact = 0;
   std::size_t contacts = 0;
-  for (const ContactPair& p : world_.contacts.pairs())
+  for (const ContactPair& p : world_.contacts.candidates())
     if (p.normal_force > 0) sum_contact += p.normal_force, ++contacts;
   residual_.mean_contact_force = contacts ? sum_contact / static_cast<double>(contacts) : 0.0;
   const double scale = residual_.mean_contact_force > 0 ? residual_.mean_contact_force : 1.0;

@@ -12,7 +12,8 @@ add_subdirectory(dem)
 
 # The CLI tests run the real program, as a user does.
 vacuumatics_test(test_cli
-  SOURCES cli/calc_command_test.cpp cli/skin_command_test.cpp cli/packing_command_test.cpp cli/verify_command_test.cpp
+  SOURCES cli/calc_command_test.cpp cli/skin_command_test.cpp cli/packing_command_test.cpp cli/simulate_command_test.cpp
+          cli/verify_command_test.cpp
   LIBS nlohmann_json::nlohmann_json
   LABELS cli)
 target_compile_definitions(test_cli PRIVATE

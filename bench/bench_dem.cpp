@@ -1,0 +1,68 @@
+// DEM cost: ns per particle-step for dense packings (Hertz with friction, i.e. tangential history),
+// on one and two threads; and the steps and wall time to relax the triangle and a beam to a residual
+// of 1e-6 with damped dynamics and with FIRE.
+#include <benchmark/benchmark.h>
+
+#include "analytic/packing_generators.hpp"
+#include "dem/contact_model.hpp"
+#include "dem/pressure_model.hpp"
+#include "dem/simple_models.hpp"
+#include "dem/simulation.hpp"
+#include "tests/support/random_packing.hpp"
+
+namespace {
+
+vac::dem::World dense_world(std::size_t n) {
+  // A jittered lattice pressed together: spacing 2 r (1 - 0.5 %), so every disk has ~6 contacts.
+  vac::dem::World w;
+  for (const vac::Disk& d : vac::test::jittered_lattice(n, 1.0, -0.005, 0.001, 7)) w.particles.add(d.centre, d.radius, 1e-9);
+  return w;
+}
+
+void BM_ContactStep(benchmark::State& state) {
+  const std::size_t n = static_cast<std::size_t>(state.range(0));
+  vac::dem::ContactLawParameters law;
+  law.friction = 0.5;
+  law.damping_ratio = vac::dem::damping_ratio_from_restitution(0.5);
+  std::vector<std::unique_ptr<vac::dem::Model>> models;
+  models.push_back(std::make_unique<vac::dem::ContactModel>(law));
+  vac::dem::RunControls rc;
+  rc.relaxation = vac::dem::Relaxation::none;
+  rc.threads = static_cast<int>(state.range(1));
+  rc.time_step_s = 1e-7;
+  vac::dem::Simulation sim(dense_world(n), std::move(models), rc, &law);
+  for (auto _ : state) sim.step();
+  state.counters["contacts"] = static_cast<double>(sim.world().contacts.pairs().size());
+  state.counters["ns_per_particle_step"] = benchmark::Counter(
+      static_cast<double>(n) * 1e-9, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+}
+BENCHMARK(BM_ContactStep)->ArgsProduct({{10000, 100000}, {1, 2}})->UseRealTime();
+
+void BM_Relax(benchmark::State& state) {
+  const bool beam = state.range(0) == 1;
+  const bool fire = state.range(1) == 1;
+  const vac::Packing p = beam ? vac::beam_packing(4, 20, 50) : vac::triangle_packing(50);
+  std::uint64_t steps = 0;
+  for (auto _ : state) {
+    vac::dem::ContactLawParameters law;
+    std::vector<std::unique_ptr<vac::dem::Model>> models;
+    models.push_back(std::make_unique<vac::dem::ContactModel>(law));
+    models.push_back(std::make_unique<vac::dem::PressureModel>(vac::dem::PressureModelParameters{0.1, 40}));
+    if (!fire) models.push_back(std::make_unique<vac::dem::DampingModel>(vac::dem::DampingKind::cundall, 0.7));
+    vac::dem::RunControls rc;
+    rc.relaxation = fire ? vac::dem::Relaxation::fire : vac::dem::Relaxation::damped;
+    rc.tolerance = 1e-6;
+    rc.threads = 1;
+    vac::dem::World w;
+    for (const vac::Disk& d : p) w.particles.add(d.centre, d.radius, 1e-9);
+    vac::dem::Simulation sim(std::move(w), std::move(models), rc, &law);
+    const auto report = sim.run();
+    steps = report.steps;
+    if (!report.converged) state.SkipWithError("did not relax");
+  }
+  state.counters["steps"] = static_cast<double>(steps);
+}
+// range(0): 0 triangle, 1 beam 4 x 20; range(1): 0 damped (Cundall 0.7), 1 FIRE.
+BENCHMARK(BM_Relax)->ArgsProduct({{0, 1}, {0, 1}})->Unit(benchmark::kMillisecond);
+
+}  // namespace
