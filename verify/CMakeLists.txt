@@ -1,8 +1,10 @@
+find_package(NLopt REQUIRED)
 add_library(vacuumatics_verify
   printed_value.cpp
   printed_table.cpp
   scenario.cpp
+  fits.cpp
   checks.cpp
   driver.cpp
   reports.cpp)
-target_link_libraries(vacuumatics_verify PUBLIC vacuumatics_analytic vacuumatics_io tomlplusplus::tomlplusplus)
+target_link_libraries(vacuumatics_verify PUBLIC vacuumatics_analytic vacuumatics_dem vacuumatics_io tomlplusplus::tomlplusplus NLopt::nlopt)
