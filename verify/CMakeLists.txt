@@ -4,6 +4,9 @@ add_library(vacuumatics_verify
   printed_table.cpp
   scenario.cpp
   fits.cpp
+  check_helpers.cpp
+  fit_checks.cpp
+  dem_checks.cpp
   checks.cpp
   driver.cpp
   reports.cpp)

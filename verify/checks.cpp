@@ -6,6 +6,8 @@
 
 #include "analytic/edge_particle.hpp"
 #include "analytic/input_error.hpp"
+#include "verify/check_functions.hpp"
+#include "verify/check_helpers.hpp"
 #include "verify/printed_table.hpp"
 
 namespace vac::verify {
@@ -26,7 +28,7 @@ double regular_quantity(const RegularEdgeForces& r, const std::string& quantity,
 }
 
 // Table cells of a regular edge particle, one column per skin radius, against the closed forms.
-std::vector<CheckResult> printed_cells_match_closed_form(const Scenario& s, const toml::table& spec) {
+std::vector<CheckResult> printed_cells_match_closed_form(const Scenario& s, const toml::table& spec, ReportExtras&) {
   const toml::table& c = s.table(s.document, "case", "case");
   const double R_p = s.number(c, "R_p_mm", "case.R_p_mm");
   const double P_v = s.number(c, "P_v_MPa", "case.P_v_MPa");
@@ -35,17 +37,7 @@ std::vector<CheckResult> printed_cells_match_closed_form(const Scenario& s, cons
   const PrintedTable table = read_printed_table(s.file.parent_path() / s.string(t, "file", "table.file"));
   const std::string reason = spec.get("tolerance") ? s.string(spec, "tolerance", "checks.tolerance") : "";
 
-  struct Known { std::string quantity; double R_s; std::string cause; };
-  std::vector<Known> known;
-  if (const toml::array* list = s.document["known_discrepancy"].as_array()) {
-    for (const toml::node& n : *list) {
-      const toml::table* k = n.as_table();
-      if (!k) s.fail(n, "known_discrepancy", "must be an array of tables");
-      known.push_back({s.string(*k, "quantity", "known_discrepancy.quantity"),
-                       s.number(*k, "R_s_mm", "known_discrepancy.R_s_mm"),
-                       s.string(*k, "cause", "known_discrepancy.cause")});
-    }
-  }
+  const std::vector<KnownDiscrepancy> known = known_discrepancies(s);
 
   std::vector<CheckResult> results;
   for (std::size_t col = 0; col < table.column_labels.size(); ++col) {
@@ -71,17 +63,10 @@ std::vector<CheckResult> printed_cells_match_closed_form(const Scenario& s, cons
       res.unit = row.unit;
       res.seconds = seconds;
       res.note = reason;
-      const bool within = std::fabs(res.deviation()) <= res.tolerance;
-      const Known* declared = nullptr;
+      const KnownDiscrepancy* declared = nullptr;
       for (const auto& k : known)
-        if (k.quantity == row.quantity && k.R_s == R_s) declared = &k;
-      if (within) {
-        res.outcome = declared ? Outcome::fail : Outcome::pass;
-        if (declared) res.note = "declared a known discrepancy, but it matches: remove the declaration";
-      } else {
-        res.outcome = declared ? Outcome::known_discrepancy : Outcome::fail;
-        if (declared) res.note = declared->cause;
-      }
+        if (k.quantity == row.quantity && k.skin_radius_mm == R_s) declared = &k;
+      judge(res, declared);
       results.push_back(res);
     }
   }
@@ -93,6 +78,10 @@ std::vector<CheckResult> printed_cells_match_closed_form(const Scenario& s, cons
 const std::map<std::string, CheckFunction>& check_registry() {
   static const std::map<std::string, CheckFunction> registry = {
       {"printed_cells_match_closed_form", printed_cells_match_closed_form},
+      {"table_row_fits", table_row_fits},
+      {"membrane_fit_uniform", membrane_fit_uniform},
+      {"dem_matches_closed_form", dem_matches_closed_form},
+      {"dem_speed_accuracy_trade", dem_speed_accuracy_trade},
   };
   return registry;
 }

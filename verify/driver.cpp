@@ -3,6 +3,7 @@
 #include <chrono>
 
 #include "analytic/input_error.hpp"
+#include "io/toml_reader.hpp"
 #include "verify/checks.hpp"
 #include "verify/scenario.hpp"
 
@@ -31,20 +32,26 @@ VerificationRun run_verification(const VerifyOptions& options) {
       const toml::array* checks = s.document["checks"].as_array();
       if (!checks || checks->empty()) s.fail(s.document, "checks", "missing: a scenario names at least one check");
       std::vector<CheckResult> scenario_results;
+      ReportExtras extras;
+      extras.fast = options.fast;
       for (const toml::node& node : *checks) {
         const toml::table* spec = node.as_table();
         if (!spec) s.fail(node, "checks", "must be an array of tables");
         const std::string name = s.string(*spec, "name", "checks.name");
         const auto found = check_registry().find(name);
         if (found == check_registry().end()) s.fail(*spec, "checks.name", "unknown check '" + name + "'");
-        for (auto& r : found->second(s, *spec)) scenario_results.push_back(std::move(r));
+        for (auto& r : found->second(s, *spec, extras)) scenario_results.push_back(std::move(r));
       }
       run.results.insert(run.results.end(), scenario_results.begin(), scenario_results.end());
+      run.figures.insert(run.figures.end(), extras.figures.begin(), extras.figures.end());
+      run.markdown.insert(run.markdown.end(), extras.markdown.begin(), extras.markdown.end());
       ++run.scenarios_run;
     } catch (const ScenarioError& e) {
       run.input_errors.push_back({file, e.what()});
     } catch (const InputError& e) {
       run.input_errors.push_back({file, file.string() + ": " + e.what()});
+    } catch (const io::TomlError& e) {
+      run.input_errors.push_back({file, e.what()});
     }
   }
   if (!options.only.empty() && run.scenarios_run == 0 && run.input_errors.empty())

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "io/svg_plot.hpp"
 #include "verify/check_result.hpp"
 
 namespace vac::verify {
@@ -22,6 +23,8 @@ struct ScenarioInputError {
 
 struct VerificationRun {
   std::vector<CheckResult> results;
+  std::vector<io::PlotFigure> figures;
+  std::vector<std::string> markdown;
   std::vector<ScenarioInputError> input_errors;
   double seconds = 0;
   int scenarios_run = 0;

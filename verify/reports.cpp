@@ -88,6 +88,9 @@ void write_reports(const VerificationRun& run, const std::filesystem::path& dire
           << " | " << (r.expected_text.empty() ? number(r.expected, 8) : r.expected_text) << " | "
           << number(r.deviation(), 3) << " | " << number(r.tolerance, 3) << " " << r.unit << " | " << r.note << " |\n";
     }
+    for (const std::string& section : run.markdown) out << '\n' << section << '\n';
+    if (!run.figures.empty()) out << "\n## Figures\n\n";
+    for (const auto& f : run.figures) out << "![" << f.title << "](" << f.name << ".svg)\n\n";
     if (!run.input_errors.empty()) {
       out << "\n## Broken scenario files\n\n";
       for (const auto& e : run.input_errors) out << "- " << e.message << '\n';
@@ -106,11 +109,30 @@ void write_reports(const VerificationRun& run, const std::filesystem::path& dire
           .end_object();
     }
     w.end_array();
+    w.key("figures").begin_array();
+    for (const auto& f : run.figures) {
+      w.begin_object().field("name", f.name).field("title", f.title).field("x_label", f.x_label).field("y_label", f.y_label);
+      w.key("series").begin_array();
+      for (const auto& ser : f.series) {
+        w.begin_object().field("label", ser.label).key("x").begin_array();
+        for (double v : ser.x) w.value(v);
+        w.end_array().key("y").begin_array();
+        for (double v : ser.y) w.value(v);
+        w.end_array().end_object();
+      }
+      w.end_array().end_object();
+    }
+    w.end_array();
+    w.key("markdown_sections").begin_array();
+    for (const auto& m : run.markdown) w.value(m);
+    w.end_array();
     w.key("input_errors").begin_array();
     for (const auto& e : run.input_errors) w.value(e.message);
     w.end_array().end_object();
     out << '\n';
   });
+  for (const auto& f : run.figures)
+    io::write_file_atomically(directory / (f.name + ".svg"), [&](std::ostream& out) { io::render_svg_plot(f, out); });
   io::write_file_atomically(directory / "junit.xml", [&](std::ostream& out) {
     std::map<std::string, std::vector<const CheckResult*>> by_scenario;
     for (const auto& r : run.results) by_scenario[r.scenario].push_back(&r);

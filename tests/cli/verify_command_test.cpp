@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 
 #include "tests/cli/run_command.hpp"
 
@@ -37,10 +38,17 @@ TEST(VerifyCommand, ShippedDataPassesAndReportsTheKnownDiscrepancy) {
   const std::string junit = slurp(out / "junit.xml");
   EXPECT_NE(junit.find("<testsuites"), std::string::npos);
   EXPECT_NE(junit.find("<testsuite name=\"table1\""), std::string::npos);
-  // Every check of the summary is a testcase: 15 Table 1 cells.
+  // Every check of the report is a testcase.
   int testcases = 0;
   for (auto at = junit.find("<testcase "); at != std::string::npos; at = junit.find("<testcase ", at + 1)) ++testcases;
-  EXPECT_EQ(testcases, 15);
+  const auto report = nlohmann::json::parse(slurp(out / "report.json"));
+  EXPECT_EQ(testcases, static_cast<int>(report["results"].size()));
+  EXPECT_GT(testcases, 30);
+  for (const char* check : {"printed_cells_match_closed_form", "table_row_fits", "membrane_fit_uniform", "dem_matches_newton_solve",
+                            "dem_fit_skin_radius", "dem_speed_accuracy_trade"})
+    EXPECT_NE(junit.find(check), std::string::npos) << check;
+  for (const char* figure : {"table1_fit_residuals.svg", "dem_triangle_dem_convergence.svg", "dem_trade_triangle_trade_off.svg"})
+    EXPECT_TRUE(fs::exists(out / figure)) << figure;
   fs::remove_all(out);
 }
 
@@ -63,7 +71,8 @@ TEST(VerifyCommand, ABrokenScenarioNamesFileLineAndKeyAndTheOthersStillRun) {
   const CommandResult r = run_vacuumatics("verify --data " + data.string() + " --out " + (data / "out").string());
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("table1_copy.toml:10: key 'case.P_v_MPa': must be a number"), std::string::npos) << r.err;
-  EXPECT_NE(r.out.find("14 passed"), std::string::npos) << r.out;  // table1 itself still ran
+  EXPECT_NE(r.out.find("input error: "), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("table1  printed_cells_match_closed_form"), std::string::npos) << r.out;  // table1 itself still ran
   fs::remove_all(data);
 }
 

@@ -1,0 +1,12 @@
+#pragma once
+// The named checks, one function each; checks.cpp puts them in the registry.
+#include "verify/checks.hpp"
+
+namespace vac::verify {
+
+std::vector<CheckResult> table_row_fits(const Scenario&, const toml::table&, ReportExtras&);
+std::vector<CheckResult> membrane_fit_uniform(const Scenario&, const toml::table&, ReportExtras&);
+std::vector<CheckResult> dem_matches_closed_form(const Scenario&, const toml::table&, ReportExtras&);
+std::vector<CheckResult> dem_speed_accuracy_trade(const Scenario&, const toml::table&, ReportExtras&);
+
+}  // namespace vac::verify
