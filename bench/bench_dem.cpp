@@ -47,7 +47,7 @@ void BM_Relax(benchmark::State& state) {
     vac::dem::ContactLawParameters law;
     std::vector<std::unique_ptr<vac::dem::Model>> models;
     models.push_back(std::make_unique<vac::dem::ContactModel>(law));
-    models.push_back(std::make_unique<vac::dem::PressureModel>(vac::dem::PressureModelParameters{0.1, 40}));
+    models.push_back(std::make_unique<vac::dem::PressureModel>(vac::dem::PressureModelParameters::fixed(0.1, 40)));
     if (!fire) models.push_back(std::make_unique<vac::dem::DampingModel>(vac::dem::DampingKind::cundall, 0.7));
     vac::dem::RunControls rc;
     rc.relaxation = fire ? vac::dem::Relaxation::fire : vac::dem::Relaxation::damped;

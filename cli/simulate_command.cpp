@@ -9,6 +9,7 @@
 
 #include "analytic/input_error.hpp"
 #include "cli/commands.hpp"
+#include "dem/beam_scene.hpp"
 #include "dem/restart.hpp"
 #include "dem/run_output.hpp"
 #include "dem/scene.hpp"
@@ -23,7 +24,44 @@ struct SimulateOptions {
   long long max_steps = -1;
 };
 
+int run_bending(const SimulateOptions& o) {
+  dem::BeamScene scene;
+  try {
+    scene = dem::load_beam_scene(o.scene);
+  } catch (const io::TomlError& e) {
+    throw InputError(e.what());
+  }
+  if (o.threads >= 0) scene.spec.relax.threads = o.threads;
+  const std::string out_dir = o.out.empty() ? scene.name + "-out" : o.out;
+  const bool terminal = ::isatty(STDERR_FILENO);
+  dem::BeamBendingResult result;
+  try {
+    result = dem::run_beam_bending(scene.spec, [&](std::size_t level, const dem::Simulation& sim) {
+      if (terminal)
+        std::fprintf(stderr, "\rlevel %zu/%zu  step %llu  residual %.3g   ", level, scene.spec.levels.size(),
+                     static_cast<unsigned long long>(sim.world().step), sim.residual().max_relative);
+    });
+  } catch (const dem::SimulationError& e) {
+    throw InputError(e.what());
+  }
+  if (terminal) std::fprintf(stderr, "\r%70s\r", "");
+  dem::write_bending_outputs(out_dir, scene, result);
+  std::printf("%s: %zu levels in %.3f s; span %.6g mm; EI = %.6g N mm^2/mm (Euler-Bernoulli, from the initial slope); "
+              "linearity %.3g; first tensile-side opening %s; outputs in %s\n",
+              scene.name.c_str(), result.load.size() - 1, result.seconds, result.span_mm, result.flexural_rigidity,
+              result.linearity,
+              result.first_opening_load ? ("at F = " + std::to_string(*result.first_opening_load) + " N/mm").c_str()
+                                        : "not reached",
+              out_dir.c_str());
+  if (result.unstable_level)
+    std::printf("%s: load level %zu found no equilibrium: the peak load lies below %.6g N/mm (use control = \"displacement\" "
+                "to follow the curve past it)\n",
+                scene.name.c_str(), result.unstable_level, scene.spec.levels[result.unstable_level - 1]);
+  return 0;
+}
+
 int run_simulate(const SimulateOptions& o) {
+  if (dem::is_bending_scene(o.scene)) return run_bending(o);
   dem::Scene scene;
   try {
     scene = dem::load_scene(o.scene);

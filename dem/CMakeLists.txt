@@ -6,5 +6,7 @@ add_library(vacuumatics_dem
   simulation.cpp
   scene.cpp
   run_output.cpp
-  restart.cpp)
+  restart.cpp
+  beam_bending.cpp
+  beam_scene.cpp)
 target_link_libraries(vacuumatics_dem PUBLIC vacuumatics_analytic vacuumatics_io OpenMP::OpenMP_CXX)

@@ -7,8 +7,14 @@ namespace vac::dem {
 
 void PressureModel::update(World& w) {
   const ParticleState& s = w.particles;
-  Packing disks(s.size());
-  for (std::size_t i = 0; i < s.size(); ++i) disks[i] = {s.position[i], s.radius[i]};
+  Packing disks;
+  if (p_.members.empty()) {
+    disks.resize(s.size());
+    for (std::size_t i = 0; i < s.size(); ++i) disks[i] = {s.position[i], s.radius[i]};
+  } else {
+    for (std::size_t i : p_.members) disks.push_back({s.position[i], s.radius[i]});
+  }
+  auto particle_of = [&](std::size_t k) { return p_.members.empty() ? k : p_.members[k]; };
   if (radius_ == 0) radius_ = p_.skin_radius_mm;
   if (p_.mode == SkinMode::constant_length) {
     if (target_length_ == 0) target_length_ = skin_length(disks, radius_);  // the initial length is kept
@@ -21,11 +27,13 @@ void PressureModel::update(World& w) {
   w.prestress.assign(s.size(), {});
   w.prestress_torque.assign(s.size(), 0.0);
   for (const ParticlePrestress& e : skin.edge_particles) {
-    w.prestress[e.particle] = e.total;
-    w.prestress_torque[e.particle] = e.torque;
+    w.prestress[particle_of(e.particle)] = e.total;
+    w.prestress_torque[particle_of(e.particle)] = e.torque;
   }
   w.skin_radius = radius_;
   w.skin_length = skin.perimeter;
+  lengths_.push_back(skin.perimeter);
+  radii_.push_back(radius_);
 }
 
 void PressureModel::add_forces(World& w) {

@@ -3,6 +3,8 @@
 // recomputed every `update_interval` steps and held in between. The skin radius is fixed, or re-solved
 // at every update so that the skin keeps its initial length (an inextensible skin, as HADES does), or
 // from an elastic skin's EA and rest length.
+#include <vector>
+
 #include "dem/model.hpp"
 
 namespace vac::dem {
@@ -16,6 +18,15 @@ struct PressureModelParameters {
   double axial_stiffness = 0;   // elastic: EA [N/mm per mm of depth]
   double rest_length_mm = 0;    // elastic: L0
   int update_interval = 1;
+  // The particles the skin encloses; empty: all. Support bodies of a bending test stand outside it.
+  std::vector<std::size_t> members;
+
+  static PressureModelParameters fixed(double pressure_MPa, double skin_radius_mm) {
+    PressureModelParameters p;
+    p.pressure_MPa = pressure_MPa;
+    p.skin_radius_mm = skin_radius_mm;
+    return p;
+  }
 };
 
 class PressureModel final : public Model {
@@ -32,6 +43,10 @@ public:
   const PressureModelParameters& parameters() const { return p_; }
   double target_length() const { return target_length_; }
   double current_radius() const { return radius_; }
+  // The skin length at each update, for the constant-length and elastic checks (mm).
+  const std::vector<double>& length_history() const { return lengths_; }
+  const std::vector<double>& radius_history() const { return radii_; }
+  void set_pressure(double p) { p_.pressure_MPa = p; }
   // Restart: the cached forces stand in for the state between updates.
   void restore(double skin_radius, double target_length) { radius_ = skin_radius, target_length_ = target_length; }
 
@@ -39,6 +54,7 @@ private:
   void update(World& world);
   PressureModelParameters p_;
   double radius_ = 0, target_length_ = 0;
+  std::vector<double> lengths_, radii_;
 };
 
 }  // namespace vac::dem

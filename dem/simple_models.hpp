@@ -36,10 +36,12 @@ public:
   PointLoadModel(std::vector<PointLoad> loads, std::uint64_t ramp_steps) : loads_(std::move(loads)), ramp_(ramp_steps) {}
   const char* name() const override { return "point_loads"; }
   void add_forces(World& w) override {
-    const double f = ramp_ == 0 ? 1.0 : std::min(1.0, static_cast<double>(w.step) / static_cast<double>(ramp_));
+    const double f = factor_ * (ramp_ == 0 ? 1.0 : std::min(1.0, static_cast<double>(w.step) / static_cast<double>(ramp_)));
     for (const PointLoad& l : loads_) w.particles.force[l.particle] += f * l.force;
   }
   const std::vector<PointLoad>& loads() const { return loads_; }
+  // Load control: scale every load to `factor` of its given force from now on (the ramp is done).
+  void set_factor(double factor) { factor_ = factor; ramp_ = 0; }
   double force_scale(const World&) const override {
     double f = 0;
     for (const PointLoad& l : loads_) f = f > norm(l.force) ? f : norm(l.force);
@@ -49,6 +51,7 @@ public:
 private:
   std::vector<PointLoad> loads_;
   std::uint64_t ramp_;
+  double factor_ = 1.0;
 };
 
 // Supports hold chosen degrees of freedom: the held components of the net force become the reaction

@@ -7,6 +7,7 @@ add_library(vacuumatics_verify
   check_helpers.cpp
   fit_checks.cpp
   dem_checks.cpp
+  beam_checks.cpp
   checks.cpp
   driver.cpp
   reports.cpp)

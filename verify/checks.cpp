@@ -82,6 +82,10 @@ const std::map<std::string, CheckFunction>& check_registry() {
       {"membrane_fit_uniform", membrane_fit_uniform},
       {"dem_matches_closed_form", dem_matches_closed_form},
       {"dem_speed_accuracy_trade", dem_speed_accuracy_trade},
+      {"beam_linear_small_loads", beam_linear_small_loads},
+      {"beam_opening_tensile_midspan", beam_opening_tensile_midspan},
+      {"beam_skin_modes", beam_skin_modes},
+      {"beam_sweep", beam_sweep},
   };
   return registry;
 }

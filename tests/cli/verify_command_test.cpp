@@ -30,7 +30,8 @@ void replace_in_file(const fs::path& file, const std::string& from, const std::s
 
 TEST(VerifyCommand, ShippedDataPassesAndReportsTheKnownDiscrepancy) {
   const fs::path out = fs::temp_directory_path() / ("vac_report_" + std::to_string(::getpid()));
-  const CommandResult r = run_vacuumatics(std::string("verify --data ") + VACUUMATICS_DATA_DIR + " --out " + out.string());
+  // --fast: every scenario and check, at their cheapest settings (the full run is make verify).
+  const CommandResult r = run_vacuumatics(std::string("verify --fast --data ") + VACUUMATICS_DATA_DIR + " --out " + out.string());
   EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
   EXPECT_NE(r.out.find("F_n @ R_s = 50 mm"), std::string::npos);
   EXPECT_NE(r.out.find("discrepancy"), std::string::npos);
@@ -55,7 +56,7 @@ TEST(VerifyCommand, ShippedDataPassesAndReportsTheKnownDiscrepancy) {
 TEST(VerifyCommand, AChangedTabulatedCellFailsAndIsNamed) {
   const fs::path data = copy_of_data("changed");
   replace_in_file(data / "paper" / "table1.csv", "F_v;dir,N/mm,8.2,", "F_v;dir,N/mm,8.3,");
-  const CommandResult r = run_vacuumatics("verify --data " + data.string() + " --out " + (data / "out").string());
+  const CommandResult r = run_vacuumatics("verify --only table1 --data " + data.string() + " --out " + (data / "out").string());
   EXPECT_EQ(r.exit_code, 1) << r.out << r.err;
   EXPECT_NE(r.out.find("FAIL: table1: F_v;dir @ R_s = 5 mm"), std::string::npos) << r.out;
   const std::string junit = slurp(data / "out" / "junit.xml");
@@ -65,6 +66,9 @@ TEST(VerifyCommand, AChangedTabulatedCellFailsAndIsNamed) {
 
 TEST(VerifyCommand, ABrokenScenarioNamesFileLineAndKeyAndTheOthersStillRun) {
   const fs::path data = copy_of_data("broken");
+  // Only the Table 1 scenarios: the point is that the good one still runs beside the broken one.
+  for (const auto& e : fs::directory_iterator(data))
+    if (e.path().extension() == ".toml" && e.path().filename() != "table1.toml") fs::remove(e.path());
   fs::copy_file(data / "table1.toml", data / "table1_copy.toml");
   replace_in_file(data / "table1_copy.toml", "name = \"table1\"", "name = \"table1_copy\"");
   replace_in_file(data / "table1_copy.toml", "P_v_MPa = 0.1", "P_v_MPa = \"a lot\"");

@@ -103,7 +103,7 @@ Relaxed relax(const Packing& p, double rs, const ContactLawParameters& law, int 
               double tolerance = 1e-9) {
   std::vector<std::unique_ptr<Model>> models;
   models.push_back(std::make_unique<ContactModel>(law));
-  models.push_back(std::make_unique<PressureModel>(PressureModelParameters{0.1, rs}));
+  models.push_back(std::make_unique<PressureModel>(PressureModelParameters::fixed(0.1, rs)));
   if (how == Relaxation::damped) models.push_back(std::make_unique<DampingModel>(DampingKind::cundall, 0.7));
   RunControls rc;
   rc.relaxation = how;
@@ -170,7 +170,7 @@ TEST(DemUnderVacuum, ResultsDoNotDependOnTheThreadCount) {
   auto run = [&](int threads) {
     std::vector<std::unique_ptr<Model>> models;
     models.push_back(std::make_unique<ContactModel>(law));
-    models.push_back(std::make_unique<PressureModel>(PressureModelParameters{0.1, 50}));
+    models.push_back(std::make_unique<PressureModel>(PressureModelParameters::fixed(0.1, 50)));
     RunControls rc;
     rc.relaxation = Relaxation::none;
     rc.max_steps = 300;
