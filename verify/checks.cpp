@@ -28,7 +28,7 @@ double regular_quantity(const RegularEdgeForces& r, const std::string& quantity,
 }
 
 // Table cells of a regular edge particle, one column per skin radius, against the closed forms.
-std::vector<CheckResult> printed_cells_match_closed_form(const Scenario& s, const toml::table& spec, ReportExtras&) {
+std::vector<CheckResult> printed_cells_match_closed_form(const Scenario& s, const toml::table& spec, ReportExtras& extras) {
   const toml::table& c = s.table(s.document, "case", "case");
   const double R_p = s.number(c, "R_p_mm", "case.R_p_mm");
   const double P_v = s.number(c, "P_v_MPa", "case.P_v_MPa");
@@ -39,6 +39,28 @@ std::vector<CheckResult> printed_cells_match_closed_form(const Scenario& s, cons
 
   const std::vector<KnownDiscrepancy> known = known_discrepancies(s);
 
+  // The force plot: the closed forms over R_s, with the printed cells on top.
+  {
+    io::PlotFigure f{s.name + "_forces", s.name + ": prestress forces against the skin radius (closed form; dots: as printed)",
+                     "R_s (mm)", "force (N/mm)", true, false, {}};
+    for (const char* q : {"F_v;dir", "F_v;indir", "F_n"}) {
+      io::PlotSeries line{std::string(q) + " closed form", {}, {}, true, false};
+      for (double rs = 1; rs <= 1000 * (1 + 1e-9); rs *= std::pow(10.0, 0.05)) {
+        line.x.push_back(rs);
+        line.y.push_back(regular_quantity(evaluate_regular_edge_particle(R_p, gamma, rs, P_v), q, s, 0));
+      }
+      io::PlotSeries dots{std::string(q) + " printed", {}, {}, false, true};
+      for (const auto& row : table.rows)
+        if (row.quantity == q)
+          for (std::size_t col = 0; col < table.column_labels.size(); ++col) {
+            dots.x.push_back(parse_printed_value(table.column_labels[col]).value);
+            dots.y.push_back(row.cells[col].value);
+          }
+      f.series.push_back(line);
+      if (!dots.x.empty()) f.series.push_back(dots);
+    }
+    extras.figures.push_back(f);
+  }
   std::vector<CheckResult> results;
   for (std::size_t col = 0; col < table.column_labels.size(); ++col) {
     double R_s = 0;
