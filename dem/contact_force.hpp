@@ -36,6 +36,7 @@ struct PairInput {
   Vec2 normal;        // unit, i -> j
   double overlap;     // mm, > 0
   double radius_i, radius_j, reduced_mass;
+  double hertz_coefficient;  // K of the pair (hertz_coefficient(law, r_i, r_j)), cached by the caller
   Vec2 relative_velocity;   // v_j - v_i at the centres, mm/s
   double omega_i, omega_j;  // rad/s
   double time_step;         // s
@@ -54,9 +55,10 @@ inline PairOutput contact_force(const ContactLawParameters& p, const PairInput& 
     k = p.linear_stiffness_MPa;
     elastic = k * in.overlap;
   } else {
-    const double K = hertz_coefficient(p.hertz, in.radius_i, in.radius_j);
-    elastic = hertz_force(K, in.overlap);
-    k = hertz_tangent_stiffness(K, in.overlap);
+    // hertz_force and hertz_tangent_stiffness of analytic/contact_laws.hpp, sharing one sqrt.
+    const double root = std::sqrt(in.overlap);
+    elastic = in.hertz_coefficient * in.overlap * root;
+    k = 1.5 * in.hertz_coefficient * root;
   }
   const double v_n = dot(in.relative_velocity, in.normal);
   double fn = elastic;

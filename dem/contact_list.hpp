@@ -23,6 +23,7 @@ struct ContactPair {
   double normal_force = 0;  // N/mm, elastic + viscous, compression positive
   Vec2 force_on_j;         // N/mm, total (normal + tangential); i gets the opposite
   double torque_on_i = 0, torque_on_j = 0;  // N mm/mm, from the tangential force
+  double hertz_coefficient = 0;  // cache of the pair's Hertz K (0: not yet computed)
 };
 
 class ContactList {

@@ -25,7 +25,8 @@ void ContactModel::add_forces(World& w) {
       continue;
     }
     const double mi = s.mass[p.i], mj = s.mass[p.j];
-    const PairInput in{p.normal, p.overlap, s.radius[p.i], s.radius[p.j], mi * mj / (mi + mj),
+    if (p.hertz_coefficient == 0) p.hertz_coefficient = hertz_coefficient(parameters_.hertz, s.radius[p.i], s.radius[p.j]);
+    const PairInput in{p.normal, p.overlap, s.radius[p.i], s.radius[p.j], mi * mj / (mi + mj), p.hertz_coefficient,
                        s.velocity[p.j] - s.velocity[p.i], s.angular_velocity[p.i], s.angular_velocity[p.j],
                        w.time_step};
     const PairOutput out = contact_force(parameters_, in, p.tangential_spring);
