@@ -5,6 +5,7 @@
 
 #include "analytic/contact_laws.hpp"
 #include "analytic/input_error.hpp"
+#include "analytic/network_assembly.hpp"
 #include "analytic/truss_solve.hpp"
 
 namespace vac {
@@ -34,12 +35,9 @@ HertzSolution solve_hertz_network(const Packing& disks, const std::vector<Contac
   std::vector<Vec2> u(n);
   for (std::size_t i = 0; i < n; ++i) u[i] = -strain * (disks[i].centre - centroid);
 
-  const std::size_t a = contacts[0].i, b = contacts[0].j;
-  const Vec2 ab = disks[b].centre - disks[a].centre;
-  const std::size_t fixed_b = 2 * b + (std::fabs(ab.x) >= std::fabs(ab.y) ? 1 : 0);
-  std::vector<long> dof(2 * n);
-  long free = 0;
-  for (std::size_t d = 0; d < 2 * n; ++d) dof[d] = (d == 2 * a || d == 2 * a + 1 || d == fixed_b) ? -1 : free++;
+  const FreeDofs dofs = free_dofs_without_rigid_modes(disks, contacts);
+  const std::vector<long>& dof = dofs.index;
+  const long free = dofs.count;
 
   // Residual (net force on every particle) and contact forces at displacements u from the undeformed
   // packing. A branch is (X_j - X_i) + (u_j - u_i): the overlap of 0.1 mm then keeps its digits on a
@@ -84,18 +82,7 @@ HertzSolution solve_hertz_network(const Packing& disks, const std::vector<Contac
       const double d = norm(v);
       const Vec2 nrm = (1.0 / d) * v;
       const double overlap = disks[contacts[c].i].radius + disks[contacts[c].j].radius - d;
-      const double kn = hertz_tangent_stiffness(K[c], overlap);
-      const double nn[2] = {nrm.x, nrm.y};
-      const std::size_t node[2] = {contacts[c].i, contacts[c].j};
-      for (int p = 0; p < 2; ++p)
-        for (int q = 0; q < 2; ++q)
-          for (int r = 0; r < 2; ++r)
-            for (int s = 0; s < 2; ++s) {
-              const long row = dof[2 * node[p] + r], col = dof[2 * node[q] + s];
-              if (row < 0 || col < 0) continue;
-              const double k = kn * nn[r] * nn[s];
-              triplets.emplace_back(row, col, p == q ? k : -k);
-            }
+      add_axial_spring(triplets, dofs, contacts[c].i, contacts[c].j, nrm, hertz_tangent_stiffness(K[c], overlap));
     }
     Eigen::SparseMatrix<double> T(free, free);
     T.setFromTriplets(triplets.begin(), triplets.end());

@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "analytic/input_error.hpp"
+#include "analytic/network_assembly.hpp"
 #include "analytic/skin.hpp"
 
 namespace vac {
@@ -27,13 +28,9 @@ NetworkSolution solve_linear_network(const Packing& disks, const std::vector<Con
   for (std::size_t i = 0; i < n; ++i)
     if (degree[i] == 0) throw InputError("particle " + std::to_string(i) + " touches no other particle");
 
-  // Rigid-body modes: fix both components of particle a and one component of its first neighbour b.
-  const std::size_t a = contacts[0].i, b = contacts[0].j;
-  const Vec2 ab = disks[b].centre - disks[a].centre;
-  const std::size_t fixed_b = 2 * b + (std::fabs(ab.x) >= std::fabs(ab.y) ? 1 : 0);
-  std::vector<long> dof_index(2 * n);
-  long free = 0;
-  for (std::size_t d = 0; d < 2 * n; ++d) dof_index[d] = (d == 2 * a || d == 2 * a + 1 || d == fixed_b) ? -1 : free++;
+  const FreeDofs dofs = free_dofs_without_rigid_modes(disks, contacts);
+  const std::vector<long>& dof_index = dofs.index;
+  const long free = dofs.count;
 
   std::vector<Eigen::Triplet<double>> triplets;
   triplets.reserve(contacts.size() * 16);
@@ -41,17 +38,7 @@ NetworkSolution solve_linear_network(const Packing& disks, const std::vector<Con
   for (std::size_t c = 0; c < contacts.size(); ++c) {
     const Vec2 v = disks[contacts[c].j].centre - disks[contacts[c].i].centre;
     normals[c] = (1.0 / norm(v)) * v;
-    const double k = stiffness.empty() ? 1.0 : stiffness[c];
-    const double nn[2] = {normals[c].x, normals[c].y};
-    const std::size_t node[2] = {contacts[c].i, contacts[c].j};
-    for (int p = 0; p < 2; ++p)
-      for (int q = 0; q < 2; ++q)
-        for (int r = 0; r < 2; ++r)
-          for (int s = 0; s < 2; ++s) {
-            const long row = dof_index[2 * node[p] + r], col = dof_index[2 * node[q] + s];
-            if (row < 0 || col < 0) continue;
-            triplets.emplace_back(row, col, (p == q ? k : -k) * nn[r] * nn[s]);
-          }
+    add_axial_spring(triplets, dofs, contacts[c].i, contacts[c].j, normals[c], stiffness.empty() ? 1.0 : stiffness[c]);
   }
   Eigen::SparseMatrix<double> K(free, free);
   K.setFromTriplets(triplets.begin(), triplets.end());
