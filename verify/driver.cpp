@@ -27,7 +27,7 @@ VerificationRun run_verification(const VerifyOptions& options) {
     throw InputError("--data " + options.data_dir.string() + ": not a directory");
   for (const auto& file : scenario_files(options.data_dir)) {
     try {
-      const Scenario s = load_scenario(file);
+      const Scenario s(file);
       if (!options.only.empty() && s.name != options.only) continue;
       const toml::array* checks = s.document["checks"].as_array();
       if (!checks || checks->empty()) s.fail(s.document, "checks", "missing: a scenario names at least one check");
