@@ -26,7 +26,7 @@ void ContactList::rebuild(const ParticleState& s, int threads) {
   scratch_.resize(n);
   const double skin = skin_;
   // Each particle collects its partners j > i, sorted: the concatenation is sorted by (i, j).
-#pragma omp parallel for schedule(static) num_threads(threads)
+#pragma omp parallel for schedule(static) num_threads(threads) if (threads > 1)
   for (std::size_t i = 0; i < n; ++i) {
     auto& mine = scratch_[i];
     mine.clear();

@@ -10,7 +10,7 @@ void ContactModel::add_forces(World& w) {
   auto& pairs = w.contacts.candidates();
   const long count = static_cast<long>(pairs.size());
   double stiffest = 0, deepest = 0;
-#pragma omp parallel for schedule(static) num_threads(w.threads) reduction(max : stiffest, deepest)
+#pragma omp parallel for schedule(static) num_threads(w.threads) if (w.threads > 1) reduction(max : stiffest, deepest)
   for (long c = 0; c < count; ++c) {
     ContactPair& p = pairs[static_cast<std::size_t>(c)];
     const Vec2 d = s.position[p.j] - s.position[p.i];
@@ -43,7 +43,7 @@ void ContactModel::add_forces(World& w) {
   const auto& start = w.contacts.incident_start();
   const auto& incident = w.contacts.incident();
   const long n = static_cast<long>(s.size());
-#pragma omp parallel for schedule(static) num_threads(w.threads)
+#pragma omp parallel for schedule(static) num_threads(w.threads) if (w.threads > 1)
   for (long li = 0; li < n; ++li) {
     const std::size_t i = static_cast<std::size_t>(li);
     Vec2 f;
