@@ -71,7 +71,8 @@ void Simulation::compute_forces() {
   };
   run_stage(ModelStage::force);
   run_stage(ModelStage::support);
-  measure_residual();
+  // Only where the run tests it: a full pass over particles and pairs that no other stage needs.
+  if (world_.step % controls_.residual_interval == 0) measure_residual();
   run_stage(ModelStage::damping);
 }
 

@@ -6,7 +6,8 @@
 // order, then supports, then damping), residual, half kick, FIRE mixing.
 //
 // Residual: over the free degrees of freedom, the largest and the mean |net force| (before damping),
-// each divided by the mean contact force. Relaxed when both are at most `tolerance`.
+// each divided by the mean contact force, measured every `residual_interval` steps. Relaxed when both
+// are at most `tolerance`.
 //
 // Time step: dt = safety * 2 / omega, omega = sqrt(2 k / m_min) for the stiffest contact expected: the
 // law's tangent stiffness at 10x the largest force any Model applies (contacts in a network carry
