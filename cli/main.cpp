@@ -2,13 +2,15 @@
 // 2 bad input (one line on stderr naming the input), 3 an unexpected internal error.
 #include <CLI/CLI.hpp>
 #include <exception>
+#include <filesystem>
 #include <iostream>
 
 #include "analytic/input_error.hpp"
 #include "cli/commands.hpp"
+#include "io/atomic_file.hpp"
 
 int main(int argc, char** argv) {
-  CLI::App app{"vacuumatics: mechanics of vacuumatic structures (closed forms, skin, packings)"};
+  CLI::App app{"vacuumatics: mechanics of vacuumatic structures (closed forms, skin, packings, DEM, verification)"};
   app.require_subcommand(1);
   int exit_code = 0;
   vac::cli::add_calc_command(app, exit_code);
@@ -26,6 +28,12 @@ int main(int argc, char** argv) {
     std::cerr << "vacuumatics: error: " << e.what() << '\n';
     return 2;
   } catch (const vac::InputError& e) {
+    std::cerr << "vacuumatics: error: " << e.what() << '\n';
+    return 2;
+  } catch (const vac::io::OutputError& e) {
+    std::cerr << "vacuumatics: error: " << e.what() << '\n';
+    return 2;
+  } catch (const std::filesystem::filesystem_error& e) {
     std::cerr << "vacuumatics: error: " << e.what() << '\n';
     return 2;
   } catch (const std::exception& e) {

@@ -14,12 +14,14 @@ void write_file_atomically(const std::filesystem::path& path, const std::functio
   try {
     {
       std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-      if (!out) throw std::runtime_error("cannot open " + temporary.string() + " for writing");
+      if (!out) throw OutputError("cannot write " + path.string() + ": its directory is missing or not writable");
       write(out);
       out.flush();
-      if (!out) throw std::runtime_error("writing " + temporary.string() + " failed");
+      if (!out) throw OutputError("writing " + path.string() + " failed (disk full?); the previous file is kept");
     }
-    std::filesystem::rename(temporary, path);
+    std::error_code error;
+    std::filesystem::rename(temporary, path, error);
+    if (error) throw OutputError("cannot replace " + path.string() + ": " + error.message());
   } catch (...) {
     std::error_code ignored;
     std::filesystem::remove(temporary, ignored);

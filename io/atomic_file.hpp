@@ -5,11 +5,20 @@
 #include <filesystem>
 #include <functional>
 #include <ostream>
+#include <stdexcept>
 
 namespace vac::io {
 
+// An output file that cannot be written (a missing directory, no permission, a full disk). The CLI
+// reports it as bad input, naming the file: the user's path is the cause.
+class OutputError : public std::runtime_error {
+public:
+  using std::runtime_error::runtime_error;
+};
+
 // Calls write(stream); on success renames into place. On any exception (or a stream error) the
-// temporary file is removed, the target is left untouched, and the exception propagates.
+// temporary file is removed, the target is left untouched, and the exception propagates (OutputError
+// for the file system's own failures).
 void write_file_atomically(const std::filesystem::path& path, const std::function<void(std::ostream&)>& write);
 
 }  // namespace vac::io

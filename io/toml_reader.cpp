@@ -3,6 +3,7 @@
 namespace vac::io {
 
 TomlReader::TomlReader(const std::filesystem::path& file) : file_(file) {
+  if (!std::filesystem::is_regular_file(file)) throw TomlError(file.string() + ": no such file");
   try {
     root_ = toml::parse_file(file.string());
   } catch (const toml::parse_error& e) {

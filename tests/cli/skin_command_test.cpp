@@ -73,6 +73,9 @@ TEST(SkinCommand, BadInputExitsTwoNamingTheCause) {
     fs::remove(csv);
   }
   EXPECT_EQ(run_vacuumatics("skin /nonexistent.csv --pv 0.1 --rs 1").exit_code, 2);
+  const CommandResult unwritable = run_vacuumatics("skin " + hexagon + " --pv 0.1 --rs 50 --svg /nonexistent_dir/x.svg");
+  EXPECT_EQ(unwritable.exit_code, 2);
+  EXPECT_NE(unwritable.err.find("cannot write /nonexistent_dir/x.svg"), std::string::npos) << unwritable.err;
 }
 
 TEST(SkinCommand, AFailedSvgLeavesTheUsersFileAlone) {
