@@ -64,11 +64,10 @@ std::vector<CheckResult> beam_opening_tensile_midspan(const Scenario& s, const t
   const auto& r = bending_of(scene, key_of(s, spec, "base"));
   CheckResult c = make_result(s.name, "beam_opening_tensile_midspan", "first opened contacts on the tensile side within the "
                               "middle third of the span, " + scene.name, 1, 0, 0, "", "");
-  const double x_mid = r.span_mm / 2 + 0.0;
+  const double x_mid = r.span_mm / 2;  // the beam's bottom row starts at x = 0, over the left support
   bool ok = r.first_opening_load.has_value();
   std::ostringstream where;
   for (const auto& o : r.first_openings) {
-    // The beam starts at x = 0 under its left support.
     ok = ok && o.tensile_side && std::fabs(o.midpoint.x - x_mid) <= r.span_mm / 6;
     where << ' ' << o.i << '-' << o.j << " at (" << fmt(o.midpoint.x, 5) << ", " << fmt(o.midpoint.y, 4) << ")";
   }

@@ -9,6 +9,7 @@
 #include "verify/check_functions.hpp"
 #include "verify/check_helpers.hpp"
 #include "verify/printed_table.hpp"
+#include "verify/table_quantities.hpp"
 
 namespace vac::verify {
 namespace {
@@ -17,14 +18,10 @@ namespace {
 constexpr double symbolic_tolerance = 1e-12;
 
 double regular_quantity(const RegularEdgeForces& r, const std::string& quantity, const Scenario& s, int line) {
-  if (quantity == "alpha") return r.forces.angles.alpha;
-  if (quantity == "F_v;dir") return r.forces.F_dir;
-  if (quantity == "F_s") return r.forces.F_s_ij;
-  if (quantity == "F_v;indir") return r.forces.F_indir;
-  if (quantity == "F_v") return r.forces.F_v;
-  if (quantity == "F_n") return r.F_n;
-  throw ScenarioError(s.file.string() + ": table line " + std::to_string(line) + ": unknown quantity '" + quantity +
-                      "' (known: alpha, F_v;dir, F_s, F_v;indir, F_v, F_n)");
+  if (!is_table_quantity(quantity))
+    throw ScenarioError(s.file.string() + ": table line " + std::to_string(line) + ": unknown quantity '" + quantity +
+                        "' (known: " + table_quantity_names + ")");
+  return table_quantity(r, quantity);
 }
 
 // Table cells of a regular edge particle, one column per skin radius, against the closed forms.

@@ -1,5 +1,7 @@
 #include "verify/fits.hpp"
 
+#include "verify/table_quantities.hpp"
+
 #include <Eigen/Dense>
 #include <cmath>
 #include <functional>
@@ -13,16 +15,6 @@
 
 namespace vac::verify {
 namespace {
-
-double row_quantity(const RegularEdgeForces& r, const std::string& q) {
-  if (q == "alpha") return r.forces.angles.alpha;
-  if (q == "F_v;dir") return r.forces.F_dir;
-  if (q == "F_s") return r.forces.F_s_ij;
-  if (q == "F_v;indir") return r.forces.F_indir;
-  if (q == "F_v") return r.forces.F_v;
-  if (q == "F_n") return r.F_n;
-  throw InputError("fit: unknown quantity '" + q + "'");
-}
 
 template <class F>
 double objective_adapter(unsigned n, const double* x, double* grad, void* data) {
@@ -38,6 +30,8 @@ TableRowFit fit_table_row(double R_p, double P_v, const std::map<std::string, Pr
   std::vector<std::string> data_names, exact_names;
   std::vector<double> data_value, data_sigma, exact_value;
   for (const auto& [q, v] : row) {
+    // Checked here: inside NLopt's callbacks an InputError would only read as a failed evaluation.
+    if (!is_table_quantity(q)) throw InputError("fit: unknown quantity '" + q + "' (known: " + table_quantity_names + ")");
     if (v.symbolic) {
       exact_names.push_back(q);
       exact_value.push_back(v.value);
@@ -52,13 +46,13 @@ TableRowFit fit_table_row(double R_p, double P_v, const std::map<std::string, Pr
     const RegularEdgeForces r = model(rs, gamma);
     Eigen::VectorXd out(static_cast<Eigen::Index>(data_names.size()));
     for (std::size_t k = 0; k < data_names.size(); ++k)
-      out[static_cast<Eigen::Index>(k)] = (row_quantity(r, data_names[k]) - data_value[k]) / data_sigma[k];
+      out[static_cast<Eigen::Index>(k)] = (table_quantity(r, data_names[k]) - data_value[k]) / data_sigma[k];
     return out;
   };
   auto constraints = [&](double rs, double gamma) {
     const RegularEdgeForces r = model(rs, gamma);
     Eigen::VectorXd out(static_cast<Eigen::Index>(exact_names.size()));
-    for (std::size_t k = 0; k < exact_names.size(); ++k) out[static_cast<Eigen::Index>(k)] = row_quantity(r, exact_names[k]) - exact_value[k];
+    for (std::size_t k = 0; k < exact_names.size(); ++k) out[static_cast<Eigen::Index>(k)] = table_quantity(r, exact_names[k]) - exact_value[k];
     return out;
   };
   struct Context {
@@ -147,7 +141,7 @@ TableRowFit fit_table_row(double R_p, double P_v, const std::map<std::string, Pr
     fit.bound_gamma += std::fabs(G(1, static_cast<Eigen::Index>(k))) * band;
   }
   const RegularEdgeForces at = model(fit.skin_radius, fit.gamma);
-  for (const auto& [q, v] : row) fit.residual[q] = row_quantity(at, q) - v.value;
+  for (const auto& [q, v] : row) fit.residual[q] = table_quantity(at, q) - v.value;
   return fit;
 }
 

@@ -9,6 +9,7 @@
 
 #include "analytic/edge_particle.hpp"
 #include "analytic/input_error.hpp"
+#include "analytic/packing_generators.hpp"
 #include "analytic/skin.hpp"
 #include "analytic/skin_length_solve.hpp"
 #include "tests/support/random_packing.hpp"
@@ -18,10 +19,6 @@ namespace {
 
 constexpr double pi = std::numbers::pi;
 
-Packing triangle(double r) {
-  return {{{0, 0}, r}, {{2 * r, 0}, r}, {{r, r * std::sqrt(3.0)}, r}};
-}
-
 Packing hexagon(double r) {
   Packing p{{{0, 0}, r}};
   for (int k = 0; k < 6; ++k) p.push_back({2 * r * unit_at_angle(k * pi / 3), r});
@@ -30,7 +27,7 @@ Packing hexagon(double r) {
 
 TEST(Skin, TriangleMatchesTheClosedFormOfTable1) {
   for (double rs : {5.0, 50.0, 250.0}) {
-    const Skin skin = compute_skin(triangle(50), rs, 0.1);
+    const Skin skin = compute_skin(triangle_packing(50), rs, 0.1);
     const RegularEdgeForces closed = evaluate_regular_edge_particle(50, pi / 3, rs, 0.1);
     ASSERT_EQ(skin.edge_particles.size(), 3u);
     for (const ParticlePrestress& p : skin.edge_particles) {

@@ -6,6 +6,7 @@
 #include <numbers>
 
 #include "analytic/edge_particle.hpp"
+#include "analytic/input_error.hpp"
 #include "analytic/packing_generators.hpp"
 #include "analytic/skin.hpp"
 #include "analytic/skin_length_solve.hpp"
@@ -42,6 +43,8 @@ TEST(Fits, TableRowsRecoverSkinRadiusAndGammaWithinTheRoundingBound) {
                                                   {"F_s", printed(exact.forces.F_s_ij)}, {"F_n", printed(exact.F_n)}});
   EXPECT_NEAR(fit.skin_radius, 30, 1e-7);
   EXPECT_NEAR(fit.gamma, 1.1, 1e-9);
+  // An unknown quantity is refused before NLopt runs.
+  EXPECT_THROW(fit_table_row(50, 0.1, {{"F_x", parse_printed_value("1.0")}, {"F_s", parse_printed_value("5.0")}}), InputError);
 }
 
 TEST(Fits, ContactForcesGiveBackTheSkinRadius) {
