@@ -33,9 +33,12 @@ find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(tomlplusplus REQUIRED)
 
+add_subdirectory(core)
 add_subdirectory(io)
 add_subdirectory(analytic)
 add_subdirectory(dem)
+add_subdirectory(output)
+add_subdirectory(protocols)
 add_subdirectory(verify)
 add_subdirectory(cli)
 

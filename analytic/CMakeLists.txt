@@ -1,5 +1,4 @@
 add_library(vacuumatics_analytic
-  input_error.cpp
   edge_particle.cpp
   disk_csv.cpp
   skin_trace.cpp
@@ -9,4 +8,4 @@ add_library(vacuumatics_analytic
   contact_network.cpp
   truss_solve.cpp
   hertz_network.cpp)
-target_link_libraries(vacuumatics_analytic PUBLIC vacuumatics_options GSL::gsl Eigen3::Eigen)
+target_link_libraries(vacuumatics_analytic PUBLIC vacuumatics_core vacuumatics_io GSL::gsl Eigen3::Eigen)

@@ -6,11 +6,17 @@
 
 namespace vac {
 
-// Linear spring: F = k_n delta, with k_n in N/mm per mm of overlap (= MPa).
-struct LinearContactLaw {
-  double normal_stiffness_MPa = 1e4;
+// A law's elastic force and its tangent stiffness dF/d delta at one overlap, computed together (the
+// DEM needs both every step, and Hertz's share one square root).
+struct ElasticResponse {
+  double force = 0;      // N/mm
+  double stiffness = 0;  // N/mm per mm of overlap
 };
-constexpr double linear_contact_force(double k_n, double overlap) { return overlap > 0 ? k_n * overlap : 0.0; }
+
+// Linear spring: F = k_n delta, with k_n in N/mm per mm of overlap (= MPa).
+constexpr ElasticResponse linear_response(double k_n, double overlap) {
+  return overlap > 0 ? ElasticResponse{k_n * overlap, k_n} : ElasticResponse{};
+}
 
 // Hertz: F = (4/3) E* sqrt(R*) delta^(3/2) for a pair of spheres of radii r_i, r_j, spread over the
 // layer depth t, so that the 2D model carries it per mm: K = (4/3) E* sqrt(R*) / t.
@@ -28,10 +34,14 @@ inline double hertz_coefficient(const HertzContactLaw& law, double r_i, double r
   const double depth = law.depth_mm > 0 ? law.depth_mm : r_i + r_j;
   return 4.0 / 3.0 * e_star * std::sqrt(r_star) / depth;  // N/mm^(5/2) per mm of depth
 }
-inline double hertz_force(double K, double overlap) { return overlap > 0 ? K * overlap * std::sqrt(overlap) : 0.0; }
-inline double hertz_tangent_stiffness(double K, double overlap) {
-  return overlap > 0 ? 1.5 * K * std::sqrt(overlap) : 0.0;  // dF/d delta
+// F = K delta^(3/2), dF/d delta = 1.5 K delta^(1/2).
+inline ElasticResponse hertz_response(double K, double overlap) {
+  if (!(overlap > 0)) return {};
+  const double root = std::sqrt(overlap);
+  return {K * overlap * root, 1.5 * K * root};
 }
+inline double hertz_force(double K, double overlap) { return hertz_response(K, overlap).force; }
+inline double hertz_tangent_stiffness(double K, double overlap) { return hertz_response(K, overlap).stiffness; }
 // The overlap that carries F: delta = (F/K)^(2/3).
 inline double hertz_overlap_for_force(double K, double force) { return force > 0 ? std::cbrt((force / K) * (force / K)) : 0.0; }
 

@@ -2,69 +2,38 @@
 
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <fstream>
 #include <string>
 #include <vector>
 
-#include "analytic/input_error.hpp"
+#include "core/input_error.hpp"
+#include "io/csv_reader.hpp"
 
 namespace vac {
-namespace {
-
-std::vector<std::string> split(const std::string& line) {
-  std::vector<std::string> fields;
-  std::size_t start = 0;
-  while (true) {
-    const auto comma = line.find(',', start);
-    std::string f = line.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
-    const auto a = f.find_first_not_of(" \t\r"), b = f.find_last_not_of(" \t\r");
-    fields.push_back(a == std::string::npos ? "" : f.substr(a, b - a + 1));
-    if (comma == std::string::npos) break;
-    start = comma + 1;
-  }
-  return fields;
-}
-
-}  // namespace
 
 Packing read_disks_csv(std::istream& in, const std::string& source) {
+  const io::CsvTable table = io::read_csv(in, source);
+  if (table.header.fields != std::vector<std::string>{"x", "y", "r"})
+    throw InputError(table.where(table.header) + "the header must be x,y,r (mm)");
   Packing disks;
-  std::string line;
-  int number = 0;
-  bool header = false;
-  while (std::getline(in, line)) {
-    ++number;
-    if (line.find_first_not_of(" \t\r") == std::string::npos || line[0] == '#') continue;
-    const std::string where = source + ":" + std::to_string(number) + ": ";
-    const auto fields = split(line);
-    if (!header) {
-      if (fields != std::vector<std::string>{"x", "y", "r"})
-        throw InputError(where + "the header must be x,y,r (mm), found '" + line + "'");
-      header = true;
-      continue;
-    }
-    if (fields.size() != 3)
-      throw InputError(where + "expected 3 fields x,y,r, found " + std::to_string(fields.size()));
+  for (const io::CsvRow& row : table.rows) {
+    if (row.fields.size() != 3)
+      throw InputError(table.where(row) + "expected 3 fields x,y,r, found " + std::to_string(row.fields.size()));
     double v[3];
     const char* names[3] = {"x", "y", "r"};
-    for (int k = 0; k < 3; ++k) {
-      char* end = nullptr;
-      v[k] = std::strtod(fields[k].c_str(), &end);
-      if (fields[k].empty() || end != fields[k].c_str() + fields[k].size())
-        throw InputError(where + names[k] + " = '" + fields[k] + "' is not a number");
-      if (!std::isfinite(v[k])) throw InputError(where + names[k] + " = " + format_number(v[k]) + ": must be finite");
+    for (std::size_t k = 0; k < 3; ++k) {
+      v[k] = io::csv_number(table, row, k, names[k]);
+      if (!std::isfinite(v[k])) throw InputError(table.where(row) + names[k] + " = " + format_number(v[k]) + ": must be finite");
     }
-    if (!(v[2] > 0)) throw InputError(where + "r = " + format_number(v[2]) + " mm: must be positive");
+    if (!(v[2] > 0)) throw InputError(table.where(row) + "r = " + format_number(v[2]) + " mm: must be positive");
     disks.push_back({{v[0], v[1]}, v[2]});
   }
-  if (!header) throw InputError(source + ": empty file, expected the header x,y,r");
   if (disks.empty()) throw InputError(source + ": no disks after the header");
   return disks;
 }
 
 Packing read_disks_csv(const std::filesystem::path& file) {
-  std::ifstream in(file);
+  std::ifstream in(file, std::ios::binary);
   if (!in) throw InputError(file.string() + ": cannot open for reading");
   return read_disks_csv(in, file.string());
 }

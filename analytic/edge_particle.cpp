@@ -5,7 +5,7 @@
 #include <string>
 
 #include "analytic/compensated.hpp"
-#include "analytic/input_error.hpp"
+#include "core/input_error.hpp"
 #include "analytic/prestress_kernels.hpp"
 #include "analytic/triangle_angle.hpp"
 

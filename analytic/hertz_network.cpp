@@ -4,7 +4,7 @@
 #include <cmath>
 
 #include "analytic/contact_laws.hpp"
-#include "analytic/input_error.hpp"
+#include "core/input_error.hpp"
 #include "analytic/network_assembly.hpp"
 #include "analytic/truss_solve.hpp"
 

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <string>
 
-#include "analytic/input_error.hpp"
+#include "core/input_error.hpp"
 
 namespace vac {
 namespace {

@@ -6,6 +6,11 @@
 
 namespace vac {
 
+// The largest packing a generator builds (10 million disks, about 2 GB of DEM state): a larger request
+// is refused before anything is allocated. A hexagon of 1825 rings holds 10 million disks.
+inline constexpr std::size_t max_packing_particles = 10000000;
+inline constexpr std::size_t max_hexagon_rings = 1825;
+
 // Three disks in an equilateral triangle.
 Packing triangle_packing(double radius);
 

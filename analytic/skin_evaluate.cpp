@@ -8,7 +8,7 @@
 
 #include "analytic/compensated.hpp"
 #include "analytic/edge_particle.hpp"
-#include "analytic/input_error.hpp"
+#include "core/input_error.hpp"
 #include "analytic/skin.hpp"
 
 namespace vac {

@@ -9,7 +9,7 @@
 #include <memory>
 #include <string>
 
-#include "analytic/input_error.hpp"
+#include "core/input_error.hpp"
 #include "analytic/skin.hpp"
 
 namespace vac {

@@ -8,7 +8,7 @@
 
 #include "analytic/cell_grid.hpp"
 #include "analytic/edge_particle.hpp"
-#include "analytic/input_error.hpp"
+#include "core/input_error.hpp"
 #include "analytic/skin.hpp"
 
 namespace vac {

@@ -5,7 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "analytic/input_error.hpp"
+#include "core/input_error.hpp"
 #include "analytic/network_assembly.hpp"
 #include "analytic/skin.hpp"
 

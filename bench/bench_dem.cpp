@@ -4,9 +4,9 @@
 #include <benchmark/benchmark.h>
 
 #include "analytic/packing_generators.hpp"
-#include "dem/contact_model.hpp"
-#include "dem/pressure_model.hpp"
-#include "dem/simple_models.hpp"
+#include "dem/models/contact_model.hpp"
+#include "dem/models/damping_model.hpp"
+#include "dem/models/pressure_model.hpp"
 #include "dem/simulation.hpp"
 #include "tests/support/random_packing.hpp"
 
@@ -30,7 +30,7 @@ void BM_ContactStep(benchmark::State& state) {
   rc.relaxation = vac::dem::Relaxation::none;
   rc.threads = static_cast<int>(state.range(1));
   rc.time_step_s = 1e-7;
-  vac::dem::Simulation sim(dense_world(n), std::move(models), rc, &law);
+  vac::dem::Simulation sim(dense_world(n), std::move(models), rc);
   for (auto _ : state) sim.step();
   state.counters["contacts"] = static_cast<double>(sim.world().contacts.pairs().size());
   state.counters["ns_per_particle_step"] = benchmark::Counter(
@@ -47,7 +47,9 @@ void BM_Relax(benchmark::State& state) {
     vac::dem::ContactLawParameters law;
     std::vector<std::unique_ptr<vac::dem::Model>> models;
     models.push_back(std::make_unique<vac::dem::ContactModel>(law));
-    models.push_back(std::make_unique<vac::dem::PressureModel>(vac::dem::PressureModelParameters::fixed(0.1, 40)));
+    vac::dem::SkinSpec skin;
+    skin.skin_radius_mm = 40;
+    models.push_back(std::make_unique<vac::dem::PressureModel>(skin, std::vector<std::size_t>{}, 0.0));
     if (!fire) models.push_back(std::make_unique<vac::dem::DampingModel>(vac::dem::DampingKind::cundall, 0.7));
     vac::dem::RunControls rc;
     rc.relaxation = fire ? vac::dem::Relaxation::fire : vac::dem::Relaxation::damped;
@@ -55,7 +57,7 @@ void BM_Relax(benchmark::State& state) {
     rc.threads = 1;
     vac::dem::World w;
     for (const vac::Disk& d : p) w.particles.add(d.centre, d.radius, 1e-9);
-    vac::dem::Simulation sim(std::move(w), std::move(models), rc, &law);
+    vac::dem::Simulation sim(std::move(w), std::move(models), rc);
     const auto report = sim.run();
     steps = report.steps;
     if (!report.converged) state.SkipWithError("did not relax");

@@ -6,14 +6,15 @@
 #include <vector>
 
 #include "analytic/edge_particle.hpp"
-#include "analytic/input_error.hpp"
+#include "core/input_error.hpp"
 #include "cli/commands.hpp"
+#include "core/number_format.hpp"
 #include "io/text_table.hpp"
 #include "io/json_writer.hpp"
 
 namespace vac::cli {
 using io::TextTable;
-using io::fixed;
+using vac::significant;
 namespace {
 
 struct CalcOptions {
@@ -58,16 +59,16 @@ void run_regular(const CalcOptions& o) {
     std::cout << '\n';
     return;
   }
-  std::cout << "Regular edge particle: R_p = " << fixed(o.rp) << " mm, P_v = " << fixed(o.pv)
-            << " MPa, gamma = " << fixed(o.gamma_deg) << " deg\n";
+  std::cout << "Regular edge particle: R_p = " << significant(o.rp) << " mm, P_v = " << significant(o.pv)
+            << " MPa, gamma = " << significant(o.gamma_deg) << " deg\n";
   TextTable t;
   for (auto [h, u] : {std::pair{"R_s", "[mm]"}, {"α", "[rad]"}, {"F_v;dir", "[N/mm]"}, {"F_s", "[N/mm]"},
                       {"F_v;indir", "[N/mm]"}, {"F_v", "[N/mm]"}, {"F_n", "[N/mm]"}})
     t.add_column(h, u);
   for (std::size_t r = 0; r < rows.size(); ++r) {
     const auto& f = rows[r].forces;
-    t.add_row({fixed(o.rs[r]), fixed(f.angles.alpha), fixed(f.F_dir), fixed(f.F_s_ij), fixed(f.F_indir),
-               fixed(f.F_v), fixed(rows[r].F_n)});
+    t.add_row({significant(o.rs[r]), significant(f.angles.alpha), significant(f.F_dir), significant(f.F_s_ij), significant(f.F_indir),
+               significant(f.F_v), significant(rows[r].F_n)});
   }
   t.print(std::cout);
 }
@@ -87,7 +88,7 @@ void run_general(const CalcOptions& o) {
   t.add_column("quantity", "");
   t.add_column("value", "");
   t.add_column("unit", "");
-  auto row = [&](const char* name, double v, const char* unit) { t.add_row({name, fixed(v, 10), unit}); };
+  auto row = [&](const char* name, double v, const char* unit) { t.add_row({name, significant(v, 10), unit}); };
   row("γ", f.angles.gamma, "rad");
   row("β_i-j", f.angles.beta_ij, "rad");
   row("β_i-k", f.angles.beta_ik, "rad");

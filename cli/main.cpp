@@ -5,9 +5,8 @@
 #include <filesystem>
 #include <iostream>
 
-#include "analytic/input_error.hpp"
+#include "core/input_error.hpp"
 #include "cli/commands.hpp"
-#include "io/atomic_file.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"vacuumatics: mechanics of vacuumatic structures (closed forms, skin, packings, DEM, verification)"};
@@ -27,10 +26,7 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     std::cerr << "vacuumatics: error: " << e.what() << '\n';
     return 2;
-  } catch (const vac::InputError& e) {
-    std::cerr << "vacuumatics: error: " << e.what() << '\n';
-    return 2;
-  } catch (const vac::io::OutputError& e) {
+  } catch (const vac::InputError& e) {  // every reader's and writer's error derives from it
     std::cerr << "vacuumatics: error: " << e.what() << '\n';
     return 2;
   } catch (const std::filesystem::filesystem_error& e) {

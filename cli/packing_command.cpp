@@ -4,11 +4,12 @@
 #include <iostream>
 
 #include "analytic/disk_csv.hpp"
-#include "analytic/input_error.hpp"
+#include "core/input_error.hpp"
 #include "analytic/contact_laws.hpp"
 #include "analytic/packing_generators.hpp"
 #include "analytic/truss_solve.hpp"
 #include "cli/commands.hpp"
+#include "core/number_format.hpp"
 #include "io/atomic_file.hpp"
 #include "io/json_writer.hpp"
 #include "io/svg_writer.hpp"
@@ -54,7 +55,7 @@ void write_svg(const std::string& file, const Packing& p, const NetworkSolution&
     const double width = 0.5 + 8.0 * std::fabs(c.normal_force) / s.max_contact_force;  // width ~ force
     svg.line(p[c.i].centre.x, p[c.i].centre.y, p[c.j].centre.x, p[c.j].centre.y, c.tension ? "red" : "black", width);
   }
-  svg.text_px(10, 18, "contact forces: line width proportional to F_n (max " + io::fixed(s.max_contact_force) +
+  svg.text_px(10, 18, "contact forces: line width proportional to F_n (max " + significant(s.max_contact_force) +
                           " N/mm); red: tension");
   io::write_file_atomically(file, [&](std::ostream& out) { svg.write(out); });
 }
@@ -121,7 +122,7 @@ void run_packing(const PackingOptions& o) {
     return;
   }
   std::cout << o.kind << ": " << p.size() << " particles, " << s.contacts.size() << " contacts; R_p = "
-            << io::fixed(o.rp) << " mm, R_s = " << io::fixed(o.rs) << " mm, P_v = " << io::fixed(o.pv) << " MPa; law "
+            << significant(o.rp) << " mm, R_s = " << significant(o.rs) << " mm, P_v = " << significant(o.pv) << " MPa; law "
             << o.law
             << (o.law == "hertz" ? " (static state on the deformed geometry, " + std::to_string(solved.iterations) +
                                        " Newton steps; also the linearised network on the undeformed geometry)"
@@ -137,8 +138,8 @@ void run_packing(const PackingOptions& o) {
   t.add_column("", "");
   for (std::size_t c = 0; c < s.contacts.size(); ++c) {
     std::vector<std::string> row{std::to_string(s.contacts[c].i), std::to_string(s.contacts[c].j),
-                                 io::fixed(s.contacts[c].normal_force)};
-    if (!solved.linearized.empty()) row.push_back(io::fixed(solved.linearized[c]));
+                                 significant(s.contacts[c].normal_force)};
+    if (!solved.linearized.empty()) row.push_back(significant(solved.linearized[c]));
     row.push_back(s.contacts[c].tension ? "TENSION" : "");
     t.add_row(row);
   }
@@ -146,11 +147,11 @@ void run_packing(const PackingOptions& o) {
   io::TextTable q;
   for (auto [h, u] : {std::pair{"i", ""}, {"fx", "[N/mm]"}, {"fy", "[N/mm]"}}) q.add_column(h, u);
   for (std::size_t i = 0; i < p.size(); ++i)
-    if (norm(s.prestress[i]) > 0) q.add_row({std::to_string(i), io::fixed(s.prestress[i].x), io::fixed(s.prestress[i].y)});
+    if (norm(s.prestress[i]) > 0) q.add_row({std::to_string(i), significant(s.prestress[i].x), significant(s.prestress[i].y)});
   std::cout << "prestress on the edge particles:\n";
   q.print(std::cout);
-  std::cout << "largest force residual " << io::fixed(s.max_residual, 3) << " N/mm ("
-            << io::fixed(s.max_residual / s.max_contact_force, 3) << " of the largest contact force)"
+  std::cout << "largest force residual " << significant(s.max_residual, 3) << " N/mm ("
+            << significant(s.max_residual / s.max_contact_force, 3) << " of the largest contact force)"
             << (s.has_tension ? "; WARNING: some contacts would have to carry tension: the skin cannot hold the "
                                 "packing together there"
                               : "")

@@ -1,4 +1,5 @@
-// `vacuumatics simulate SCENE.toml [--out DIR] [--restart FILE] [--threads N]`: one DEM run.
+// `vacuumatics simulate SCENE.toml [--out DIR] [--restart FILE] [--threads N] [--max-steps N]`: one DEM
+// run, or a bending test for a scene with a [bending] table.
 // Exit 0 when the run relaxed (or ran its steps, with relaxation = "none"), 1 when it did not reach
 // its tolerance, 2 on a bad scene or a run that blew up (NaN, runaway overlap, time step too large).
 #include <unistd.h>
@@ -7,45 +8,37 @@
 #include <cstdio>
 #include <iostream>
 
-#include "analytic/input_error.hpp"
 #include "cli/commands.hpp"
-#include "dem/beam_scene.hpp"
-#include "dem/restart.hpp"
-#include "dem/run_output.hpp"
-#include "dem/scene.hpp"
-#include "io/toml_reader.hpp"
+#include "core/input_error.hpp"
+#include "dem/engine.hpp"
+#include "dem/scene_reader.hpp"
+#include "dem/simulation_error.hpp"
+#include "output/run_output.hpp"
+#include "protocols/bending_scene.hpp"
 
 namespace vac::cli {
 namespace {
 
 struct SimulateOptions {
-  std::string scene, out, restart;
+  std::string scene, out, restart, engine;
   int threads = -1;
   long long max_steps = -1;
 };
 
 int run_bending(const SimulateOptions& o) {
-  dem::BeamScene scene;
-  try {
-    scene = dem::load_beam_scene(o.scene);
-  } catch (const io::TomlError& e) {
-    throw InputError(e.what());
-  }
+  protocols::BendingScene scene = protocols::read_bending_scene(o.scene);
   if (o.threads >= 0) scene.spec.relax.threads = o.threads;
+  if (!o.engine.empty()) scene.spec.engine = o.engine;
   const std::string out_dir = o.out.empty() ? scene.name + "-out" : o.out;
   const bool terminal = ::isatty(STDERR_FILENO);
-  dem::BeamBendingResult result;
-  try {
-    result = dem::run_beam_bending(scene.spec, [&](std::size_t level, const dem::Simulation& sim) {
-      if (terminal)
-        std::fprintf(stderr, "\rlevel %zu/%zu  step %llu  residual %.3g   ", level, scene.spec.levels.size(),
-                     static_cast<unsigned long long>(sim.world().step), sim.residual().max_relative);
-    });
-  } catch (const dem::SimulationError& e) {
-    throw InputError(e.what());
-  }
+  const protocols::BeamBendingResult result =
+      protocols::run_beam_bending(scene.spec, [&](std::size_t level, const dem::RunProgress& p) {
+        if (terminal && p.step % 200 == 0)
+          std::fprintf(stderr, "\rlevel %zu/%zu  step %llu  residual %.3g   ", level, scene.spec.levels.size(),
+                       static_cast<unsigned long long>(p.step), p.residual.max_relative);
+      });
   if (terminal) std::fprintf(stderr, "\r%70s\r", "");
-  dem::write_bending_outputs(out_dir, scene, result);
+  protocols::write_bending_outputs(out_dir, scene, result);
   std::printf("%s: %zu levels in %.3f s; span %.6g mm; EI = %.6g N mm^2/mm (Euler-Bernoulli, from the initial slope); "
               "linearity %.3g; first tensile-side opening %s; outputs in %s\n",
               scene.name.c_str(), result.load.size() - 1, result.seconds, result.span_mm, result.flexural_rigidity,
@@ -61,56 +54,54 @@ int run_bending(const SimulateOptions& o) {
 }
 
 int run_simulate(const SimulateOptions& o) {
-  if (dem::is_bending_scene(o.scene)) return run_bending(o);
-  dem::Scene scene;
-  try {
-    scene = dem::load_scene(o.scene);
-  } catch (const io::TomlError& e) {
-    throw InputError(e.what());
-  }
-  if (o.threads >= 0) scene.controls.threads = o.threads;
-  if (o.max_steps > 0) scene.controls.max_steps = static_cast<std::uint64_t>(o.max_steps);
+  if (protocols::is_bending_scene(o.scene)) return run_bending(o);
+  dem::SceneSpec scene = dem::read_scene(o.scene);
+  if (o.threads >= 0) scene.run.threads = o.threads;
+  if (o.max_steps > 0) scene.run.max_steps = static_cast<std::uint64_t>(o.max_steps);
   const std::string out_dir = o.out.empty() ? scene.name + "-out" : o.out;
-  dem::Simulation sim(std::move(scene.world), std::move(scene.models), scene.controls,
-                      scene.has_contact_model ? &scene.contact_law : nullptr);
-  if (!o.restart.empty()) dem::read_restart(o.restart, sim);
-  dem::RunOutput output(out_dir, scene.output);
+  const std::unique_ptr<dem::Engine> engine = dem::make_engine(scene, o.engine);
+  if (!o.restart.empty()) engine->read_restart(o.restart);
+  output::RunOutput output(out_dir, scene.output);
   const bool terminal = ::isatty(STDERR_FILENO);
   const auto start = std::chrono::steady_clock::now();
   auto last_print = start;
-  const std::uint64_t first_step = sim.world().step;
-  dem::RunReport report;
-  try {
-    report = sim.run([&](const dem::Simulation& s) {
-      output.on_step(s);
-      if (!terminal) return;
+  dem::RunObserver observer;
+  observer.frame_interval = scene.output.frame_interval;
+  observer.on_frame = [&](const dem::Snapshot& s) { output.write_frame(s); };
+  if (terminal)
+    observer.on_progress = [&](const dem::RunProgress& p) {
       const auto now = std::chrono::steady_clock::now();
       if (now - last_print < std::chrono::milliseconds(200)) return;
       last_print = now;
       const double elapsed = std::chrono::duration<double>(now - start).count();
-      const double done = static_cast<double>(s.world().step - first_step);
+      const double done = static_cast<double>(p.step - p.first_step);
       const double rate = done / elapsed;
-      const double eta = (static_cast<double>(s.controls().max_steps) - done) / rate;
+      const double eta = (static_cast<double>(p.max_steps) - done) / rate;
       std::fprintf(stderr, "\rstep %llu  residual max %.3g mean %.3g  %.0f steps/s  ETA <= %.0f s   ",
-                   static_cast<unsigned long long>(s.world().step), s.residual().max_relative, s.residual().mean_relative,
-                   rate, eta);
-    });
+                   static_cast<unsigned long long>(p.step), p.residual.max_relative, p.residual.mean_relative, rate, eta);
+    };
+  dem::RunReport report;
+  try {
+    report = engine->run(observer);
   } catch (const dem::SimulationError& e) {
     if (terminal) std::fprintf(stderr, "\n");
-    throw InputError(std::string(e.what()) + " (files written before it are kept in " + out_dir + ")");
+    throw dem::SimulationError(std::string(e.what()) + " (files written before it are kept in " + out_dir + ")");
   }
   if (terminal) std::fprintf(stderr, "\r%80s\r", "");
-  output.finish(sim, report, scene.name);
-  const dem::World& w = sim.world();
+  const dem::Snapshot final_state = engine->snapshot();
+  output.finish(final_state, report, scene.name);
+  engine->write_restart(std::filesystem::path(out_dir) / "state.restart");
+  const auto skin_radius = final_state.scalar("atmospheric_pressure", "skin_radius_mm");
+  const auto skin_length = final_state.scalar("atmospheric_pressure", "skin_length_mm");
   std::printf("%s: %llu steps (%s), residual max %.3g mean %.3g of the mean contact force %.6g N/mm, %.3f s wall, %zu "
               "particles, %zu contacts, skin R_s = %.6g mm, L = %.6g mm; outputs in %s\n",
-              scene.name.c_str(), static_cast<unsigned long long>(w.step),
-              report.converged ? "relaxed" : (scene.controls.relaxation == dem::Relaxation::none ? "ran" : "NOT relaxed"),
+              scene.name.c_str(), static_cast<unsigned long long>(final_state.step),
+              report.converged ? "relaxed" : (scene.run.relaxation == dem::Relaxation::none ? "ran" : "NOT relaxed"),
               report.residual.max_relative, report.residual.mean_relative, report.residual.mean_contact_force,
-              report.wall_seconds, w.particles.size(), w.contacts.pairs().size(), w.skin_radius, w.skin_length,
-              out_dir.c_str());
-  if (!report.converged && scene.controls.relaxation != dem::Relaxation::none) {
-    std::fprintf(stderr, "vacuumatics: the run did not reach run.tolerance = %g in %llu steps\n", scene.controls.tolerance,
+              report.wall_seconds, final_state.size(), final_state.contacts.size(), skin_radius.value_or(0),
+              skin_length.value_or(0), out_dir.c_str());
+  if (!report.converged && scene.run.relaxation != dem::Relaxation::none) {
+    std::fprintf(stderr, "vacuumatics: the run did not reach run.tolerance = %g in %llu steps\n", scene.run.tolerance,
                  static_cast<unsigned long long>(report.steps));
     return 1;
   }
@@ -127,6 +118,7 @@ void add_simulate_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--restart", o->restart, "continue from a state.restart written by an earlier run of this scene");
   cmd->add_option("--threads", o->threads, "threads (0: all cores; overrides run.threads)");
   cmd->add_option("--max-steps", o->max_steps, "steps at most (overrides run.max_steps)");
+  cmd->add_option("--engine", o->engine, "the engine: native (overrides run.engine)");
   cmd->callback([o, &exit_code] { exit_code = run_simulate(*o); });
 }
 

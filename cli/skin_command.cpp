@@ -5,10 +5,11 @@
 #include <iostream>
 
 #include "analytic/disk_csv.hpp"
-#include "analytic/input_error.hpp"
+#include "core/input_error.hpp"
 #include "analytic/skin.hpp"
 #include "analytic/skin_length_solve.hpp"
 #include "cli/commands.hpp"
+#include "core/number_format.hpp"
 #include "io/atomic_file.hpp"
 #include "io/json_writer.hpp"
 #include "io/svg_writer.hpp"
@@ -58,7 +59,7 @@ void write_svg(const std::string& file, const Packing& disks, const Skin& skin) 
     svg.arrow(a.start_point.x, a.start_point.y, scale * a.prestress.skin_start.x, scale * a.prestress.skin_start.y, "blue", 1.5);
     svg.arrow(a.end_point.x, a.end_point.y, scale * a.prestress.skin_end.x, scale * a.prestress.skin_end.y, "blue", 1.5);
   }
-  svg.text_px(10, 18, "skin at R_s = " + io::fixed(skin.arcs.empty() ? 0 : skin.arcs[0].radius) +
+  svg.text_px(10, 18, "skin at R_s = " + significant(skin.arcs.empty() ? 0 : skin.arcs[0].radius) +
                           " mm; red: direct forces, blue: skin forces (N/mm, to scale)");
   io::write_file_atomically(file, [&](std::ostream& out) { svg.write(out); });
 }
@@ -73,7 +74,7 @@ void run_skin(const SkinOptions& o) {
   if (std::isfinite(o.length)) {
     const SkinRadiusSolution s = skin_radius_for_length(disks, o.length);
     rs = s.skin_radius;
-    how = "from --length " + io::fixed(o.length, 10) + " mm in " + std::to_string(s.iterations) + " Brent steps";
+    how = "from --length " + significant(o.length, 10) + " mm in " + std::to_string(s.iterations) + " Brent steps";
   } else if (std::isfinite(o.ea) || std::isfinite(o.rest_length)) {
     if (!std::isfinite(o.ea) || !std::isfinite(o.rest_length))
       throw InputError("skin: --ea and --rest-length go together");
@@ -97,7 +98,7 @@ void run_skin(const SkinOptions& o) {
     return;
   }
   std::cout << disks.size() << " disks, " << skin.edge_particles.size() << " edge particles, " << skin.covered.size()
-            << " covered arcs; R_s = " << io::fixed(rs, 10) << " mm (" << how << "), P_v = " << io::fixed(o.pv)
+            << " covered arcs; R_s = " << significant(rs, 10) << " mm (" << how << "), P_v = " << significant(o.pv)
             << " MPa\n";
   io::TextTable t;
   for (auto [h, u] : {std::pair{"i", ""}, {"α", "[rad]"}, {"F_v;dir", "[N/mm]"}, {"F_v;indir", "[N/mm]"},
@@ -106,15 +107,15 @@ void run_skin(const SkinOptions& o) {
   Vec2 sum;
   double magnitude = 0;
   for (const ParticlePrestress& p : skin.edge_particles) {
-    t.add_row({std::to_string(p.particle), io::fixed(p.alpha), io::fixed(norm(p.direct)), io::fixed(norm(p.skin)),
-               io::fixed(norm(p.total)), io::fixed(p.torque)});
+    t.add_row({std::to_string(p.particle), significant(p.alpha), significant(norm(p.direct)), significant(norm(p.skin)),
+               significant(norm(p.total)), significant(p.torque)});
     sum += p.total;
     magnitude += norm(p.total);
   }
   t.print(std::cout);
-  std::cout << "totals: sum F = (" << io::fixed(sum.x, 3) << ", " << io::fixed(sum.y, 3) << ") N/mm, sum |F| = "
-            << io::fixed(magnitude) << " N/mm, skin length = " << io::fixed(skin.perimeter, 10)
-            << " mm, enclosed area = " << io::fixed(skin.area, 10) << " mm^2\n";
+  std::cout << "totals: sum F = (" << significant(sum.x, 3) << ", " << significant(sum.y, 3) << ") N/mm, sum |F| = "
+            << significant(magnitude) << " N/mm, skin length = " << significant(skin.perimeter, 10)
+            << " mm, enclosed area = " << significant(skin.area, 10) << " mm^2\n";
 }
 
 }  // namespace

@@ -1,12 +1,19 @@
 find_package(OpenMP REQUIRED)
 add_library(vacuumatics_dem
   contact_list.cpp
-  contact_model.cpp
-  pressure_model.cpp
+  state_io.cpp
+  material.cpp
+  skin_spec.cpp
+  scene_spec.cpp
+  model_parsing.cpp
+  model_registry.cpp
+  models/contact_model.cpp
+  models/pressure_model.cpp
+  models/gravity_model.cpp
+  models/point_load_model.cpp
+  models/support_model.cpp
+  models/damping_model.cpp
+  scene_reader.cpp
   simulation.cpp
-  scene.cpp
-  run_output.cpp
-  restart.cpp
-  beam_bending.cpp
-  beam_scene.cpp)
+  native_engine.cpp)
 target_link_libraries(vacuumatics_dem PUBLIC vacuumatics_analytic vacuumatics_io OpenMP::OpenMP_CXX)

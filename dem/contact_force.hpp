@@ -50,16 +50,9 @@ struct PairOutput {
 };
 
 inline PairOutput contact_force(const ContactLawParameters& p, const PairInput& in, Vec2& tangential_spring) {
-  double elastic, k;
-  if (p.law == NormalLaw::linear) {
-    k = p.linear_stiffness_MPa;
-    elastic = k * in.overlap;
-  } else {
-    // hertz_force and hertz_tangent_stiffness of analytic/contact_laws.hpp, sharing one sqrt.
-    const double root = std::sqrt(in.overlap);
-    elastic = in.hertz_coefficient * in.overlap * root;
-    k = 1.5 * in.hertz_coefficient * root;
-  }
+  const ElasticResponse e = p.law == NormalLaw::linear ? linear_response(p.linear_stiffness_MPa, in.overlap)
+                                                        : hertz_response(in.hertz_coefficient, in.overlap);
+  const double elastic = e.force, k = e.stiffness;
   const double v_n = dot(in.relative_velocity, in.normal);
   double fn = elastic;
   if (p.damping_ratio > 0) fn -= 2.0 * p.damping_ratio * std::sqrt(in.reduced_mass * k) * v_n;

@@ -3,9 +3,20 @@
 // other Model. A scene lists the Models it needs; no other Model runs. The step calls the force Models
 // in scene order, then the supports (which cancel the held components and record the reactions), then
 // global damping (which needs the net force).
+//
+// A Model owns its state and reports it: its bound on the time step, its health checks, its figures,
+// and its part of the restart. A ModelSpec is the plain-data description a scene file loads into; it
+// creates the runtime Model. Adding a Model is one file (spec, parser, Model) and one line in
+// model_registry.cpp.
+#include <cmath>
 #include <memory>
 #include <string>
+#include <string_view>
 
+#include "dem/model_figures.hpp"
+#include "dem/run_controls.hpp"
+#include "dem/spec_writer.hpp"
+#include "dem/state_io.hpp"
 #include "dem/world.hpp"
 
 namespace vac::dem {
@@ -15,11 +26,40 @@ enum class ModelStage { force, support, damping };
 class Model {
 public:
   virtual ~Model() = default;
-  virtual const char* name() const = 0;
+  virtual const char* name() const = 0;  // the scene's type name
   virtual ModelStage stage() const { return ModelStage::force; }
+  // Once, before the first force evaluation (a support marks its particles' held degrees of freedom).
+  virtual void initialise(World&) {}
   virtual void add_forces(World& world) = 0;
+
   // The largest force this Model may put on one particle (N/mm), for the automatic time step.
   virtual double force_scale(const World&) const { return 0; }
+  // The stable time step this Model allows before the run (s), given the largest force any Model
+  // applies (N/mm); INFINITY: no bound.
+  virtual double critical_time_step(const World&, double /*load_scale*/) const { return INFINITY; }
+  // The same, from the state of the last force evaluation (checked after every step).
+  virtual double current_critical_time_step(const World&) const { return INFINITY; }
+  // Throws SimulationError (naming the step) when the run has gone wrong in this Model's terms.
+  virtual void check_health(const World&, const RunControls&) const {}
+
+  virtual void report(ModelFigures&, const World&) const {}
+  // Restart: the state the next step reads, in this Model's own records.
+  virtual void save(StateWriter&) const {}
+  virtual void restore(StateReader&, const World&) {}
+  // A protocol's control of a running scene (the point loads' "load_factor"); false: not this Model's.
+  virtual bool set_control(std::string_view /*name*/, double /*value*/) { return false; }
+};
+
+struct SceneSpec;
+
+class ModelSpec {
+public:
+  virtual ~ModelSpec() = default;
+  virtual const char* type() const = 0;
+  // A scene may list this type once at most (two contact laws, or two skins, would count twice).
+  virtual bool once_per_scene() const { return true; }
+  virtual std::unique_ptr<Model> create(const SceneSpec& scene) const = 0;
+  virtual void describe(SpecWriter& out) const = 0;
 };
 
 }  // namespace vac::dem

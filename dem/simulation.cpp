@@ -3,9 +3,9 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
-
-#include "analytic/input_error.hpp"
+#include <string>
 
 namespace vac::dem {
 namespace {
@@ -15,31 +15,19 @@ constexpr std::uint64_t fire_n_min = 5;
 
 }  // namespace
 
-Simulation::Simulation(World world, std::vector<std::unique_ptr<Model>> models, RunControls controls,
-                       const ContactLawParameters* law)
+Simulation::Simulation(World world, std::vector<std::unique_ptr<Model>> models, RunControls controls)
     : world_(std::move(world)), models_(std::move(models)), controls_(controls) {
   world_.threads = controls_.threads > 0 ? controls_.threads : omp_get_num_procs();
-  min_mass_ = INFINITY;
-  for (double m : world_.particles.mass) min_mass_ = std::min(min_mass_, m);
-  // The stiffest contact expected: the law's tangent stiffness at 10x the largest Model force.
-  double k = 0;
-  if (law) {
-    double scale = 0;
-    for (const auto& m : models_) scale = std::max(scale, m->force_scale(world_));
-    if (law->law == NormalLaw::linear) {
-      k = law->linear_stiffness_MPa;
-    } else {
-      double r_max = 0;
-      for (double r : world_.particles.radius) r_max = std::max(r_max, r);
-      const double K = hertz_coefficient(law->hertz, r_max, r_max);
-      k = hertz_tangent_stiffness(K, hertz_overlap_for_force(K, 10 * std::max(scale, 1e-12)));
-    }
-  }
-  const double automatic = k > 0 ? controls_.time_step_safety * stable_time_step(k) : 1e-6;
+  for (auto& m : models_) m->initialise(world_);
+  double scale = 0;
+  for (const auto& m : models_) scale = std::max(scale, m->force_scale(world_));
+  double critical = INFINITY;
+  for (const auto& m : models_) critical = std::min(critical, m->critical_time_step(world_, scale));
+  const double automatic = std::isfinite(critical) ? controls_.time_step_safety * critical : 1e-6;
   if (controls_.time_step_s > 0) {
-    if (k > 0 && controls_.time_step_s > stable_time_step(k) && !controls_.force_time_step)
-      throw InputError("run.time_step_s = " + format_number(controls_.time_step_s) +
-                       " s is above the stable limit " + format_number(stable_time_step(k)) +
+    if (controls_.time_step_s > critical && !controls_.force_time_step)
+      throw InputError("run.time_step_s = " + format_number(controls_.time_step_s) + " s is above the stable limit " +
+                       format_number(critical) +
                        " s of the stiffest expected contact (set run.force_time_step = true to run it anyway)");
     world_.time_step = controls_.time_step_s;
   } else {
@@ -51,7 +39,10 @@ Simulation::Simulation(World world, std::vector<std::unique_ptr<Model>> models, 
   compute_forces();  // forces at t = 0, for the first half kick
 }
 
-double Simulation::stable_time_step(double stiffness) const { return 2.0 / std::sqrt(2.0 * stiffness / min_mass_); }
+void Simulation::add_model(std::unique_ptr<Model> model) {
+  model->initialise(world_);
+  models_.push_back(std::move(model));
+}
 
 void Simulation::compute_forces() {
   ParticleState& s = world_.particles;
@@ -64,6 +55,8 @@ void Simulation::compute_forces() {
       if (m->stage() != stage) continue;
       try {
         m->add_forces(world_);
+      } catch (const SimulationError&) {
+        throw;
       } catch (const InputError& e) {
         throw SimulationError("step " + std::to_string(world_.step) + ": the " + m->name() + " Model failed: " + e.what());
       }
@@ -97,6 +90,12 @@ void Simulation::measure_residual() {
   residual_.mean_relative = count ? sum_f / static_cast<double>(count) / scale : 0.0;
 }
 
+double Simulation::current_critical_time_step() const {
+  double critical = INFINITY;
+  for (const auto& m : models_) critical = std::min(critical, m->current_critical_time_step(world_));
+  return critical;
+}
+
 void Simulation::check_health() const {
   const std::string at = "step " + std::to_string(world_.step) + ": ";
   const ParticleState& s = world_.particles;
@@ -104,15 +103,11 @@ void Simulation::check_health() const {
     if (!std::isfinite(s.position[i].x) || !std::isfinite(s.position[i].y) || !std::isfinite(s.force[i].x) ||
         !std::isfinite(s.force[i].y))
       throw SimulationError(at + "particle " + std::to_string(i) + " has a non-finite position or force (NaN): the run blew up");
-  if (world_.largest_overlap_fraction > controls_.runaway_overlap_fraction)
-    throw SimulationError(at + "runaway overlap: a contact overlaps by " + format_number(world_.largest_overlap_fraction) +
-                          " of the smaller radius (limit " + format_number(controls_.runaway_overlap_fraction) +
-                          "); the contacts are too soft for the loads, or the time step too large");
-  if (!controls_.force_time_step && world_.stiffest_contact > 0 &&
-      world_.time_step > stable_time_step(world_.stiffest_contact))
+  for (const auto& m : models_) m->check_health(world_, controls_);
+  const double critical = current_critical_time_step();
+  if (!controls_.force_time_step && world_.time_step > critical)
     throw SimulationError(at + "time step " + format_number(world_.time_step) + " s is too large for the contacts: the "
-                          "stiffest (k = " + format_number(world_.stiffest_contact) + " N/mm per mm) needs at most " +
-                          format_number(stable_time_step(world_.stiffest_contact)) + " s");
+                          "stiffest needs at most " + format_number(critical) + " s");
 }
 
 void Simulation::fire_mix() {
@@ -127,8 +122,8 @@ void Simulation::fire_mix() {
     const double mix = f2 > 0 ? fire_.alpha * std::sqrt(v2 / f2) : 0.0;
     for (std::size_t i = 0; i < s.size(); ++i) s.velocity[i] = (1 - fire_.alpha) * s.velocity[i] + mix * s.force[i];
     if (++fire_.positive_steps > fire_n_min) {
-      const double cap = std::min(10 * initial_time_step_,
-                                  world_.stiffest_contact > 0 ? 0.5 * stable_time_step(world_.stiffest_contact) : INFINITY);
+      const double critical = current_critical_time_step();
+      const double cap = std::min(10 * initial_time_step_, std::isfinite(critical) ? 0.5 * critical : INFINITY);
       fire_.time_step = std::min(fire_.time_step * fire_f_inc, std::max(cap, initial_time_step_));
       fire_.alpha *= fire_f_alpha;
     }
@@ -170,13 +165,16 @@ void Simulation::step() {
   if (controls_.relaxation == Relaxation::fire) fire_mix();
 }
 
-RunReport Simulation::run(const std::function<void(const Simulation&)>& on_step) {
+RunReport Simulation::run(const std::function<bool(const Simulation&)>& on_step) {
   const auto start = std::chrono::steady_clock::now();
   RunReport report;
   const std::uint64_t first = world_.step;
   while (world_.step - first < controls_.max_steps) {
     step();
-    if (on_step) on_step(*this);
+    if (on_step && !on_step(*this)) {
+      report.interrupted = true;
+      break;
+    }
     if (controls_.relaxation != Relaxation::none && world_.step % controls_.residual_interval == 0 &&
         residual_.max_relative <= controls_.tolerance && residual_.mean_relative <= controls_.tolerance) {
       report.converged = true;

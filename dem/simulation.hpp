@@ -1,49 +1,29 @@
 #pragma once
-// One DEM run: velocity Verlet over the scene's Models, with quasi-static relaxation (damped dynamics
-// or FIRE) until the unbalanced force is small, and the checks that stop a run that has gone wrong.
+// One DEM run of the native engine: velocity Verlet over the scene's Models, with quasi-static
+// relaxation (damped dynamics or FIRE) until the unbalanced force is small, and the checks that stop a
+// run that has gone wrong.
 //
 // The step, in stages: half kick (v += dt/2 F/m), drift (x += dt v), forces (force Models in scene
-// order, then supports, then damping), residual, half kick, FIRE mixing.
+// order, then supports, then damping), residual, half kick, health checks, FIRE mixing.
 //
 // Residual: over the free degrees of freedom, the largest and the mean |net force| (before damping),
 // each divided by the mean contact force, measured every `residual_interval` steps. Relaxed when both
 // are at most `tolerance`.
 //
-// Time step: dt = safety * 2 / omega, omega = sqrt(2 k / m_min) for the stiffest contact expected: the
-// law's tangent stiffness at 10x the largest force any Model applies (contacts in a network carry
-// several times the skin force). Velocity Verlet is stable for omega dt < 2; every step checks that
-// with the stiffest actual contact and stops the run unless the scene forces its time step.
-#include <chrono>
+// Time step: dt = safety x the smallest critical time step any Model reports before the run (the
+// contact Model's: 2 / omega of the stiffest contact expected). Velocity Verlet is stable for
+// omega dt < 2; every step checks that against the Models' current bounds and stops the run unless the
+// scene forces its time step. With no bound at all (no contact Model) dt = 1e-6 s.
 #include <cstdint>
 #include <functional>
 #include <memory>
-#include <stdexcept>
-#include <string>
 #include <vector>
 
-#include "dem/contact_force.hpp"
 #include "dem/model.hpp"
+#include "dem/run_controls.hpp"
+#include "dem/simulation_error.hpp"
 
 namespace vac::dem {
-
-class SimulationError : public std::runtime_error {
-public:
-  using std::runtime_error::runtime_error;
-};
-
-enum class Relaxation { none, damped, fire };
-
-struct RunControls {
-  std::uint64_t max_steps = 200000;
-  double time_step_s = 0;            // 0: automatic
-  double time_step_safety = 0.1;
-  bool force_time_step = false;      // run a scene's time step even above the stability limit
-  Relaxation relaxation = Relaxation::fire;
-  double tolerance = 1e-6;           // on max and mean unbalanced force / mean contact force
-  std::uint64_t residual_interval = 10;  // steps between residual checks
-  double runaway_overlap_fraction = 0.5;  // of the smaller radius
-  int threads = 0;                   // 0: all cores
-};
 
 // FIRE, with the defaults of Bitzek et al. (2006): N_min 5, f_inc 1.1, f_dec 0.5, alpha_start 0.1,
 // f_alpha 0.99, dt_max 10 dt_0 (capped at half the stability limit).
@@ -52,26 +32,13 @@ struct FireState {
   std::uint64_t positive_steps = 0;
 };
 
-struct Residual {
-  double max_relative = INFINITY, mean_relative = INFINITY;
-  double mean_contact_force = 0;  // N/mm
-};
-
-struct RunReport {
-  std::uint64_t steps = 0;
-  double wall_seconds = 0;
-  Residual residual;
-  bool converged = false;
-};
-
 class Simulation {
 public:
-  Simulation(World world, std::vector<std::unique_ptr<Model>> models, RunControls controls,
-             const ContactLawParameters* contact_law);
+  Simulation(World world, std::vector<std::unique_ptr<Model>> models, RunControls controls);
 
   // Runs until relaxed (or max_steps; with relaxation none, exactly max_steps). `on_step` is called
-  // after every step (outputs, progress); it may throw to stop.
-  RunReport run(const std::function<void(const Simulation&)>& on_step = {});
+  // after every step; it returns false to stop the run there (an interrupt).
+  RunReport run(const std::function<bool(const Simulation&)>& on_step = {});
   void step();
 
   const World& world() const { return world_; }
@@ -84,13 +51,16 @@ public:
   void restore_clock(const FireState& f, double initial_time_step, const Residual& r) {
     fire_ = f, initial_time_step_ = initial_time_step, residual_ = r;
   }
-  double stable_time_step(double stiffness) const;  // 2 / omega for a contact of that stiffness
   const std::vector<std::unique_ptr<Model>>& models() const { return models_; }
+  std::vector<std::unique_ptr<Model>>& models() { return models_; }
+  // A Model joining a running scene (a protocol's new support); it is initialised at once.
+  void add_model(std::unique_ptr<Model> model);
 
 private:
   void compute_forces();
   void measure_residual();
   void check_health() const;
+  double current_critical_time_step() const;
   void fire_mix();
 
   World world_;
@@ -98,7 +68,7 @@ private:
   RunControls controls_;
   Residual residual_;
   FireState fire_;
-  double initial_time_step_ = 0, min_mass_ = 0;
+  double initial_time_step_ = 0;
 };
 
 }  // namespace vac::dem

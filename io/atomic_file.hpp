@@ -5,15 +5,16 @@
 #include <filesystem>
 #include <functional>
 #include <ostream>
-#include <stdexcept>
+
+#include "core/input_error.hpp"
 
 namespace vac::io {
 
-// An output file that cannot be written (a missing directory, no permission, a full disk). The CLI
-// reports it as bad input, naming the file: the user's path is the cause.
-class OutputError : public std::runtime_error {
+// An output file that cannot be written (a missing directory, no permission, a full disk). It is bad
+// input, naming the file: the user's path is the cause.
+class OutputError : public InputError {
 public:
-  using std::runtime_error::runtime_error;
+  using InputError::InputError;
 };
 
 // Calls write(stream); on success renames into place. On any exception (or a stream error) the

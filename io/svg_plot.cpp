@@ -4,16 +4,14 @@
 #include <cmath>
 #include <cstdio>
 
+#include "core/number_format.hpp"
+
 namespace vac::io {
 namespace {
 
 const char* colours[] = {"#1f77b4", "#d62728", "#2ca02c", "#ff7f0e", "#9467bd", "#8c564b", "#17becf", "#7f7f7f"};
 
-std::string label(double v) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%.3g", v);
-  return b;
-}
+std::string label(double v) { return significant(v, 3); }
 
 std::string escape(const std::string& s) {
   std::string o;

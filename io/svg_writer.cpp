@@ -60,17 +60,6 @@ void SvgWriter::arc(double cx, double cy, double r, double a0, double a1, const 
         << "\" fill=\"none\" stroke-width=\"" << stroke_px << "\"/>\n";
 }
 
-void SvgWriter::polyline(const double* xs, const double* ys, std::size_t n, const std::string& stroke,
-                         double stroke_px) {
-  body_ << "<polyline fill=\"none\" stroke=\"" << stroke << "\" stroke-width=\"" << stroke_px << "\" points=\"";
-  for (std::size_t i = 0; i < n; ++i) body_ << px_x(xs[i]) << ',' << px_y(ys[i]) << ' ';
-  body_ << "\"/>\n";
-}
-
-void SvgWriter::text(double x, double y, const std::string& content, double size_px, const std::string& anchor) {
-  text_px(px_x(x), px_y(y), content, size_px, anchor);
-}
-
 void SvgWriter::text_px(double px, double py, const std::string& content, double size_px, const std::string& anchor) {
   body_ << "<text x=\"" << px << "\" y=\"" << py << "\" font-family=\"sans-serif\" font-size=\"" << size_px
         << "\" text-anchor=\"" << anchor << "\">";

@@ -22,9 +22,6 @@ public:
   void arrow(double x, double y, double dx, double dy, const std::string& stroke, double stroke_px);
   // Circular arc of radius r around (cx, cy) from angle a0 to a1 (rad); counter-clockwise if a1 > a0.
   void arc(double cx, double cy, double r, double a0, double a1, const std::string& stroke, double stroke_px);
-  // Polyline through world points.
-  void polyline(const double* xs, const double* ys, std::size_t n, const std::string& stroke, double stroke_px);
-  void text(double x, double y, const std::string& content, double size_px = 12.0, const std::string& anchor = "start");
   // Text at a pixel position (for axis labels of plots).
   void text_px(double px, double py, const std::string& content, double size_px = 12.0,
                const std::string& anchor = "start");

@@ -1,7 +1,6 @@
 #pragma once
 // Fixed-width text tables for the terminal: a header row, a unit row, then data rows.
 #include <algorithm>
-#include <cstdio>
 #include <ostream>
 #include <string>
 #include <vector>
@@ -44,10 +43,5 @@ private:
   std::vector<std::vector<std::string>> rows_;
 };
 
-inline std::string fixed(double value, int significant = 6) {
-  char buffer[40];
-  std::snprintf(buffer, sizeof buffer, "%.*g", significant, value);
-  return buffer;
-}
 
 }  // namespace vac::io

@@ -9,6 +9,7 @@ endfunction()
 add_subdirectory(analytic)
 add_subdirectory(verify)
 add_subdirectory(dem)
+add_subdirectory(protocols)
 
 # The CLI tests run the real program, as a user does.
 vacuumatics_test(test_cli

@@ -5,10 +5,12 @@ add_library(vacuumatics_verify
   scenario.cpp
   fits.cpp
   check_helpers.cpp
+  check_context.cpp
+  run_cache.cpp
   fit_checks.cpp
   dem_checks.cpp
   beam_checks.cpp
   checks.cpp
   driver.cpp
   reports.cpp)
-target_link_libraries(vacuumatics_verify PUBLIC vacuumatics_analytic vacuumatics_dem vacuumatics_io tomlplusplus::tomlplusplus NLopt::nlopt)
+target_link_libraries(vacuumatics_verify PUBLIC vacuumatics_analytic vacuumatics_dem vacuumatics_protocols vacuumatics_io tomlplusplus::tomlplusplus NLopt::nlopt)

@@ -4,13 +4,17 @@
 
 namespace vac::verify {
 
-std::vector<CheckResult> table_row_fits(const Scenario&, const toml::table&, ReportExtras&);
-std::vector<CheckResult> membrane_fit_uniform(const Scenario&, const toml::table&, ReportExtras&);
-std::vector<CheckResult> dem_matches_closed_form(const Scenario&, const toml::table&, ReportExtras&);
-std::vector<CheckResult> dem_speed_accuracy_trade(const Scenario&, const toml::table&, ReportExtras&);
-std::vector<CheckResult> beam_linear_small_loads(const Scenario&, const toml::table&, ReportExtras&);
-std::vector<CheckResult> beam_opening_tensile_midspan(const Scenario&, const toml::table&, ReportExtras&);
-std::vector<CheckResult> beam_skin_modes(const Scenario&, const toml::table&, ReportExtras&);
-std::vector<CheckResult> beam_sweep(const Scenario&, const toml::table&, ReportExtras&);
+std::vector<CheckResult> printed_cells_match_closed_form(const CheckContext&);
+std::vector<CheckResult> table_row_fits(const CheckContext&);
+std::vector<CheckResult> membrane_fit_uniform(const CheckContext&);
+std::vector<CheckResult> dem_matches_newton_solve(const CheckContext&);
+std::vector<CheckResult> dem_matches_closed_form(const CheckContext&);
+std::vector<CheckResult> dem_fit_skin_radius(const CheckContext&);
+std::vector<CheckResult> dem_matches_printed_cells(const CheckContext&);
+std::vector<CheckResult> dem_speed_accuracy_trade(const CheckContext&);
+std::vector<CheckResult> beam_linear_small_loads(const CheckContext&);
+std::vector<CheckResult> beam_opening_tensile_midspan(const CheckContext&);
+std::vector<CheckResult> beam_skin_modes(const CheckContext&);
+std::vector<CheckResult> beam_sweep(const CheckContext&);
 
 }  // namespace vac::verify

@@ -1,38 +1,40 @@
 #include "verify/check_helpers.hpp"
 
-#include <cstdio>
+#include <cmath>
 
 namespace vac::verify {
 
 std::vector<KnownDiscrepancy> known_discrepancies(const Scenario& s) {
   std::vector<KnownDiscrepancy> known;
-  if (const toml::array* list = s.document["known_discrepancy"].as_array()) {
-    for (const toml::node& n : *list) {
-      const toml::table* k = n.as_table();
-      if (!k) s.fail(n, "known_discrepancy", "must be an array of tables");
-      known.push_back({s.string(*k, "quantity", "known_discrepancy.quantity"),
-                       s.number(*k, "R_s_mm", "known_discrepancy.R_s_mm"),
-                       s.string(*k, "cause", "known_discrepancy.cause")});
-    }
+  for (const io::TomlTable& k : s.root.tables("known_discrepancy")) {
+    k.only_keys({"quantity", "R_s_mm", "cause"});
+    known.push_back({k.string("quantity"), k.number("R_s_mm"), k.string("cause")});
   }
   return known;
 }
 
-void judge(CheckResult& r, const KnownDiscrepancy* declared) {
-  const bool within = std::fabs(r.deviation()) <= r.tolerance;
-  if (within) {
-    r.outcome = declared ? Outcome::fail : Outcome::pass;
-    if (declared) r.note = "declared a known discrepancy, but it matches: remove the declaration";
-  } else {
-    r.outcome = declared ? Outcome::known_discrepancy : Outcome::fail;
-    if (declared) r.note = declared->cause;
-  }
+const KnownDiscrepancy* find_declared(const std::vector<KnownDiscrepancy>& known, const std::string& quantity, double R_s_mm) {
+  for (const auto& k : known)
+    if (k.quantity == quantity && k.skin_radius_mm == R_s_mm) return &k;
+  return nullptr;
 }
 
-std::string fmt(double v, int digits) {
-  char b[40];
-  std::snprintf(b, sizeof b, "%.*g", digits, v);
-  return b;
+void judge(CheckResult& r) {
+  const bool within = r.above ? r.got > r.expected : std::fabs(r.deviation()) <= r.tolerance;
+  if (r.failed_precondition) {
+    r.outcome = Outcome::fail;
+    r.note = *r.failed_precondition;
+  } else if (r.declared_cause) {
+    r.outcome = within ? Outcome::fail : Outcome::known_discrepancy;
+    r.note = within ? "declared a known discrepancy, but it matches: remove the declaration" : *r.declared_cause;
+  } else if (within) {
+    r.outcome = Outcome::pass;
+  } else if (r.explanation) {
+    r.outcome = Outcome::known_discrepancy;
+    r.note = *r.explanation;
+  } else {
+    r.outcome = Outcome::fail;
+  }
 }
 
 }  // namespace vac::verify

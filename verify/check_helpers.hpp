@@ -1,9 +1,9 @@
 #pragma once
 // Small pieces the check functions share.
-#include <cmath>
 #include <string>
 #include <vector>
 
+#include "core/number_format.hpp"
 #include "verify/check_result.hpp"
 #include "verify/scenario.hpp"
 
@@ -16,28 +16,14 @@ struct KnownDiscrepancy {
   std::string cause;
 };
 std::vector<KnownDiscrepancy> known_discrepancies(const Scenario& s);
+const KnownDiscrepancy* find_declared(const std::vector<KnownDiscrepancy>& known, const std::string& quantity, double R_s_mm);
 
-// Sets the outcome of a comparison: pass within tolerance; outside it, a declared discrepancy is
-// reported (with its cause), anything else fails. A declared discrepancy that now matches fails too,
-// so stale declarations are noticed.
-void judge(CheckResult& r, const KnownDiscrepancy* declared);
+// The one verdict: a failed precondition fails; a declared discrepancy is reported with its cause while
+// it lies outside the tolerance and fails once it matches (so stale declarations are noticed); within
+// the tolerance passes; outside it, an explained deviation is reported and anything else fails.
+void judge(CheckResult& r);
 
-inline CheckResult make_result(const std::string& scenario, const std::string& check, const std::string& item,
-                               double expected, double got, double tolerance, const std::string& unit,
-                               const std::string& note) {
-  CheckResult r;
-  r.scenario = scenario;
-  r.check = check;
-  r.item = item;
-  r.expected = expected;
-  r.got = got;
-  r.tolerance = tolerance;
-  r.unit = unit;
-  r.note = note;
-  r.outcome = std::fabs(got - expected) <= tolerance ? Outcome::pass : Outcome::fail;
-  return r;
-}
-
-std::string fmt(double v, int digits = 6);
+// Reports print figures to 6 significant digits unless they say otherwise.
+using vac::significant;
 
 }  // namespace vac::verify

@@ -5,7 +5,7 @@
 #include <numbers>
 
 #include "analytic/edge_particle.hpp"
-#include "analytic/input_error.hpp"
+#include "core/input_error.hpp"
 #include "verify/check_functions.hpp"
 #include "verify/check_helpers.hpp"
 #include "verify/printed_table.hpp"
@@ -19,20 +19,24 @@ constexpr double symbolic_tolerance = 1e-12;
 
 double regular_quantity(const RegularEdgeForces& r, const std::string& quantity, const Scenario& s, int line) {
   if (!is_table_quantity(quantity))
-    throw ScenarioError(s.file.string() + ": table line " + std::to_string(line) + ": unknown quantity '" + quantity +
-                        "' (known: " + table_quantity_names + ")");
+    throw InputError(s.file.string() + ": table line " + std::to_string(line) + ": unknown quantity '" + quantity +
+                     "' (known: " + table_quantity_names + ")");
   return table_quantity(r, quantity);
 }
 
+}  // namespace
+
+
 // Table cells of a regular edge particle, one column per skin radius, against the closed forms.
-std::vector<CheckResult> printed_cells_match_closed_form(const Scenario& s, const toml::table& spec, ReportExtras& extras) {
-  const toml::table& c = s.table(s.document, "case", "case");
-  const double R_p = s.number(c, "R_p_mm", "case.R_p_mm");
-  const double P_v = s.number(c, "P_v_MPa", "case.P_v_MPa");
-  const double gamma = s.number(c, "gamma_deg", "case.gamma_deg") * std::numbers::pi / 180.0;
-  const toml::table& t = s.table(s.document, "table", "table");
-  const PrintedTable table = read_printed_table(s.file.parent_path() / s.string(t, "file", "table.file"));
-  const std::string reason = spec.get("tolerance") ? s.string(spec, "tolerance", "checks.tolerance") : "";
+std::vector<CheckResult> printed_cells_match_closed_form(const CheckContext& ctx) {
+  const Scenario& s = ctx.scenario;
+  const io::TomlTable c = s.case_table();
+  const double R_p = c.positive("R_p_mm");
+  const double P_v = c.positive("P_v_MPa");
+  const double gamma = c.positive("gamma_deg") * std::numbers::pi / 180.0;
+  const PrintedTable table = read_printed_table(s.relative(s.root.required_table("table").string("file")));
+  const std::string reason = ctx.spec.string("tolerance", "");
+  ReportExtras& extras = ctx.extras;
 
   const std::vector<KnownDiscrepancy> known = known_discrepancies(s);
 
@@ -64,47 +68,45 @@ std::vector<CheckResult> printed_cells_match_closed_form(const Scenario& s, cons
     try {
       R_s = parse_printed_value(table.column_labels[col]).value;
     } catch (const std::invalid_argument& e) {
-      throw ScenarioError(s.file.string() + ": table column '" + table.column_labels[col] + "' is not a skin radius");
+      throw InputError(s.file.string() + ": table column '" + table.column_labels[col] + "' is not a skin radius");
     }
     const auto start = std::chrono::steady_clock::now();
     const RegularEdgeForces r = evaluate_regular_edge_particle(R_p, gamma, R_s, P_v);
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     for (const auto& row : table.rows) {
       const PrintedValue& cell = row.cells[col];
-      CheckResult res;
-      res.scenario = s.name;
-      res.check = "printed_cells_match_closed_form";
-      res.item = row.quantity + " @ R_s = " + table.column_labels[col] + " mm";
-      res.expected = cell.value;
+      CheckResult res = ctx.result(row.quantity + " @ R_s = " + table.column_labels[col] + " mm", cell.value,
+                                   regular_quantity(r, row.quantity, s, row.line),
+                                   cell.symbolic ? symbolic_tolerance : cell.half_unit, row.unit, reason);
       res.expected_text = cell.text;
-      res.got = regular_quantity(r, row.quantity, s, row.line);
-      res.tolerance = cell.symbolic ? symbolic_tolerance : cell.half_unit;
-      res.unit = row.unit;
       res.seconds = seconds;
-      res.note = reason;
-      const KnownDiscrepancy* declared = nullptr;
-      for (const auto& k : known)
-        if (k.quantity == row.quantity && k.skin_radius_mm == R_s) declared = &k;
-      judge(res, declared);
+      if (const KnownDiscrepancy* k = find_declared(known, row.quantity, R_s)) res.declared_cause = k->cause;
       results.push_back(res);
     }
   }
   return results;
 }
 
-}  // namespace
-
-const std::map<std::string, CheckFunction>& check_registry() {
-  static const std::map<std::string, CheckFunction> registry = {
-      {"printed_cells_match_closed_form", printed_cells_match_closed_form},
-      {"table_row_fits", table_row_fits},
-      {"membrane_fit_uniform", membrane_fit_uniform},
-      {"dem_matches_closed_form", dem_matches_closed_form},
-      {"dem_speed_accuracy_trade", dem_speed_accuracy_trade},
-      {"beam_linear_small_loads", beam_linear_small_loads},
-      {"beam_opening_tensile_midspan", beam_opening_tensile_midspan},
-      {"beam_skin_modes", beam_skin_modes},
-      {"beam_sweep", beam_sweep},
+const std::map<std::string, CheckType>& check_registry() {
+  // Each check with the keys it reads: of its own [[checks]] entry, and of [case], [table], [settings].
+  static const std::vector<std::string_view> dem_case = {"scenes"};
+  static const std::map<std::string, CheckType> registry = {
+      {"printed_cells_match_closed_form",
+       {printed_cells_match_closed_form, {"tolerance"}, {"R_p_mm", "P_v_MPa", "gamma_deg"}, {"file"}, {}}},
+      {"table_row_fits", {table_row_fits, {}, {"R_p_mm", "P_v_MPa", "gamma_deg"}, {"file"}, {}}},
+      {"membrane_fit_uniform", {membrane_fit_uniform, {"tolerance_relative", "reason"}, {"packing", "skin_radius_mm"}, {}, {}}},
+      {"dem_matches_newton_solve", {dem_matches_newton_solve, {"tolerance_relative", "reason"}, dem_case, {}, {}}},
+      {"dem_matches_closed_form", {dem_matches_closed_form, {"tolerance_relative", "reason"}, dem_case, {}, {}}},
+      {"dem_fit_skin_radius", {dem_fit_skin_radius, {"tolerance_relative", "reason"}, dem_case, {}, {}}},
+      {"dem_matches_printed_cells", {dem_matches_printed_cells, {}, dem_case, {"file", "scenes"}, {}}},
+      {"dem_speed_accuracy_trade",
+       {dem_speed_accuracy_trade, {"requested_accuracy"}, {"generator", "R_p_mm", "P_v_MPa", "R_s_mm"}, {},
+        {"young_modulus_MPa", "time_step_safety", "tolerance", "update_interval"}}},
+      {"beam_linear_small_loads", {beam_linear_small_loads, {"scene", "tolerance_relative"}, {}, {}, {}}},
+      {"beam_opening_tensile_midspan", {beam_opening_tensile_midspan, {"scene"}, {}, {}, {}}},
+      {"beam_skin_modes", {beam_skin_modes, {"inextensible_scene", "elastic_scene", "tolerance_relative"}, {}, {}, {}}},
+      {"beam_sweep",
+       {beam_sweep, {"scene", "pressure_MPa", "radius_mm", "axial_stiffness_N_per_mm", "rest_length_fraction"}, {}, {}, {}}},
   };
   return registry;
 }

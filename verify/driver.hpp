@@ -1,7 +1,9 @@
 #pragma once
-// The one driver: loads every scenario in a data directory, runs each named check from the registry,
-// and collects the results. A broken scenario is recorded as an input error; the others still run.
+// The one driver: loads every scenario in a data directory, validates its keys against what its checks
+// declare, runs each named check from the registry, judges every result, and collects them. A broken
+// scenario is recorded as an input error; the others still run.
 #include <filesystem>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -21,11 +23,18 @@ struct ScenarioInputError {
   std::string message;  // names the file, the line and the key
 };
 
+struct ScenarioSummary {
+  std::string name, title, source;
+  std::filesystem::path file;
+  double seconds = 0;
+};
+
 struct VerificationRun {
   std::vector<CheckResult> results;
   std::vector<io::PlotFigure> figures;
   std::vector<std::string> markdown;
   std::vector<ScenarioInputError> input_errors;
+  std::vector<ScenarioSummary> scenarios;  // those that ran, in order
   double seconds = 0;
   int scenarios_run = 0;
 
@@ -33,6 +42,8 @@ struct VerificationRun {
   int exit_code() const;  // 2 on any input error, else 1 on any failed check, else 0
 };
 
-VerificationRun run_verification(const VerifyOptions& options);
+// `on_scenario` (may be empty) is told each scenario's name as it starts (progress lines).
+VerificationRun run_verification(const VerifyOptions& options,
+                                 const std::function<void(const std::string& name, int index, int count)>& on_scenario = {});
 
 }  // namespace vac::verify

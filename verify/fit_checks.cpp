@@ -16,11 +16,13 @@
 namespace vac::verify {
 
 // Fit (a): every column of the printed table, R_s and gamma recovered from its row of cells.
-std::vector<CheckResult> table_row_fits(const Scenario& s, const toml::table&, ReportExtras& extras) {
-  const toml::table& c = s.table(s.document, "case", "case");
-  const double R_p = s.number(c, "R_p_mm", "case.R_p_mm"), P_v = s.number(c, "P_v_MPa", "case.P_v_MPa");
-  const double gamma_deg = s.number(c, "gamma_deg", "case.gamma_deg");
-  const PrintedTable table = read_printed_table(s.file.parent_path() / s.string(s.table(s.document, "table", "table"), "file", "table.file"));
+std::vector<CheckResult> table_row_fits(const CheckContext& ctx) {
+  const Scenario& s = ctx.scenario;
+  ReportExtras& extras = ctx.extras;
+  const io::TomlTable c = s.case_table();
+  const double R_p = c.positive("R_p_mm"), P_v = c.positive("P_v_MPa");
+  const double gamma_deg = c.positive("gamma_deg");
+  const PrintedTable table = read_printed_table(s.relative(s.root.required_table("table").string("file")));
   std::vector<CheckResult> results;
   std::ostringstream md;
   md << "### Fit (a): R_s and γ from each printed column of " << s.name << "\n\n";
@@ -36,21 +38,21 @@ std::vector<CheckResult> table_row_fits(const Scenario& s, const toml::table&, R
     const double rs_true = parse_printed_value(table.column_labels[col]).value;
     const std::string why = "within the rounding bound: the linearised fit's worst case over every printed cell moving "
                             "anywhere in its half-unit band (1 sigma = ";
-    CheckResult a = make_result(s.name, "table_row_fits", "R_s fitted to column " + table.column_labels[col], rs_true,
-                                fit.skin_radius, fit.bound_skin_radius, "mm", why + fmt(fit.sigma_skin_radius, 3) + " mm)");
-    CheckResult b = make_result(s.name, "table_row_fits", "gamma fitted to column " + table.column_labels[col], gamma_deg,
-                                fit.gamma * 180 / std::numbers::pi, fit.bound_gamma * 180 / std::numbers::pi, "deg",
-                                why + fmt(fit.sigma_gamma * 180 / std::numbers::pi, 3) + " deg)");
+    CheckResult a = ctx.result("R_s fitted to column " + table.column_labels[col], rs_true, fit.skin_radius, fit.bound_skin_radius,
+                               "mm", why + significant(fit.sigma_skin_radius, 3) + " mm)");
+    CheckResult b = ctx.result("gamma fitted to column " + table.column_labels[col], gamma_deg, fit.gamma * 180 / std::numbers::pi,
+                               fit.bound_gamma * 180 / std::numbers::pi, "deg",
+                               why + significant(fit.sigma_gamma * 180 / std::numbers::pi, 3) + " deg)");
     a.seconds = b.seconds = seconds;
     results.push_back(a);
     results.push_back(b);
-    md << "- column R_s = " << table.column_labels[col] << " mm: R_s = " << fmt(fit.skin_radius, 8) << " ± "
-       << fmt(fit.sigma_skin_radius, 3) << " mm (rounding bound " << fmt(fit.bound_skin_radius, 3) << "), γ = "
-       << fmt(fit.gamma * 180 / std::numbers::pi, 8) << " ± " << fmt(fit.sigma_gamma * 180 / std::numbers::pi, 3)
-       << "° (bound " << fmt(fit.bound_gamma * 180 / std::numbers::pi, 3) << "°); " << fit.report.evaluations
+    md << "- column R_s = " << table.column_labels[col] << " mm: R_s = " << significant(fit.skin_radius, 8) << " ± "
+       << significant(fit.sigma_skin_radius, 3) << " mm (rounding bound " << significant(fit.bound_skin_radius, 3) << "), γ = "
+       << significant(fit.gamma * 180 / std::numbers::pi, 8) << " ± " << significant(fit.sigma_gamma * 180 / std::numbers::pi, 3)
+       << "° (bound " << significant(fit.bound_gamma * 180 / std::numbers::pi, 3) << "°); " << fit.report.evaluations
        << " evaluations; residuals:";
     for (const auto& [q, r] : fit.residual) {
-      md << ' ' << q << ' ' << fmt(r, 3);
+      md << ' ' << q << ' ' << significant(r, 3);
       const double half = row.at(q).symbolic ? 0 : row.at(q).half_unit;
       if (half > 0) {
         series[q].label = q;
@@ -71,12 +73,13 @@ std::vector<CheckResult> table_row_fits(const Scenario& s, const toml::table&, R
 
 // Fit (c): per-gap radii of least enclosed area at a fixed skin length must come out uniform and equal
 // to the constant-length root find.
-std::vector<CheckResult> membrane_fit_uniform(const Scenario& s, const toml::table& spec, ReportExtras& extras) {
-  const toml::table& c = s.table(s.document, "case", "case");
-  const Packing disks = read_disks_csv(s.file.parent_path() / s.string(c, "packing", "case.packing"));
-  const double base = s.number(c, "skin_radius_mm", "case.skin_radius_mm");
-  const double tolerance = s.number(spec, "tolerance_relative", "checks.tolerance_relative");
-  const std::string reason = s.string(spec, "reason", "checks.reason");
+std::vector<CheckResult> membrane_fit_uniform(const CheckContext& ctx) {
+  const Scenario& s = ctx.scenario;
+  const io::TomlTable c = s.case_table();
+  const Packing disks = read_disks_csv(s.relative(c.string("packing")));
+  const double base = c.positive("skin_radius_mm");
+  const double tolerance = ctx.spec.positive("tolerance_relative");
+  const std::string reason = ctx.spec.string("reason");
   const double L = skin_length(disks, base);
   const SkinTopology topology = trace_skin(disks, base);
   std::vector<double> start(topology.gap_count());
@@ -88,17 +91,16 @@ std::vector<CheckResult> membrane_fit_uniform(const Scenario& s, const toml::tab
   double mean = 0;
   for (double r : fit.radii) mean += r / static_cast<double>(fit.radii.size());
   const double root = skin_radius_for_length(disks, L).skin_radius;
-  CheckResult spread = make_result(s.name, "membrane_fit_uniform", "spread of the " + std::to_string(fit.radii.size()) +
-                                   " fitted gap radii, (max - min) / mean", 0, (*hi - *lo) / mean, tolerance, "", reason);
-  CheckResult agree = make_result(s.name, "membrane_fit_uniform", "mean fitted radius against the constant-length root find",
-                                  root, mean, tolerance * root, "mm", reason);
+  CheckResult spread = ctx.result("spread of the " + std::to_string(fit.radii.size()) + " fitted gap radii, (max - min) / mean", 0,
+                                  (*hi - *lo) / mean, tolerance, "", reason);
+  CheckResult agree = ctx.result("mean fitted radius against the constant-length root find", root, mean, tolerance * root, "mm", reason);
   spread.seconds = agree.seconds = seconds;
   std::ostringstream md;
   md << "### Fit (c): membrane radii of " << s.name << "\n\nStart: radii " << base << " mm × (1 + 0.1 sin(k + 1)); target L = "
-     << fmt(L, 12) << " mm. Result: radii in [" << fmt(*lo, 12) << ", " << fmt(*hi, 12) << "] mm, L = " << fmt(fit.length, 12)
-     << " mm, area " << fmt(fit.area, 10) << " mm²; root find R_s(L) = " << fmt(root, 12) << " mm. " << fit.report.evaluations
+     << significant(L, 12) << " mm. Result: radii in [" << significant(*lo, 12) << ", " << significant(*hi, 12) << "] mm, L = " << significant(fit.length, 12)
+     << " mm, area " << significant(fit.area, 10) << " mm²; root find R_s(L) = " << significant(root, 12) << " mm. " << fit.report.evaluations
      << " evaluations. Algorithm: " << fit.report.algorithm << "; stopping rule: " << fit.report.stopping_rule << ".\n";
-  extras.markdown.push_back(md.str());
+  ctx.extras.markdown.push_back(md.str());
   return {spread, agree};
 }
 

@@ -10,7 +10,7 @@
 #include <stdexcept>
 
 #include "analytic/edge_particle.hpp"
-#include "analytic/input_error.hpp"
+#include "core/input_error.hpp"
 #include "analytic/skin.hpp"
 
 namespace vac::verify {

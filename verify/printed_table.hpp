@@ -19,7 +19,7 @@ struct PrintedTable {
   std::vector<Row> rows;
 };
 
-// Throws ScenarioError naming the file and line of anything malformed.
+// Throws InputError naming the file and line of anything malformed.
 PrintedTable read_printed_table(const std::filesystem::path& file);
 
 }  // namespace vac::verify

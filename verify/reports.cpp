@@ -5,6 +5,7 @@
 #include <map>
 #include <sstream>
 
+#include "core/number_format.hpp"
 #include "io/atomic_file.hpp"
 #include "io/json_writer.hpp"
 #include "io/text_table.hpp"
@@ -19,12 +20,6 @@ const char* outcome_name(Outcome o) {
     case Outcome::known_discrepancy: return "discrepancy";
   }
   return "?";
-}
-
-std::string number(double v, int digits = 6) {
-  char buffer[40];
-  std::snprintf(buffer, sizeof buffer, "%.*g", digits, v);
-  return buffer;
 }
 
 std::string xml_escape(const std::string& s) {
@@ -55,9 +50,9 @@ void print_summary(const VerificationRun& run, std::ostream& out) {
                       {"reference", ""}, {"deviation", ""}, {"tolerance", ""}, {"unit", ""}})
     t.add_column(h, u);
   for (const auto& r : run.results) {
-    t.add_row({r.scenario, r.check, r.item, outcome_name(r.outcome), number(r.got),
-               r.expected_text.empty() ? number(r.expected) : r.expected_text, number(r.deviation(), 3),
-               number(r.tolerance, 3), r.unit});
+    t.add_row({r.scenario, r.check, r.item, outcome_name(r.outcome), significant(r.got),
+               r.expected_text.empty() ? significant(r.expected) : r.expected_text, significant(r.deviation(), 3),
+               significant(r.tolerance, 3), r.unit});
   }
   t.print(out);
   for (const auto& r : run.results)
@@ -65,7 +60,7 @@ void print_summary(const VerificationRun& run, std::ostream& out) {
   for (const auto& e : run.input_errors) out << "input error: " << e.message << '\n';
   out << count(run, Outcome::pass) << " passed, " << count(run, Outcome::fail) << " failed, "
       << count(run, Outcome::known_discrepancy) << " known discrepancies, " << run.input_errors.size()
-      << " broken scenarios; " << run.scenarios_run << " scenarios in " << number(run.seconds, 3) << " s\n";
+      << " broken scenarios; " << run.scenarios_run << " scenarios in " << significant(run.seconds, 3) << " s\n";
 }
 
 void write_reports(const VerificationRun& run, const std::filesystem::path& directory) {
@@ -74,19 +69,24 @@ void write_reports(const VerificationRun& run, const std::filesystem::path& dire
     out << "# vacuumatics verification report\n\n"
         << count(run, Outcome::pass) << " checks pass, " << count(run, Outcome::fail) << " fail, "
         << count(run, Outcome::known_discrepancy) << " are known discrepancies; " << run.input_errors.size()
-        << " scenario files are broken. Wall time " << number(run.seconds, 3) << " s.\n\n"
+        << " scenario files are broken. Wall time " << significant(run.seconds, 3) << " s.\n\n"
         << "Tolerance policy: a tabulated value matches when the computed value lies within half a unit of its "
            "last printed digit. Anything outside is a discrepancy, shown with its size; none is widened.\n\n";
     std::string scenario;
     for (const auto& r : run.results) {
       if (r.scenario != scenario) {
         scenario = r.scenario;
-        out << "\n## " << scenario << "\n\n| check | item | outcome | computed | reference | deviation | tolerance | "
+        out << "\n## " << scenario;
+        for (const auto& sc : run.scenarios)
+          if (sc.name == scenario)
+            out << ": " << sc.title << "\n\n" << (sc.source.empty() ? "" : "Source: " + sc.source + ". ") << "File "
+                << sc.file.filename().string() << ", " << significant(sc.seconds, 3) << " s.";
+        out << "\n\n| check | item | outcome | computed | reference | deviation | tolerance | "
                "note |\n|---|---|---|---|---|---|---|---|\n";
       }
-      out << "| " << r.check << " | " << r.item << " | " << outcome_name(r.outcome) << " | " << number(r.got, 8)
-          << " | " << (r.expected_text.empty() ? number(r.expected, 8) : r.expected_text) << " | "
-          << number(r.deviation(), 3) << " | " << number(r.tolerance, 3) << " " << r.unit << " | " << r.note << " |\n";
+      out << "| " << r.check << " | " << r.item << " | " << outcome_name(r.outcome) << " | " << significant(r.got, 8)
+          << " | " << (r.expected_text.empty() ? significant(r.expected, 8) : r.expected_text) << " | "
+          << significant(r.deviation(), 3) << " | " << significant(r.tolerance, 3) << " " << r.unit << " | " << r.note << " |\n";
     }
     for (const std::string& section : run.markdown) out << '\n' << section << '\n';
     if (!run.figures.empty()) out << "\n## Figures\n\n";
@@ -148,9 +148,9 @@ void write_reports(const VerificationRun& run, const std::filesystem::path& dire
       for (const auto* r : results) {
         out << "    <testcase classname=\"" << xml_escape(scenario + "." + r->check) << "\" name=\""
             << xml_escape(r->item) << "\" time=\"" << r->seconds << "\">";
-        const std::string detail = "computed " + number(r->got, 10) + ", reference " +
-                                   (r->expected_text.empty() ? number(r->expected, 10) : r->expected_text) +
-                                   ", deviation " + number(r->deviation(), 3) + ", tolerance " + number(r->tolerance, 3) +
+        const std::string detail = "computed " + significant(r->got, 10) + ", reference " +
+                                   (r->expected_text.empty() ? significant(r->expected, 10) : r->expected_text) +
+                                   ", deviation " + significant(r->deviation(), 3) + ", tolerance " + significant(r->tolerance, 3) +
                                    " " + r->unit;
         if (r->outcome == Outcome::fail) {
           out << "<failure message=\"" << xml_escape(detail) << "\">" << xml_escape(r->note) << "</failure>";

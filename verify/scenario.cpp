@@ -4,10 +4,10 @@
 
 namespace vac::verify {
 
-Scenario::Scenario(const std::filesystem::path& f) : file(f), reader(f), document(reader.root()) {
-  name = string(document, "name", "name");
-  title = string(document, "title", "title");
-  source = reader.string(document, "source", "source", "");
+Scenario::Scenario(const std::filesystem::path& f) : file(f), reader(f), root(reader.root()) {
+  name = root.string("name");
+  title = root.string("title");
+  source = root.string("source", "");
 }
 
 std::vector<std::filesystem::path> scenario_files(const std::filesystem::path& directory) {

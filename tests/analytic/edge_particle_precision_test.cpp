@@ -14,7 +14,7 @@
 #include <vector>
 
 #include "analytic/edge_particle.hpp"
-#include "analytic/input_error.hpp"
+#include "core/input_error.hpp"
 
 namespace vac {
 namespace {

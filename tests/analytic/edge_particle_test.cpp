@@ -7,7 +7,7 @@
 #include <string>
 
 #include "analytic/edge_particle.hpp"
-#include "analytic/input_error.hpp"
+#include "core/input_error.hpp"
 #include "analytic/prestress_kernels.hpp"
 
 namespace vac {

@@ -8,7 +8,7 @@
 #include <set>
 
 #include "analytic/edge_particle.hpp"
-#include "analytic/input_error.hpp"
+#include "core/input_error.hpp"
 #include "analytic/packing_generators.hpp"
 #include "analytic/skin.hpp"
 #include "analytic/skin_length_solve.hpp"

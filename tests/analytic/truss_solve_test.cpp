@@ -7,7 +7,7 @@
 
 #include "analytic/contact_laws.hpp"
 #include "analytic/edge_particle.hpp"
-#include "analytic/input_error.hpp"
+#include "core/input_error.hpp"
 #include "analytic/packing_generators.hpp"
 #include "analytic/truss_solve.hpp"
 

@@ -74,7 +74,7 @@ TEST(VerifyCommand, ABrokenScenarioNamesFileLineAndKeyAndTheOthersStillRun) {
   replace_in_file(data / "table1_copy.toml", "P_v_MPa = 0.1", "P_v_MPa = \"a lot\"");
   const CommandResult r = run_vacuumatics("verify --data " + data.string() + " --out " + (data / "out").string());
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.err.find("table1_copy.toml:10: key 'case.P_v_MPa': must be a number"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("table1_copy.toml:8: key 'case.P_v_MPa': must be a number"), std::string::npos) << r.err;
   EXPECT_NE(r.out.find("input error: "), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("table1  printed_cells_match_closed_form"), std::string::npos) << r.out;  // table1 itself still ran
   fs::remove_all(data);

@@ -10,9 +10,9 @@
 #include "analytic/edge_particle.hpp"
 #include "analytic/packing_generators.hpp"
 #include "analytic/truss_solve.hpp"
-#include "dem/contact_model.hpp"
-#include "dem/pressure_model.hpp"
-#include "dem/simple_models.hpp"
+#include "dem/models/contact_model.hpp"
+#include "dem/models/damping_model.hpp"
+#include "dem/models/pressure_model.hpp"
 #include "dem/simulation.hpp"
 
 namespace vac::dem {
@@ -24,6 +24,20 @@ World world_of(const Packing& p) {
   World w;
   for (const Disk& d : p) w.particles.add(d.centre, d.radius, density);
   return w;
+}
+
+std::unique_ptr<Model> fixed_skin(double pressure_MPa, double skin_radius_mm) {
+  SkinSpec skin;
+  skin.pressure_MPa = pressure_MPa;
+  skin.skin_radius_mm = skin_radius_mm;
+  return std::make_unique<PressureModel>(skin, std::vector<std::size_t>{}, 0.0);
+}
+
+// The prestress the pressure Model reports (it is the second Model of these runs).
+std::vector<Vec2> prestress_of(const Simulation& sim) {
+  ModelFigures f;
+  sim.models()[1]->report(f, sim.world());
+  return *f.particle_vector("prestress_N_per_mm");
 }
 
 struct Impact {
@@ -42,7 +56,7 @@ Impact collide(const ContactLawParameters& law, double v0, double dt) {
   rc.time_step_s = dt;
   rc.max_steps = 1;
   rc.threads = 1;
-  Simulation sim(std::move(w), std::move(models), rc, &law);
+  Simulation sim(std::move(w), std::move(models), rc);
   auto energy = [&] {
     const auto& s = sim.world().particles;
     return 0.5 * s.mass[0] * dot(s.velocity[0], s.velocity[0]) + 0.5 * s.mass[1] * dot(s.velocity[1], s.velocity[1]);
@@ -103,21 +117,22 @@ Relaxed relax(const Packing& p, double rs, const ContactLawParameters& law, int 
               double tolerance = 1e-9) {
   std::vector<std::unique_ptr<Model>> models;
   models.push_back(std::make_unique<ContactModel>(law));
-  models.push_back(std::make_unique<PressureModel>(PressureModelParameters::fixed(0.1, rs)));
+  models.push_back(fixed_skin(0.1, rs));
   if (how == Relaxation::damped) models.push_back(std::make_unique<DampingModel>(DampingKind::cundall, 0.7));
   RunControls rc;
   rc.relaxation = how;
   rc.tolerance = tolerance;
   rc.threads = threads;
   rc.max_steps = 400000;
-  Simulation sim(world_of(p), std::move(models), rc, &law);
+  Simulation sim(world_of(p), std::move(models), rc);
   Relaxed r;
   r.report = sim.run([](const Simulation& s) {
     // Conservation: the prestress forces sum to zero at every step.
     Vec2 sum;
     double magnitude = 0;
-    for (const Vec2& f : s.world().prestress) sum += f, magnitude += norm(f);
-    ASSERT_LE(norm(sum), 1e-12 * magnitude) << "step " << s.world().step;
+    for (const Vec2& f : prestress_of(s)) sum += f, magnitude += norm(f);
+    EXPECT_LE(norm(sum), 1e-12 * magnitude) << "step " << s.world().step;
+    return true;
   });
   r.world = sim.world();
   return r;
@@ -170,12 +185,12 @@ TEST(DemUnderVacuum, ResultsDoNotDependOnTheThreadCount) {
   auto run = [&](int threads) {
     std::vector<std::unique_ptr<Model>> models;
     models.push_back(std::make_unique<ContactModel>(law));
-    models.push_back(std::make_unique<PressureModel>(PressureModelParameters::fixed(0.1, 50)));
+    models.push_back(fixed_skin(0.1, 50));
     RunControls rc;
     rc.relaxation = Relaxation::none;
     rc.max_steps = 300;
     rc.threads = threads;
-    Simulation sim(world_of(p), std::move(models), rc, &law);
+    Simulation sim(world_of(p), std::move(models), rc);
     sim.run();
     return sim.world();
   };

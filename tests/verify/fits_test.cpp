@@ -6,7 +6,7 @@
 #include <numbers>
 
 #include "analytic/edge_particle.hpp"
-#include "analytic/input_error.hpp"
+#include "core/input_error.hpp"
 #include "analytic/packing_generators.hpp"
 #include "analytic/skin.hpp"
 #include "analytic/skin_length_solve.hpp"

@@ -1,0 +1,2 @@
+add_library(vacuumatics_core number_format.cpp)
+target_link_libraries(vacuumatics_core PUBLIC vacuumatics_options)

@@ -1,0 +1,25 @@
+#pragma once
+// The one error hierarchy for bad input anywhere in the toolkit. The CLI turns an InputError into one
+// line on stderr and exit code 2, so its message must name the input, its value and the rule it breaks.
+// Readers derive their own errors from it (io::TomlError, io::OutputError, dem::SimulationError), so a
+// caller catches one type and never translates between them.
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "core/number_format.hpp"
+
+namespace vac {
+
+class InputError : public std::invalid_argument {
+public:
+  using std::invalid_argument::invalid_argument;
+};
+
+// Throws unless value is finite and > 0. `name` is the parameter as the user knows it ("R_p;i", "--rp").
+inline void require_positive_finite(const std::string& name, double value, const char* unit) {
+  if (!std::isfinite(value) || !(value > 0.0))
+    throw InputError(name + " = " + format_number(value) + " " + unit + ": must be positive and finite");
+}
+
+}  // namespace vac

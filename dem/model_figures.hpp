@@ -1,0 +1,45 @@
+#pragma once
+// The figures a Model reports about itself, as plain named data: scalars (the skin radius), one value or
+// vector per particle (the prestress, the support reactions) and histories (the skin length at every
+// update, when recorded). Outputs write whatever is here, so a new Model's figures reach summary.json,
+// the frame CSVs and the VTK files with no change to the writers. Names carry their units.
+#include <optional>
+#include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+#include "analytic/vec2.hpp"
+
+namespace vac::dem {
+
+struct ModelFigures {
+  std::string model;  // the Model's type name, as in a scene's [[models]] type
+  std::vector<std::pair<std::string, double>> scalars;
+  std::vector<std::pair<std::string, std::vector<Vec2>>> particle_vectors;
+  std::vector<std::pair<std::string, std::vector<double>>> particle_scalars;
+  std::vector<std::pair<std::string, std::vector<double>>> series;
+
+  std::optional<double> scalar(std::string_view name) const {
+    for (const auto& [n, v] : scalars)
+      if (n == name) return v;
+    return std::nullopt;
+  }
+  const std::vector<Vec2>* particle_vector(std::string_view name) const {
+    for (const auto& [n, v] : particle_vectors)
+      if (n == name) return &v;
+    return nullptr;
+  }
+  const std::vector<double>* particle_scalar(std::string_view name) const {
+    for (const auto& [n, v] : particle_scalars)
+      if (n == name) return &v;
+    return nullptr;
+  }
+  const std::vector<double>* history(std::string_view name) const {
+    for (const auto& [n, v] : series)
+      if (n == name) return &v;
+    return nullptr;
+  }
+};
+
+}  // namespace vac::dem

@@ -1,0 +1,30 @@
+#include "dem/model_registry.hpp"
+
+#include "dem/models/contact_model.hpp"
+#include "dem/models/damping_model.hpp"
+#include "dem/models/gravity_model.hpp"
+#include "dem/models/point_load_model.hpp"
+#include "dem/models/pressure_model.hpp"
+#include "dem/models/support_model.hpp"
+
+namespace vac::dem {
+
+const std::vector<ModelType>& model_types() {
+  static const std::vector<ModelType> types = {
+      {"contact", read_contact_model},
+      {"atmospheric_pressure", read_pressure_model},
+      {"gravity", read_gravity_model},
+      {"point_loads", read_point_load_model},
+      {"supports", read_support_model},
+      {"damping", read_damping_model},
+  };
+  return types;
+}
+
+const ModelType* find_model_type(std::string_view type) {
+  for (const ModelType& t : model_types())
+    if (t.type == type) return &t;
+  return nullptr;
+}
+
+}  // namespace vac::dem

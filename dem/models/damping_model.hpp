@@ -1,0 +1,54 @@
+#pragma once
+// Global damping towards a static state: viscous (F -= c m v, c in 1/s) or Cundall's local non-viscous
+// damping (each component F_k -= alpha |F_k| sign(v_k), 0 < alpha < 1), which leaves the static state
+// untouched and does not depend on the mass scale.
+//
+// Scene entry: type = "damping", kind = "cundall" | "viscous", coefficient (alpha, default 0.7; or c in
+// 1/s, default 1).
+#include <cmath>
+
+#include "dem/model.hpp"
+#include "io/toml_reader.hpp"
+
+namespace vac::dem {
+
+enum class DampingKind { viscous, cundall };
+
+struct DampingModelSpec final : ModelSpec {
+  DampingKind kind = DampingKind::cundall;
+  double coefficient = 0.7;
+  const char* type() const override { return "damping"; }
+  std::unique_ptr<Model> create(const SceneSpec& scene) const override;
+  void describe(SpecWriter& out) const override {
+    out.value("kind", kind == DampingKind::cundall ? "cundall" : "viscous");
+    out.value("coefficient", coefficient);
+  }
+};
+std::shared_ptr<const ModelSpec> read_damping_model(const io::TomlTable& entry, const SceneSpec& scene);
+
+class DampingModel final : public Model {
+public:
+  DampingModel(DampingKind kind, double coefficient) : kind_(kind), c_(coefficient) {}
+  const char* name() const override { return "damping"; }
+  ModelStage stage() const override { return ModelStage::damping; }
+  void add_forces(World& w) override {
+    ParticleState& s = w.particles;
+    for (std::size_t i = 0; i < s.size(); ++i) {
+      if (kind_ == DampingKind::viscous) {
+        s.force[i] -= c_ * s.mass[i] * s.velocity[i];
+        s.torque[i] -= c_ * s.inertia[i] * s.angular_velocity[i];
+      } else {
+        s.force[i].x -= c_ * std::fabs(s.force[i].x) * sign(s.velocity[i].x);
+        s.force[i].y -= c_ * std::fabs(s.force[i].y) * sign(s.velocity[i].y);
+        s.torque[i] -= c_ * std::fabs(s.torque[i]) * sign(s.angular_velocity[i]);
+      }
+    }
+  }
+
+private:
+  static double sign(double v) { return v > 0 ? 1.0 : v < 0 ? -1.0 : 0.0; }
+  DampingKind kind_;
+  double c_;
+};
+
+}  // namespace vac::dem

@@ -1,0 +1,34 @@
+#pragma once
+// Gravity: m g on every particle. Scene entry: type = "gravity", acceleration_mm_s2 = [gx, gy]
+// (default [0, -9810]).
+#include "dem/model.hpp"
+#include "io/toml_reader.hpp"
+
+namespace vac::dem {
+
+struct GravityModelSpec final : ModelSpec {
+  Vec2 acceleration_mm_s2{0, -9810};
+  const char* type() const override { return "gravity"; }
+  std::unique_ptr<Model> create(const SceneSpec& scene) const override;
+  void describe(SpecWriter& out) const override { out.value("gx", acceleration_mm_s2.x); out.value("gy", acceleration_mm_s2.y); }
+};
+std::shared_ptr<const ModelSpec> read_gravity_model(const io::TomlTable& entry, const SceneSpec& scene);
+
+class GravityModel final : public Model {
+public:
+  explicit GravityModel(Vec2 acceleration_mm_s2) : g_(acceleration_mm_s2) {}
+  const char* name() const override { return "gravity"; }
+  void add_forces(World& w) override {
+    for (std::size_t i = 0; i < w.particles.size(); ++i) w.particles.force[i] += w.particles.mass[i] * g_;
+  }
+  double force_scale(const World& w) const override {
+    double m = 0;
+    for (double x : w.particles.mass) m = m > x ? m : x;
+    return m * norm(g_);
+  }
+
+private:
+  Vec2 g_;
+};
+
+}  // namespace vac::dem

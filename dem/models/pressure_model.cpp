@@ -1,0 +1,129 @@
+#include "dem/models/pressure_model.hpp"
+
+#include "analytic/skin.hpp"
+#include "analytic/skin_length_solve.hpp"
+#include "dem/scene_spec.hpp"
+
+namespace vac::dem {
+namespace {
+
+Packing enclosed(const Packing& all, const std::vector<std::size_t>& members) {
+  if (members.empty()) return all;
+  Packing p;
+  for (std::size_t i : members) p.push_back(all[i]);
+  return p;
+}
+
+}  // namespace
+
+std::unique_ptr<Model> PressureModelSpec::create(const SceneSpec& scene) const {
+  const double L0 = skin.mode == SkinMode::elastic ? skin.rest_length(enclosed(scene.particles, members)) : 0.0;
+  return std::make_unique<PressureModel>(skin, members, L0);
+}
+
+void PressureModelSpec::describe(SpecWriter& out) const {
+  skin.describe(out);
+  out.indices("members", members);
+}
+
+std::shared_ptr<const ModelSpec> read_pressure_model(const io::TomlTable& t, const SceneSpec&) {
+  std::vector<std::string_view> known(std::begin(skin_keys), std::end(skin_keys));
+  known.push_back("type");
+  t.only_keys(known);
+  auto spec = std::make_shared<PressureModelSpec>();
+  spec->skin = read_skin(t);
+  return spec;
+}
+
+PressureModel::PressureModel(SkinSpec skin, std::vector<std::size_t> members, double rest_length_mm)
+    : skin_(std::move(skin)), members_(std::move(members)), rest_length_(rest_length_mm) {}
+
+double PressureModel::force_scale(const World& w) const {
+  double r = 0;
+  for (double x : w.particles.radius) r = r > x ? r : x;
+  return 2 * skin_.pressure_MPa * (r + (radius_ > 0 ? radius_ : skin_.skin_radius_mm));
+}
+
+void PressureModel::update(World& w) {
+  const ParticleState& s = w.particles;
+  Packing disks;
+  if (members_.empty()) {
+    disks.resize(s.size());
+    for (std::size_t i = 0; i < s.size(); ++i) disks[i] = {s.position[i], s.radius[i]};
+  } else {
+    for (std::size_t i : members_) disks.push_back({s.position[i], s.radius[i]});
+  }
+  auto particle_of = [&](std::size_t k) { return members_.empty() ? k : members_[k]; };
+  if (radius_ == 0) radius_ = skin_.skin_radius_mm;
+  if (skin_.mode == SkinMode::constant_length) {
+    if (target_length_ == 0) target_length_ = skin_length(disks, radius_);  // the initial length is kept
+    radius_ = skin_radius_for_length_near(disks, target_length_, radius_).skin_radius;
+  } else if (skin_.mode == SkinMode::elastic) {
+    radius_ = skin_radius_for_elastic_skin_near(disks, skin_.axial_stiffness_N_per_mm, rest_length_, skin_.pressure_MPa, radius_)
+                  .skin_radius;
+  }
+  const Skin skin = compute_skin(disks, radius_, skin_.pressure_MPa);
+  prestress_.assign(s.size(), {});
+  torque_.assign(s.size(), 0.0);
+  for (const ParticlePrestress& e : skin.edge_particles) {
+    prestress_[particle_of(e.particle)] = e.total;
+    torque_[particle_of(e.particle)] = e.torque;
+  }
+  length_ = skin.perimeter;
+  updated_ = true;
+  if (skin_.record_history) {
+    lengths_.push_back(skin.perimeter);
+    radii_.push_back(radius_);
+  }
+}
+
+void PressureModel::add_forces(World& w) {
+  if (!updated_ || w.step % static_cast<std::uint64_t>(skin_.update_interval) == 0) update(w);
+  for (std::size_t i = 0; i < w.particles.size(); ++i) {
+    w.particles.force[i] += prestress_[i];
+    w.particles.torque[i] += torque_[i];
+  }
+}
+
+void PressureModel::report(ModelFigures& f, const World&) const {
+  f.scalars.push_back({"pressure_MPa", skin_.pressure_MPa});
+  f.scalars.push_back({"skin_radius_mm", radius_});
+  f.scalars.push_back({"skin_length_mm", length_});
+  if (skin_.mode == SkinMode::constant_length) f.scalars.push_back({"target_length_mm", target_length_});
+  if (skin_.mode == SkinMode::elastic) f.scalars.push_back({"rest_length_mm", rest_length_});
+  f.particle_vectors.push_back({"prestress_N_per_mm", prestress_});
+  f.particle_scalars.push_back({"prestress_torque_N_mm_per_mm", torque_});
+  if (skin_.record_history) {
+    f.series.push_back({"skin_length_mm", lengths_});
+    f.series.push_back({"skin_radius_mm", radii_});
+  }
+}
+
+void PressureModel::save(StateWriter& out) const {
+  out.record("skin").real(radius_).real(target_length_).real(length_).count(updated_ ? 1 : 0);
+  out.vecs("prestress", prestress_);
+  out.reals("prestress_torque", torque_);
+  if (skin_.record_history) {
+    out.reals("skin_length_history", lengths_);
+    out.reals("skin_radius_history", radii_);
+  }
+}
+
+void PressureModel::restore(StateReader& in, const World& w) {
+  in.record("skin");
+  radius_ = in.real();
+  target_length_ = in.real();
+  length_ = in.real();
+  updated_ = in.count() != 0;
+  prestress_ = in.vecs("prestress");
+  torque_ = in.reals("prestress_torque");
+  if (prestress_.size() != w.particles.size() || torque_.size() != w.particles.size())
+    in.fail("the prestress is given for " + std::to_string(prestress_.size()) + " particles, the scene has " +
+            std::to_string(w.particles.size()));
+  if (skin_.record_history) {
+    lengths_ = in.reals("skin_length_history");
+    radii_ = in.reals("skin_radius_history");
+  }
+}
+
+}  // namespace vac::dem

@@ -1,0 +1,49 @@
+#pragma once
+// The atmospheric pressure Model: the prestress of the skin (analytic/skin.hpp) on the edge particles,
+// recomputed every `update_interval` steps and held in between. The skin is dem/skin_spec.hpp's.
+//
+// Scene entry: type = "atmospheric_pressure" with the keys of read_skin. Figures: the prestress force and
+// torque on every particle, the skin radius and length of the last update, and (record_history) the
+// length and radius at every update.
+#include <vector>
+
+#include "dem/model.hpp"
+#include "dem/skin_spec.hpp"
+#include "io/toml_reader.hpp"
+
+namespace vac::dem {
+
+struct PressureModelSpec final : ModelSpec {
+  SkinSpec skin;
+  std::vector<std::size_t> members;  // the particles the skin encloses; empty: all
+  const char* type() const override { return "atmospheric_pressure"; }
+  std::unique_ptr<Model> create(const SceneSpec& scene) const override;
+  void describe(SpecWriter& out) const override;
+};
+std::shared_ptr<const ModelSpec> read_pressure_model(const io::TomlTable& entry, const SceneSpec& scene);
+
+class PressureModel final : public Model {
+public:
+  // `rest_length_mm`: the elastic skin's L0, resolved against the initial packing (0 for other modes).
+  PressureModel(SkinSpec skin, std::vector<std::size_t> members, double rest_length_mm);
+  const char* name() const override { return "atmospheric_pressure"; }
+  void add_forces(World& world) override;
+  // F_v <= 2 P_v (R_p + R_s), the bound of eqs. 2 and 5 with sin(alpha/2) <= 1.
+  double force_scale(const World& w) const override;
+  void report(ModelFigures& figures, const World& world) const override;
+  void save(StateWriter& out) const override;
+  void restore(StateReader& in, const World& world) override;
+
+private:
+  void update(World& world);
+  SkinSpec skin_;
+  std::vector<std::size_t> members_;
+  double rest_length_ = 0;
+  double radius_ = 0, target_length_ = 0, length_ = 0;  // mm, of the last update
+  bool updated_ = false;
+  std::vector<Vec2> prestress_;      // N/mm, on every particle
+  std::vector<double> torque_;       // N mm/mm
+  std::vector<double> lengths_, radii_;  // every update, when recorded
+};
+
+}  // namespace vac::dem

@@ -1,0 +1,53 @@
+#pragma once
+// Supports hold chosen degrees of freedom of chosen particles: the held components of the net force
+// become the reaction (recorded, and reported as "reaction_N_per_mm"), and the integrator keeps those
+// components of the velocity at zero. Several supports Models may hold the same particle; a component
+// one of them has already cancelled carries no reaction in the next, so their reactions add up.
+//
+// Scene entry: type = "supports", particles = [indices], hold = "all" | "x" | "y" | "xy" | "rotation".
+#include <vector>
+
+#include "dem/model.hpp"
+#include "io/toml_reader.hpp"
+
+namespace vac::dem {
+
+struct SupportModelSpec final : ModelSpec {
+  std::vector<std::size_t> particles;
+  std::uint8_t hold = hold_all;
+  const char* type() const override { return "supports"; }
+  bool once_per_scene() const override { return false; }
+  std::unique_ptr<Model> create(const SceneSpec& scene) const override;
+  void describe(SpecWriter& out) const override {
+    out.indices("particles", particles);
+    out.value("hold", static_cast<int>(hold));
+  }
+};
+std::shared_ptr<const ModelSpec> read_support_model(const io::TomlTable& entry, const SceneSpec& scene);
+
+class SupportModel final : public Model {
+public:
+  SupportModel(std::vector<std::size_t> particles, std::uint8_t hold) : particles_(std::move(particles)), hold_(hold) {}
+  const char* name() const override { return "supports"; }
+  ModelStage stage() const override { return ModelStage::support; }
+  void initialise(World& w) override {
+    for (std::size_t i : particles_) w.particles.constraint[i] |= hold_;
+  }
+  void add_forces(World& w) override {
+    ParticleState& s = w.particles;
+    reaction_.assign(s.size(), {});
+    for (std::size_t i : particles_) {
+      if (hold_ & hold_x) reaction_[i].x = -s.force[i].x, s.force[i].x = 0;
+      if (hold_ & hold_y) reaction_[i].y = -s.force[i].y, s.force[i].y = 0;
+      if (hold_ & hold_rotation) s.torque[i] = 0;
+    }
+  }
+  void report(ModelFigures& f, const World&) const override { f.particle_vectors.push_back({"reaction_N_per_mm", reaction_}); }
+
+private:
+  std::vector<std::size_t> particles_;
+  std::uint8_t hold_;
+  std::vector<Vec2> reaction_;  // N/mm, on every particle (zero where this Model holds nothing)
+};
+
+}  // namespace vac::dem

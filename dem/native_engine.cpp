@@ -1,0 +1,213 @@
+#include "dem/native_engine.hpp"
+
+#include <fstream>
+#include <sstream>
+
+#include "dem/models/support_model.hpp"
+#include "io/atomic_file.hpp"
+
+namespace vac::dem {
+namespace {
+
+std::vector<std::unique_ptr<Model>> create_models(const SceneSpec& spec) {
+  std::vector<std::unique_ptr<Model>> models;
+  for (const auto& m : spec.models) models.push_back(m->create(spec));
+  return models;
+}
+
+constexpr const char* restart_magic = "vacuumatics-restart";
+constexpr int restart_version = 2;
+
+}  // namespace
+
+World build_world(const SceneSpec& spec) {
+  World w;
+  for (const Disk& d : spec.particles) w.particles.add(d.centre, d.radius, spec.material.density_t_per_mm3());
+  return w;
+}
+
+NativeEngine::NativeEngine(const SceneSpec& spec)
+    : fingerprint_(spec.fingerprint()), sim_(build_world(spec), create_models(spec), spec.run) {}
+
+RunReport NativeEngine::run(const RunObserver& o) {
+  const std::uint64_t first = sim_.world().step;
+  return sim_.run([&](const Simulation& s) {
+    if (o.on_progress) o.on_progress({s.world().step, first, s.controls().max_steps, s.residual()});
+    if (o.on_frame && o.frame_interval > 0 && s.world().step % o.frame_interval == 0) o.on_frame(snapshot());
+    return !(o.stop_requested && o.stop_requested());
+  });
+}
+
+Snapshot NativeEngine::snapshot() const {
+  const World& w = sim_.world();
+  const ParticleState& p = w.particles;
+  Snapshot s;
+  s.engine = name();
+  s.position = p.position;
+  s.velocity = p.velocity;
+  s.radius = p.radius;
+  s.angle = p.angle;
+  s.angular_velocity = p.angular_velocity;
+  s.held = p.constraint;
+  for (const ContactPair& c : w.contacts.pairs()) s.contacts.push_back({c.i, c.j, c.normal_force, c.force_on_j, c.overlap});
+  for (const auto& m : sim_.models()) {
+    ModelFigures f;
+    f.model = m->name();
+    m->report(f, w);
+    s.models.push_back(std::move(f));
+  }
+  s.step = w.step;
+  s.time_s = w.time;
+  s.time_step_s = w.time_step;
+  s.residual = sim_.residual();
+  return s;
+}
+
+bool NativeEngine::set_control(std::string_view name, double value) {
+  bool taken = false;
+  for (auto& m : sim_.models()) taken = m->set_control(name, value) || taken;
+  return taken;
+}
+
+void NativeEngine::add_supports(const std::vector<std::size_t>& particles, std::uint8_t hold) {
+  for (std::size_t i : particles)
+    if (i >= sim_.world().particles.size()) throw InputError("add_supports: particle " + std::to_string(i) + " does not exist");
+  sim_.add_model(std::make_unique<SupportModel>(particles, hold));
+}
+
+void NativeEngine::place(const std::vector<std::size_t>& particles, const std::vector<Vec2>& positions) {
+  if (particles.size() != positions.size()) throw InputError("place: one position per particle");
+  for (std::size_t k = 0; k < particles.size(); ++k) sim_.world().particles.position.at(particles[k]) = positions[k];
+}
+
+void NativeEngine::write_restart(const std::filesystem::path& file) const {
+  const World& w = sim_.world();
+  const ParticleState& s = w.particles;
+  std::ostringstream text;
+  {
+    StateWriter out(text);
+    out.record(restart_magic).count(restart_version);
+    out.record("scene").word(fingerprint_).count(s.size());
+    out.record("clock").count(w.step).real(w.time).real(w.time_step).real(sim_.initial_time_step());
+    out.record("fire").real(sim_.fire().time_step).real(sim_.fire().alpha).count(sim_.fire().positive_steps);
+    out.record("residual").real(sim_.residual().max_relative).real(sim_.residual().mean_relative).real(sim_.residual().mean_contact_force);
+    for (std::size_t i = 0; i < s.size(); ++i)
+      out.record("p").vec(s.position[i]).vec(s.velocity[i]).real(s.angle[i]).real(s.angular_velocity[i]).vec(s.force[i]).real(s.torque[i]);
+    out.record("contacts").count(w.contacts.pairs().size());
+    for (const ContactPair& c : w.contacts.pairs())
+      out.record("c").count(c.i).count(c.j).vec(c.tangential_spring).vec(c.normal).real(c.overlap).real(c.normal_force)
+          .vec(c.force_on_j).real(c.torque_on_i).real(c.torque_on_j);
+    std::size_t k = 0;
+    for (const auto& m : sim_.models()) {
+      out.record("model").count(k++).word(m->name());
+      m->save(out);
+    }
+    out.record("end");
+  }
+  text << '\n';
+  const std::string body = text.str();
+  io::write_file_atomically(file, [&](std::ostream& f) { f << body << "checksum " << fingerprint_of(body) << '\n'; });
+}
+
+void NativeEngine::read_restart(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw InputError(file.string() + ": cannot open the restart file");
+  std::stringstream whole;
+  whole << in.rdbuf();
+  const std::string content = whole.str();
+  // The checksum line ends the file; everything before it is what it sums.
+  const std::size_t at = content.rfind("checksum ");
+  if (at == std::string::npos || (at > 0 && content[at - 1] != '\n'))
+    throw InputError(file.string() + ": not a complete restart file (no checksum line: truncated, or not a restart file)");
+  std::string stored = content.substr(at + 9);
+  while (!stored.empty() && (stored.back() == '\n' || stored.back() == '\r')) stored.pop_back();
+  const std::string body = content.substr(0, at);
+  if (fingerprint_of(body) != stored)
+    throw InputError(file.string() + ": the checksum does not match: the file is damaged");
+
+  std::istringstream text(body);
+  StateReader r(text, file.string());
+  r.record(restart_magic);
+  if (r.count() != static_cast<std::uint64_t>(restart_version)) r.fail("unknown restart version");
+  r.record("scene");
+  const std::string fingerprint = r.word();
+  const std::uint64_t n = r.count();
+  // Work on a copy: nothing of the run changes unless the whole file reads.
+  World w = sim_.world();
+  ParticleState& s = w.particles;
+  if (fingerprint != fingerprint_ || n != s.size())
+    r.fail("it was written by another scene (fingerprint " + fingerprint + ", " + std::to_string(n) +
+           " particles; this scene: " + fingerprint_ + ", " + std::to_string(s.size()) +
+           "): a restart continues the scene that wrote it");
+  r.record("clock");
+  w.step = r.count();
+  w.time = r.real();
+  w.time_step = r.real();
+  const double initial = r.real();
+  r.record("fire");
+  FireState f;
+  f.time_step = r.real();
+  f.alpha = r.real();
+  f.positive_steps = r.count();
+  r.record("residual");
+  Residual residual;
+  residual.max_relative = r.real();
+  residual.mean_relative = r.real();
+  residual.mean_contact_force = r.real();
+  for (std::size_t i = 0; i < n; ++i) {
+    r.record("p");
+    s.position[i] = r.vec();
+    s.velocity[i] = r.vec();
+    s.angle[i] = r.real();
+    s.angular_velocity[i] = r.real();
+    s.force[i] = r.vec();
+    s.torque[i] = r.real();
+  }
+  r.record("contacts");
+  const std::uint64_t m = r.count();
+  if (m > 64 * n + 64) r.fail(std::to_string(m) + " contacts for " + std::to_string(n) + " particles is not plausible");
+  std::vector<ContactPair> pairs(m);
+  for (ContactPair& c : pairs) {
+    r.record("c");
+    const std::uint64_t i = r.count(), j = r.count();
+    if (i >= n || j >= n || i >= j) r.fail("a contact's particle indices are out of range or out of order");
+    c.i = static_cast<std::uint32_t>(i);
+    c.j = static_cast<std::uint32_t>(j);
+    c.tangential_spring = r.vec();
+    c.normal = r.vec();
+    c.overlap = r.real();
+    c.normal_force = r.real();
+    c.force_on_j = r.vec();
+    c.torque_on_i = r.real();
+    c.torque_on_j = r.real();
+  }
+  for (std::size_t k = 1; k < pairs.size(); ++k)
+    if (pairs[k].i < pairs[k - 1].i || (pairs[k].i == pairs[k - 1].i && pairs[k].j <= pairs[k - 1].j))
+      r.fail("the contact pairs are not in (i, j) order");
+  w.contacts.restore(std::move(pairs), n);
+  std::size_t k = 0;
+  for (const auto& model : sim_.models()) {
+    r.record("model");
+    const std::uint64_t index = r.count();
+    const std::string name = r.word();
+    if (index != k++ || name != model->name())
+      r.fail("expected the records of Model " + std::to_string(k - 1) + " (" + model->name() + "), found " + name);
+    model->restore(r, w);
+  }
+  r.record("end");
+  sim_.world() = std::move(w);
+  sim_.restore_clock(f, initial, residual);
+}
+
+std::unique_ptr<Engine> make_engine(const SceneSpec& spec, std::string_view engine) {
+  const std::string_view chosen = engine.empty() ? std::string_view(spec.engine) : engine;
+  if (chosen == "native") return std::make_unique<NativeEngine>(spec);
+  if (chosen == "lammps")
+    throw InputError("engine \"lammps\": this build of vacuumatics has no LAMMPS engine (install Debian's liblammps-dev and "
+                     "rebuild)");
+  throw InputError("engine \"" + std::string(chosen) + "\" is not one of native, lammps");
+}
+
+std::vector<std::string> engine_names() { return {"native"}; }
+
+}  // namespace vac::dem

@@ -1,0 +1,36 @@
+#pragma once
+// The native engine: this toolkit's own 2D DEM (dem/simulation.hpp) behind the engine seam.
+//
+// Restart file: text records (dem/state_io.hpp), hexadecimal doubles, in this order: a version line,
+// the scene's fingerprint and particle count, the clock, FIRE, the residual, every particle, the contact
+// pairs with their tangential springs, each Model's own records, and a checksum (FNV-1a over every byte
+// before it). A file from another scene, a damaged file and a truncated one are refused, naming the
+// reason, before anything of the run is changed.
+#include "dem/engine.hpp"
+#include "dem/simulation.hpp"
+
+namespace vac::dem {
+
+class NativeEngine final : public Engine {
+public:
+  explicit NativeEngine(const SceneSpec& spec);
+  const char* name() const override { return "native"; }
+  RunReport run(const RunObserver& observer) override;
+  Snapshot snapshot() const override;
+  bool set_control(std::string_view name, double value) override;
+  void add_supports(const std::vector<std::size_t>& particles, std::uint8_t hold) override;
+  void place(const std::vector<std::size_t>& particles, const std::vector<Vec2>& positions) override;
+  void write_restart(const std::filesystem::path& file) const override;
+  void read_restart(const std::filesystem::path& file) override;
+
+  const Simulation& simulation() const { return sim_; }  // the engine's tests
+
+private:
+  std::string fingerprint_;
+  Simulation sim_;
+};
+
+// The World of a scene: its particles with the material's density.
+World build_world(const SceneSpec& spec);
+
+}  // namespace vac::dem

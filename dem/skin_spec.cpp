@@ -1,0 +1,50 @@
+#include "dem/skin_spec.hpp"
+
+#include "analytic/skin.hpp"
+
+namespace vac::dem {
+
+double SkinSpec::rest_length(const Packing& enclosed) const {
+  if (rest_length_mm) return *rest_length_mm;
+  if (rest_length_fraction) return *rest_length_fraction * skin_length(enclosed, skin_radius_mm);
+  throw InputError("an elastic skin needs rest_length_mm or rest_length_fraction");
+}
+
+void SkinSpec::describe(SpecWriter& out) const {
+  out.value("pressure_MPa", pressure_MPa);
+  out.value("skin_radius_mm", skin_radius_mm);
+  out.value("skin_mode", mode == SkinMode::fixed_radius ? "fixed" : mode == SkinMode::constant_length ? "constant_length" : "elastic");
+  out.value("axial_stiffness_N_per_mm", axial_stiffness_N_per_mm);
+  if (rest_length_mm) out.value("rest_length_mm", *rest_length_mm);
+  if (rest_length_fraction) out.value("rest_length_fraction", *rest_length_fraction);
+  out.value("update_interval", update_interval);
+  out.value("record_history", record_history);
+}
+
+SkinSpec read_skin(const io::TomlTable& t, const SkinSpec& defaults) {
+  SkinSpec s = defaults;
+  s.pressure_MPa = t.positive("pressure_MPa", s.pressure_MPa);
+  s.skin_radius_mm = t.positive("skin_radius_mm", s.skin_radius_mm);
+  const std::string mode = t.choice("skin_mode", "fixed", {"fixed", "constant_length", "elastic"});
+  s.mode = mode == "fixed" ? SkinMode::fixed_radius : mode == "constant_length" ? SkinMode::constant_length : SkinMode::elastic;
+  const bool any_elastic_key = t.has("axial_stiffness_N_per_mm") || t.has("rest_length_mm") || t.has("rest_length_fraction");
+  if (s.mode == SkinMode::elastic) {
+    s.axial_stiffness_N_per_mm = t.positive("axial_stiffness_N_per_mm");
+    if (t.has("rest_length_mm") == t.has("rest_length_fraction"))
+      t.fail_here("an elastic skin needs exactly one of rest_length_mm and rest_length_fraction");
+    if (t.has("rest_length_mm")) s.rest_length_mm = t.positive("rest_length_mm");
+    if (t.has("rest_length_fraction")) {
+      const double f = t.number("rest_length_fraction");
+      if (!(f > 0 && f < 1)) t.fail("rest_length_fraction", format_number(f) + " must lie in (0, 1)");
+      s.rest_length_fraction = f;
+    }
+  } else if (any_elastic_key) {
+    t.fail_here("axial_stiffness_N_per_mm, rest_length_mm and rest_length_fraction belong to skin_mode = \"elastic\", "
+                "not \"" + mode + "\"");
+  }
+  s.update_interval = static_cast<int>(t.integer_in("update_interval", s.update_interval, 1, 1000000000));
+  s.record_history = t.boolean("record_history", s.record_history);
+  return s;
+}
+
+}  // namespace vac::dem

@@ -1,0 +1,40 @@
+#pragma once
+// The skin of the atmospheric pressure Model, as a scene's [[models]] entry or a bending scene's [skin]
+// table gives it: one parser for both. The skin radius is fixed, or re-solved at every update so that
+// the skin keeps its initial length (inextensible, as HADES does), or from an elastic skin's EA and
+// rest length.
+#include <optional>
+#include <string_view>
+#include <vector>
+
+#include "analytic/disk.hpp"
+#include "dem/spec_writer.hpp"
+#include "io/toml_reader.hpp"
+
+namespace vac::dem {
+
+enum class SkinMode { fixed_radius, constant_length, elastic };
+
+struct SkinSpec {
+  double pressure_MPa = 0.1;
+  double skin_radius_mm = 50;  // fixed radius, or the starting guess of the other modes
+  SkinMode mode = SkinMode::fixed_radius;
+  double axial_stiffness_N_per_mm = 0;        // elastic: EA per mm of depth
+  std::optional<double> rest_length_mm;       // elastic: L0 ...
+  std::optional<double> rest_length_fraction; // ... or L0 as a fraction of the initial skin length
+  int update_interval = 1;                    // steps between skin updates
+  bool record_history = false;                // keep L and R_s of every update (16 B each)
+
+  // L0 of an elastic skin around `enclosed` (the initial packing); InputError if neither is given.
+  double rest_length(const Packing& enclosed) const;
+  void describe(SpecWriter& out) const;
+};
+
+// The keys read_skin accepts, for the caller's only_keys.
+inline constexpr std::string_view skin_keys[] = {"pressure_MPa", "skin_radius_mm", "skin_mode", "axial_stiffness_N_per_mm",
+                                                 "rest_length_mm", "rest_length_fraction", "update_interval",
+                                                 "record_history"};
+
+SkinSpec read_skin(const io::TomlTable& table, const SkinSpec& defaults = {});
+
+}  // namespace vac::dem

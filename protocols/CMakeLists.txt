@@ -1,0 +1,2 @@
+add_library(vacuumatics_protocols beam_bending.cpp bending_scene.cpp)
+target_link_libraries(vacuumatics_protocols PUBLIC vacuumatics_dem vacuumatics_output vacuumatics_io)

@@ -1,0 +1,199 @@
+#include "protocols/beam_bending.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <set>
+
+#include "core/input_error.hpp"
+#include "dem/models/contact_model.hpp"
+#include "dem/models/point_load_model.hpp"
+#include "dem/models/pressure_model.hpp"
+#include "dem/models/support_model.hpp"
+#include "dem/simulation_error.hpp"
+
+namespace vac::protocols {
+namespace {
+
+// The particles of a row nearest to x, one or two (two when x falls midway between them).
+std::vector<std::size_t> nearest_in_row(const Packing& p, std::size_t row, std::size_t columns, double x) {
+  std::vector<std::size_t> best;
+  double d_best = INFINITY;
+  for (std::size_t c = 0; c < columns; ++c) {
+    const std::size_t i = row * columns + c;
+    const double d = std::fabs(p[i].centre.x - x);
+    if (d < d_best - 1e-9) best = {i}, d_best = d;
+    else if (std::fabs(d - d_best) <= 1e-9) best.push_back(i);
+  }
+  return best;
+}
+
+void check_spec(const BeamBendingSpec& spec) {
+  if (spec.rows < 2) throw InputError("beam rows = " + std::to_string(spec.rows) + ": a beam needs at least 2 rows");
+  if (spec.columns < 3) throw InputError("beam columns = " + std::to_string(spec.columns) + ": a beam needs at least 3");
+  if (spec.levels.empty()) throw InputError("bending levels: give at least one load or displacement level");
+  for (std::size_t k = 0; k < spec.levels.size(); ++k)
+    if (!(spec.levels[k] > (k ? spec.levels[k - 1] : 0.0)))
+      throw InputError("bending levels must be positive and increasing (level " + std::to_string(k) + " = " +
+                       format_number(spec.levels[k]) + ")");
+}
+
+}  // namespace
+
+BeamLayout beam_layout(const BeamBendingSpec& spec) {
+  check_spec(spec);
+  BeamLayout l;
+  l.beam = beam_packing(spec.rows, spec.columns, spec.radius_mm, spec.offset);
+  const double R = spec.radius_mm;
+  const std::size_t n = l.beam.size();
+  l.left = 0;
+  l.right = spec.columns - 1;
+  l.span_mm = l.beam[l.right].centre.x - l.beam[l.left].centre.x;
+  l.height_mm = l.beam[n - 1].centre.y + R - (l.beam[0].centre.y - R);
+  l.x_mid = 0.5 * (l.beam[l.left].centre.x + l.beam[l.right].centre.x);
+  l.y_mid = 0.5 * (l.beam[0].centre.y + l.beam[n - 1].centre.y);
+  l.bottom_mid = nearest_in_row(l.beam, 0, spec.columns, l.x_mid);
+  if (spec.loading == BeamLoading::three_point) {
+    l.loaded = nearest_in_row(l.beam, spec.rows - 1, spec.columns, l.x_mid);
+  } else {
+    for (double x : {l.beam[l.left].centre.x + l.span_mm / 3, l.beam[l.left].centre.x + 2 * l.span_mm / 3})
+      for (std::size_t i : nearest_in_row(l.beam, spec.rows - 1, spec.columns, x)) l.loaded.push_back(i);
+  }
+  return l;
+}
+
+dem::SceneSpec bending_scene_spec(const BeamBendingSpec& spec, const std::string& name) {
+  const BeamLayout l = beam_layout(spec);
+  dem::SceneSpec scene;
+  scene.name = name;
+  scene.particles = l.beam;
+  const std::size_t n_beam = l.beam.size();
+  for (std::size_t end : {l.left, l.right}) scene.particles.push_back({l.beam[end].centre - Vec2{0, 2 * spec.radius_mm}, spec.radius_mm});
+  scene.material = spec.material;
+  scene.run = spec.relax;
+  scene.engine = spec.engine;
+  auto contact = std::make_shared<dem::ContactModelSpec>();
+  scene.models.push_back(contact);
+  auto skin = std::make_shared<dem::PressureModelSpec>();
+  skin->skin = spec.skin;
+  skin->skin.record_history = true;  // the skin-mode checks read L and R_s of every update
+  skin->members.resize(n_beam);
+  for (std::size_t i = 0; i < n_beam; ++i) skin->members[i] = i;
+  scene.models.push_back(skin);
+  auto loads = std::make_shared<dem::PointLoadModelSpec>();
+  for (std::size_t i : l.loaded) loads->loads.push_back({i, {0, -1.0 / static_cast<double>(l.loaded.size())}});  // unit total
+  loads->initial_factor = 0;
+  scene.models.push_back(loads);
+  auto supports = std::make_shared<dem::SupportModelSpec>();
+  supports->particles = {n_beam, n_beam + 1};
+  supports->hold = dem::hold_all;
+  scene.models.push_back(supports);
+  // The rollers leave the beam free to slide along x: one particle at midspan is held in x, which only
+  // removes that rigid mode (the loads are symmetric, so its reaction is zero up to the residual).
+  auto midspan = std::make_shared<dem::SupportModelSpec>();
+  midspan->particles = {l.bottom_mid[0]};
+  midspan->hold = dem::hold_x;
+  scene.models.push_back(midspan);
+  return scene;
+}
+
+BeamBendingResult run_beam_bending(const BeamBendingSpec& spec,
+                                   const std::function<void(std::size_t, const dem::RunProgress&)>& on_progress) {
+  const auto start_time = std::chrono::steady_clock::now();
+  const BeamLayout l = beam_layout(spec);
+  const std::size_t n_beam = l.beam.size();
+  const std::unique_ptr<dem::Engine> engine = dem::make_engine(bending_scene_spec(spec));
+  BeamBendingResult result;
+  result.span_mm = l.span_mm;
+  result.height_mm = l.height_mm;
+
+  auto deflection = [&](const dem::Snapshot& s) {
+    double y = 0;
+    for (std::size_t i : l.bottom_mid) y += s.position[i].y / static_cast<double>(l.bottom_mid.size());
+    return 0.5 * (s.position[l.left].y + s.position[l.right].y) - y;
+  };
+  // Under load control a level beyond the peak cannot come to rest: the run stops there and reports it.
+  auto relax = [&](std::size_t level) {
+    dem::RunObserver observer;
+    if (on_progress) observer.on_progress = [&](const dem::RunProgress& p) { on_progress(level, p); };
+    const dem::RunReport r = engine->run(observer);
+    if (!r.converged && level > 0 && spec.control == BeamControl::load) {
+      result.unstable_level = level;
+      return false;
+    }
+    if (!r.converged)
+      throw dem::SimulationError("bending level " + std::to_string(level) + ": not relaxed to " +
+                                 format_number(spec.relax.tolerance) + " in " + std::to_string(spec.relax.max_steps) +
+                                 " steps (residual " + format_number(r.residual.max_relative) + ")");
+    result.steps.push_back(r.steps);
+    return true;
+  };
+  // Level 0: vacuum alone.
+  relax(0);
+  dem::Snapshot state = engine->snapshot();
+  const double deflection0 = deflection(state);
+  std::set<std::pair<std::uint32_t, std::uint32_t>> initial_contacts;
+  for (const dem::SnapshotContact& c : state.contacts)
+    if (c.i < n_beam && c.j < n_beam) initial_contacts.insert({c.i, c.j});
+  result.load.push_back(0);
+  result.deflection.push_back(0);
+  auto keep_snapshot = [&](double level) {
+    for (double s : spec.snapshot_levels)
+      if (std::fabs(s - level) <= 1e-12 * std::max(1.0, std::fabs(level))) result.snapshots.push_back({level, state});
+  };
+  keep_snapshot(0);
+  std::vector<Vec2> held_start;
+  if (spec.control == BeamControl::displacement) {
+    for (std::size_t i : l.loaded) held_start.push_back(state.position[i]);
+    engine->add_supports(l.loaded, dem::hold_y);
+  }
+  for (std::size_t level = 0; level < spec.levels.size(); ++level) {
+    double total_load = 0;
+    if (spec.control == BeamControl::load) {
+      engine->set_control("load_factor", spec.levels[level]);
+      total_load = spec.levels[level];
+      if (!relax(level + 1)) break;
+      state = engine->snapshot();
+    } else {
+      std::vector<Vec2> placed = held_start;
+      for (Vec2& p : placed) p.y -= spec.levels[level];
+      engine->place(l.loaded, placed);
+      relax(level + 1);
+      state = engine->snapshot();
+      const std::vector<Vec2> reaction = state.reactions();
+      for (std::size_t i : l.loaded) total_load += reaction[i].y;  // the hold pushes down: reaction < 0
+      total_load = -total_load;
+    }
+    result.load.push_back(total_load);
+    result.deflection.push_back(deflection(state) - deflection0);
+    keep_snapshot(spec.levels[level]);
+    if (!result.first_opening_load) {
+      std::set<std::pair<std::uint32_t, std::uint32_t>> now;
+      for (const dem::SnapshotContact& c : state.contacts) now.insert({c.i, c.j});
+      for (const auto& [i, j] : initial_contacts) {
+        if (now.count({i, j})) continue;
+        const Vec2 mid = 0.5 * (state.position[i] + state.position[j]);
+        result.first_openings.push_back({i, j, mid, mid.y < l.y_mid});
+      }
+      if (!result.first_openings.empty()) result.first_opening_load = total_load;
+    }
+  }
+  // EI from the first two levels (the initial slope), by least squares through the origin.
+  const double coefficient = spec.loading == BeamLoading::three_point ? 1.0 / 48.0 : 23.0 / 1296.0;
+  double fd = 0, dd = 0;
+  for (std::size_t k = 1; k <= std::min<std::size_t>(2, result.load.size() - 1); ++k)
+    fd += result.load[k] * result.deflection[k], dd += result.deflection[k] * result.deflection[k];
+  const double stiffness = fd / dd;  // N/mm per mm of deflection
+  result.flexural_rigidity = coefficient * stiffness * std::pow(result.span_mm, 3);
+  if (result.load.size() > 2)
+    result.linearity = (result.deflection[2] / result.load[2]) / (result.deflection[1] / result.load[1]) - 1;
+  state = engine->snapshot();
+  if (const dem::ModelFigures* skin = state.model("atmospheric_pressure")) {
+    if (const auto* v = skin->history("skin_length_mm")) result.skin_lengths = *v;
+    if (const auto* v = skin->history("skin_radius_mm")) result.skin_radii = *v;
+  }
+  result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_time).count();
+  return result;
+}
+
+}  // namespace vac::protocols
