@@ -7,5 +7,6 @@ add_library(vacuumatics_analytic
   packing_generators.cpp
   contact_network.cpp
   truss_solve.cpp
-  hertz_network.cpp)
+  hertz_network.cpp
+  supported_network.cpp)
 target_link_libraries(vacuumatics_analytic PUBLIC vacuumatics_core vacuumatics_io GSL::gsl Eigen3::Eigen)

@@ -132,6 +132,7 @@ BeamBendingResult run_beam_bending(const BeamBendingSpec& spec,
   relax(0);
   dem::Snapshot state = engine->snapshot();
   const double deflection0 = deflection(state);
+  const double vacuum_mean_contact_force = state.residual.mean_contact_force;
   std::set<std::pair<std::uint32_t, std::uint32_t>> initial_contacts;
   for (const dem::SnapshotContact& c : state.contacts)
     if (c.i < n_beam && c.j < n_beam) initial_contacts.insert({c.i, c.j});
@@ -178,15 +179,28 @@ BeamBendingResult run_beam_bending(const BeamBendingSpec& spec,
       if (!result.first_openings.empty()) result.first_opening_load = total_load;
     }
   }
-  // EI from the first two levels (the initial slope), by least squares through the origin.
+  // EI from the initial slope: the first two levels whose load the relaxation resolves, by least
+  // squares through the origin. A relaxed state leaves each particle an unbalanced force of up to
+  // tolerance x the mean contact force, so a load below 100 times that is not measured to 1 %: under
+  // displacement control the first levels may only set the beam onto its supports (under vacuum alone
+  // it contracts off them), and a huge beam's loads may be smaller than its residual forces.
+  result.resolved_load = 100 * spec.relax.tolerance * vacuum_mean_contact_force;
+  std::vector<std::size_t> slope;
+  for (std::size_t k = 1; k < result.load.size() && slope.size() < 2; ++k)
+    if (std::fabs(result.load[k]) >= result.resolved_load) slope.push_back(k);
   const double coefficient = spec.loading == BeamLoading::three_point ? 1.0 / 48.0 : 23.0 / 1296.0;
-  double fd = 0, dd = 0;
-  for (std::size_t k = 1; k <= std::min<std::size_t>(2, result.load.size() - 1); ++k)
-    fd += result.load[k] * result.deflection[k], dd += result.deflection[k] * result.deflection[k];
-  const double stiffness = fd / dd;  // N/mm per mm of deflection
-  result.flexural_rigidity = coefficient * stiffness * std::pow(result.span_mm, 3);
-  if (result.load.size() > 2)
-    result.linearity = (result.deflection[2] / result.load[2]) / (result.deflection[1] / result.load[1]) - 1;
+  if (slope.empty()) {
+    result.flexural_rigidity = NAN;
+    result.linearity = NAN;
+  } else {
+    double fd = 0, dd = 0;
+    for (std::size_t k : slope) fd += result.load[k] * result.deflection[k], dd += result.deflection[k] * result.deflection[k];
+    result.flexural_rigidity = coefficient * fd / dd * std::pow(result.span_mm, 3);  // fd / dd: N/mm per mm of deflection
+    result.linearity = slope.size() < 2 ? NAN
+                                        : (result.deflection[slope[1]] / result.load[slope[1]]) /
+                                                  (result.deflection[slope[0]] / result.load[slope[0]]) - 1;
+    result.slope_levels = slope;
+  }
   state = engine->snapshot();
   if (const dem::ModelFigures* skin = state.model("atmospheric_pressure")) {
     if (const auto* v = skin->history("skin_length_mm")) result.skin_lengths = *v;

@@ -19,7 +19,8 @@
 //
 // Effective flexural rigidity, Euler-Bernoulli, no Timoshenko shear term (so shear compliance is
 // lumped into it): three-point delta = F L^3 / (48 EI); four-point (loads F/2 at L/3 and 2L/3)
-// delta = 23 F L^3 / (1296 EI). EI from the slope of the first two load levels through the origin.
+// delta = 23 F L^3 / (1296 EI). EI from the slope through the origin of the first two levels whose load
+// the relaxation resolves (at least 100 x tolerance x the mean contact force under vacuum).
 #include <cstddef>
 #include <functional>
 #include <optional>
@@ -65,8 +66,10 @@ struct BeamBendingResult {
   double span_mm = 0, height_mm = 0;
   std::vector<double> load, deflection;  // N/mm, mm; first entry: vacuum only
   std::vector<std::uint64_t> steps;      // relaxation steps of each level
-  double flexural_rigidity = 0;          // EI, N mm^2 per mm of depth
-  double linearity = 0;                  // (delta_2 / F_2) / (delta_1 / F_1) - 1
+  double flexural_rigidity = 0;          // EI, N mm^2 per mm of depth; NaN when no level's load is resolved
+  double linearity = 0;                  // (delta_2 / F_2) / (delta_1 / F_1) - 1 over the slope levels
+  double resolved_load = 0;              // N/mm, the smallest load the relaxation measures to 1 %
+  std::vector<std::size_t> slope_levels; // the levels (indices into load) EI and linearity come from
   std::optional<double> first_opening_load;       // N/mm
   std::vector<ContactOpening> first_openings;     // the contacts that opened at that level
   std::vector<BeamSnapshot> snapshots;

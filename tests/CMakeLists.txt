@@ -6,6 +6,7 @@ function(vacuumatics_test name)
   gtest_discover_tests(${name} PROPERTIES LABELS "${T_LABELS}" DISCOVERY_TIMEOUT 60)
 endfunction()
 
+add_subdirectory(io)
 add_subdirectory(analytic)
 add_subdirectory(verify)
 add_subdirectory(dem)

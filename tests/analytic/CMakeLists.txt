@@ -10,3 +10,7 @@ vacuumatics_test(test_truss_solve
   SOURCES truss_solve_test.cpp
   LIBS vacuumatics_analytic
   LABELS analytic)
+vacuumatics_test(test_cell_grid
+  SOURCES cell_grid_test.cpp
+  LIBS vacuumatics_analytic
+  LABELS analytic)

@@ -123,15 +123,35 @@ TEST(HertzNetwork, TriangleTendsToTheRigidForcesAsTheMaterialStiffens) {
   EXPECT_LT(previous, 1e-3 * rigid);
 }
 
-TEST(HertzNetwork, HexagonAndBeamReachEquilibriumOnTheDeformedGeometry) {
+TEST(HertzNetwork, HexagonAndBeamConvergeToTheirSmallStrainLimitAtTheOrderOfTheOverlaps) {
+  // In a hyperstatic packing the Hertz forces do not tend to the equal-stiffness (rigid) network: the
+  // tangent stiffness 1.5 K sqrt(delta) grows with each contact's force, so the limit E -> infinity is the
+  // nonlinear Hertz network on the undeformed geometry (measured: 9e-4 of the largest force from the
+  // rigid network for the 19-disk hexagon, 5.5e-3 for the 4 x 20 beam). Its distance from the finite-E
+  // solution is the change of geometry, O(delta / R_p) with delta ~ E^(-2/3): each factor 8 in E divides
+  // the change of the forces by 8^(2/3) = 4. Measured: 4.0 for both packings. The band [3.6, 4.4] allows
+  // the next order, O(E^(-4/3)), a few % of the leading one at E = 3000 MPa.
   for (const Packing& p : {hexagon_packing(2, 50), beam_packing(4, 20, 50)}) {
-    const HertzSolution h = solve_hertz_network(p, find_contacts(p), 50, 0.1, HertzContactLaw{});
-    EXPECT_LE(h.network.max_residual, 1e-10 * h.network.max_contact_force);
-    EXPECT_LT(h.iterations, 100);
-    // Close to the rigid network: overlaps are a fraction of a percent of R_p.
-    const NetworkSolution rigid = solve(p, 50);
-    for (std::size_t c = 0; c < rigid.contacts.size(); ++c)
-      EXPECT_NEAR(h.network.contacts[c].normal_force, rigid.contacts[c].normal_force, 0.05 * rigid.max_contact_force);
+    std::vector<std::vector<double>> forces;
+    double max_force = 0;
+    for (double E : {3e3, 2.4e4, 1.92e5}) {
+      HertzContactLaw law;
+      law.young_modulus_MPa = E;
+      const HertzSolution h = solve_hertz_network(p, find_contacts(p), 50, 0.1, law);
+      EXPECT_LE(h.network.max_residual, 1e-10 * h.network.max_contact_force) << E;
+      forces.emplace_back();
+      for (const ContactForce& c : h.network.contacts) forces.back().push_back(c.normal_force);
+      max_force = h.network.max_contact_force;
+    }
+    auto change = [&](std::size_t a, std::size_t b) {
+      double worst = 0;
+      for (std::size_t c = 0; c < forces[a].size(); ++c) worst = std::max(worst, std::fabs(forces[a][c] - forces[b][c]));
+      return worst;
+    };
+    const double ratio = change(0, 1) / change(1, 2);
+    EXPECT_GE(ratio, 3.6) << p.size() << " disks";
+    EXPECT_LE(ratio, 4.4) << p.size() << " disks";
+    EXPECT_GT(change(1, 2), 1e-6 * max_force);  // the geometry does change: the ratio is not one of round-off
   }
 }
 

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 #include <gsl/gsl_sf_gamma.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -61,21 +62,31 @@ Impact collide(const ContactLawParameters& law, double v0, double dt) {
     const auto& s = sim.world().particles;
     return 0.5 * s.mass[0] * dot(s.velocity[0], s.velocity[0]) + 0.5 * s.mass[1] * dot(s.velocity[1], s.velocity[1]);
   };
+  auto overlap = [&] {
+    const auto& s = sim.world().particles;
+    return s.radius[0] + s.radius[1] - norm(s.position[1] - s.position[0]);
+  };
   Impact r;
   r.energy_before = energy();
-  double first = -1, last = -1;
+  // The contact starts and ends where the overlap changes sign, found by linear interpolation between
+  // the steps; the largest overlap by the parabola through the three steps around it. Both then carry
+  // the integrator's O(dt^2) error only, not the step's O(dt) granularity.
+  double first = -1, last = -1, previous_time = sim.world().time, previous = overlap();
+  std::vector<double> times, overlaps;
   for (int k = 0; k < 2000000; ++k) {
     sim.step();
-    const auto& pairs = sim.world().contacts.pairs();
-    const bool touching = !pairs.empty() && pairs[0].overlap > 0;
-    if (touching) {
-      if (first < 0) first = sim.world().time - 0.5 * dt;
-      last = sim.world().time + 0.5 * dt;
-      r.max_overlap = std::max(r.max_overlap, pairs[0].overlap);
-    } else if (first >= 0) {
+    const double t = sim.world().time, o = overlap();
+    if (first < 0 && o > 0) first = previous_time + (t - previous_time) * (-previous) / (o - previous);
+    if (first >= 0) times.push_back(t), overlaps.push_back(o);
+    if (first >= 0 && o <= 0) {
+      last = previous_time + (t - previous_time) * previous / (previous - o);
       break;
     }
+    previous_time = t, previous = o;
   }
+  const std::size_t peak = static_cast<std::size_t>(std::max_element(overlaps.begin(), overlaps.end()) - overlaps.begin());
+  const double a = overlaps[peak - 1], b = overlaps[peak], c = overlaps[peak + 1];
+  r.max_overlap = b + 0.125 * (c - a) * (c - a) / (2 * b - a - c);  // the vertex of the parabola through a, b, c
   r.duration = last - first;
   r.energy_after = energy();
   return r;
@@ -88,9 +99,10 @@ TEST(TwoDiskImpact, LinearLawMatchesItsClosedForm) {
   const double m = density * std::numbers::pi * 100, m_star = m / 2, v0 = 100;  // mm/s each way
   const double omega = std::sqrt(law.linear_stiffness_MPa / m_star);
   const double duration = std::numbers::pi / omega;  // half a period of the pair's oscillation
+  // dt = T/2000: Verlet's error in the phase is O((omega dt)^2) ~ 2.5e-6, so 1e-4 holds with margin.
   const Impact r = collide(law, v0, duration / 2000);
-  EXPECT_NEAR(r.duration, duration, 0.01 * duration);
-  EXPECT_NEAR(r.max_overlap, 2 * v0 / omega, 0.01 * 2 * v0 / omega);  // approach speed 2 v0
+  EXPECT_NEAR(r.duration, duration, 1e-4 * duration);
+  EXPECT_NEAR(r.max_overlap, 2 * v0 / omega, 1e-4 * 2 * v0 / omega);  // approach speed 2 v0
   EXPECT_NEAR(r.energy_after, r.energy_before, 1e-6 * r.energy_before);
 }
 
@@ -102,9 +114,9 @@ TEST(TwoDiskImpact, HertzLawMatchesItsClosedForm) {
   // = (4/5) B(2/5, 1/2) delta / v = 2.943 delta / v.
   const double delta = std::pow(5 * m_star * v * v / (4 * K), 0.4);
   const double duration = 0.8 * gsl_sf_beta(0.4, 0.5) * delta / v;
-  const Impact r = collide(law, v / 2, duration / 4000);
-  EXPECT_NEAR(r.max_overlap, delta, 0.01 * delta);
-  EXPECT_NEAR(r.duration, duration, 0.01 * duration);
+  const Impact r = collide(law, v / 2, duration / 4000);  // the same O(dt^2) argument as the linear law
+  EXPECT_NEAR(r.max_overlap, delta, 1e-4 * delta);
+  EXPECT_NEAR(r.duration, duration, 1e-4 * duration);
   EXPECT_NEAR(r.energy_after, r.energy_before, 1e-6 * r.energy_before);
 }
 

@@ -3,7 +3,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 
+#include "analytic/contact_laws.hpp"
+#include "analytic/supported_network.hpp"
 #include "protocols/beam_bending.hpp"
 
 namespace vac::protocols {
@@ -33,9 +36,53 @@ TEST(BeamBending, ContactsOpenFirstOnTheTensileSideAtMidspan) {
     EXPECT_LE(std::fabs(o.midpoint.x - r.span_mm / 2), r.span_mm / 6) << o.i << "-" << o.j << " at x = " << o.midpoint.x;
   }
   EXPECT_LE(std::fabs(r.linearity), 0.01);  // delta proportional to F at small loads, to 1 %
-  EXPECT_GT(r.flexural_rigidity, 0);
   // Deflection grows with load.
   for (std::size_t k = 1; k < r.deflection.size(); ++k) EXPECT_GT(r.deflection[k], r.deflection[k - 1]);
+}
+
+// The small-load EI of a static solve of the same beam: the contact network of the relaxed vacuum state
+// (snapshot level 0), each contact an axial spring of its Hertz tangent stiffness 1.5 K sqrt(delta), the
+// same supports and the same unit point loads, K u = f (analytic/supported_network.hpp).
+double static_network_EI(const BeamBendingSpec& s, const BeamBendingResult& r) {
+  EXPECT_FALSE(r.snapshots.empty());
+  const dem::Snapshot& vacuum = r.snapshots.at(0).state;
+  const BeamLayout l = beam_layout(s);
+  const std::size_t n_beam = l.beam.size();
+  Packing disks;
+  for (std::size_t i = 0; i < vacuum.size(); ++i) disks.push_back({vacuum.position[i], vacuum.radius[i]});
+  std::vector<NetworkSpring> springs;
+  for (const dem::SnapshotContact& c : vacuum.contacts) {
+    const double K = hertz_coefficient(s.material.hertz_law(), vacuum.radius[c.i], vacuum.radius[c.j]);
+    springs.push_back({c.i, c.j, hertz_tangent_stiffness(K, c.overlap)});
+  }
+  // Under vacuum alone the beam contracts off its support disks (nothing pulls it down), and the first
+  // load sets it on them; the deflection is taken against the chord of the end particles, so the
+  // supports' own compliance does not count. Statically the same support is a y-hold at each end
+  // particle (and the x-hold at midspan); the support disks, with no contact, are held entirely.
+  const std::vector<HeldDof> held = {{n_beam, 0}, {n_beam, 1}, {n_beam + 1, 0}, {n_beam + 1, 1}, {l.left, 1}, {l.right, 1},
+                                     {l.bottom_mid[0], 0}};
+  std::vector<Vec2> loads(vacuum.size());
+  for (std::size_t i : l.loaded) loads[i] = {0, -1.0 / static_cast<double>(l.loaded.size())};
+  const std::vector<Vec2> u = solve_supported_network(disks, springs, held, loads);
+  double u_mid = 0;
+  for (std::size_t i : l.bottom_mid) u_mid += u[i].y / static_cast<double>(l.bottom_mid.size());
+  const double deflection = 0.5 * (u[l.left].y + u[l.right].y) - u_mid;  // mm under 1 N/mm
+  return std::pow(r.span_mm, 3) / (48 * deflection);
+}
+
+TEST(BeamBending, SmallLoadStiffnessMatchesTheStaticNetworkSolve) {
+  BeamBendingSpec s = small_beam();
+  s.levels = {0.25, 0.5};
+  s.snapshot_levels = {0};
+  const BeamBendingResult r = run_beam_bending(s);
+  const double static_EI = static_network_EI(s, r);
+  std::printf("EI: DEM %.6e, static network %.6e N mm^2/mm, ratio %.6f\n", r.flexural_rigidity, static_EI,
+              r.flexural_rigidity / static_EI);
+  // Measured: 1.000268. Tolerance 2e-3: the DEM's EI is a least-squares secant over 0.25 and 0.5 N/mm
+  // (the beam's nonlinearity over that range is ~5e-4), the relaxation stops at a residual of 1e-6, and
+  // the static solve leaves out the geometric stiffness of the contacts and the follower stiffness of
+  // the skin, which nearly cancel but not exactly.
+  EXPECT_NEAR(r.flexural_rigidity / static_EI, 1.0, 2e-3);
 }
 
 TEST(BeamBending, ConstantLengthKeepsTheSkinLengthAndElasticKeepsItsLaw) {
@@ -59,11 +106,17 @@ TEST(BeamBending, ConstantLengthKeepsTheSkinLengthAndElasticKeepsItsLaw) {
 TEST(BeamBending, DisplacementControlFollowsTheCurve) {
   BeamBendingSpec s = small_beam();
   s.control = BeamControl::displacement;
-  s.levels = {0.05, 0.1, 0.2};
+  s.levels = {0.05, 0.2, 0.3, 0.4};  // 0.05 mm only sets the beam onto its supports: no resolved load
+  s.snapshot_levels = {0};
   const BeamBendingResult r = run_beam_bending(s);
-  ASSERT_EQ(r.load.size(), 4u);
+  ASSERT_EQ(r.load.size(), 5u);
+  EXPECT_LT(r.load[1], r.resolved_load);
+  EXPECT_EQ(r.slope_levels, (std::vector<std::size_t>{2, 3}));
   for (std::size_t k = 1; k < r.load.size(); ++k) EXPECT_GT(r.load[k], r.load[k - 1]);
-  EXPECT_GT(r.flexural_rigidity, 0);
+  const double static_EI = static_network_EI(s, r);
+  std::printf("EI under displacement control: DEM %.6e, static network %.6e N mm^2/mm, ratio %.6f\n", r.flexural_rigidity,
+              static_EI, r.flexural_rigidity / static_EI);
+  EXPECT_NEAR(r.flexural_rigidity / static_EI, 1.0, 2e-3);  // the same tolerance and reasons as under load control
 }
 
 }  // namespace
