@@ -84,6 +84,10 @@ TEST(SimulateCommand, BadScenesNameTheKeyAndTheLine) {
        "particles 0 and 1 overlap by 5 mm"},
       {"[particles]\nsource = \"inline\"\ndisks = [[0.0, 0.0, -1.0]]\n[[models]]\ntype = \"contact\"\n", "radius -1 mm"},
       {"this is not toml = = 3\n", ":1:"},
+      {std::string(base_scene) + "[[models]]\nlaw = \"hertz\"\n", ":13: key 'models[2].type': missing"},
+      {std::string(base_scene) + "[[models]]\ntyve = \"contact\"\n", ":13: key 'models[2].type': missing"},
+      {"[particles]\nsource = \"generator\"\nradius_mm = 5.0\n[[models]]\ntype = \"contact\"\n",
+       ":1: key 'particles.generator': missing"},
   };
   int k = 0;
   for (const Case& c : cases) {
