@@ -1,7 +1,10 @@
 #include "analytic/packing_generators.hpp"
 
 #include <cmath>
+#include <random>
 #include <string>
+#include <unordered_map>
+#include <vector>
 
 #include "core/input_error.hpp"
 
@@ -57,6 +60,45 @@ Packing square_packing(std::size_t rows, std::size_t columns, double r) {
     for (std::size_t col = 0; col < columns; ++col)
       p.push_back({{2 * r * static_cast<double>(col), 2 * r * static_cast<double>(row)}, r});
   return p;
+}
+
+Packing grown_cluster(std::size_t count, double r_min, double r_max, std::uint64_t seed) {
+  require_count("count", count);
+  require_positive_finite("r_min", r_min, "mm");
+  require_positive_finite("r_max", r_max, "mm");
+  if (r_max < r_min) throw InputError("r_max = " + format_number(r_max) + " mm is below r_min = " + format_number(r_min) + " mm");
+  if (count > max_packing_particles)
+    throw InputError("count = " + std::to_string(count) + " is more than " + std::to_string(max_packing_particles) + " particles");
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> uniform(0.0, 1.0);
+  const double cell = 2.0 * r_max;
+  auto key = [&](double x, double y) {
+    return (static_cast<std::int64_t>(std::floor(x / cell)) << 32) ^ (static_cast<std::int64_t>(std::floor(y / cell)) & 0xffffffff);
+  };
+  std::unordered_map<std::int64_t, std::vector<std::size_t>> cells;
+  Packing disks{{{0, 0}, r_min + (r_max - r_min) * uniform(rng)}};
+  cells[key(0, 0)].push_back(0);
+  while (disks.size() < count) {
+    const Disk& parent = disks[static_cast<std::size_t>(uniform(rng) * static_cast<double>(disks.size())) % disks.size()];
+    const double r = r_min + (r_max - r_min) * uniform(rng);
+    const double theta = 2 * M_PI * uniform(rng);
+    const Vec2 c = parent.centre + (parent.radius + r) * unit_at_angle(theta);
+    bool free = true;
+    for (int dy = -1; dy <= 1 && free; ++dy)
+      for (int dx = -1; dx <= 1 && free; ++dx) {
+        auto it = cells.find(key(c.x + dx * cell, c.y + dy * cell));
+        if (it == cells.end()) continue;
+        for (std::size_t j : it->second)
+          if (norm(disks[j].centre - c) < disks[j].radius + r - 1e-9 * r) {
+            free = false;
+            break;
+          }
+      }
+    if (!free) continue;
+    cells[key(c.x, c.y)].push_back(disks.size());
+    disks.push_back({c, r});
+  }
+  return disks;
 }
 
 }  // namespace vac

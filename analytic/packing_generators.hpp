@@ -1,6 +1,7 @@
 #pragma once
 // Regular packings of equal disks of radius r (mm), touching exactly: centres 2r apart.
 #include <cstddef>
+#include <cstdint>
 
 #include "analytic/disk.hpp"
 
@@ -21,6 +22,12 @@ Packing hexagon_packing(std::size_t rings, double radius);
 // even rows are (shift_even_rows): the two ways to start the stacking.
 enum class RowOffset { shift_odd_rows, shift_even_rows };
 Packing beam_packing(std::size_t rows, std::size_t columns, double radius, RowOffset offset = RowOffset::shift_odd_rows);
+
+// A polydisperse cluster grown disk by disk (Eden-like): each new disk, of radius uniform in
+// [r_min, r_max], touches a randomly chosen earlier disk at a random angle and overlaps none, so the
+// contact graph is connected (any R_s closes it) while the outline is ragged and concave and the inside
+// keeps holes the skin cannot reach. Seeded: the same arguments give the same disks (with libstdc++).
+Packing grown_cluster(std::size_t count, double r_min, double r_max, std::uint64_t seed);
 
 // A square packing: not triangulated, so a mechanism under any load. Only built when asked for.
 Packing square_packing(std::size_t rows, std::size_t columns, double radius);

@@ -7,7 +7,19 @@
 // (exact restitution e for the linear law; for Hertz the same zeta on the tangent stiffness gives e
 // only approximately, within a few % for e >= 0.5).
 // Tangential (friction mu > 0): a spring k_t = ratio * k(delta) on the accumulated tangential slip,
-// kept in the current tangent plane, capped at Coulomb's mu F (the spring then slides back to the cap).
+// capped at Coulomb's mu F (the spring then slides back to the cap). As the contact turns, the spring
+// is rotated into the new tangent line at constant length (LAMMPS' pair granular projects it and
+// rescales it to its old length, which in 2D is the same rotation). The slip rate is that of the
+// material points at r_i and r_j from the centres, (v_j - v_i).t - (w_i r_i + w_j r_j), as in LAMMPS'
+// pair granular.
+//
+// Torques act at the contact point, the same point for both disks: r_i - delta/2 from centre i and
+// r_j - delta/2 from centre j along the line of centres. The two lever arms then add up to the centre
+// distance d = r_i + r_j - delta, and the pair of tangential forces (f t on j, -f t on i) has zero net
+// moment about any point: the forces' couple is d f (cross(d n, f t) = d f with t = n rotated by +90
+// degrees), the torques are -l_i f and -l_j f, and d - l_i - l_j = 0. Lever arms r_i and r_j would add
+// up to r_i + r_j and leave a spurious couple -delta f on every sticking or sliding contact, which
+// nothing in a free cluster under the atmospheric pressure (zero resultant, zero moment) could absorb.
 #include <cmath>
 
 #include "analytic/contact_laws.hpp"
@@ -77,8 +89,9 @@ inline PairOutput contact_force(const ContactLawParameters& p, const PairInput& 
     }
     tangential_spring = spring;
     out.force_on_j += ft;
-    out.torque_on_i = cross(in.radius_i * in.normal, -1.0 * ft);
-    out.torque_on_j = cross(-in.radius_j * in.normal, ft);
+    const double arm_i = in.radius_i - 0.5 * in.overlap, arm_j = in.radius_j - 0.5 * in.overlap;
+    out.torque_on_i = cross(arm_i * in.normal, -1.0 * ft);
+    out.torque_on_j = cross(-arm_j * in.normal, ft);
   }
   return out;
 }

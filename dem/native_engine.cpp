@@ -49,6 +49,8 @@ Snapshot NativeEngine::snapshot() const {
   s.angle = p.angle;
   s.angular_velocity = p.angular_velocity;
   s.held = p.constraint;
+  s.force = p.force;
+  s.torque = p.torque;
   for (const ContactPair& c : w.contacts.pairs()) s.contacts.push_back({c.i, c.j, c.normal_force, c.force_on_j, c.overlap});
   for (const auto& m : sim_.models()) {
     ModelFigures f;

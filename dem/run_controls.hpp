@@ -24,10 +24,18 @@ struct RunControls {
   int threads = 0;                   // 0: all cores
 };
 
-// The unbalanced force over the free degrees of freedom, relative to the mean contact force.
+// The unbalanced force over the free degrees of freedom, relative to the mean contact force; and the
+// unbalanced torque over the particle's radius (a force: the tangential force at the rim that would
+// balance it), relative to the same. A relaxed state has both small.
 struct Residual {
   double max_relative = INFINITY, mean_relative = INFINITY;
+  double max_torque_relative = INFINITY, mean_torque_relative = INFINITY;
   double mean_contact_force = 0;  // N/mm
+
+  bool within(double tolerance) const {
+    return max_relative <= tolerance && mean_relative <= tolerance && max_torque_relative <= tolerance &&
+           mean_torque_relative <= tolerance;
+  }
 };
 
 struct RunReport {

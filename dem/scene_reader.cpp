@@ -16,14 +16,26 @@ using io::TomlTable;
 Packing read_particles(const TomlTable& t) {
   const std::string source = t.choice("source", "generator", {"generator", "csv", "inline"});
   if (source == "generator") {
-    const std::string g = t.choice("generator", {"triangle", "hexagon", "beam"});
+    const std::string g = t.choice("generator", {"triangle", "hexagon", "beam", "cluster"});
+    if (g == "cluster") {
+      t.only_keys({"source", "generator", "count", "radius_min_mm", "radius_max_mm", "seed", "max_initial_overlap"});
+      try {
+        return grown_cluster(static_cast<std::size_t>(t.integer_in("count", 1, static_cast<long long>(max_packing_particles))),
+                             t.positive("radius_min_mm"), t.positive("radius_max_mm"),
+                             static_cast<std::uint64_t>(t.integer_in("seed", 1, 0, 1LL << 62)));
+      } catch (const io::TomlError&) {
+        throw;
+      } catch (const InputError& e) {
+        t.fail_here(e.what());
+      }
+    }
     if (g == "triangle") t.only_keys({"source", "generator", "radius_mm", "max_initial_overlap"});
     if (g == "hexagon") t.only_keys({"source", "generator", "radius_mm", "rings", "max_initial_overlap"});
     if (g == "beam") t.only_keys({"source", "generator", "radius_mm", "rows", "columns", "row_offset", "max_initial_overlap"});
     const double radius = t.positive("radius_mm", 50);
     try {
       if (g == "triangle") return triangle_packing(radius);
-      if (g == "hexagon") return hexagon_packing(static_cast<std::size_t>(t.integer_in("rings", 1, 0, static_cast<long long>(max_hexagon_rings))), radius);
+      if (g == "hexagon") return hexagon_packing(static_cast<std::size_t>(t.integer_in("rings", 1, 1, static_cast<long long>(max_hexagon_rings))), radius);
       const long long rows = t.integer_in("rows", 1, static_cast<long long>(max_packing_particles));
       const long long columns = t.integer_in("columns", 1, static_cast<long long>(max_packing_particles));
       if (rows * columns > static_cast<long long>(max_packing_particles))

@@ -71,9 +71,15 @@ void Simulation::compute_forces() {
 
 void Simulation::measure_residual() {
   const ParticleState& s = world_.particles;
-  double max_f = 0, sum_f = 0;
-  std::size_t count = 0;
+  double max_f = 0, sum_f = 0, max_t = 0, sum_t = 0;
+  std::size_t count = 0, rotating = 0;
   for (std::size_t i = 0; i < s.size(); ++i) {
+    if (!(s.constraint[i] & hold_rotation)) {
+      const double t = std::fabs(s.torque[i]) / s.radius[i];
+      max_t = std::max(max_t, t);
+      sum_t += t;
+      ++rotating;
+    }
     if ((s.constraint[i] & (hold_x | hold_y)) == (hold_x | hold_y)) continue;
     const double f = norm(s.force[i]);
     max_f = std::max(max_f, f);
@@ -88,6 +94,8 @@ void Simulation::measure_residual() {
   const double scale = residual_.mean_contact_force > 0 ? residual_.mean_contact_force : 1.0;
   residual_.max_relative = max_f / scale;
   residual_.mean_relative = count ? sum_f / static_cast<double>(count) / scale : 0.0;
+  residual_.max_torque_relative = max_t / scale;
+  residual_.mean_torque_relative = rotating ? sum_t / static_cast<double>(rotating) / scale : 0.0;
 }
 
 double Simulation::current_critical_time_step() const {
@@ -112,15 +120,24 @@ void Simulation::check_health() const {
 
 void Simulation::fire_mix() {
   ParticleState& s = world_.particles;
-  double power = 0, v2 = 0, f2 = 0;
+  // The power counts rotations too, and the mixing turns each kind of velocity towards its own force
+  // with its own scale, |v|/|F| for translations and |w|/|tau| for rotations (mm/s per N/mm, rad/s per
+  // N mm/mm): one shared scale would mix incommensurable units.
+  double power = 0, v2 = 0, f2 = 0, w2 = 0, t2 = 0;
   for (std::size_t i = 0; i < s.size(); ++i) {
     power += dot(s.force[i], s.velocity[i]) + s.torque[i] * s.angular_velocity[i];
     v2 += dot(s.velocity[i], s.velocity[i]);
     f2 += dot(s.force[i], s.force[i]);
+    w2 += s.angular_velocity[i] * s.angular_velocity[i];
+    t2 += s.torque[i] * s.torque[i];
   }
   if (power > 0) {
     const double mix = f2 > 0 ? fire_.alpha * std::sqrt(v2 / f2) : 0.0;
-    for (std::size_t i = 0; i < s.size(); ++i) s.velocity[i] = (1 - fire_.alpha) * s.velocity[i] + mix * s.force[i];
+    const double mix_rotation = t2 > 0 ? fire_.alpha * std::sqrt(w2 / t2) : 0.0;
+    for (std::size_t i = 0; i < s.size(); ++i) {
+      s.velocity[i] = (1 - fire_.alpha) * s.velocity[i] + mix * s.force[i];
+      s.angular_velocity[i] = (1 - fire_.alpha) * s.angular_velocity[i] + mix_rotation * s.torque[i];
+    }
     if (++fire_.positive_steps > fire_n_min) {
       const double critical = current_critical_time_step();
       const double cap = std::min(10 * initial_time_step_, std::isfinite(critical) ? 0.5 * critical : INFINITY);
@@ -176,7 +193,7 @@ RunReport Simulation::run(const std::function<bool(const Simulation&)>& on_step)
       break;
     }
     if (controls_.relaxation != Relaxation::none && world_.step % controls_.residual_interval == 0 &&
-        residual_.max_relative <= controls_.tolerance && residual_.mean_relative <= controls_.tolerance) {
+        residual_.within(controls_.tolerance)) {
       report.converged = true;
       break;
     }

@@ -7,8 +7,9 @@
 // order, then supports, then damping), residual, half kick, health checks, FIRE mixing.
 //
 // Residual: over the free degrees of freedom, the largest and the mean |net force| (before damping),
-// each divided by the mean contact force, measured every `residual_interval` steps. Relaxed when both
-// are at most `tolerance`.
+// and the largest and the mean |net torque| / r over the particles free to turn, each divided by the
+// mean contact force, measured every `residual_interval` steps. Relaxed when all four are at most
+// `tolerance`: a frictional state whose forces balance but whose particles still turn is not relaxed.
 //
 // Time step: dt = safety x the smallest critical time step any Model reports before the run (the
 // contact Model's: 2 / omega of the stiffest contact expected). Velocity Verlet is stable for

@@ -29,6 +29,8 @@ struct Snapshot {
   std::vector<double> angle;            // rad
   std::vector<double> angular_velocity; // rad/s
   std::vector<std::uint8_t> held;       // Constraint flags (supports)
+  std::vector<Vec2> force;              // N/mm, the net force of the last evaluation (after supports, damping)
+  std::vector<double> torque;           // N mm/mm, likewise
   std::vector<SnapshotContact> contacts;  // in contact (overlap > 0), in (i, j) order
   std::vector<ModelFigures> models;     // in scene order
   std::uint64_t step = 0;

@@ -5,6 +5,8 @@
 //
 // Scene entry: type = "contact", law = "hertz" | "linear", normal_stiffness_MPa (linear law); the rest
 // of the law comes from [material].
+#include <algorithm>
+
 #include "dem/contact_force.hpp"
 #include "dem/model.hpp"
 #include "io/toml_reader.hpp"
@@ -31,8 +33,12 @@ public:
   void initialise(World& world) override;
   void add_forces(World& world) override;
   // The stiffest contact expected: the law's tangent stiffness at 10x the largest Model force
-  // (contacts in a network carry several times the skin force); Verlet is stable for omega dt < 2,
-  // omega = sqrt(2 k / m_min).
+  // (contacts in a network carry several times the skin force); Verlet is stable for omega dt < 2.
+  // A contact of two disks has two modes. The normal one, omega^2 = k (1/m_i + 1/m_j), is
+  // 2 k / m_min at most. The tangential one moves the slip (v_j - v_i).t - (w_i r_i + w_j r_j), whose
+  // inverse mass is 1/m_i + 1/m_j + r_i^2/I_i + r_j^2/I_j = 3 (1/m_i + 1/m_j) for disks (I = m r^2/2):
+  // omega^2 = 3 k_t (1/m_i + 1/m_j), 2.37 times the normal one for k_t/k = 0.79. With friction the
+  // faster of the two sets the step.
   double critical_time_step(const World& world, double load_scale) const override;
   double current_critical_time_step(const World& world) const override;
   void check_health(const World& world, const RunControls& controls) const override;
@@ -40,11 +46,19 @@ public:
   const ContactLawParameters& parameters() const { return parameters_; }
 
 private:
-  double critical_for_stiffness(double k) const { return 2.0 / std::sqrt(2.0 * k / min_mass_); }
+  double critical_for_stiffness(double k) const {
+    return damping_factor_ * 2.0 / std::sqrt(2.0 * mode_factor_ * k / min_mass_);
+  }
   ContactLawParameters parameters_;
   double stiffest_ = 0;   // N/mm per mm, the largest normal tangent stiffness of the last evaluation
   double deepest_ = 0;    // the largest overlap over the smaller radius
   double min_mass_ = INFINITY;  // t per mm of depth, the lightest particle
+  // omega^2 of the fastest mode over that of the normal one: 1 without friction, max(1, 3 k_t/k) with.
+  double mode_factor_ = parameters_.friction > 0 ? std::max(1.0, 3.0 * parameters_.tangential_stiffness_ratio) : 1.0;
+  // A dashpot lowers the explicit limit from omega dt < 2 to omega dt < 2 (sqrt(1 + zeta^2) - zeta), the
+  // central-difference bound for a damped oscillator: 0.81 of it for e = 0.5. Without it FIRE's growing
+  // step crossed the damped limit and a 4 x 40 beam with e = 0.5 stalled at a residual of 2e-2.
+  double damping_factor_ = std::sqrt(1.0 + parameters_.damping_ratio * parameters_.damping_ratio) - parameters_.damping_ratio;
 };
 
 }  // namespace vac::dem

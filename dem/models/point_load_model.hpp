@@ -2,7 +2,8 @@
 // Point loads on chosen particles, ramped linearly from zero over `ramp_steps` steps (0: at once). A
 // protocol scales them with the control "load_factor" (load control of a bending test).
 //
-// Scene entry: type = "point_loads", loads = [{particle, fx_N_per_mm, fy_N_per_mm}], ramp_steps.
+// Scene entry: type = "point_loads", loads = [{particle, fx_N_per_mm, fy_N_per_mm, torque_N_mm_per_mm}],
+// ramp_steps.
 #include <vector>
 
 #include "dem/model.hpp"
@@ -12,7 +13,8 @@ namespace vac::dem {
 
 struct PointLoad {
   std::size_t particle = 0;
-  Vec2 force;  // N/mm at full load
+  Vec2 force;         // N/mm at full load
+  double torque = 0;  // N mm/mm at full load
 };
 
 struct PointLoadModelSpec final : ModelSpec {

@@ -47,7 +47,7 @@ TEST(SceneReader, AMissingTypeOrGeneratorNamesTheLineAndTheKey) {
             "gravity, point_loads, supports, damping)");
   EXPECT_EQ(error_of(particles + "[[models]]\ntyve = \"contact\"\n").rfind("s.toml:4: key 'models[0].type': missing", 0), 0u);
   EXPECT_EQ(error_of("[particles]\nsource = \"generator\"\n[[models]]\ntype = \"contact\"\n"),
-            "s.toml:1: key 'particles.generator': missing (one of triangle, hexagon, beam is required)");
+            "s.toml:1: key 'particles.generator': missing (one of triangle, hexagon, beam, cluster is required)");
 }
 
 TEST(SceneReader, RefusesWhatItCannotHonour) {

@@ -85,6 +85,24 @@ TEST(BeamBending, SmallLoadStiffnessMatchesTheStaticNetworkSolve) {
   EXPECT_NEAR(r.flexural_rigidity / static_EI, 1.0, 2e-3);
 }
 
+// A contact dashpot on top of FIRE: it once stalled the relaxation (at 2e-2 on a 4 x 40 beam), because
+// it lowers the stable time step that FIRE grows towards. Now every level relaxes to 1e-6, and the
+// static state is the dashpot-free one: EI agrees with the undamped beam's within the spread that the
+// relaxation tolerance leaves (measured 7e-4 on the 4 x 40 beam; 2e-3 allowed).
+TEST(BeamBending, ADashpotSceneRelaxesAndKeepsTheStaticState) {
+  BeamBendingSpec s = small_beam();
+  s.rows = 4;
+  s.columns = 40;  // the beam that stalled
+  s.levels = {0.25, 0.5};
+  const BeamBendingResult undamped = run_beam_bending(s);
+  s.material.restitution = 0.5;
+  const BeamBendingResult damped = run_beam_bending(s);  // throws if a level does not relax
+  ASSERT_EQ(damped.load.size(), 3u);
+  EXPECT_EQ(damped.unstable_level, 0u);
+  std::printf("EI with a dashpot (e = 0.5) over EI without: %.6f\n", damped.flexural_rigidity / undamped.flexural_rigidity);
+  EXPECT_NEAR(damped.flexural_rigidity / undamped.flexural_rigidity, 1.0, 2e-3);
+}
+
 TEST(BeamBending, ConstantLengthKeepsTheSkinLengthAndElasticKeepsItsLaw) {
   BeamBendingSpec s = small_beam();
   s.levels = {0.5, 1.0};
