@@ -15,9 +15,13 @@ constexpr std::uint64_t fire_n_min = 5;
 
 }  // namespace
 
+int automatic_threads(std::size_t particles, int cores) {
+  return static_cast<int>(std::clamp<std::size_t>(particles / particles_per_thread, 1, static_cast<std::size_t>(std::max(cores, 1))));
+}
+
 Simulation::Simulation(World world, std::vector<std::unique_ptr<Model>> models, RunControls controls)
     : world_(std::move(world)), models_(std::move(models)), controls_(controls) {
-  world_.threads = controls_.threads > 0 ? controls_.threads : omp_get_num_procs();
+  world_.threads = controls_.threads > 0 ? controls_.threads : automatic_threads(world_.particles.size(), omp_get_num_procs());
   for (auto& m : models_) m->initialise(world_);
   double scale = 0;
   for (const auto& m : models_) scale = std::max(scale, m->force_scale(world_));

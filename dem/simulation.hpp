@@ -26,6 +26,13 @@
 
 namespace vac::dem {
 
+// threads = 0 in a scene: one thread per `particles_per_thread` particles, at most the cores. Measured on
+// 2 cores (a dense frictional packing, ns per particle-step, 1 thread against 2): 33 against 49 at 300
+// disks, 37 against 38 at 1000, 54 against 40 at 3000, 111 against 70 at 10000. A second thread pays
+// from about 1500 disks; below, its fork and join cost more than it saves.
+inline constexpr std::size_t particles_per_thread = 2000;
+int automatic_threads(std::size_t particles, int cores);
+
 // FIRE, with the defaults of Bitzek et al. (2006): N_min 5, f_inc 1.1, f_dec 0.5, alpha_start 0.1,
 // f_alpha 0.99, dt_max 10 dt_0 (capped at half the stability limit).
 struct FireState {

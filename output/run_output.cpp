@@ -122,6 +122,8 @@ void write_summary_json(const std::filesystem::path& file, const dem::Snapshot& 
         .key("residual").begin_object()
         .field("max_relative", report.residual.max_relative)
         .field("mean_relative", report.residual.mean_relative)
+        .field("max_torque_relative", report.residual.max_torque_relative)
+        .field("mean_torque_relative", report.residual.mean_torque_relative)
         .field("mean_contact_force_N_per_mm", report.residual.mean_contact_force)
         .end_object();
     // Each scalar figure under its own name at the top level (the first Model to report it), and every

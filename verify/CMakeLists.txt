@@ -8,6 +8,7 @@ add_library(vacuumatics_verify
   check_context.cpp
   run_cache.cpp
   fit_checks.cpp
+  friction_checks.cpp
   dem_checks.cpp
   beam_checks.cpp
   checks.cpp

@@ -95,7 +95,8 @@ std::vector<CheckResult> beam_skin_modes(const CheckContext& ctx) {
 std::vector<CheckResult> beam_sweep(const CheckContext& ctx) {
   const protocols::BendingScene base = scene_of(ctx);
   auto list = [&](const char* key) { return ctx.spec.numbers(key).value_or(std::vector<double>{}); };
-  std::vector<double> pressures = list("pressure_MPa"), radii = list("radius_mm"), stiffnesses = list("axial_stiffness_N_per_mm");
+  std::vector<double> pressures = list("pressure_MPa"), radii = list("radius_mm"), stiffnesses = list("axial_stiffness_N_per_mm"),
+                      frictions = list("friction");
   const double L0_fraction = stiffnesses.empty() ? 0 : ctx.spec.number("rest_length_fraction");
   if (!stiffnesses.empty() && !(L0_fraction > 0 && L0_fraction < 1))
     ctx.spec.fail("rest_length_fraction", format_number(L0_fraction) + " must lie in (0, 1)");
@@ -103,6 +104,7 @@ std::vector<CheckResult> beam_sweep(const CheckContext& ctx) {
     if (pressures.size() > 2) pressures.erase(pressures.begin() + 2, pressures.end());
     radii.clear();
     stiffnesses.clear();
+    frictions.clear();
   }
   std::ostringstream md;
   md << "### Sweeps of " << base.name << "\n\n| parameter | value | EI (N·mm²/mm) | first opening (N/mm) |\n|---|---|---|---|\n";
@@ -139,6 +141,11 @@ std::vector<CheckResult> beam_sweep(const CheckContext& ctx) {
       b.skin.rest_length_mm.reset();
       b.skin.rest_length_fraction = L0_fraction;
     });
+  }
+  if (!frictions.empty()) {
+    // Every level relaxed to run.tolerance in forces and torques (the protocol throws otherwise), so the
+    // frictional states are static in rotation too.
+    sweep("friction", frictions, [](protocols::BeamBendingSpec& b, double v) { b.material.friction = v; });
   }
   ctx.extras.markdown.push_back(md.str());
   return out;

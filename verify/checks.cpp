@@ -102,11 +102,13 @@ const std::map<std::string, CheckType>& check_registry() {
       {"dem_speed_accuracy_trade",
        {dem_speed_accuracy_trade, {"requested_accuracy"}, {"generator", "R_p_mm", "P_v_MPa", "R_s_mm"}, {},
         {"young_modulus_MPa", "time_step_safety", "tolerance", "update_interval"}}},
+      {"dem_free_cluster_balances", {dem_free_cluster_balances, {"tolerance_relative", "reason"}, dem_case, {}, {}}},
       {"beam_linear_small_loads", {beam_linear_small_loads, {"scene", "tolerance_relative"}, {}, {}, {}}},
       {"beam_opening_tensile_midspan", {beam_opening_tensile_midspan, {"scene"}, {}, {}, {}}},
       {"beam_skin_modes", {beam_skin_modes, {"inextensible_scene", "elastic_scene", "tolerance_relative"}, {}, {}, {}}},
       {"beam_sweep",
-       {beam_sweep, {"scene", "pressure_MPa", "radius_mm", "axial_stiffness_N_per_mm", "rest_length_fraction"}, {}, {}, {}}},
+       {beam_sweep, {"scene", "pressure_MPa", "radius_mm", "axial_stiffness_N_per_mm", "rest_length_fraction", "friction"}, {},
+        {}, {}}},
   };
   return registry;
 }
