@@ -3,6 +3,7 @@ add_library(vacuumatics_analytic
   disk_csv.cpp
   skin_trace.cpp
   skin_evaluate.cpp
+  skin_scale.cpp
   skin_length_solve.cpp
   packing_generators.cpp
   contact_network.cpp

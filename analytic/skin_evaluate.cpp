@@ -10,6 +10,7 @@
 #include "analytic/edge_particle.hpp"
 #include "core/input_error.hpp"
 #include "analytic/skin.hpp"
+#include "analytic/skin_unscaled.hpp"
 
 namespace vac {
 namespace {
@@ -31,8 +32,10 @@ double segment_area(double r, double w) {
 
 }  // namespace
 
-Skin evaluate_skin(const Packing& disks, const SkinTopology& topology, double skin_radius, double pressure,
-                   const std::vector<double>& gap_radius) {
+namespace detail {
+
+Skin evaluate_skin_unscaled(const Packing& disks, const SkinTopology& topology, double skin_radius, double pressure,
+                            const std::vector<double>& gap_radius) {
   require_positive_finite("P_v", pressure, "MPa");
   require_positive_finite("R_s", skin_radius, "mm");
   const std::size_t n = topology.particle.size();
@@ -142,12 +145,6 @@ Skin evaluate_skin(const Packing& disks, const SkinTopology& topology, double sk
   return skin;
 }
 
-Skin compute_skin(const Packing& disks, double skin_radius, double pressure) {
-  return evaluate_skin(disks, trace_skin(disks, skin_radius), skin_radius, pressure);
-}
-
-double skin_length(const Packing& disks, double skin_radius) {
-  return evaluate_skin(disks, trace_skin(disks, skin_radius), skin_radius, 1.0).perimeter;
-}
+}  // namespace detail
 
 }  // namespace vac

@@ -7,10 +7,12 @@
 #include <cmath>
 #include <functional>
 #include <memory>
+#include <numbers>
 #include <string>
 
 #include "core/input_error.hpp"
 #include "analytic/skin.hpp"
+#include "analytic/skin_unscaled.hpp"
 
 namespace vac {
 namespace {
@@ -60,25 +62,77 @@ SkinRadiusSolution solve_near(const std::function<double(double)>& f, double gue
   return brent_on_log_radius(f, lo, hi);
 }
 
+// Every solve runs on the packing divided by 4^k (detail::scale_factor), where R_s and L are of order 1
+// whatever the packing's size: a bracket search from 1e-9 r_min cannot underflow to 0 and loop forever.
+// A tension T = R_s P_v is the same in both units when P_v is multiplied by the factor.
+struct ScaledProblem {
+  double factor;
+  Packing disks;
+  explicit ScaledProblem(const Packing& d) : factor(detail::scale_factor(d)), disks(detail::scaled_packing(d, factor)) {}
+  SkinRadiusSolution back(SkinRadiusSolution s) const {
+    s.skin_radius *= factor;
+    s.length *= factor;
+    return s;
+  }
+};
+
+void require_finite_circumference(const Disk& d) {
+  if (!std::isfinite(2 * std::numbers::pi * d.radius))
+    throw InputError("disk radius r = " + format_number(d.radius) + " mm: its circumference 2 pi r overflows a double");
+}
+
+[[noreturn]] void single_disk_length(const Disk& d) {
+  require_finite_circumference(d);
+  throw InputError("a single disk's skin is its circumference 2 pi r = " + format_number(2 * std::numbers::pi * d.radius) +
+                   " mm whatever R_s: a skin length cannot set the skin radius");
+}
+
+// One disk: L = 2 pi r for any R_s, so T = EA (2 pi r - L0)/L0 sets R_s = T / P_v directly.
+SkinRadiusSolution single_disk_elastic(const Disk& d, double axial_stiffness, double rest_length, double pressure) {
+  require_finite_circumference(d);
+  const double L = 2 * std::numbers::pi * d.radius;
+  const double T = axial_stiffness * (L - rest_length) / rest_length;
+  if (!(T > 0))
+    throw InputError("rest length L0 = " + format_number(rest_length) + " mm is at least the disk's circumference " +
+                     format_number(L) + " mm: the skin is slack and carries no tension");
+  const double rs = T / pressure;
+  require_positive_finite("the elastic skin's radius T / P_v", rs, "mm");
+  return {rs, L, 0};
+}
+
 }  // namespace
 
 SkinRadiusSolution skin_radius_for_length_near(const Packing& disks, double target_length, double guess) {
   require_positive_finite("skin length L", target_length, "mm");
-  SkinRadiusSolution s =
-      solve_near([&](double rs) { return skin_length(disks, rs) - target_length; }, guess, "constant skin length");
-  s.length = skin_length(disks, s.skin_radius);
-  return s;
+  require_positive_finite("R_s (the start of the search)", guess, "mm");
+  if (disks.size() == 1) {
+    if (target_length == 2 * std::numbers::pi * disks[0].radius) return {guess, target_length, 0};  // any R_s: keep it
+    single_disk_length(disks[0]);
+  }
+  const ScaledProblem p(disks);
+  const double L = target_length / p.factor;
+  SkinRadiusSolution s = solve_near([&](double rs) { return skin_length(p.disks, rs) - L; }, guess / p.factor, "constant skin length");
+  s.length = skin_length(p.disks, s.skin_radius);
+  return p.back(s);
 }
 
 SkinRadiusSolution skin_radius_for_elastic_skin_near(const Packing& disks, double axial_stiffness, double rest_length,
                                                      double pressure, double guess) {
-  const auto g = [&](double rs) { return axial_stiffness * (skin_length(disks, rs) - rest_length) / rest_length - rs * pressure; };
-  SkinRadiusSolution s = solve_near(g, guess, "elastic skin");
-  s.length = skin_length(disks, s.skin_radius);
-  return s;
+  require_positive_finite("EA", axial_stiffness, "N/mm");
+  require_positive_finite("rest length L0", rest_length, "mm");
+  require_positive_finite("P_v", pressure, "MPa");
+  if (disks.size() == 1) return single_disk_elastic(disks[0], axial_stiffness, rest_length, pressure);
+  const ScaledProblem p(disks);
+  const double L0 = rest_length / p.factor, P = pressure * p.factor;
+  const auto g = [&](double rs) { return axial_stiffness * (skin_length(p.disks, rs) - L0) / L0 - rs * P; };
+  SkinRadiusSolution s = solve_near(g, guess / p.factor, "elastic skin");
+  s.length = skin_length(p.disks, s.skin_radius);
+  return p.back(s);
 }
 
-SkinLengthRange skin_length_range(const Packing& disks) {
+namespace {
+
+SkinLengthRange unscaled_range(const Packing& disks) {
   if (disks.empty()) throw InputError("the packing has no disks");
   double r_min = INFINITY, r_max = 0;
   for (const Disk& d : disks) r_min = std::min(r_min, d.radius), r_max = std::max(r_max, d.radius);
@@ -97,7 +151,7 @@ SkinLengthRange skin_length_range(const Packing& disks) {
   };
   if (!closes(lo)) {
     double hi = lo;
-    while (!closes(hi)) {
+    while (!closes(hi)) {  // at most log2(1e21) = 70 doublings to 1e12 r_max
       hi *= 2;
       if (hi > range.largest_radius) throw InputError("no skin radius up to 1e12 r_max closes this packing");
     }
@@ -114,20 +168,33 @@ SkinLengthRange skin_length_range(const Packing& disks) {
   return range;
 }
 
+}  // namespace
+
+SkinLengthRange skin_length_range(const Packing& disks) {
+  if (disks.empty()) throw InputError("the packing has no disks");
+  const ScaledProblem p(disks);
+  SkinLengthRange r = unscaled_range(p.disks);
+  r.smallest_radius *= p.factor, r.largest_radius *= p.factor, r.tight_wrap_length *= p.factor, r.hull_length *= p.factor;
+  return r;
+}
+
 SkinRadiusSolution skin_radius_for_length(const Packing& disks, double target_length) {
   require_positive_finite("skin length L", target_length, "mm");
-  const SkinLengthRange range = skin_length_range(disks);
-  if (target_length < range.hull_length)
+  if (disks.size() == 1) single_disk_length(disks[0]);
+  const ScaledProblem p(disks);
+  const SkinLengthRange range = unscaled_range(p.disks);
+  const double L = target_length / p.factor;
+  if (L < range.hull_length)
     throw InputError("skin length L = " + format_number(target_length) + " mm is below the convex-hull limit " +
-                     format_number(range.hull_length) + " mm: no skin radius gives it");
-  if (target_length > range.tight_wrap_length)
+                     format_number(range.hull_length * p.factor) + " mm: no skin radius gives it");
+  if (L > range.tight_wrap_length)
     throw InputError("skin length L = " + format_number(target_length) + " mm is above the tight wrap " +
-                     format_number(range.tight_wrap_length) + " mm (at R_s = " + format_number(range.smallest_radius) +
-                     " mm): the skin would be slack");
-  SkinRadiusSolution s = brent_on_log_radius(
-      [&](double rs) { return skin_length(disks, rs) - target_length; }, range.smallest_radius, range.largest_radius);
-  s.length = skin_length(disks, s.skin_radius);
-  return s;
+                     format_number(range.tight_wrap_length * p.factor) + " mm (at R_s = " +
+                     format_number(range.smallest_radius * p.factor) + " mm): the skin would be slack");
+  SkinRadiusSolution s = brent_on_log_radius([&](double rs) { return skin_length(p.disks, rs) - L; }, range.smallest_radius,
+                                             range.largest_radius);
+  s.length = skin_length(p.disks, s.skin_radius);
+  return p.back(s);
 }
 
 SkinRadiusSolution skin_radius_for_elastic_skin(const Packing& disks, double axial_stiffness, double rest_length,
@@ -135,17 +202,24 @@ SkinRadiusSolution skin_radius_for_elastic_skin(const Packing& disks, double axi
   require_positive_finite("EA", axial_stiffness, "N/mm");
   require_positive_finite("rest length L0", rest_length, "mm");
   require_positive_finite("P_v", pressure, "MPa");
-  const SkinLengthRange range = skin_length_range(disks);
-  if (rest_length >= range.tight_wrap_length)
+  if (disks.size() == 1) return single_disk_elastic(disks[0], axial_stiffness, rest_length, pressure);
+  const ScaledProblem p(disks);
+  const SkinLengthRange range = unscaled_range(p.disks);
+  const double L0 = rest_length / p.factor, P = pressure * p.factor;
+  if (L0 >= range.tight_wrap_length)
     throw InputError("rest length L0 = " + format_number(rest_length) + " mm is at least the tight-wrap length " +
-                     format_number(range.tight_wrap_length) + " mm: the skin is slack and carries no tension");
+                     format_number(range.tight_wrap_length * p.factor) + " mm: the skin is slack and carries no tension");
   // g(R_s) = EA (L - L0)/L0 - R_s P_v: positive at the tight wrap, decreasing, -> -infinity.
-  const auto g = [&](double rs) { return axial_stiffness * (skin_length(disks, rs) - rest_length) / rest_length - rs * pressure; };
+  const auto g = [&](double rs) { return axial_stiffness * (skin_length(p.disks, rs) - L0) / L0 - rs * P; };
+  if (g(range.largest_radius) > 0)
+    throw InputError("EA = " + format_number(axial_stiffness) + " N/mm with L0 = " + format_number(rest_length) +
+                     " mm: the skin's tension exceeds R_s P_v even at R_s = 1e12 r_max, where the skin is the convex "
+                     "hull: it is inextensible to within 1e-12, so give its length instead");
   double hi = range.smallest_radius;
-  while (g(hi) > 0) hi *= 4;  // T = R_s P_v overtakes the bounded EA strain
+  while (g(hi) > 0) hi = std::min(4 * hi, range.largest_radius);  // T = R_s P_v overtakes the bounded EA strain
   SkinRadiusSolution s = brent_on_log_radius(g, range.smallest_radius, hi);
-  s.length = skin_length(disks, s.skin_radius);
-  return s;
+  s.length = skin_length(p.disks, s.skin_radius);
+  return p.back(s);
 }
 
 }  // namespace vac

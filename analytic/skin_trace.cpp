@@ -10,6 +10,7 @@
 #include "analytic/edge_particle.hpp"
 #include "core/input_error.hpp"
 #include "analytic/skin.hpp"
+#include "analytic/skin_unscaled.hpp"
 
 namespace vac {
 namespace {
@@ -163,8 +164,11 @@ std::vector<std::size_t> exterior_candidates(const Packing& disks, double s, dou
 
 }  // namespace
 
-SkinTopology trace_skin(const Packing& disks, double skin_radius) {
-  validate(disks, skin_radius);
+namespace detail {
+
+void validate_packing(const Packing& disks, double skin_radius) { validate(disks, skin_radius); }
+
+SkinTopology trace_skin_unscaled(const Packing& disks, double skin_radius) {
   double r_min = INFINITY, r_max = 0;
   for (const Disk& d : disks) r_min = std::min(r_min, d.radius), r_max = std::max(r_max, d.radius);
 
@@ -262,4 +266,5 @@ SkinTopology trace_skin(const Packing& disks, double skin_radius) {
   return topology;
 }
 
+}  // namespace detail
 }  // namespace vac

@@ -1,0 +1,130 @@
+// The skin's public entry points, scale-free. The packing is divided by 4^k, the even power of two
+// nearest its largest radius, before any computation, and every length of the answer multiplied back.
+// A power of two is exact in binary floating point, and an even one commutes with square roots too, so
+// every intermediate of the computation is exactly 4^-k times what it would be unscaled: the answers are
+// bit for bit the same where nothing overflows, and radii from 1e-300 to 1e300 mm stay in range.
+//
+// What scaling cannot fix is refused, naming the input: a skin radius beyond 1e12 r_max (the skin is the
+// convex hull there to within 1e-12 of its length, and the Hertz-type sums lose their digits), one
+// below what the coordinates resolve (the gaps between touching disks would be rounding noise), and
+// forces or lengths that overflow a double.
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <string>
+
+#include "analytic/skin.hpp"
+#include "analytic/skin_unscaled.hpp"
+#include "core/input_error.hpp"
+
+namespace vac {
+namespace {
+
+constexpr double epsilon = std::numeric_limits<double>::epsilon();
+
+struct Scaled {
+  Packing disks;
+  double factor = 1;  // lengths of `disks` are the originals divided by this
+  double r_min = 0, r_max = 0, extent = 0;  // of the scaled packing: radii, and max |centre| + r_max
+};
+
+Scaled scaled(const Packing& disks) {
+  Scaled s;
+  s.factor = detail::scale_factor(disks);
+  s.disks = detail::scaled_packing(disks, s.factor);
+  s.r_min = INFINITY;
+  for (std::size_t i = 0; i < disks.size(); ++i) {
+    s.r_min = std::min(s.r_min, s.disks[i].radius);
+    s.r_max = std::max(s.r_max, s.disks[i].radius);
+    s.extent = std::max({s.extent, std::fabs(s.disks[i].centre.x), std::fabs(s.disks[i].centre.y)});
+  }
+  s.extent += s.r_max;
+  return s;
+}
+
+// Below this the overlap 2 R_s of two touching inflated disks is within 2^10 ulps of the coordinates'
+// rounding, and which disks the probe touches is decided by noise.
+double smallest_resolved_radius(const Scaled& s) { return std::max(1e-12 * s.r_min, 1024 * epsilon * s.extent); }
+constexpr double largest_radius_ratio = 1e12;
+
+double checked_radius(const Scaled& s, double skin_radius, const std::string& name) {
+  require_positive_finite(name, skin_radius, "mm");
+  const double r = skin_radius / s.factor;
+  if (r > largest_radius_ratio * (1 + 1e-9) * s.r_max)  // (1 + 1e-9): the root finds reach the limit through exp(log)
+    throw InputError(name + " = " + format_number(skin_radius) + " mm is more than 1e12 times the largest particle radius (" +
+                     format_number(s.r_max * s.factor) + " mm): the skin is the convex hull there to within 1e-12 of its "
+                     "length; use R_s <= " + format_number(largest_radius_ratio * s.r_max * s.factor) + " mm");
+  if (r < smallest_resolved_radius(s))
+    throw InputError(name + " = " + format_number(skin_radius) + " mm is below what this packing resolves (" +
+                     format_number(smallest_resolved_radius(s) * s.factor) +
+                     " mm: 1e-12 of the smallest radius, or 1024 ulps of the coordinates), where the gaps between "
+                     "touching disks are rounding noise; the skin there is the tight wrap, R_s -> 0");
+  return r;
+}
+
+void require_finite_result(double v, double pressure, const Scaled& s) {
+  if (!std::isfinite(v))
+    throw InputError("P_v = " + format_number(pressure) + " MPa on particles of up to " + format_number(s.r_max * s.factor) +
+                     " mm gives prestress forces or lengths beyond the range of a double (1.8e308)");
+}
+
+}  // namespace
+
+namespace detail {
+
+double scale_factor(const Packing& disks) {
+  double r_max = 0;
+  for (const Disk& d : disks) r_max = std::max(r_max, d.radius);
+  return std::ldexp(1.0, 2 * static_cast<int>(std::floor(std::log2(r_max) / 2)));  // floor: 4^k never overflows
+}
+
+Packing scaled_packing(const Packing& disks, double factor) {
+  Packing p(disks.size());
+  for (std::size_t i = 0; i < disks.size(); ++i)
+    p[i] = {{disks[i].centre.x / factor, disks[i].centre.y / factor}, disks[i].radius / factor};
+  return p;
+}
+
+}  // namespace detail
+
+SkinTopology trace_skin(const Packing& disks, double skin_radius) {
+  detail::validate_packing(disks, skin_radius);
+  const Scaled s = scaled(disks);
+  return detail::trace_skin_unscaled(s.disks, checked_radius(s, skin_radius, "R_s"));
+}
+
+Skin evaluate_skin(const Packing& disks, const SkinTopology& topology, double skin_radius, double pressure,
+                   const std::vector<double>& gap_radius) {
+  detail::validate_packing(disks, skin_radius);
+  require_positive_finite("P_v", pressure, "MPa");
+  const Scaled s = scaled(disks);
+  std::vector<double> gaps(gap_radius.size());
+  for (std::size_t k = 0; k < gaps.size(); ++k) gaps[k] = checked_radius(s, gap_radius[k], "R_s of gap " + std::to_string(k));
+  Skin skin = detail::evaluate_skin_unscaled(s.disks, topology, checked_radius(s, skin_radius, "R_s"), pressure, gaps);
+  const double f = s.factor;
+  auto length = [&](double& v) { v *= f, require_finite_result(v, pressure, s); };
+  auto point = [&](Vec2& v) { length(v.x), length(v.y); };
+  for (CoveredArc& a : skin.covered) {
+    point(a.start_point), point(a.end_point);
+    point(a.prestress.direct), point(a.prestress.skin_start), point(a.prestress.skin_end), point(a.prestress.total);
+    length(a.prestress.torque), length(a.prestress.torque);  // N mm/mm: force x length
+  }
+  for (SkinArc& a : skin.arcs) point(a.centre), length(a.radius), length(a.tension);
+  for (ParticlePrestress& p : skin.edge_particles) {
+    point(p.direct), point(p.skin), point(p.total);
+    length(p.torque), length(p.torque);
+  }
+  length(skin.perimeter);
+  length(skin.area), length(skin.area);
+  return skin;
+}
+
+Skin compute_skin(const Packing& disks, double skin_radius, double pressure) {
+  return evaluate_skin(disks, trace_skin(disks, skin_radius), skin_radius, pressure);
+}
+
+double skin_length(const Packing& disks, double skin_radius) {
+  return evaluate_skin(disks, trace_skin(disks, skin_radius), skin_radius, 1.0).perimeter;
+}
+
+}  // namespace vac
