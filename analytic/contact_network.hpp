@@ -16,4 +16,9 @@ struct Contact {
 // while a real gap of a micrometre in a 50 mm packing (2e-8) still counts as no contact.
 std::vector<Contact> find_contacts(const Packing& disks, double relative_gap_tolerance = 1e-9);
 
+// The network solves (contacts, truss, Hertz, supported) work in mm with plain sums of squares: radii
+// and coordinates from 1e-100 to 1e100 mm keep every square in range. Throws InputError outside it,
+// naming the disk. (The skin, analytic/skin.hpp, is scale-free and takes any finite size.)
+void require_network_range(const Packing& disks);
+
 }  // namespace vac

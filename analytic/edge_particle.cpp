@@ -1,6 +1,8 @@
 #include "analytic/edge_particle.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <initializer_list>
 #include <numbers>
 #include <string>
 
@@ -17,7 +19,7 @@ constexpr double pi_lo = 1.2246467991473532e-16;
 
 }  // namespace
 
-AngleAndComplement skin_contact_angle(double R_i, double R_j, double d, double R_s, const char* pair) {
+AngleAndComplement skin_contact_angle(double R_i, double R_j, double d, double R_s, const char* pair, double unit) {
   const std::string p(pair);
   // Triangle i, j, c: sides a = |ic| = R_i + R_s and b = |ij| = d enclose beta; c = |jc| = R_j + R_s.
   // The factors use the exact differences a - c = R_i - R_j and a + c - b = 2 R_s + (R_i + R_j - d).
@@ -27,12 +29,12 @@ AngleAndComplement skin_contact_angle(double R_i, double R_j, double d, double R
   f.a_plus_b_minus_c = accurate_sum(d, R_i, -R_j);
   f.a_plus_b_plus_c = d + R_i + R_j + 2.0 * R_s;
   if (f.c_plus_a_minus_b < 0.0) {
-    throw InputError("gap " + p + " = " + format_number(d - R_i - R_j) + " mm is wider than 2 R_s;" + p + " = " +
-                     format_number(2.0 * R_s) + " mm: no skin arc of that radius touches both particles");
+    throw InputError("gap " + p + " = " + format_number((d - R_i - R_j) * unit) + " mm is wider than 2 R_s;" + p + " = " +
+                     format_number(2.0 * R_s * unit) + " mm: no skin arc of that radius touches both particles");
   }
   if (f.c_minus_a_plus_b < 0.0 || f.a_plus_b_minus_c < 0.0) {
-    throw InputError("centre distance " + p + " = " + format_number(d) + " mm is less than the difference of the radii (" +
-                     format_number(std::fabs(R_i - R_j)) + " mm): one particle lies inside the other");
+    throw InputError("centre distance " + p + " = " + format_number(d * unit) + " mm is less than the difference of the radii (" +
+                     format_number(std::fabs(R_i - R_j) * unit) + " mm): one particle lies inside the other");
   }
   // x^2 - y^2 = 2 (a^2 + b^2 - c^2) = 2 (d^2 + (R_i - R_j)(R_i + R_j + 2 R_s)), from exact products.
   const SumWithError delta = two_sum(R_i, -R_j);
@@ -43,15 +45,15 @@ AngleAndComplement skin_contact_angle(double R_i, double R_j, double d, double R
   return {angle_from_factors(f), complement_from_factors(f, 2.0 * cos_numerator)};
 }
 
-AngleAndComplement configuration_angle(double d_ij, double d_ik, double d_jk) {
+AngleAndComplement configuration_angle(double d_ij, double d_ik, double d_jk, double unit) {
   HalfAngleFactors f;
   f.c_minus_a_plus_b = accurate_sum(d_jk, -d_ij, d_ik);
   f.c_plus_a_minus_b = accurate_sum(d_jk, d_ij, -d_ik);
   f.a_plus_b_minus_c = accurate_sum(d_ij, d_ik, -d_jk);
   f.a_plus_b_plus_c = d_ij + d_ik + d_jk;
   if (!f.is_triangle()) {
-    throw InputError("distances d_ij = " + format_number(d_ij) + " mm, d_ik = " + format_number(d_ik) +
-                     " mm, d_jk = " + format_number(d_jk) + " mm violate the triangle inequality");
+    throw InputError("distances d_ij = " + format_number(d_ij * unit) + " mm, d_ik = " + format_number(d_ik * unit) +
+                     " mm, d_jk = " + format_number(d_jk * unit) + " mm violate the triangle inequality");
   }
   return {angle_from_factors(f), supplement_from_factors(f)};
 }
@@ -91,7 +93,31 @@ EdgeParticleForces forces_from_angles(const CoveredAngle& angles, double R_i, do
   return f;
 }
 
-EdgeParticleForces evaluate_edge_particle(const EdgeParticleGeometry& g, double P_v) {
+namespace {
+
+// The closed forms are homogeneous: angles depend on length ratios only, forces on lengths x P_v, the
+// torque on lengths^2 x P_v. So they are evaluated on lengths divided by 4^k, the even power of two at or
+// below the largest input length (exact in binary floating point: results are bit for bit the same
+// where nothing overflows), and multiplied back. 2 R_p of R_p = 3e307 mm then no longer overflows.
+double length_scale(std::initializer_list<double> lengths) {
+  double largest = 0;
+  for (double l : lengths) largest = std::max(largest, l);
+  return std::ldexp(1.0, 2 * static_cast<int>(std::floor(std::log2(largest) / 2)));
+}
+
+void scale_forces(EdgeParticleForces& f, double scale, double P_v) {
+  for (double* v : {&f.F_dir, &f.F_s_ij, &f.F_s_ik, &f.F_indir, &f.F_v, &f.F_bisector, &f.F_across}) *v *= scale;
+  f.M = f.M * scale * scale;  // in that order: 0 x scale^2 would be 0 x inf for scale = 2^1020
+  for (double v : {f.F_dir, f.F_s_ij, f.F_s_ik, f.F_indir, f.F_v, f.F_across, f.M})
+    if (!std::isfinite(v))
+      throw InputError("P_v = " + format_number(P_v) + " MPa on lengths of up to " + format_number(scale * 4) +
+                       " mm gives forces or a torque beyond the range of a double (1.8e308)");
+}
+
+}  // namespace
+
+EdgeParticleForces evaluate_edge_particle(const EdgeParticleGeometry& geometry, double P_v) {
+  const EdgeParticleGeometry& g = geometry;
   require_positive_finite("R_p;i", g.R_i, "mm");
   require_positive_finite("R_p;j", g.R_j, "mm");
   require_positive_finite("R_p;k", g.R_k, "mm");
@@ -101,10 +127,13 @@ EdgeParticleForces evaluate_edge_particle(const EdgeParticleGeometry& g, double 
   require_positive_finite("R_s;i-j", g.Rs_ij, "mm");
   require_positive_finite("R_s;i-k", g.Rs_ik, "mm");
   require_positive_finite("P_v", P_v, "MPa");
-  const CoveredAngle a = covered_angle(configuration_angle(g.d_ij, g.d_ik, g.d_jk),
-                                       skin_contact_angle(g.R_i, g.R_j, g.d_ij, g.Rs_ij, "i-j"),
-                                       skin_contact_angle(g.R_i, g.R_k, g.d_ik, g.Rs_ik, "i-k"));
-  return forces_from_angles(a, g.R_i, g.Rs_ij, g.Rs_ik, P_v);
+  const double f = length_scale({g.R_i, g.R_j, g.R_k, g.d_ij, g.d_ik, g.d_jk, g.Rs_ij, g.Rs_ik});
+  const CoveredAngle a = covered_angle(configuration_angle(g.d_ij / f, g.d_ik / f, g.d_jk / f, f),
+                                       skin_contact_angle(g.R_i / f, g.R_j / f, g.d_ij / f, g.Rs_ij / f, "i-j", f),
+                                       skin_contact_angle(g.R_i / f, g.R_k / f, g.d_ik / f, g.Rs_ik / f, "i-k", f));
+  EdgeParticleForces forces = forces_from_angles(a, g.R_i / f, g.Rs_ij / f, g.Rs_ik / f, P_v);
+  scale_forces(forces, f, P_v);
+  return forces;
 }
 
 RegularEdgeForces evaluate_regular_edge_particle(double R_p, double gamma, double R_s, double P_v) {
@@ -114,6 +143,8 @@ RegularEdgeForces evaluate_regular_edge_particle(double R_p, double gamma, doubl
   if (!std::isfinite(gamma) || !(gamma > 0.0) || !(gamma < 2.0 * std::numbers::pi)) {
     throw InputError("gamma = " + format_number(gamma) + " rad: must lie strictly between 0 and 2 pi");
   }
+  const double f = length_scale({R_p, R_s});
+  R_p /= f, R_s /= f;
   // Touching equal disks, d = 2 R_p: tan(beta/2) = y/x = sqrt(R_s / (2 R_p + R_s)), so x^2 - y^2 = 2 R_p
   // exactly and neither beta nor pi/2 - beta suffers cancellation.
   const double y = std::sqrt(R_s), x = std::sqrt(2.0 * R_p + R_s);
@@ -123,6 +154,7 @@ RegularEdgeForces evaluate_regular_edge_particle(double R_p, double gamma, doubl
   const CoveredAngle a = covered_angle(configuration, beta, beta);
   RegularEdgeForces r;
   r.forces = forces_from_angles(a, R_p, R_s, R_s, P_v);
+  scale_forces(r.forces, f, P_v);
   r.F_n = r.forces.F_v / (2.0 * std::cos(0.5 * gamma));
   return r;
 }

@@ -51,10 +51,12 @@ struct AngleAndComplement {
 // beta for particle i (radius R_i) and neighbour j (R_j) at centre distance d, skin arc radius R_s: the
 // angle at i in the triangle i, j, c with |ic| = R_i + R_s and |jc| = R_j + R_s. Names the pair in
 // errors as `pair` (e.g. "i-j"). Throws InputError when no skin arc of radius R_s touches both.
-AngleAndComplement skin_contact_angle(double R_i, double R_j, double d, double R_s, const char* pair = "i-j");
+// `unit` (mm) is what one input length stands for, for the numbers in the messages (scaled callers).
+AngleAndComplement skin_contact_angle(double R_i, double R_j, double d, double R_s, const char* pair = "i-j",
+                                      double unit = 1.0);
 
 // gamma: the angle at i of the triangle of centres. Throws InputError on the triangle inequality.
-AngleAndComplement configuration_angle(double d_ij, double d_ik, double d_jk);
+AngleAndComplement configuration_angle(double d_ij, double d_ik, double d_jk, double unit = 1.0);
 
 // alpha = 2 pi - gamma - beta_ij - beta_ik = (pi - gamma) + (pi/2 - beta_ij) + (pi/2 - beta_ik).
 // Throws InputError when it is not positive (the skin does not reach particle i).

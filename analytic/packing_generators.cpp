@@ -3,6 +3,7 @@
 #include <cmath>
 #include <random>
 #include <string>
+#include <utility>
 #include <unordered_map>
 #include <vector>
 
@@ -15,16 +16,36 @@ void require_count(const char* name, std::size_t n) {
   if (n < 1) throw InputError(std::string(name) + " = 0: must be at least 1");
 }
 
+// A radius so large that the lattice's coordinates overflow is refused, not returned as infinities.
+Packing finite_or_refused(Packing p, double r) {
+  for (const Disk& d : p)
+    if (!std::isfinite(d.centre.x) || !std::isfinite(d.centre.y))
+      throw InputError("R_p = " + format_number(r) + " mm: the packing's coordinates overflow a double");
+  return p;
+}
+
+// Checked before anything is allocated: rows x columns cannot wrap, and the total is capped.
+void require_grid(std::size_t rows, std::size_t columns) {
+  require_count("rows", rows);
+  require_count("columns", columns);
+  if (rows > max_packing_particles / columns)
+    throw InputError("rows x columns = " + std::to_string(rows) + " x " + std::to_string(columns) + " is more than " +
+                     std::to_string(max_packing_particles) + " particles, the most a generator builds");
+}
+
 }  // namespace
 
 Packing triangle_packing(double r) {
   require_positive_finite("R_p", r, "mm");
-  return {{{0, 0}, r}, {{2 * r, 0}, r}, {{r, r * std::sqrt(3.0)}, r}};
+  return finite_or_refused({{{0, 0}, r}, {{2 * r, 0}, r}, {{r, r * std::sqrt(3.0)}, r}}, r);
 }
 
 Packing hexagon_packing(std::size_t rings, double r) {
   require_positive_finite("R_p", r, "mm");
   require_count("rings", rings);
+  if (rings > max_hexagon_rings)
+    throw InputError("rings = " + std::to_string(rings) + " is more than " + std::to_string(max_hexagon_rings) +
+                     " (10 million particles, the most a generator builds)");
   // Axial coordinates (q, s) of a hexagonal lattice with |q|, |s|, |q + s| <= rings.
   Packing p;
   const long n = static_cast<long>(rings);
@@ -35,31 +56,29 @@ Packing hexagon_packing(std::size_t rings, double r) {
       const double y = 2 * r * std::sqrt(3.0) / 2 * static_cast<double>(s);
       p.push_back({{x, y}, r});
     }
-  return p;
+  return finite_or_refused(std::move(p), r);
 }
 
 Packing beam_packing(std::size_t rows, std::size_t columns, double r, RowOffset offset) {
   require_positive_finite("R_p", r, "mm");
-  require_count("rows", rows);
-  require_count("columns", columns);
+  require_grid(rows, columns);
   Packing p;
   for (std::size_t row = 0; row < rows; ++row) {
     const bool shifted = (row % 2 == 1) == (offset == RowOffset::shift_odd_rows);
     for (std::size_t col = 0; col < columns; ++col)
       p.push_back({{2 * r * static_cast<double>(col) + (shifted ? r : 0.0), std::sqrt(3.0) * r * static_cast<double>(row)}, r});
   }
-  return p;
+  return finite_or_refused(std::move(p), r);
 }
 
 Packing square_packing(std::size_t rows, std::size_t columns, double r) {
   require_positive_finite("R_p", r, "mm");
-  require_count("rows", rows);
-  require_count("columns", columns);
+  require_grid(rows, columns);
   Packing p;
   for (std::size_t row = 0; row < rows; ++row)
     for (std::size_t col = 0; col < columns; ++col)
       p.push_back({{2 * r * static_cast<double>(col), 2 * r * static_cast<double>(row)}, r});
-  return p;
+  return finite_or_refused(std::move(p), r);
 }
 
 Packing grown_cluster(std::size_t count, double r_min, double r_max, std::uint64_t seed) {

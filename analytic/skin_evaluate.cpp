@@ -35,7 +35,7 @@ double segment_area(double r, double w) {
 namespace detail {
 
 Skin evaluate_skin_unscaled(const Packing& disks, const SkinTopology& topology, double skin_radius, double pressure,
-                            const std::vector<double>& gap_radius) {
+                            const std::vector<double>& gap_radius, double unit) {
   require_positive_finite("P_v", pressure, "MPa");
   require_positive_finite("R_s", skin_radius, "mm");
   const std::size_t n = topology.particle.size();
@@ -79,8 +79,8 @@ Skin evaluate_skin_unscaled(const Packing& disks, const SkinTopology& topology, 
     const double d = norm(v);
     const double rs = radius_of_gap(k);
     const std::string pair = std::to_string(topology.particle[k]) + "-" + std::to_string(topology.particle[(k + 1) % n]);
-    gaps[k] = {std::atan2(v.y, v.x), std::atan2(-v.y, -v.x), skin_contact_angle(a.radius, b.radius, d, rs, pair.c_str()),
-               skin_contact_angle(b.radius, a.radius, d, rs, pair.c_str())};
+    gaps[k] = {std::atan2(v.y, v.x), std::atan2(-v.y, -v.x), skin_contact_angle(a.radius, b.radius, d, rs, pair.c_str(), unit),
+               skin_contact_angle(b.radius, a.radius, d, rs, pair.c_str(), unit)};
   }
 
   double perimeter = 0, area = 0;

@@ -90,7 +90,7 @@ Packing scaled_packing(const Packing& disks, double factor) {
 SkinTopology trace_skin(const Packing& disks, double skin_radius) {
   detail::validate_packing(disks, skin_radius);
   const Scaled s = scaled(disks);
-  return detail::trace_skin_unscaled(s.disks, checked_radius(s, skin_radius, "R_s"));
+  return detail::trace_skin_unscaled(s.disks, checked_radius(s, skin_radius, "R_s"), s.factor);
 }
 
 Skin evaluate_skin(const Packing& disks, const SkinTopology& topology, double skin_radius, double pressure,
@@ -100,7 +100,7 @@ Skin evaluate_skin(const Packing& disks, const SkinTopology& topology, double sk
   const Scaled s = scaled(disks);
   std::vector<double> gaps(gap_radius.size());
   for (std::size_t k = 0; k < gaps.size(); ++k) gaps[k] = checked_radius(s, gap_radius[k], "R_s of gap " + std::to_string(k));
-  Skin skin = detail::evaluate_skin_unscaled(s.disks, topology, checked_radius(s, skin_radius, "R_s"), pressure, gaps);
+  Skin skin = detail::evaluate_skin_unscaled(s.disks, topology, checked_radius(s, skin_radius, "R_s"), pressure, gaps, s.factor);
   const double f = s.factor;
   auto length = [&](double& v) { v *= f, require_finite_result(v, pressure, s); };
   auto point = [&](Vec2& v) { length(v.x), length(v.y); };
@@ -115,7 +115,10 @@ Skin evaluate_skin(const Packing& disks, const SkinTopology& topology, double sk
     length(p.torque), length(p.torque);
   }
   length(skin.perimeter);
-  length(skin.area), length(skin.area);
+  skin.area *= f * f;
+  if (!std::isfinite(skin.area))
+    throw InputError("the area the skin encloses, of the order of r^2 for particles of up to " +
+                     format_number(s.r_max * s.factor) + " mm, overflows a double (1.8e308 mm^2)");
   return skin;
 }
 

@@ -53,7 +53,7 @@ void validate(const Packing& disks, double skin_radius) {
 
 // Components of the graph "inflated disks i and j overlap" (d <= r_i + r_j + 2 s), at inflation s.
 // Also refuses two disks at the same centre. O(N) for s up to a few radii.
-UnionFind components_at(const Packing& disks, double s, double r_max) {
+UnionFind components_at(const Packing& disks, double s, double r_max, double unit) {
   UnionFind uf(disks.size());
   const CellGrid grid(centres_of(disks), 2.0 * (r_max + s));
   for (std::size_t i = 0; i < disks.size(); ++i) {
@@ -62,7 +62,7 @@ UnionFind components_at(const Packing& disks, double s, double r_max) {
       const Vec2 d = disks[j].centre - disks[i].centre;
       if (d.x == 0.0 && d.y == 0.0)
         throw InputError("disks " + std::to_string(i) + " and " + std::to_string(j) + " have the same centre (" +
-                         format_number(disks[i].centre.x) + ", " + format_number(disks[i].centre.y) + ") mm");
+                         format_number(disks[i].centre.x * unit) + ", " + format_number(disks[i].centre.y * unit) + ") mm");
       if (norm(d) <= disks[i].radius + disks[j].radius + 2.0 * s) uf.unite(i, j);
     });
   }
@@ -70,7 +70,7 @@ UnionFind components_at(const Packing& disks, double s, double r_max) {
 }
 
 // The narrowest gap between the cluster of `seed` and any other disk, named in the error.
-[[noreturn]] void throw_not_connected(const Packing& disks, UnionFind& uf, std::size_t seed, double skin_radius) {
+[[noreturn]] void throw_not_connected(const Packing& disks, UnionFind& uf, std::size_t seed, double skin_radius, double unit) {
   const std::size_t root = uf.find(seed);
   double best_gap = INFINITY;
   std::size_t best_i = 0, best_j = 0;
@@ -82,10 +82,10 @@ UnionFind components_at(const Packing& disks, double s, double r_max) {
       if (gap < best_gap) best_gap = gap, best_i = i, best_j = j;
     }
   const auto [a, b] = std::minmax(best_i, best_j);
-  throw InputError("the inflated disks are not one connected cluster at R_s = " + format_number(skin_radius) +
+  throw InputError("the inflated disks are not one connected cluster at R_s = " + format_number(skin_radius * unit) +
                    " mm, so one skin cannot close the packing: the gap between disks " + std::to_string(a) + " and " +
-                   std::to_string(b) + " is " + format_number(best_gap) + " mm > 2 R_s = " +
-                   format_number(2.0 * skin_radius) + " mm (R_s >= " + format_number(0.5 * best_gap) +
+                   std::to_string(b) + " is " + format_number(best_gap * unit) + " mm > 2 R_s = " +
+                   format_number(2.0 * skin_radius * unit) + " mm (R_s >= " + format_number(0.5 * best_gap * unit) +
                    " mm would close it)");
 }
 
@@ -168,7 +168,7 @@ namespace detail {
 
 void validate_packing(const Packing& disks, double skin_radius) { validate(disks, skin_radius); }
 
-SkinTopology trace_skin_unscaled(const Packing& disks, double skin_radius) {
+SkinTopology trace_skin_unscaled(const Packing& disks, double skin_radius, double unit) {
   double r_min = INFINITY, r_max = 0;
   for (const Disk& d : disks) r_min = std::min(r_min, d.radius), r_max = std::max(r_max, d.radius);
 
@@ -179,15 +179,15 @@ SkinTopology trace_skin_unscaled(const Packing& disks, double skin_radius) {
 
   // Connected at a smaller inflation implies connected at R_s, so test cheaply first.
   const double s_check = std::min(skin_radius, r_max);
-  UnionFind uf = components_at(disks, s_check, r_max);
+  UnionFind uf = components_at(disks, s_check, r_max, unit);
   bool connected = true;
   for (std::size_t i = 0; i < disks.size() && connected; ++i) connected = uf.find(i) == uf.find(start);
   if (!connected && s_check < skin_radius) {
-    uf = components_at(disks, skin_radius, r_max);
+    uf = components_at(disks, skin_radius, r_max, unit);
     connected = true;
     for (std::size_t i = 0; i < disks.size() && connected; ++i) connected = uf.find(i) == uf.find(start);
   }
-  if (!connected) throw_not_connected(disks, uf, start, skin_radius);
+  if (!connected) throw_not_connected(disks, uf, start, skin_radius, unit);
 
   SkinTopology topology;
   if (disks.size() == 1) {

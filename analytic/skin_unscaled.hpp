@@ -12,8 +12,9 @@ double scale_factor(const Packing& disks);
 Packing scaled_packing(const Packing& disks, double factor);
 
 void validate_packing(const Packing& disks, double skin_radius);  // finite, positive, non-empty
-SkinTopology trace_skin_unscaled(const Packing& disks, double skin_radius);
+// `unit` (mm): what one length of `disks` stands for, for the numbers in error messages.
+SkinTopology trace_skin_unscaled(const Packing& disks, double skin_radius, double unit);
 Skin evaluate_skin_unscaled(const Packing& disks, const SkinTopology& topology, double skin_radius, double pressure,
-                            const std::vector<double>& gap_radius);
+                            const std::vector<double>& gap_radius, double unit);
 
 }  // namespace vac::detail

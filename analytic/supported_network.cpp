@@ -11,6 +11,7 @@ std::vector<Vec2> solve_supported_network(const Packing& disks, const std::vecto
                                           const std::vector<HeldDof>& held, const std::vector<Vec2>& loads) {
   const std::size_t n = disks.size();
   if (loads.size() != n) throw InputError("one load per particle is needed");
+  require_network_range(disks);
   FreeDofs dofs;
   dofs.index.assign(2 * n, 0);
   for (const HeldDof& h : held) dofs.index.at(2 * h.particle + static_cast<std::size_t>(h.component)) = -1;

@@ -20,6 +20,7 @@ std::vector<Vec2> skin_prestress_loads(const Packing& disks, double skin_radius,
 NetworkSolution solve_linear_network(const Packing& disks, const std::vector<Contact>& contacts,
                                      const std::vector<Vec2>& prestress, const std::vector<double>& stiffness) {
   const std::size_t n = disks.size();
+  require_network_range(disks);
   if (contacts.empty()) throw InputError("the packing has no contacts: no force network can carry the prestress");
   if (!stiffness.empty() && stiffness.size() != contacts.size())
     throw InputError("one contact stiffness per contact is needed");

@@ -1,4 +1,5 @@
 // `vacuumatics calc`: the closed forms of one edge particle (eqs. 1-7), regular or general.
+#include <algorithm>
 #include <cmath>
 #include <iostream>
 #include <numbers>
@@ -73,8 +74,19 @@ void run_regular(const CalcOptions& o) {
   t.print(std::cout);
 }
 
+// The skin model is one of rigid disks that touch or nearly touch: an overlap beyond 10 % of the smaller
+// radius is no packing (a contact of a stiff polymer bead under 1 bar overlaps by about 1e-3 of it).
+void check_overlap(double R_a, double R_b, double d, const char* option) {
+  const double overlap = R_a + R_b - d;
+  if (overlap > 0.1 * std::min(R_a, R_b))
+    throw InputError(std::string(option) + " = " + format_number(d) + " mm: the disks overlap by " + format_number(overlap) +
+                     " mm, more than 10 % of the smaller radius: not a packing of touching disks");
+}
+
 void run_general(const CalcOptions& o) {
   EdgeParticleGeometry g{o.ri, o.rj, o.rk, o.dij, o.dik, o.djk, o.rs_ij, o.rs_ik};
+  check_overlap(o.ri, o.rj, o.dij, "--dij");
+  check_overlap(o.ri, o.rk, o.dik, "--dik");
   const EdgeParticleForces f = evaluate_edge_particle(g, o.pv);
   if (o.json) {
     io::JsonWriter w(std::cout);
@@ -123,11 +135,22 @@ void add_calc_command(CLI::App& app, int& exit_code) {
   calc->add_option("--rs-ij", options->rs_ij, "general form: skin radius R_s;i-j [mm]");
   calc->add_option("--rs-ik", options->rs_ik, "general form: skin radius R_s;i-k [mm]");
   calc->add_flag("--json", options->json, "print a JSON array, numbers with 17 significant digits");
-  calc->callback([options, rp, ri, &exit_code] {
+  calc->callback([options, calc, rp, ri, &exit_code] {
     if (rp->count() > 0 && ri->count() > 0) throw InputError("--rp and --ri: give the regular form or the general form, not both");
     if (rp->count() == 0 && ri->count() == 0) throw InputError("calc: give --rp (regular form) or --ri (general form)");
-    if (rp->count() > 0) run_regular(*options);
-    else run_general(*options);
+    const char* regular[] = {"--rs", "--gamma"};
+    const char* general[] = {"--rj", "--rk", "--dij", "--dik", "--djk", "--rs-ij", "--rs-ik"};
+    if (rp->count() > 0) {
+      for (const char* name : general)
+        if (calc->count(name)) throw InputError(std::string(name) + " belongs to the general form (--ri ...), not the regular one (--rp)");
+      run_regular(*options);
+    } else {
+      for (const char* name : regular)
+        if (calc->count(name)) throw InputError(std::string(name) + " belongs to the regular form (--rp), not the general one (--ri)");
+      for (const char* name : general)
+        if (!calc->count(name)) throw InputError(std::string(name) + " is missing: the general form needs --ri --rj --rk --dij --dik --djk --rs-ij --rs-ik");
+      run_general(*options);
+    }
     exit_code = 0;
   });
 }

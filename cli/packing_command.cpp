@@ -1,6 +1,7 @@
 // `vacuumatics packing triangle|hexagon|beam|square`: a regular packing, its skin prestress and its
 // contact forces by truss equilibrium (linear network, rigid geometry or a linear contact stiffness).
 #include <cmath>
+#include <cstdlib>
 #include <iostream>
 
 #include "analytic/disk_csv.hpp"
@@ -20,7 +21,7 @@ namespace {
 
 struct PackingOptions {
   std::string kind;
-  std::size_t rings = 1, rows = 0, cols = 0;
+  long long rings = 1, rows = 0, cols = 0;
   bool shift_even_rows = false, json = false, allow_square = false;
   double kn = 1e4, young = 3000, poisson = 0.35, depth = 0;
   double rp = 50, pv = 0.1, rs = 50;
@@ -29,7 +30,7 @@ struct PackingOptions {
 
 Packing make_packing(const PackingOptions& o) {
   if (o.kind == "triangle") return triangle_packing(o.rp);
-  if (o.kind == "hexagon") return hexagon_packing(o.rings, o.rp);
+  if (o.kind == "hexagon") return hexagon_packing(static_cast<std::size_t>(o.rings), o.rp);
   if (o.kind == "beam" || o.kind == "square") {
     if (o.rows < 1) throw InputError("--rows = " + std::to_string(o.rows) + ": must be at least 1");
     if (o.cols < 1) throw InputError("--cols = " + std::to_string(o.cols) + ": must be at least 1");
@@ -37,9 +38,9 @@ Packing make_packing(const PackingOptions& o) {
       if (!o.allow_square)
         throw InputError("square packing: it is not triangulated, so the truss solve cannot give its forces; it is "
                          "built only when asked for explicitly with --allow-square");
-      return square_packing(o.rows, o.cols, o.rp);
+      return square_packing(static_cast<std::size_t>(o.rows), static_cast<std::size_t>(o.cols), o.rp);
     }
-    return beam_packing(o.rows, o.cols, o.rp, o.shift_even_rows ? RowOffset::shift_even_rows : RowOffset::shift_odd_rows);
+    return beam_packing(static_cast<std::size_t>(o.rows), static_cast<std::size_t>(o.cols), o.rp, o.shift_even_rows ? RowOffset::shift_even_rows : RowOffset::shift_odd_rows);
   }
   throw InputError("packing kind '" + o.kind + "': use triangle, hexagon, beam or square");
 }
@@ -164,9 +165,11 @@ void add_packing_command(CLI::App& app, int& exit_code) {
   auto o = std::make_shared<PackingOptions>();
   CLI::App* cmd = app.add_subcommand("packing", "A regular packing and its contact forces by truss equilibrium");
   cmd->add_option("kind", o->kind, "triangle, hexagon, beam, or square (a mechanism: reported, not solved)")->required();
-  cmd->add_option("--rings", o->rings, "hexagon: rings around the centre disk (1: 7 disks)");
-  cmd->add_option("--rows", o->rows, "beam: rows");
-  cmd->add_option("--cols", o->cols, "beam: columns");
+  const auto most = static_cast<long long>(max_packing_particles);
+  cmd->add_option("--rings", o->rings, "hexagon: rings around the centre disk (1: 7 disks)")
+      ->check(CLI::Range(1LL, static_cast<long long>(max_hexagon_rings)));
+  cmd->add_option("--rows", o->rows, "beam: rows")->check(CLI::Range(1LL, most));
+  cmd->add_option("--cols", o->cols, "beam: columns")->check(CLI::Range(1LL, most));
   cmd->add_flag("--shift-even-rows", o->shift_even_rows, "beam: shift rows 0, 2, ... instead of 1, 3, ...");
   cmd->add_option("--rp", o->rp, "particle radius R_p [mm]")->capture_default_str();
   cmd->add_option("--pv", o->pv, "vacuum pressure P_v [MPa]")->capture_default_str();
@@ -177,7 +180,15 @@ void add_packing_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--kn", o->kn, "linear law: normal stiffness k_n [N/mm per mm of overlap = MPa]")->capture_default_str();
   cmd->add_option("--young", o->young, "hertz: Young's modulus E [MPa]")->capture_default_str();
   cmd->add_option("--poisson", o->poisson, "hertz: Poisson's ratio")->capture_default_str();
-  cmd->add_option("--depth", o->depth, "hertz: layer depth [mm] (0: the pair's mean diameter)")->capture_default_str();
+  cmd->add_option("--depth", o->depth, "hertz: layer depth [mm] (0: the pair's mean diameter)")
+      ->capture_default_str()
+      ->check(CLI::Validator(
+          [](std::string& v) {
+            char* end = nullptr;
+            const double x = std::strtod(v.c_str(), &end);
+            return end == v.c_str() || *end != 0 ? "'" + v + "' is not a number" : x >= 0 ? std::string() : "must not be negative";
+          },
+          "NONNEGATIVE"));
   cmd->add_flag("--allow-square", o->allow_square, "build the square packing (a mechanism: the solver says so)");
   cmd->add_flag("--json", o->json, "print {particles: [...], contacts: [{i, j, F_n}]}, compression positive");
   cmd->add_option("--svg", o->svg, "draw the centre-line grid, line width proportional to force");

@@ -116,8 +116,9 @@ void add_simulate_command(CLI::App& app, int& exit_code) {
   cmd->add_option("scene", o->scene, "scene file")->required();
   cmd->add_option("--out", o->out, "output directory (default: <scene name>-out)");
   cmd->add_option("--restart", o->restart, "continue from a state.restart written by an earlier run of this scene");
-  cmd->add_option("--threads", o->threads, "threads (0: automatic, one per 2000 particles up to the cores; overrides run.threads)");
-  cmd->add_option("--max-steps", o->max_steps, "steps at most (overrides run.max_steps)");
+  cmd->add_option("--threads", o->threads, "threads (0: automatic, one per 2000 particles up to the cores; overrides run.threads)")
+      ->check(CLI::Range(0, static_cast<int>(dem::max_threads)));
+  cmd->add_option("--max-steps", o->max_steps, "steps at most (overrides run.max_steps)")->check(CLI::Range(1LL, dem::max_run_steps));
   cmd->add_option("--engine", o->engine, "the engine: native (overrides run.engine)");
   cmd->callback([o, &exit_code] { exit_code = run_simulate(*o); });
 }

@@ -47,12 +47,12 @@ TEST(PackingCommand, CsvFeedsTheSkinCommand) {
 TEST(PackingCommand, BadInputExitsTwo) {
   struct Case { const char* arguments; const char* names; };
   const Case cases[] = {
-      {"packing beam --rows 0 --cols 3", "--rows = 0"},
-      {"packing beam --rows 2 --cols 0", "--cols = 0"},
+      {"packing beam --rows 0 --cols 3", "--rows: Value 0 not in range 1 to 10000000"},
+      {"packing beam --rows 2 --cols 0", "--cols: Value 0 not in range"},
       {"packing beam --rows 1 --cols 1", "no contacts"},
       {"packing square --rows 3 --cols 3", "--allow-square"},
       {"packing square --rows 3 --cols 3 --allow-square", "mechanism"},
-      {"packing hexagon --rings 0", "rings = 0"},
+      {"packing hexagon --rings 0", "--rings: Value 0 not in range 1 to 1825"},
       {"packing pentagon", "packing kind 'pentagon'"},
       {"packing triangle --rp -1", "R_p = -1 mm"},
   };
