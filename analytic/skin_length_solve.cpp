@@ -102,6 +102,10 @@ SkinRadiusSolution single_disk_elastic(const Disk& d, double axial_stiffness, do
 
 }  // namespace
 
+namespace {
+SkinLengthRange unscaled_range(const Packing& disks);  // below
+}  // namespace
+
 SkinRadiusSolution skin_radius_for_length_near(const Packing& disks, double target_length, double guess) {
   require_positive_finite("skin length L", target_length, "mm");
   require_positive_finite("R_s (the start of the search)", guess, "mm");
@@ -125,7 +129,17 @@ SkinRadiusSolution skin_radius_for_elastic_skin_near(const Packing& disks, doubl
   const ScaledProblem p(disks);
   const double L0 = rest_length / p.factor, P = pressure * p.factor;
   const auto g = [&](double rs) { return axial_stiffness * (skin_length(p.disks, rs) - L0) / L0 - rs * P; };
-  SkinRadiusSolution s = solve_near(g, guess / p.factor, "elastic skin");
+  SkinRadiusSolution s;
+  try {
+    s = solve_near(g, guess / p.factor, "elastic skin");
+  } catch (const InputError&) {
+    // A slack skin drives the search to ever smaller R_s until the skin refuses one: name the cause.
+    const SkinLengthRange range = unscaled_range(p.disks);
+    if (L0 >= range.tight_wrap_length)
+      throw InputError("rest length L0 = " + format_number(rest_length) + " mm is at least the tight-wrap length " +
+                       format_number(range.tight_wrap_length * p.factor) + " mm: the skin is slack and carries no tension");
+    throw;
+  }
   s.length = skin_length(p.disks, s.skin_radius);
   return p.back(s);
 }

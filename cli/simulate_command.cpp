@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <iostream>
 
@@ -39,6 +40,10 @@ int run_bending(const SimulateOptions& o) {
       });
   if (terminal) std::fprintf(stderr, "\r%70s\r", "");
   protocols::write_bending_outputs(out_dir, scene, result);
+  if (!std::isfinite(result.flexural_rigidity))
+    throw InputError("bending.levels: no level's load reached what the relaxation resolves (" +
+                     format_number(result.resolved_load) + " N/mm = 100 x run.tolerance x the mean contact force under "
+                     "vacuum), so EI is not determined; raise the levels or lower run.tolerance (outputs are in " + out_dir + ")");
   std::printf("%s: %zu levels in %.3f s; span %.6g mm; EI = %.6g N mm^2/mm (Euler-Bernoulli, from the initial slope); "
               "linearity %.3g; first tensile-side opening %s; outputs in %s\n",
               scene.name.c_str(), result.load.size() - 1, result.seconds, result.span_mm, result.flexural_rigidity,

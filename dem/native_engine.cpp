@@ -21,6 +21,7 @@ constexpr int restart_version = 2;
 }  // namespace
 
 World build_world(const SceneSpec& spec) {
+  validate_particles(spec);
   World w;
   for (const Disk& d : spec.particles) w.particles.add(d.centre, d.radius, spec.material.density_t_per_mm3());
   return w;

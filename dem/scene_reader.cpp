@@ -155,8 +155,15 @@ SceneSpec read(const io::TomlReader& reader) {
   const TomlTable particles = root.required_table("particles");
   scene.particles = read_particles(particles);
   scene.max_initial_overlap = particles.positive("max_initial_overlap", 0.01);
-  check_initial_overlaps(particles, scene.particles, scene.max_initial_overlap);
   scene.material = read_material(root.table("material"));
+  try {
+    validate_particles(scene);
+  } catch (const io::TomlError&) {
+    throw;
+  } catch (const InputError& e) {
+    particles.fail_here(e.what());
+  }
+  check_initial_overlaps(particles, scene.particles, scene.max_initial_overlap);
   read_models(root, scene);
   const auto run = root.table("run");
   scene.run = read_run(run, scene);

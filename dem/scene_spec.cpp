@@ -1,6 +1,26 @@
 #include "dem/scene_spec.hpp"
 
+#include <cmath>
+
+#include "core/input_error.hpp"
+
 namespace vac::dem {
+
+void validate_particles(const SceneSpec& spec) {
+  const double rho = spec.material.density_t_per_mm3();
+  for (std::size_t i = 0; i < spec.particles.size(); ++i) {
+    const Disk& d = spec.particles[i];
+    const double m = rho * 3.14159265358979323846 * d.radius * d.radius, inertia = 0.5 * m * d.radius * d.radius;
+    if (!std::isfinite(d.centre.x) || !std::isfinite(d.centre.y))
+      throw InputError("particle " + std::to_string(i) + ": centre (" + format_number(d.centre.x) + ", " +
+                       format_number(d.centre.y) + ") mm is not finite");
+    if (!std::isnormal(m) || !std::isnormal(inertia))
+      throw InputError("particle " + std::to_string(i) + ": radius " + format_number(d.radius) + " mm with density " +
+                       format_number(spec.material.density_kg_m3) + " kg/m^3 gives a mass of " + format_number(m) +
+                       " t/mm and an inertia of " + format_number(inertia) +
+                       " t mm^2/mm, outside the range of doubles the integrator divides by");
+  }
+}
 
 std::string SceneSpec::describe() const {
   SpecWriter out;

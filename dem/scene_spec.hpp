@@ -38,4 +38,9 @@ struct SceneSpec {
   std::string fingerprint() const { return fingerprint_of(describe()); }
 };
 
+// Throws InputError unless every particle has a finite centre and a mass (density x pi r^2) and an
+// inertia (m r^2 / 2) that are normal, finite doubles: a radius of 1e-308 mm has a mass of 0, one of
+// 1e150 mm an infinite inertia, and the integrator divides by both.
+void validate_particles(const SceneSpec& spec);
+
 }  // namespace vac::dem

@@ -27,6 +27,7 @@ Simulation::Simulation(World world, std::vector<std::unique_ptr<Model>> models, 
   for (const auto& m : models_) scale = std::max(scale, m->force_scale(world_));
   double critical = INFINITY;
   for (const auto& m : models_) critical = std::min(critical, m->critical_time_step(world_, scale));
+  expected_critical_ = critical;
   const double automatic = std::isfinite(critical) ? controls_.time_step_safety * critical : 1e-6;
   if (controls_.time_step_s > 0) {
     if (controls_.time_step_s > critical && !controls_.force_time_step)
@@ -62,7 +63,17 @@ void Simulation::compute_forces() {
       } catch (const SimulationError&) {
         throw;
       } catch (const InputError& e) {
-        throw SimulationError("step " + std::to_string(world_.step) + ": the " + m->name() + " Model failed: " + e.what());
+        // A Model that fails because the particles flew apart reports the blow-up, not its symptom.
+        std::string cause;
+        for (std::size_t i = 0; i < s.size() && cause.empty(); ++i)
+          if (!std::isfinite(s.position[i].x) || !std::isfinite(s.position[i].y))
+            cause = "particle " + std::to_string(i) + " has a non-finite position";
+        const double critical = std::min(current_critical_time_step(), expected_critical_);
+        if (cause.empty() && world_.time_step > critical)
+          cause = "the time step " + format_number(world_.time_step) + " s is above the stable " + format_number(critical) + " s";
+        throw SimulationError("step " + std::to_string(world_.step) + ": " +
+                              (cause.empty() ? "" : "the run blew up (" + cause + "), and ") + "the " + m->name() +
+                              " Model failed: " + e.what());
       }
     }
   };

@@ -77,6 +77,7 @@ private:
   Residual residual_;
   FireState fire_;
   double initial_time_step_ = 0;
+  double expected_critical_ = INFINITY;  // s, the Models' bound before the run
 };
 
 }  // namespace vac::dem

@@ -133,6 +133,11 @@ BeamBendingResult run_beam_bending(const BeamBendingSpec& spec,
   dem::Snapshot state = engine->snapshot();
   const double deflection0 = deflection(state);
   const double vacuum_mean_contact_force = state.residual.mean_contact_force;
+  if (spec.control == BeamControl::load && spec.levels.back() < 100 * spec.relax.tolerance * vacuum_mean_contact_force)
+    throw InputError("bending.levels: the largest load, " + format_number(spec.levels.back()) + " N/mm, is below what the "
+                     "relaxation resolves, 100 x run.tolerance x the mean contact force under vacuum = " +
+                     format_number(100 * spec.relax.tolerance * vacuum_mean_contact_force) +
+                     " N/mm: raise the levels or lower run.tolerance");
   std::set<std::pair<std::uint32_t, std::uint32_t>> initial_contacts;
   for (const dem::SnapshotContact& c : state.contacts)
     if (c.i < n_beam && c.j < n_beam) initial_contacts.insert({c.i, c.j});
