@@ -10,6 +10,8 @@
 #include <iostream>
 
 #include "cli/commands.hpp"
+#include "cli/interrupt.hpp"
+#include "output/output_directory.hpp"
 #include "core/input_error.hpp"
 #include "dem/engine.hpp"
 #include "dem/scene_reader.hpp"
@@ -30,16 +32,25 @@ int run_bending(const SimulateOptions& o) {
   protocols::BendingScene scene = protocols::read_bending_scene(o.scene);
   if (o.threads >= 0) scene.spec.relax.threads = o.threads;
   if (!o.engine.empty()) scene.spec.engine = o.engine;
-  const std::string out_dir = o.out.empty() ? scene.name + "-out" : o.out;
+  const std::string out_dir = o.out.empty() ? output::file_name_of(scene.name) + "-out" : o.out;
+  output::OutputDirectory directory(out_dir);
   const bool terminal = ::isatty(STDERR_FILENO);
-  const protocols::BeamBendingResult result =
-      protocols::run_beam_bending(scene.spec, [&](std::size_t level, const dem::RunProgress& p) {
+  const InterruptGuard interrupt;
+  const protocols::BeamBendingResult result = protocols::run_beam_bending(
+      scene.spec,
+      [&](std::size_t level, const dem::RunProgress& p) {
         if (terminal && p.step % 200 == 0)
           std::fprintf(stderr, "\rlevel %zu/%zu  step %llu  residual %.3g   ", level, scene.spec.levels.size(),
                        static_cast<unsigned long long>(p.step), p.residual.max_relative);
-      });
+      },
+      [&] { return interrupt.requested(); });
   if (terminal) std::fprintf(stderr, "\r%70s\r", "");
-  protocols::write_bending_outputs(out_dir, scene, result);
+  protocols::write_bending_outputs(directory, scene, result);
+  if (result.interrupted) {
+    std::fprintf(stderr, "vacuumatics: interrupted by %s after %zu of %zu levels; the levels done are in %s\n", interrupt.name(),
+                 result.load.empty() ? 0 : result.load.size() - 1, scene.spec.levels.size(), out_dir.c_str());
+    return interrupt.exit_code();
+  }
   if (!std::isfinite(result.flexural_rigidity))
     throw InputError("bending.levels: no level's load reached what the relaxation resolves (" +
                      format_number(result.resolved_load) + " N/mm = 100 x run.tolerance x the mean contact force under "
@@ -63,16 +74,19 @@ int run_simulate(const SimulateOptions& o) {
   dem::SceneSpec scene = dem::read_scene(o.scene);
   if (o.threads >= 0) scene.run.threads = o.threads;
   if (o.max_steps > 0) scene.run.max_steps = static_cast<std::uint64_t>(o.max_steps);
-  const std::string out_dir = o.out.empty() ? scene.name + "-out" : o.out;
+  const std::string out_dir = o.out.empty() ? output::file_name_of(scene.name) + "-out" : o.out;
   const std::unique_ptr<dem::Engine> engine = dem::make_engine(scene, o.engine);
   if (!o.restart.empty()) engine->read_restart(o.restart);
-  output::RunOutput output(out_dir, scene.output);
+  output::OutputDirectory directory(out_dir);
+  output::RunOutput output(directory, scene.output);
+  const InterruptGuard interrupt;
   const bool terminal = ::isatty(STDERR_FILENO);
   const auto start = std::chrono::steady_clock::now();
   auto last_print = start;
   dem::RunObserver observer;
   observer.frame_interval = scene.output.frame_interval;
   observer.on_frame = [&](const dem::Snapshot& s) { output.write_frame(s); };
+  observer.stop_requested = [&] { return interrupt.requested(); };
   if (terminal)
     observer.on_progress = [&](const dem::RunProgress& p) {
       const auto now = std::chrono::steady_clock::now();
@@ -95,7 +109,13 @@ int run_simulate(const SimulateOptions& o) {
   if (terminal) std::fprintf(stderr, "\r%80s\r", "");
   const dem::Snapshot final_state = engine->snapshot();
   output.finish(final_state, report, scene.name);
-  engine->write_restart(std::filesystem::path(out_dir) / "state.restart");
+  engine->write_restart(directory.file("state.restart"));
+  if (report.interrupted) {
+    std::fprintf(stderr, "vacuumatics: interrupted by %s at step %llu; summary.json and state.restart are in %s: continue with "
+                 "--restart %s\n", interrupt.name(), static_cast<unsigned long long>(final_state.step), out_dir.c_str(),
+                 directory.file("state.restart").c_str());
+    return interrupt.exit_code();
+  }
   const auto skin_radius = final_state.scalar("atmospheric_pressure", "skin_radius_mm");
   const auto skin_length = final_state.scalar("atmospheric_pressure", "skin_length_mm");
   std::printf("%s: %llu steps (%s), residual max %.3g mean %.3g of the mean contact force %.6g N/mm, %.3f s wall, %zu "

@@ -3,6 +3,7 @@
 #include <iostream>
 
 #include "cli/commands.hpp"
+#include "output/output_directory.hpp"
 #include "verify/driver.hpp"
 #include "verify/reports.hpp"
 
@@ -17,9 +18,10 @@ void add_verify_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--only", options->only, "run only the scenario of this name");
   cmd->add_flag("--fast", options->fast, "skip the expensive settings of DEM studies");
   cmd->callback([options, out_dir, &exit_code] {
+    output::OutputDirectory reports(*out_dir);  // before any check runs: a bad --out fails at once
     const verify::VerificationRun run = verify::run_verification(*options);
     verify::print_summary(run, std::cout);
-    verify::write_reports(run, *out_dir);
+    verify::write_reports(run, reports);
     std::cout << "reports: " << *out_dir << "/report.md, report.json, junit.xml\n";
     for (const auto& e : run.input_errors) std::cerr << "vacuumatics: error: " << e.message << '\n';
     exit_code = run.exit_code();

@@ -25,10 +25,7 @@ std::string exact(double v) {
 
 }  // namespace
 
-RunOutput::RunOutput(std::filesystem::path directory, dem::OutputOptions options)
-    : dir_(std::move(directory)), options_(options) {
-  std::filesystem::create_directories(dir_);
-}
+RunOutput::RunOutput(OutputDirectory& directory, dem::OutputOptions options) : dir_(directory), options_(options) {}
 
 void RunOutput::write_frame(const dem::Snapshot& s) {
   last_frame_step_ = s.step;
@@ -36,7 +33,7 @@ void RunOutput::write_frame(const dem::Snapshot& s) {
   const auto vectors = vector_columns(s);
   const auto scalars = scalar_columns(s);
   if (options_.csv) {
-    io::write_file_atomically(dir_ / ("particles_" + tag + ".csv"), [&](std::ostream& out) {
+    io::write_file_atomically(dir_.file("particles_" + tag + ".csv"), [&](std::ostream& out) {
       out << "# step " << s.step << ", time " << s.time_s << " s\ni,x_mm,y_mm,r_mm,vx_mm_s,vy_mm_s,angle_rad";
       for (const auto& c : vectors) out << ",fx_" << c.name << ",fy_" << c.name;
       for (const auto& c : scalars) out << ',' << c.name;
@@ -49,7 +46,7 @@ void RunOutput::write_frame(const dem::Snapshot& s) {
         out << '\n';
       }
     });
-    io::write_file_atomically(dir_ / ("contacts_" + tag + ".csv"), [&](std::ostream& out) {
+    io::write_file_atomically(dir_.file("contacts_" + tag + ".csv"), [&](std::ostream& out) {
       out << "# step " << s.step << "\ni,j,F_n_N_per_mm,overlap_mm,fx_on_j_N_per_mm,fy_on_j_N_per_mm\n";
       for (const dem::SnapshotContact& c : s.contacts)
         out << c.i << ',' << c.j << ',' << exact(c.normal_force) << ',' << exact(c.overlap) << ',' << exact(c.force_on_j.x)
@@ -58,7 +55,7 @@ void RunOutput::write_frame(const dem::Snapshot& s) {
   }
   if (options_.vtk) {
     const std::string name = "frame_" + tag + ".vtp";
-    io::write_file_atomically(dir_ / name, [&](std::ostream& out) {
+    io::write_file_atomically(dir_.file(name), [&](std::ostream& out) {
       out.precision(17);
       const std::string vectors_name = vectors.empty() ? "velocity_mm_s" : vectors.front().name;
       out << "<?xml version=\"1.0\"?>\n<VTKFile type=\"PolyData\" version=\"0.1\" byte_order=\"LittleEndian\">\n<PolyData>\n"
@@ -96,7 +93,7 @@ void RunOutput::write_frame(const dem::Snapshot& s) {
       out << "</DataArray></Lines>\n</Piece>\n</PolyData>\n</VTKFile>\n";
     });
     vtk_frames_.emplace_back(s.time_s, name);
-    io::write_file_atomically(dir_ / "run.pvd", [&](std::ostream& out) {
+    io::write_file_atomically(dir_.file("run.pvd"), [&](std::ostream& out) {
       out.precision(17);
       out << "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\">\n<Collection>\n";
       for (const auto& [t, f] : vtk_frames_) out << "<DataSet timestep=\"" << t << "\" file=\"" << f << "\"/>\n";
@@ -162,8 +159,8 @@ void write_summary_json(const std::filesystem::path& file, const dem::Snapshot& 
 
 void RunOutput::finish(const dem::Snapshot& s, const dem::RunReport& report, const std::string& scene_name) {
   if (s.step != last_frame_step_) write_frame(s);
-  write_summary_json(dir_ / "summary.json", s, report, scene_name);
-  if (options_.svg) write_network_svg(dir_ / "network.svg", s);
+  write_summary_json(dir_.file("summary.json"), s, report, scene_name);
+  if (options_.svg) write_network_svg(dir_.file("network.svg"), s);
 }
 
 }  // namespace vac::output

@@ -13,19 +13,20 @@
 
 #include "dem/scene_spec.hpp"
 #include "dem/snapshot.hpp"
+#include "output/output_directory.hpp"
 
 namespace vac::output {
 
 class RunOutput {
 public:
-  RunOutput(std::filesystem::path directory, dem::OutputOptions options);
+  RunOutput(OutputDirectory& directory, dem::OutputOptions options);
   const dem::OutputOptions& options() const { return options_; }
   void write_frame(const dem::Snapshot& s);
   // The final frame (unless it was just written), summary and SVG.
   void finish(const dem::Snapshot& s, const dem::RunReport& report, const std::string& scene_name);
 
 private:
-  std::filesystem::path dir_;
+  OutputDirectory& dir_;
   dem::OutputOptions options_;
   std::uint64_t last_frame_step_ = ~std::uint64_t{0};
   std::vector<std::pair<double, std::string>> vtk_frames_;  // (time, file) for run.pvd

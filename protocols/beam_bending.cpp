@@ -98,7 +98,8 @@ dem::SceneSpec bending_scene_spec(const BeamBendingSpec& spec, const std::string
 }
 
 BeamBendingResult run_beam_bending(const BeamBendingSpec& spec,
-                                   const std::function<void(std::size_t, const dem::RunProgress&)>& on_progress) {
+                                   const std::function<void(std::size_t, const dem::RunProgress&)>& on_progress,
+                                   const std::function<bool()>& stop_requested) {
   const auto start_time = std::chrono::steady_clock::now();
   const BeamLayout l = beam_layout(spec);
   const std::size_t n_beam = l.beam.size();
@@ -116,7 +117,12 @@ BeamBendingResult run_beam_bending(const BeamBendingSpec& spec,
   auto relax = [&](std::size_t level) {
     dem::RunObserver observer;
     if (on_progress) observer.on_progress = [&](const dem::RunProgress& p) { on_progress(level, p); };
+    observer.stop_requested = stop_requested;
     const dem::RunReport r = engine->run(observer);
+    if (r.interrupted) {
+      result.interrupted = true;
+      return false;
+    }
     if (!r.converged && level > 0 && spec.control == BeamControl::load) {
       result.unstable_level = level;
       return false;
@@ -129,7 +135,7 @@ BeamBendingResult run_beam_bending(const BeamBendingSpec& spec,
     return true;
   };
   // Level 0: vacuum alone.
-  relax(0);
+  if (!relax(0)) return result;  // interrupted before the beam relaxed under vacuum: nothing to keep
   dem::Snapshot state = engine->snapshot();
   const double deflection0 = deflection(state);
   const double vacuum_mean_contact_force = state.residual.mean_contact_force;
@@ -164,7 +170,7 @@ BeamBendingResult run_beam_bending(const BeamBendingSpec& spec,
       std::vector<Vec2> placed = held_start;
       for (Vec2& p : placed) p.y -= spec.levels[level];
       engine->place(l.loaded, placed);
-      relax(level + 1);
+      if (!relax(level + 1)) break;
       state = engine->snapshot();
       const std::vector<Vec2> reaction = state.reactions();
       for (std::size_t i : l.loaded) total_load += reaction[i].y;  // the hold pushes down: reaction < 0

@@ -77,6 +77,7 @@ struct BeamBendingResult {
   double seconds = 0;
   // Load control: the first level that found no equilibrium (past the peak load), 0 if none.
   std::size_t unstable_level = 0;
+  bool interrupted = false;  // stopped on request: the levels done are kept
 };
 
 // Where the protocol loads and measures its beam, from the spec alone.
@@ -94,7 +95,10 @@ BeamLayout beam_layout(const BeamBendingSpec& spec);
 // for a beam it cannot build (fewer than 2 rows or 3 columns, no levels, levels not increasing).
 dem::SceneSpec bending_scene_spec(const BeamBendingSpec& spec, const std::string& name = "beam_bending");
 
+// `stop_requested` (may be empty) is asked after every step; when it answers true the run stops there,
+// keeps the levels done and marks the result interrupted.
 BeamBendingResult run_beam_bending(const BeamBendingSpec& spec,
-                                   const std::function<void(std::size_t level, const dem::RunProgress&)>& on_progress = {});
+                                   const std::function<void(std::size_t level, const dem::RunProgress&)>& on_progress = {},
+                                   const std::function<bool()>& stop_requested = {});
 
 }  // namespace vac::protocols

@@ -80,9 +80,8 @@ BendingScene read_bending_scene(const std::filesystem::path& file) {
   return scene;
 }
 
-void write_bending_outputs(const std::filesystem::path& dir, const BendingScene& scene, const BeamBendingResult& res) {
-  std::filesystem::create_directories(dir);
-  io::write_file_atomically(dir / "load_deflection.csv", [&](std::ostream& out) {
+void write_bending_outputs(output::OutputDirectory& dir, const BendingScene& scene, const BeamBendingResult& res) {
+  io::write_file_atomically(dir.file("load_deflection.csv"), [&](std::ostream& out) {
     out << "# " << scene.name << ": midspan deflection (relative to the chord over the supports) against total load\n"
         << "load_N_per_mm,deflection_mm,relaxation_steps\n";
     char line[96];
@@ -99,13 +98,13 @@ void write_bending_outputs(const std::filesystem::path& dir, const BendingScene&
     const double slope = res.load[1] / res.deflection[1];
     curve.series.push_back({"initial slope (EI)", {0, res.deflection.back()}, {0, slope * res.deflection.back()}, true, false});
   }
-  io::write_file_atomically(dir / "load_deflection.svg", [&](std::ostream& out) { io::render_svg_plot(curve, out); });
+  io::write_file_atomically(dir.file("load_deflection.svg"), [&](std::ostream& out) { io::render_svg_plot(curve, out); });
   for (const BeamSnapshot& s : res.snapshots) {
     char name[64];
     std::snprintf(name, sizeof name, "network_F%.6g.svg", s.level);
-    output::write_network_svg(dir / name, s.state);
+    output::write_network_svg(dir.file(name), s.state);
   }
-  io::write_file_atomically(dir / "bending.json", [&](std::ostream& out) {
+  io::write_file_atomically(dir.file("bending.json"), [&](std::ostream& out) {
     io::JsonWriter w(out);
     w.begin_object().field("scene", scene.name).field("span_mm", res.span_mm).field("height_mm", res.height_mm)
         .field("flexural_rigidity_N_mm2_per_mm", res.flexural_rigidity).field("linearity", res.linearity)

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <string>
 
+#include "output/output_directory.hpp"
 #include "protocols/beam_bending.hpp"
 
 namespace vac::protocols {
@@ -20,6 +21,6 @@ BendingScene read_bending_scene(const std::filesystem::path& file);
 
 // Writes load_deflection.csv and .svg, network_<level>.svg for every snapshot, and bending.json
 // (span, EI, linearity, first opening, the curve) into `directory`, each atomically.
-void write_bending_outputs(const std::filesystem::path& directory, const BendingScene& scene, const BeamBendingResult& result);
+void write_bending_outputs(output::OutputDirectory& directory, const BendingScene& scene, const BeamBendingResult& result);
 
 }  // namespace vac::protocols

@@ -14,4 +14,4 @@ add_library(vacuumatics_verify
   checks.cpp
   driver.cpp
   reports.cpp)
-target_link_libraries(vacuumatics_verify PUBLIC vacuumatics_analytic vacuumatics_dem vacuumatics_protocols vacuumatics_io tomlplusplus::tomlplusplus NLopt::nlopt)
+target_link_libraries(vacuumatics_verify PUBLIC vacuumatics_analytic vacuumatics_dem vacuumatics_protocols vacuumatics_output vacuumatics_io tomlplusplus::tomlplusplus NLopt::nlopt)

@@ -63,9 +63,8 @@ void print_summary(const VerificationRun& run, std::ostream& out) {
       << " broken scenarios; " << run.scenarios_run << " scenarios in " << significant(run.seconds, 3) << " s\n";
 }
 
-void write_reports(const VerificationRun& run, const std::filesystem::path& directory) {
-  std::filesystem::create_directories(directory);
-  io::write_file_atomically(directory / "report.md", [&](std::ostream& out) {
+void write_reports(const VerificationRun& run, output::OutputDirectory& directory) {
+  io::write_file_atomically(directory.file("report.md"), [&](std::ostream& out) {
     out << "# vacuumatics verification report\n\n"
         << count(run, Outcome::pass) << " checks pass, " << count(run, Outcome::fail) << " fail, "
         << count(run, Outcome::known_discrepancy) << " are known discrepancies; " << run.input_errors.size()
@@ -96,7 +95,7 @@ void write_reports(const VerificationRun& run, const std::filesystem::path& dire
       for (const auto& e : run.input_errors) out << "- " << e.message << '\n';
     }
   });
-  io::write_file_atomically(directory / "report.json", [&](std::ostream& out) {
+  io::write_file_atomically(directory.file("report.json"), [&](std::ostream& out) {
     io::JsonWriter w(out);
     w.begin_object().field("seconds", run.seconds).field("scenarios_run", run.scenarios_run);
     w.key("results").begin_array();
@@ -132,8 +131,8 @@ void write_reports(const VerificationRun& run, const std::filesystem::path& dire
     out << '\n';
   });
   for (const auto& f : run.figures)
-    io::write_file_atomically(directory / (f.name + ".svg"), [&](std::ostream& out) { io::render_svg_plot(f, out); });
-  io::write_file_atomically(directory / "junit.xml", [&](std::ostream& out) {
+    io::write_file_atomically(directory.file(f.name + ".svg"), [&](std::ostream& out) { io::render_svg_plot(f, out); });
+  io::write_file_atomically(directory.file("junit.xml"), [&](std::ostream& out) {
     std::map<std::string, std::vector<const CheckResult*>> by_scenario;
     for (const auto& r : run.results) by_scenario[r.scenario].push_back(&r);
     const int failures = count(run, Outcome::fail) + static_cast<int>(run.input_errors.size());

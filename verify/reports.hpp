@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <ostream>
 
+#include "output/output_directory.hpp"
 #include "verify/driver.hpp"
 
 namespace vac::verify {
@@ -10,6 +11,6 @@ namespace vac::verify {
 void print_summary(const VerificationRun& run, std::ostream& out);
 
 // Writes report.md, report.json and junit.xml into `directory` (created if missing), each atomically.
-void write_reports(const VerificationRun& run, const std::filesystem::path& directory);
+void write_reports(const VerificationRun& run, output::OutputDirectory& directory);
 
 }  // namespace vac::verify
