@@ -214,10 +214,21 @@ SkinTopology trace_skin_unscaled(const Packing& disks, double skin_radius, doubl
     std::size_t next;
     double exit_angle;
   };
+  //
+  // Ties: where the probe touches three disks at once (exact lattices at R_s = R_p, e.g. the notch at a
+  // beam's end), the circle of i enters two inflated disks a and b at the same point P, and rounding
+  // alone would decide which comes first. The outer boundary goes on along the circle whose
+  // counter-clockwise arc from P leaves the other disk: moving from P along a by e t_a (t_a the unit
+  // tangent, P - c_a turned by +90 degrees) changes |x - c_b|^2 by 2 e t_a.(P - c_b), which is
+  // 2 e cross(P - c_a, P - c_b) / |P - c_a|. So a goes on where cross(P - c_a, P - c_b) > 0. Turns within
+  // 1e-12 rad (1e4 times the angles' rounding) count as ties; the sign of the cross product at a genuine
+  // triple point is that of a finite angle between the two radii, far above rounding.
+  constexpr double tie_tolerance = 1e-12;
   auto next_step = [&](std::size_t i, double theta) -> Step {
     Step best{i, 0};
     double best_turn = INFINITY;
     const Disk& di = disks[i];
+    auto point_on_i = [&](double angle) { return di.centre + (di.radius + skin_radius) * unit_at_angle(angle); };
     grid.for_each_near(di.centre, [&](std::size_t k) {
       const std::size_t j = candidates[k];
       if (j == i) return;
@@ -228,7 +239,12 @@ SkinTopology trace_skin_unscaled(const Packing& disks, double skin_radius, doubl
       if (d <= std::fabs(di.radius - dj.radius)) return;           // one inflated disk inside the other
       const double entry = std::atan2(v.y, v.x) - skin_contact_angle(di.radius, dj.radius, d, skin_radius).angle;
       const double turn = wrap_positive(entry - theta);
-      if (turn < best_turn) best_turn = turn, best = {j, entry};
+      if (best.next != i && std::fabs(turn - best_turn) <= tie_tolerance) {
+        const Vec2 p = point_on_i(best.exit_angle);
+        if (cross(p - dj.centre, p - disks[best.next].centre) > 0) best_turn = turn, best = {j, entry};
+      } else if (turn < best_turn) {
+        best_turn = turn, best = {j, entry};
+      }
     });
     return best;
   };

@@ -236,3 +236,40 @@ TEST(Skin, BadPackingsAreRefusedWithTheCause) {
 
 }  // namespace
 }  // namespace vac
+
+namespace vac {
+namespace {
+
+// Exact lattices at R_s = R_p put three disks on one probe (the notch at each end of a hex-packed beam):
+// the walk decides such ties geometrically, not by rounding, so the same skin comes out of the lattice
+// scaled and rotated by any amount: the same edge particles, and a length that scales with the lattice.
+TEST(Skin, ExactLatticesAtTheirOwnRadiusGiveOneSkinAtAnyScaleAndRotation) {
+  struct Case { const char* name; Packing lattice; };
+  const Case cases[] = {{"beam 4 x 5", beam_packing(4, 5, 1.0)}, {"beam 10 x 20", beam_packing(10, 20, 1.0)},
+                        {"hexagon of 37", hexagon_packing(3, 1.0)}, {"triangle", triangle_packing(1.0)}};
+  for (const Case& c : cases) {
+    const Skin reference = compute_skin(c.lattice, 1.0, 0.1);
+    std::set<std::size_t> reference_edges;
+    for (const ParticlePrestress& e : reference.edge_particles) reference_edges.insert(e.particle);
+    for (double scale : {1e-6, 0.7, 1.25, 5.0, 50.0, 1e6})
+      for (double rotation : {0.0, 0.1, 1.0, std::numbers::pi / 3, 2.0, -2.7}) {
+        const Vec2 axis_x = unit_at_angle(rotation), axis_y = unit_at_angle(rotation + std::numbers::pi / 2);
+        Packing p;
+        for (const Disk& d : c.lattice) p.push_back({scale * (d.centre.x * axis_x + d.centre.y * axis_y), scale * d.radius});
+        Skin s;
+        ASSERT_NO_THROW(s = compute_skin(p, scale, 0.1)) << c.name << " scale " << scale << " rotation " << rotation;
+        std::set<std::size_t> edges;
+        for (const ParticlePrestress& e : s.edge_particles)
+          if (e.alpha > 1e-9) edges.insert(e.particle);
+        std::set<std::size_t> reference_with_arcs;
+        for (const ParticlePrestress& e : reference.edge_particles)
+          if (e.alpha > 1e-9) reference_with_arcs.insert(e.particle);
+        EXPECT_EQ(edges, reference_with_arcs) << c.name << " scale " << scale << " rotation " << rotation;
+        // Lengths scale with the lattice; the tolerance is the rounding of the rotated coordinates.
+        EXPECT_NEAR(s.perimeter, scale * reference.perimeter, 1e-12 * scale * reference.perimeter) << c.name;
+      }
+  }
+}
+
+}  // namespace
+}  // namespace vac
