@@ -10,6 +10,7 @@ option(VACUUMATICS_WERROR "Treat compiler warnings as errors (on in CI)" OFF)
 option(VACUUMATICS_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(VACUUMATICS_BENCH "Build the Google Benchmark programs in bench/" ON)
 option(VACUUMATICS_TESTS "Build the GoogleTest suites in tests/" ON)
+option(VACUUMATICS_FUZZ "Build the libFuzzer programs in tests/fuzz (clang only; `make fuzz`)" OFF)
 
 # Shared compile settings for every target of the project.
 add_library(vacuumatics_options INTERFACE)
@@ -19,6 +20,12 @@ target_compile_options(vacuumatics_options INTERFACE
   -ffp-contract=off)
 if(VACUUMATICS_WERROR)
   target_compile_options(vacuumatics_options INTERFACE -Werror)
+endif()
+if(VACUUMATICS_FUZZ)
+  # Every library is instrumented for coverage, so the fuzzer sees inside it; the fuzz targets add
+  # libFuzzer's main.
+  target_compile_options(vacuumatics_options INTERFACE -fsanitize=fuzzer-no-link,address,undefined)
+  target_link_options(vacuumatics_options INTERFACE -fsanitize=address,undefined)
 endif()
 if(VACUUMATICS_SANITIZE)
   target_compile_options(vacuumatics_options INTERFACE -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)

@@ -9,7 +9,7 @@ WERROR     ?= ON
 REPORT_DIR ?= build/verify-report
 CMAKE_FLAGS = -DVACUUMATICS_WERROR=$(WERROR)
 
-.PHONY: verify test test-long bench deps release sanitize clean
+.PHONY: verify test test-long bench deps release sanitize clean fuzz
 
 deps:
 	@scripts/install-deps.sh
@@ -39,3 +39,21 @@ bench: release
 
 clean:
 	rm -rf build
+
+# libFuzzer over every reader, FUZZ_SECONDS each (default 60), starting from the committed corpus;
+# new inputs stay in build/fuzz/corpus, crashes in build/fuzz/crashes (add each to
+# tests/fuzz/regressions/<harness>/ once fixed: CI replays them in `make test`).
+FUZZ_SECONDS ?= 60
+FUZZ_HARNESSES = scene_reader disk_csv scenario restart cli_numbers
+fuzz: deps
+	@command -v clang++-14 > /dev/null || (echo "make fuzz needs clang-14 and libfuzzer-14-dev (scripts/install-deps.sh --fuzz)"; exit 2)
+	@cmake --preset fuzz > build-fuzz-configure.log 2>&1 || (cat build-fuzz-configure.log; exit 1)
+	@rm -f build-fuzz-configure.log
+	cmake --build --preset fuzz -j $(JOBS) --target $(addprefix fuzz_,$(FUZZ_HARNESSES))
+	@mkdir -p build/fuzz/crashes
+	@for h in $(FUZZ_HARNESSES); do \
+	  mkdir -p build/fuzz/corpus/$$h && cp -n tests/fuzz/corpus/$$h/* build/fuzz/corpus/$$h/ 2>/dev/null; \
+	  echo "== fuzz_$$h for $(FUZZ_SECONDS) s"; \
+	  build/fuzz/tests/fuzz/fuzz_$$h build/fuzz/corpus/$$h -max_total_time=$(FUZZ_SECONDS) -timeout=10 -rss_limit_mb=4096 \
+	    -artifact_prefix=build/fuzz/crashes/$$h- -print_final_stats=1 2>&1 | grep -E "stat::number_of_executed_units|ERROR|SUMMARY" ; \
+	done

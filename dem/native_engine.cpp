@@ -117,7 +117,10 @@ void NativeEngine::read_restart(const std::filesystem::path& file) {
   if (!in) throw InputError(file.string() + ": cannot open the restart file");
   std::stringstream whole;
   whole << in.rdbuf();
-  const std::string content = whole.str();
+  read_restart_content(whole.str(), file);
+}
+
+void NativeEngine::read_restart_content(const std::string& content, const std::filesystem::path& file) {
   // The checksum line ends the file; everything before it is what it sums.
   const std::size_t at = content.rfind("checksum ");
   if (at == std::string::npos || (at > 0 && content[at - 1] != '\n'))

@@ -22,6 +22,8 @@ public:
   void place(const std::vector<std::size_t>& particles, const std::vector<Vec2>& positions) override;
   void write_restart(const std::filesystem::path& file) const override;
   void read_restart(const std::filesystem::path& file) override;
+  // The same from a restart file's content, as if read from `file` (tests, fuzzing).
+  void read_restart_content(const std::string& content, const std::filesystem::path& file);
 
   const Simulation& simulation() const { return sim_; }  // the engine's tests
 

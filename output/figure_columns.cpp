@@ -7,7 +7,8 @@ namespace vac::output {
 std::vector<VectorColumn> vector_columns(const dem::Snapshot& s) {
   std::vector<VectorColumn> columns;
   for (const dem::ModelFigures& m : s.models)
-    for (const auto& [name, v] : m.particle_vectors) {
+    for (const auto& [figure_name, v] : m.particle_vectors) {
+      const std::string& name = figure_name;  // a plain reference: clang 14 cannot capture a structured binding
       auto it = std::find_if(columns.begin(), columns.end(), [&](const VectorColumn& c) { return c.name == name; });
       if (it == columns.end()) it = columns.insert(columns.end(), {name, std::vector<Vec2>(s.size())});
       for (std::size_t i = 0; i < s.size() && i < v.size(); ++i) it->values[i] += v[i];
@@ -18,7 +19,8 @@ std::vector<VectorColumn> vector_columns(const dem::Snapshot& s) {
 std::vector<ScalarColumn> scalar_columns(const dem::Snapshot& s) {
   std::vector<ScalarColumn> columns;
   for (const dem::ModelFigures& m : s.models)
-    for (const auto& [name, v] : m.particle_scalars) {
+    for (const auto& [figure_name, v] : m.particle_scalars) {
+      const std::string& name = figure_name;
       auto it = std::find_if(columns.begin(), columns.end(), [&](const ScalarColumn& c) { return c.name == name; });
       if (it == columns.end()) it = columns.insert(columns.end(), {name, std::vector<double>(s.size())});
       for (std::size_t i = 0; i < s.size() && i < v.size(); ++i) it->values[i] += v[i];

@@ -11,12 +11,13 @@ add_subdirectory(analytic)
 add_subdirectory(verify)
 add_subdirectory(dem)
 add_subdirectory(protocols)
+add_subdirectory(fuzz)
 
 # The CLI tests run the real program, as a user does.
 vacuumatics_test(test_cli
   SOURCES cli/calc_command_test.cpp cli/skin_command_test.cpp cli/packing_command_test.cpp cli/simulate_command_test.cpp
-          cli/verify_command_test.cpp
-  LIBS nlohmann_json::nlohmann_json
+          cli/verify_command_test.cpp cli/reliability_test.cpp
+  LIBS nlohmann_json::nlohmann_json vacuumatics_output
   LABELS cli)
 target_compile_definitions(test_cli PRIVATE
   VACUUMATICS_CLI="$<TARGET_FILE:vacuumatics>"

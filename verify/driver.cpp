@@ -18,7 +18,11 @@ void add_keys(std::vector<std::string_view>& to, const std::vector<std::string_v
 
 // Every key of the scenario must be one its checks read: an unknown key (a typo, a unit in the wrong
 // name) is an error before anything runs.
-void validate(const Scenario& s, const std::vector<io::TomlTable>& checks) {
+}  // namespace
+
+void validate_scenario(const Scenario& s) {
+  const std::vector<io::TomlTable> checks = s.root.tables("checks");
+  if (checks.empty()) s.root.fail("checks", "missing: a scenario names at least one check");
   s.root.only_keys({"name", "title", "source", "case", "table", "settings", "checks", "known_discrepancy"});
   std::vector<std::string_view> case_keys, table_keys, settings_keys;
   for (const io::TomlTable& spec : checks) {
@@ -43,8 +47,6 @@ void validate(const Scenario& s, const std::vector<io::TomlTable>& checks) {
   check_table("settings", settings_keys);
   known_discrepancies(s);  // validates its entries
 }
-
-}  // namespace
 
 bool VerificationRun::all_must_hold_pass() const {
   for (const auto& r : results)
@@ -75,9 +77,8 @@ VerificationRun run_verification(const VerifyOptions& options,
       if (!options.only.empty() && s.name != options.only) continue;
       if (on_scenario) on_scenario(s.name, index, static_cast<int>(files.size()));
       const auto scenario_start = std::chrono::steady_clock::now();
+      validate_scenario(s);
       const std::vector<io::TomlTable> checks = s.root.tables("checks");
-      if (checks.empty()) s.root.fail("checks", "missing: a scenario names at least one check");
-      validate(s, checks);
       std::vector<CheckResult> results;
       ReportExtras extras;
       for (const io::TomlTable& spec : checks) {

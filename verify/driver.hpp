@@ -42,6 +42,11 @@ struct VerificationRun {
   int exit_code() const;  // 2 on any input error, else 1 on any failed check, else 0
 };
 
+class Scenario;
+// Every key of the scenario is one its checks read, every check is registered: InputError (file:line:
+// key) otherwise. The driver calls it before any check runs.
+void validate_scenario(const Scenario& scenario);
+
 // `on_scenario` (may be empty) is told each scenario's name as it starts (progress lines).
 VerificationRun run_verification(const VerifyOptions& options,
                                  const std::function<void(const std::string& name, int index, int count)>& on_scenario = {});

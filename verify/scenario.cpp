@@ -10,6 +10,12 @@ Scenario::Scenario(const std::filesystem::path& f) : file(f), reader(f), root(re
   source = root.string("source", "");
 }
 
+Scenario::Scenario(std::string_view text, const std::filesystem::path& f) : file(f), reader(text, f), root(reader.root()) {
+  name = root.string("name");
+  title = root.string("title");
+  source = root.string("source", "");
+}
+
 std::vector<std::filesystem::path> scenario_files(const std::filesystem::path& directory) {
   std::vector<std::filesystem::path> files;
   for (const auto& entry : std::filesystem::directory_iterator(directory))

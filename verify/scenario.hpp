@@ -14,6 +14,8 @@ namespace vac::verify {
 class Scenario {
 public:
   explicit Scenario(const std::filesystem::path& file);
+  // The same from text, as if read from `file` (tests, fuzzing).
+  Scenario(std::string_view text, const std::filesystem::path& file);
   Scenario(const Scenario&) = delete;
   Scenario& operator=(const Scenario&) = delete;
 
