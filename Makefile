@@ -45,8 +45,8 @@ clean:
 # tests/fuzz/regressions/<harness>/ once fixed: CI replays them in `make test`).
 FUZZ_SECONDS ?= 60
 FUZZ_HARNESSES = scene_reader disk_csv scenario restart cli_numbers
-fuzz: deps
-	@command -v clang++-14 > /dev/null || (echo "make fuzz needs clang-14 and libfuzzer-14-dev (scripts/install-deps.sh --fuzz)"; exit 2)
+fuzz:
+	@scripts/install-deps.sh --fuzz
 	@cmake --preset fuzz > build-fuzz-configure.log 2>&1 || (cat build-fuzz-configure.log; exit 1)
 	@rm -f build-fuzz-configure.log
 	cmake --build --preset fuzz -j $(JOBS) --target $(addprefix fuzz_,$(FUZZ_HARNESSES))

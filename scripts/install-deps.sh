@@ -1,10 +1,17 @@
 #!/usr/bin/env bash
 # Installs the Debian packages the build needs, only those that are missing.
 # Run as root (CI and the project machines are root); elsewhere it uses sudo.
+#   --fuzz   also clang 14 and libFuzzer, for `make fuzz`
 set -euo pipefail
 packages=(cmake make g++ libeigen3-dev libgsl-dev libnlopt-cxx-dev libgtest-dev libgmock-dev
           libbenchmark-dev libcli11-dev libtomlplusplus-dev nlohmann-json3-dev
           libboost-dev)  # libboost-dev: Boost.Multiprecision for the 50-digit reference tests
+for a in "$@"; do
+  case "$a" in
+    --fuzz) packages+=(clang-14 libfuzzer-14-dev libclang-rt-14-dev) ;;
+    *) echo "install-deps.sh: unknown option $a" >&2; exit 2 ;;
+  esac
+done
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
