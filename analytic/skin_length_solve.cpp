@@ -29,13 +29,22 @@ SkinRadiusSolution brent_on_log_radius(const std::function<double(double)>& f, d
   gsl_set_error_handler_off();
   std::unique_ptr<gsl_root_fsolver, decltype(&gsl_root_fsolver_free)> solver(
       gsl_root_fsolver_alloc(gsl_root_fsolver_brent), gsl_root_fsolver_free);
-  gsl_root_fsolver_set(solver.get(), &F, std::log(lo), std::log(hi));
+  if (gsl_root_fsolver_set(solver.get(), &F, std::log(lo), std::log(hi)) != GSL_SUCCESS)
+    throw InputError("the skin radius solve has no sign change between R_s = " + format_number(lo) + " and " + format_number(hi) +
+                     " (in units of the packing's scale): no root is bracketed");
   SkinRadiusSolution s;
-  for (s.iterations = 1; s.iterations <= 300; ++s.iterations) {
-    gsl_root_fsolver_iterate(solver.get());
+  bool converged = false;
+  for (s.iterations = 1; s.iterations <= 300 && !converged; ++s.iterations) {
+    if (gsl_root_fsolver_iterate(solver.get()) != GSL_SUCCESS) break;
     const double a = gsl_root_fsolver_x_lower(solver.get()), b = gsl_root_fsolver_x_upper(solver.get());
-    if (b - a < 1e-13 || f(std::exp(gsl_root_fsolver_root(solver.get()))) == 0.0) break;
+    converged = b - a < 1e-13 || f(std::exp(gsl_root_fsolver_root(solver.get()))) == 0.0;
   }
+  // Brent halves a bracket of at most ln(1e21 / 1e-9) = 69 at worst every other step: 300 steps are far
+  // more than 1e-13 needs, so not converging means f is not a continuous function of R_s here.
+  if (!converged)
+    throw InputError("the skin radius solve did not meet its tolerance (1e-13 in ln R_s) in 300 Brent steps between R_s = " +
+                     format_number(std::exp(gsl_root_fsolver_x_lower(solver.get()))) + " and " +
+                     format_number(std::exp(gsl_root_fsolver_x_upper(solver.get()))) + " (in units of the packing's scale)");
   s.skin_radius = std::exp(gsl_root_fsolver_root(solver.get()));
   return s;
 }
