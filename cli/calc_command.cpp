@@ -27,10 +27,13 @@ struct CalcOptions {
   bool json = false;
 };
 
+// The JSON keys are the table's column and row labels: what a user reads on the terminal is what a
+// script reads from --json. Angles in rad, and gamma in degrees too, as --gamma takes it.
 void write_json_row(io::JsonWriter& w, const EdgeParticleForces& f, double Rs_ij, double Rs_ik, const double* F_n) {
   w.begin_object()
       .field("R_s_ij", Rs_ij).field("R_s_ik", Rs_ik)
-      .field("gamma", f.angles.gamma).field("beta_ij", f.angles.beta_ij).field("beta_ik", f.angles.beta_ik)
+      .field("gamma", f.angles.gamma).field("gamma_deg", f.angles.gamma * 180 / std::numbers::pi)
+      .field("beta_ij", f.angles.beta_ij).field("beta_ik", f.angles.beta_ik)
       .field("alpha", f.angles.alpha)
       .field("F_dir", f.F_dir).field("F_s_ij", f.F_s_ij).field("F_s_ik", f.F_s_ik)
       .field("F_indir", f.F_indir).field("F_v", f.F_v)
@@ -63,8 +66,8 @@ void run_regular(const CalcOptions& o) {
   std::cout << "Regular edge particle: R_p = " << significant(o.rp) << " mm, P_v = " << significant(o.pv)
             << " MPa, gamma = " << significant(o.gamma_deg) << " deg\n";
   TextTable t;
-  for (auto [h, u] : {std::pair{"R_s", "[mm]"}, {"α", "[rad]"}, {"F_v;dir", "[N/mm]"}, {"F_s", "[N/mm]"},
-                      {"F_v;indir", "[N/mm]"}, {"F_v", "[N/mm]"}, {"F_n", "[N/mm]"}})
+  for (auto [h, u] : {std::pair{"R_s_ij", "[mm]"}, {"alpha", "[rad]"}, {"F_dir", "[N/mm]"}, {"F_s_ij", "[N/mm]"},
+                      {"F_indir", "[N/mm]"}, {"F_v", "[N/mm]"}, {"F_n", "[N/mm]"}})
     t.add_column(h, u);
   for (std::size_t r = 0; r < rows.size(); ++r) {
     const auto& f = rows[r].forces;
@@ -100,19 +103,23 @@ void run_general(const CalcOptions& o) {
   t.add_column("quantity", "");
   t.add_column("value", "");
   t.add_column("unit", "");
-  auto row = [&](const char* name, double v, const char* unit) { t.add_row({name, significant(v, 10), unit}); };
-  row("γ", f.angles.gamma, "rad");
-  row("β_i-j", f.angles.beta_ij, "rad");
-  row("β_i-k", f.angles.beta_ik, "rad");
-  row("α", f.angles.alpha, "rad");
-  row("F_v;dir", f.F_dir, "N/mm");
-  row("F_s;i-j", f.F_s_ij, "N/mm");
-  row("F_s;i-k", f.F_s_ik, "N/mm");
-  row("F_v;indir", f.F_indir, "N/mm");
-  row("F_v", f.F_v, "N/mm");
-  row("F along bisector", f.F_bisector, "N/mm");
-  row("F across bisector", f.F_across, "N/mm");
-  row("M_s", f.M, "N·mm/mm");
+  t.add_column("paper", "");
+  auto row = [&](const char* name, double v, const char* unit, const char* paper) {
+    t.add_row({name, significant(v, 10), unit, paper});
+  };
+  row("gamma", f.angles.gamma, "rad", "γ_i");
+  row("gamma_deg", f.angles.gamma * 180 / std::numbers::pi, "deg", "γ_i");
+  row("beta_ij", f.angles.beta_ij, "rad", "β_i-j");
+  row("beta_ik", f.angles.beta_ik, "rad", "β_i-k");
+  row("alpha", f.angles.alpha, "rad", "α_i, eq. 6");
+  row("F_dir", f.F_dir, "N/mm", "F_v;dir, eq. 2");
+  row("F_s_ij", f.F_s_ij, "N/mm", "F_s;i-j, eq. 1");
+  row("F_s_ik", f.F_s_ik, "N/mm", "F_s;i-k, eq. 1");
+  row("F_indir", f.F_indir, "N/mm", "F_v;indir, eq. 5");
+  row("F_v", f.F_v, "N/mm", "F_v, eq. 4");
+  row("F_bisector", f.F_bisector, "N/mm", "along the outward bisector");
+  row("F_across", f.F_across, "N/mm", "across it, towards i-k");
+  row("M", f.M, "N·mm/mm", "M_s;i, eq. 7");
   t.print(std::cout);
 }
 

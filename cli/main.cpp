@@ -4,14 +4,54 @@
 #include <CLI/CLI.hpp>
 #include <exception>
 #include <filesystem>
+#include <algorithm>
+#include <cstdint>
 #include <iostream>
+#include <string>
+#include <vector>
 
 #include "core/input_error.hpp"
 #include "cli/commands.hpp"
+#include "commit.hpp"  // generated: VACUUMATICS_COMMIT
+
+namespace {
+
+std::size_t edit_distance(const std::string& a, const std::string& b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diagonal = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t up = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      diagonal = up;
+    }
+  }
+  return row[b.size()];
+}
+
+// A first argument that is no subcommand: name the nearest one.
+void refuse_unknown_subcommand(const CLI::App& app, int argc, char** argv) {
+  if (argc < 2 || argv[1][0] == '-') return;
+  const std::string given = argv[1];
+  std::string nearest;
+  std::size_t best = SIZE_MAX;
+  for (const CLI::App* sub : app.get_subcommands([](const CLI::App*) { return true; })) {
+    if (sub->get_name() == given) return;
+    const std::size_t d = edit_distance(given, sub->get_name());
+    if (d < best) best = d, nearest = sub->get_name();
+  }
+  throw vac::InputError("'" + given + "' is not a subcommand" + (best <= 3 ? ": did you mean '" + nearest + "'?" : "") +
+                        " (see vacuumatics --help)");
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{"vacuumatics: mechanics of vacuumatic structures (closed forms, skin, packings, DEM, verification)"};
   app.require_subcommand(1);
+  app.set_version_flag("--version", "vacuumatics " VACUUMATICS_VERSION " (commit " VACUUMATICS_COMMIT ")");
   app.footer("Exit codes: 0 done; 1 a check failed, or the run was not relaxed; 2 bad input (one line on stderr naming "
              "the input, its value and the rule); 3 a bug in vacuumatics (please report it); 130, 143 interrupted by "
              "SIGINT, SIGTERM (the run's summary and restart state are kept).");
@@ -22,10 +62,13 @@ int main(int argc, char** argv) {
   vac::cli::add_simulate_command(app, exit_code);
   vac::cli::add_verify_command(app, exit_code);
   try {
+    refuse_unknown_subcommand(app, argc, argv);
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
     return app.exit(e);
   } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
     std::cerr << "vacuumatics: error: " << e.what() << '\n';

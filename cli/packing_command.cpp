@@ -15,6 +15,7 @@
 #include "io/json_writer.hpp"
 #include "io/svg_writer.hpp"
 #include "io/text_table.hpp"
+#include "io/text_wrap.hpp"
 
 namespace vac::cli {
 namespace {
@@ -122,13 +123,14 @@ void run_packing(const PackingOptions& o) {
     std::cout << '\n';
     return;
   }
-  std::cout << o.kind << ": " << p.size() << " particles, " << s.contacts.size() << " contacts; R_p = "
-            << significant(o.rp) << " mm, R_s = " << significant(o.rs) << " mm, P_v = " << significant(o.pv) << " MPa; law "
-            << o.law
-            << (o.law == "hertz" ? " (static state on the deformed geometry, " + std::to_string(solved.iterations) +
-                                       " Newton steps; also the linearised network on the undeformed geometry)"
-                                 : " (linear network on the undeformed geometry)")
-            << '\n'
+  std::cout << o.kind << ": " << count_of(p.size(), "particle", "particles") << ", "
+            << count_of(s.contacts.size(), "contact", "contacts") << "; R_p = " << significant(o.rp) << " mm, R_s = "
+            << significant(o.rs) << " mm, P_v = " << significant(o.pv) << " MPa\n"
+            << io::wrapped("law " + o.law +
+                           (o.law == "hertz" ? ": the static state on the deformed geometry (" +
+                                                   count_of(static_cast<std::size_t>(solved.iterations), "Newton step", "Newton steps") +
+                                                   "), and the linearised network on the undeformed geometry"
+                                             : ": a linear network on the undeformed geometry"))
             << (s.statically_determinate ? "statically determinate (2N - 3 contacts): equilibrium alone fixes the forces\n"
                                          : "hyperstatic: the forces depend on the contact stiffnesses\n");
   io::TextTable t;

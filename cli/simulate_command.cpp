@@ -11,6 +11,10 @@
 
 #include "cli/commands.hpp"
 #include "cli/interrupt.hpp"
+#include "core/number_format.hpp"
+#include "io/progress.hpp"
+#include "io/text_wrap.hpp"
+#include "output/diagnosis.hpp"
 #include "output/output_directory.hpp"
 #include "core/input_error.hpp"
 #include "dem/engine.hpp"
@@ -24,6 +28,7 @@ namespace {
 
 struct SimulateOptions {
   std::string scene, out, restart, engine;
+  bool quiet = false;
   int threads = -1;
   long long max_steps = -1;
 };
@@ -34,17 +39,21 @@ int run_bending(const SimulateOptions& o) {
   if (!o.engine.empty()) scene.spec.engine = o.engine;
   const std::string out_dir = o.out.empty() ? output::file_name_of(scene.name) + "-out" : o.out;
   output::OutputDirectory directory(out_dir);
-  const bool terminal = ::isatty(STDERR_FILENO);
   const InterruptGuard interrupt;
-  const protocols::BeamBendingResult result = protocols::run_beam_bending(
-      scene.spec,
-      [&](std::size_t level, const dem::RunProgress& p) {
-        if (terminal && p.step % 200 == 0)
-          std::fprintf(stderr, "\rlevel %zu/%zu  step %llu  residual %.3g   ", level, scene.spec.levels.size(),
-                       static_cast<unsigned long long>(p.step), p.residual.max_relative);
-      },
-      [&] { return interrupt.requested(); });
-  if (terminal) std::fprintf(stderr, "\r%70s\r", "");
+  protocols::BeamBendingResult result;
+  {
+    io::Progress progress("bending " + scene.name, o.quiet);
+    const double levels = static_cast<double>(scene.spec.levels.size() + 1);
+    result = protocols::run_beam_bending(
+        scene.spec,
+        [&](std::size_t level, const dem::RunProgress& p) {
+          const double within = static_cast<double>(p.step - p.first_step) / static_cast<double>(p.max_steps);
+          progress.update((static_cast<double>(level) + within) / levels,
+                          "level " + std::to_string(level) + "/" + std::to_string(scene.spec.levels.size()) + ", step " +
+                              std::to_string(p.step) + ", residual " + significant(p.residual.max_relative, 3));
+        },
+        [&] { return interrupt.requested(); });
+  }
   protocols::write_bending_outputs(directory, scene, result);
   if (result.interrupted) {
     std::fprintf(stderr, "vacuumatics: interrupted by %s after %zu of %zu levels; the levels done are in %s\n", interrupt.name(),
@@ -80,33 +89,25 @@ int run_simulate(const SimulateOptions& o) {
   output::OutputDirectory directory(out_dir);
   output::RunOutput output(directory, scene.output);
   const InterruptGuard interrupt;
-  const bool terminal = ::isatty(STDERR_FILENO);
-  const auto start = std::chrono::steady_clock::now();
-  auto last_print = start;
+  io::Progress progress("simulate " + scene.name, o.quiet);
   dem::RunObserver observer;
   observer.frame_interval = scene.output.frame_interval;
   observer.on_frame = [&](const dem::Snapshot& s) { output.write_frame(s); };
   observer.stop_requested = [&] { return interrupt.requested(); };
-  if (terminal)
-    observer.on_progress = [&](const dem::RunProgress& p) {
-      const auto now = std::chrono::steady_clock::now();
-      if (now - last_print < std::chrono::milliseconds(200)) return;
-      last_print = now;
-      const double elapsed = std::chrono::duration<double>(now - start).count();
-      const double done = static_cast<double>(p.step - p.first_step);
-      const double rate = done / elapsed;
-      const double eta = (static_cast<double>(p.max_steps) - done) / rate;
-      std::fprintf(stderr, "\rstep %llu  residual max %.3g mean %.3g  %.0f steps/s  ETA <= %.0f s   ",
-                   static_cast<unsigned long long>(p.step), p.residual.max_relative, p.residual.mean_relative, rate, eta);
-    };
+  for (const std::string& w : output::scene_warnings(scene)) std::fputs(io::wrapped("vacuumatics: warning: " + w).c_str(), stderr);
+  std::vector<double> residuals;  // at every check, for the diagnosis of a run that does not relax
+  observer.on_progress = [&](const dem::RunProgress& p) {
+    if (p.step % scene.run.residual_interval == 0) residuals.push_back(p.residual.max_relative);
+    // The step budget bounds the work: the estimate is an upper bound for a run that relaxes early.
+    progress.update(static_cast<double>(p.step - p.first_step) / static_cast<double>(p.max_steps),
+                    "step " + std::to_string(p.step) + ", residual " + significant(p.residual.max_relative, 3));
+  };
   dem::RunReport report;
   try {
     report = engine->run(observer);
   } catch (const dem::SimulationError& e) {
-    if (terminal) std::fprintf(stderr, "\n");
     throw dem::SimulationError(std::string(e.what()) + " (files written before it are kept in " + out_dir + ")");
   }
-  if (terminal) std::fprintf(stderr, "\r%80s\r", "");
   const dem::Snapshot final_state = engine->snapshot();
   output.finish(final_state, report, scene.name);
   engine->write_restart(directory.file("state.restart"));
@@ -116,18 +117,12 @@ int run_simulate(const SimulateOptions& o) {
                  directory.file("state.restart").c_str());
     return interrupt.exit_code();
   }
-  const auto skin_radius = final_state.scalar("atmospheric_pressure", "skin_radius_mm");
-  const auto skin_length = final_state.scalar("atmospheric_pressure", "skin_length_mm");
-  std::printf("%s: %llu steps (%s), residual max %.3g mean %.3g of the mean contact force %.6g N/mm, %.3f s wall, %zu "
-              "particles, %zu contacts, skin R_s = %.6g mm, L = %.6g mm; outputs in %s\n",
-              scene.name.c_str(), static_cast<unsigned long long>(final_state.step),
-              report.converged ? "relaxed" : (scene.run.relaxation == dem::Relaxation::none ? "ran" : "NOT relaxed"),
-              report.residual.max_relative, report.residual.mean_relative, report.residual.mean_contact_force,
-              report.wall_seconds, final_state.size(), final_state.contacts.size(), skin_radius.value_or(0),
-              skin_length.value_or(0), out_dir.c_str());
+  std::fputs(output::run_summary(scene.name, scene, final_state, report, out_dir).c_str(), stdout);
   if (!report.converged && scene.run.relaxation != dem::Relaxation::none) {
-    std::fprintf(stderr, "vacuumatics: the run did not reach run.tolerance = %g in %llu steps\n", scene.run.tolerance,
-                 static_cast<unsigned long long>(report.steps));
+    std::fputs(("vacuumatics: the run did not reach run.tolerance = " + significant(scene.run.tolerance) + " in " +
+                count_of(report.steps, "step", "steps") + "\n" + output::diagnose_unrelaxed(scene, final_state, residuals))
+                   .c_str(),
+               stderr);
     return 1;
   }
   return 0;
@@ -145,6 +140,7 @@ void add_simulate_command(CLI::App& app, int& exit_code) {
       ->check(CLI::Range(0, static_cast<int>(dem::max_threads)));
   cmd->add_option("--max-steps", o->max_steps, "steps at most (overrides run.max_steps)")->check(CLI::Range(1LL, dem::max_run_steps));
   cmd->add_option("--engine", o->engine, "the engine: native (overrides run.engine)");
+  cmd->add_flag("--quiet", o->quiet, "no progress lines on stderr");
   cmd->callback([o, &exit_code] { exit_code = run_simulate(*o); });
 }
 

@@ -14,6 +14,7 @@
 #include "io/json_writer.hpp"
 #include "io/svg_writer.hpp"
 #include "io/text_table.hpp"
+#include "io/text_wrap.hpp"
 
 namespace vac::cli {
 namespace {
@@ -97,9 +98,10 @@ void run_skin(const SkinOptions& o) {
     std::cout << '\n';
     return;
   }
-  std::cout << disks.size() << " disks, " << skin.edge_particles.size() << " edge particles, " << skin.covered.size()
-            << " covered arcs; R_s = " << significant(rs, 10) << " mm (" << how << "), P_v = " << significant(o.pv)
-            << " MPa\n";
+  std::cout << io::wrapped(count_of(disks.size(), "disk", "disks") + ", " +
+                              count_of(skin.edge_particles.size(), "edge particle", "edge particles") + ", " +
+                              count_of(skin.covered.size(), "covered arc", "covered arcs") + "; R_s = " + significant(rs, 10) +
+                              " mm (" + how + "), P_v = " + significant(o.pv) + " MPa");
   io::TextTable t;
   for (auto [h, u] : {std::pair{"i", ""}, {"α", "[rad]"}, {"F_v;dir", "[N/mm]"}, {"F_v;indir", "[N/mm]"},
                       {"|F|", "[N/mm]"}, {"M_s", "[N·mm/mm]"}})
@@ -114,8 +116,9 @@ void run_skin(const SkinOptions& o) {
   }
   t.print(std::cout);
   std::cout << "totals: sum F = (" << significant(sum.x, 3) << ", " << significant(sum.y, 3) << ") N/mm, sum |F| = "
-            << significant(magnitude) << " N/mm, skin length = " << significant(skin.perimeter, 10)
-            << " mm, enclosed area = " << significant(skin.area, 10) << " mm^2\n";
+            << significant(magnitude) << " N/mm\n"
+            << "skin: length " << significant(skin.perimeter, 10) << " mm, enclosed area " << significant(skin.area, 10)
+            << " mm^2\n";
 }
 
 }  // namespace

@@ -3,6 +3,7 @@
 #include <iostream>
 
 #include "cli/commands.hpp"
+#include "io/progress.hpp"
 #include "output/output_directory.hpp"
 #include "verify/driver.hpp"
 #include "verify/reports.hpp"
@@ -12,14 +13,22 @@ namespace vac::cli {
 void add_verify_command(CLI::App& app, int& exit_code) {
   auto options = std::make_shared<verify::VerifyOptions>();
   auto out_dir = std::make_shared<std::string>("verify-report");
+  auto verbose = std::make_shared<bool>(false), quiet = std::make_shared<bool>(false);
   CLI::App* cmd = app.add_subcommand("verify", "Run the verification scenarios in a data directory");
   cmd->add_option("--data", options->data_dir, "directory of scenario files (*.toml)")->capture_default_str();
   cmd->add_option("--out", *out_dir, "directory for report.md, report.json and junit.xml")->capture_default_str();
   cmd->add_option("--only", options->only, "run only the scenario of this name");
   cmd->add_flag("--fast", options->fast, "skip the expensive settings of DEM studies");
-  cmd->callback([options, out_dir, &exit_code] {
+  cmd->add_flag("--verbose", *verbose, "also print every result in one wide table");
+  cmd->add_flag("--quiet", *quiet, "no progress lines on stderr");
+  cmd->callback([options, out_dir, verbose, quiet, &exit_code] {
     output::OutputDirectory reports(*out_dir);  // before any check runs: a bad --out fails at once
-    const verify::VerificationRun run = verify::run_verification(*options);
+    verify::VerificationRun run;
+    {
+      io::Progress progress("verify", *quiet);
+      run = verify::run_verification(*options, [&](double done, const std::string& what) { progress.update(done, what); });
+    }
+    if (*verbose) verify::print_table(run, std::cout);
     verify::print_summary(run, std::cout);
     verify::write_reports(run, reports);
     std::cout << "reports: " << *out_dir << "/report.md, report.json, junit.xml\n";

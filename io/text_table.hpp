@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include "io/text_wrap.hpp"
+
 namespace vac::io {
 
 class TextTable {
@@ -33,12 +35,6 @@ public:
   }
 
 private:
-  // Counts UTF-8 code points, so headers such as "α" line up.
-  static std::size_t display_width(const std::string& s) {
-    return static_cast<std::size_t>(std::count_if(s.begin(), s.end(), [](char ch) {
-      return (static_cast<unsigned char>(ch) & 0xC0) != 0x80;
-    }));
-  }
   std::vector<std::string> headers_, units_;
   std::vector<std::vector<std::string>> rows_;
 };

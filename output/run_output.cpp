@@ -34,7 +34,8 @@ void RunOutput::write_frame(const dem::Snapshot& s) {
   const auto scalars = scalar_columns(s);
   if (options_.csv) {
     io::write_file_atomically(dir_.file("particles_" + tag + ".csv"), [&](std::ostream& out) {
-      out << "# step " << s.step << ", time " << s.time_s << " s\ni,x_mm,y_mm,r_mm,vx_mm_s,vy_mm_s,angle_rad";
+      // Plain CSV: no comment line (the step is in the file name and in run.pvd), one header row.
+      out << "i,x_mm,y_mm,r_mm,vx_mm_s,vy_mm_s,angle_rad";
       for (const auto& c : vectors) out << ",fx_" << c.name << ",fy_" << c.name;
       for (const auto& c : scalars) out << ',' << c.name;
       out << '\n';
@@ -47,7 +48,7 @@ void RunOutput::write_frame(const dem::Snapshot& s) {
       }
     });
     io::write_file_atomically(dir_.file("contacts_" + tag + ".csv"), [&](std::ostream& out) {
-      out << "# step " << s.step << "\ni,j,F_n_N_per_mm,overlap_mm,fx_on_j_N_per_mm,fy_on_j_N_per_mm\n";
+      out << "i,j,F_n_N_per_mm,overlap_mm,fx_on_j_N_per_mm,fy_on_j_N_per_mm\n";
       for (const dem::SnapshotContact& c : s.contacts)
         out << c.i << ',' << c.j << ',' << exact(c.normal_force) << ',' << exact(c.overlap) << ',' << exact(c.force_on_j.x)
             << ',' << exact(c.force_on_j.y) << '\n';

@@ -60,7 +60,7 @@ int VerificationRun::exit_code() const {
 }
 
 VerificationRun run_verification(const VerifyOptions& options,
-                                 const std::function<void(const std::string&, int, int)>& on_scenario) {
+                                 const std::function<void(double, const std::string&)>& on_progress) {
   const auto start = std::chrono::steady_clock::now();
   VerificationRun run;
   std::error_code error;
@@ -69,13 +69,21 @@ VerificationRun run_verification(const VerifyOptions& options,
   const std::vector<std::filesystem::path> files = scenario_files(options.data_dir);
   if (files.empty()) throw InputError("--data " + options.data_dir.string() + ": no scenario files (*.toml) in it");
   RunCache cache;
-  int index = 0;
+  std::size_t index = 0;
+  std::string current;
+  if (on_progress)
+    cache.on_run = [&](const std::string& what) {
+      on_progress(static_cast<double>(index) / static_cast<double>(files.size()), current + ": " + what);
+    };
   for (const auto& file : files) {
-    ++index;
     try {
       const Scenario s(file);
-      if (!options.only.empty() && s.name != options.only) continue;
-      if (on_scenario) on_scenario(s.name, index, static_cast<int>(files.size()));
+      if (!options.only.empty() && s.name != options.only) {
+        ++index;
+        continue;
+      }
+      current = s.name;
+      if (on_progress) on_progress(static_cast<double>(index) / static_cast<double>(files.size()), s.name);
       const auto scenario_start = std::chrono::steady_clock::now();
       validate_scenario(s);
       const std::vector<io::TomlTable> checks = s.root.tables("checks");
@@ -98,6 +106,7 @@ VerificationRun run_verification(const VerifyOptions& options,
     } catch (const InputError& e) {
       run.input_errors.push_back({file, file.string() + ": " + e.what()});
     }
+    ++index;
   }
   if (!options.only.empty() && run.scenarios_run == 0 && run.input_errors.empty())
     throw InputError("--only " + options.only + ": no scenario of that name in " + options.data_dir.string());

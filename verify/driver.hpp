@@ -47,8 +47,8 @@ class Scenario;
 // key) otherwise. The driver calls it before any check runs.
 void validate_scenario(const Scenario& scenario);
 
-// `on_scenario` (may be empty) is told each scenario's name as it starts (progress lines).
+// `on_progress` (may be empty) is told the fraction of the scenario files done and what runs now.
 VerificationRun run_verification(const VerifyOptions& options,
-                                 const std::function<void(const std::string& name, int index, int count)>& on_scenario = {});
+                                 const std::function<void(double done, const std::string& what)>& on_progress = {});
 
 }  // namespace vac::verify

@@ -9,6 +9,7 @@
 #include "io/atomic_file.hpp"
 #include "io/json_writer.hpp"
 #include "io/text_table.hpp"
+#include "io/text_wrap.hpp"
 
 namespace vac::verify {
 namespace {
@@ -44,7 +45,7 @@ int count(const VerificationRun& run, Outcome o) {
 
 }  // namespace
 
-void print_summary(const VerificationRun& run, std::ostream& out) {
+void print_table(const VerificationRun& run, std::ostream& out) {
   io::TextTable t;
   for (auto [h, u] : {std::pair{"scenario", ""}, {"check", ""}, {"item", ""}, {"outcome", ""}, {"computed", ""},
                       {"reference", ""}, {"deviation", ""}, {"tolerance", ""}, {"unit", ""}})
@@ -55,12 +56,36 @@ void print_summary(const VerificationRun& run, std::ostream& out) {
                significant(r.tolerance, 3), r.unit});
   }
   t.print(out);
-  for (const auto& r : run.results)
-    if (r.outcome != Outcome::pass) out << outcome_name(r.outcome) << ": " << r.scenario << ": " << r.item << ": " << r.note << '\n';
-  for (const auto& e : run.input_errors) out << "input error: " << e.message << '\n';
+}
+
+void print_summary(const VerificationRun& run, std::ostream& out) {
+  // One line per scenario, in 100 columns; then every failure and discrepancy in a line or two.
+  io::TextTable t;
+  for (auto [h, u] : {std::pair{"scenario", ""}, {"checks", ""}, {"pass", ""}, {"FAIL", ""}, {"discrepancy", ""}, {"time", "[s]"}})
+    t.add_column(h, u);
+  for (const ScenarioSummary& s : run.scenarios) {
+    int n = 0, pass = 0, fail = 0, known = 0;
+    for (const auto& r : run.results)
+      if (r.scenario == s.name) ++n, pass += r.outcome == Outcome::pass, fail += r.outcome == Outcome::fail,
+                                 known += r.outcome == Outcome::known_discrepancy;
+    t.add_row({s.name, std::to_string(n), std::to_string(pass), std::to_string(fail), std::to_string(known), significant(s.seconds, 3)});
+  }
+  t.print(out);
+  for (const auto& r : run.results) {
+    if (r.outcome == Outcome::pass) continue;
+    const std::string reference = r.expected_text.empty() ? significant(r.expected) : r.expected_text;
+    out << io::wrapped(std::string(outcome_name(r.outcome)) + ": " + r.scenario + ", " + r.item + ": " + significant(r.got) +
+                           " against " + reference + " (deviation " + significant(r.deviation(), 3) + ", tolerance " +
+                           significant(r.tolerance, 3) + (r.unit.empty() ? "" : " " + r.unit) + ")",
+                       io::terminal_width, "    ", 2);
+    if (!r.note.empty()) out << io::wrapped("    " + r.note, io::terminal_width, "    ", 2);
+  }
+  for (const auto& e : run.input_errors) out << io::wrapped("input error: " + e.message, io::terminal_width, "    ", 3);
   out << count(run, Outcome::pass) << " passed, " << count(run, Outcome::fail) << " failed, "
-      << count(run, Outcome::known_discrepancy) << " known discrepancies, " << run.input_errors.size()
-      << " broken scenarios; " << run.scenarios_run << " scenarios in " << significant(run.seconds, 3) << " s\n";
+      << count_of(static_cast<std::size_t>(count(run, Outcome::known_discrepancy)), "known discrepancy", "known discrepancies")
+      << ", " << count_of(run.input_errors.size(), "broken scenario", "broken scenarios") << "; "
+      << count_of(static_cast<std::size_t>(run.scenarios_run), "scenario", "scenarios") << " in " << significant(run.seconds, 3)
+      << " s\n";
 }
 
 void write_reports(const VerificationRun& run, output::OutputDirectory& directory) {

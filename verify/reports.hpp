@@ -8,7 +8,10 @@
 
 namespace vac::verify {
 
+// One line per scenario and a line or two per failure or discrepancy, in 100 columns.
 void print_summary(const VerificationRun& run, std::ostream& out);
+// Every result in one wide table (verify --verbose).
+void print_table(const VerificationRun& run, std::ostream& out);
 
 // Writes report.md, report.json and junit.xml into `directory` (created if missing), each atomically.
 void write_reports(const VerificationRun& run, output::OutputDirectory& directory);

@@ -21,6 +21,7 @@ const SceneRun& RunCache::scene(const dem::SceneSpec& spec) {
   const std::string key = spec.describe() + budget_of(spec.run);
   auto it = scenes_.find(key);
   if (it != scenes_.end()) return it->second;
+  if (on_run) on_run("scene " + spec.name);
   SceneRun run;
   run.spec = spec;
   const auto engine = dem::make_engine(spec);
@@ -45,7 +46,10 @@ const protocols::BeamBendingResult& RunCache::bending(const protocols::BeamBendi
   for (double v : spec.snapshot_levels) w.value("snapshot_level", v);
   const std::string key = protocols::bending_scene_spec(spec).describe() + budget_of(spec.relax) + w.text();
   auto it = bending_.find(key);
-  if (it == bending_.end()) it = bending_.emplace(key, protocols::run_beam_bending(spec)).first;
+  if (it == bending_.end()) {
+    if (on_run) on_run("bending " + std::to_string(spec.rows) + " x " + std::to_string(spec.columns));
+    it = bending_.emplace(key, protocols::run_beam_bending(spec)).first;
+  }
   return it->second;
 }
 

@@ -3,6 +3,7 @@
 // instead of repeating it. Owned by the driver; keyed by the content of what is run (a scene's
 // canonical description and its budget), so the same run asked for by two scenarios is one run.
 #include <any>
+#include <functional>
 #include <filesystem>
 #include <map>
 #include <string>
@@ -22,6 +23,9 @@ struct SceneRun {
 
 class RunCache {
 public:
+  // Told what is about to run (a scene, a bending test), for progress lines; may be empty.
+  std::function<void(const std::string&)> on_run;
+
   // The scene file read, run on its engine to the end of its budget.
   const SceneRun& scene(const std::filesystem::path& file);
   const SceneRun& scene(const dem::SceneSpec& spec);

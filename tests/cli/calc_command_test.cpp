@@ -12,7 +12,7 @@ namespace {
 TEST(CalcCommand, RegularTableHasOneRowPerSkinRadius) {
   const CommandResult r = run_vacuumatics("calc --rp 50 --pv 0.1 --rs 5,50,250 --gamma 60");
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_NE(r.out.find("F_v;indir"), std::string::npos);
+  EXPECT_NE(r.out.find("F_indir"), std::string::npos);  // the JSON key, as the column label
   EXPECT_NE(r.out.find("11.547"), std::string::npos);  // F_n at R_s = 50
   EXPECT_NE(r.out.find("32.4672"), std::string::npos);  // F_n at R_s = 250
   EXPECT_EQ(line_count(r.out), 1 + 2 + 3);  // title, header, units, three rows

@@ -2,6 +2,7 @@
 // Runs the built `vacuumatics` program as a user would, capturing exit code, stdout and stderr.
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -38,6 +39,16 @@ inline CommandResult run_vacuumatics(const std::string& arguments, int timeout_s
   std::filesystem::remove(out);
   std::filesystem::remove(err);
   return r;
+}
+
+// The widest line in display columns (UTF-8 characters count once).
+inline std::size_t widest_line(const std::string& s) {
+  std::size_t widest = 0, width = 0;
+  for (char c : s) {
+    if (c == '\n') widest = std::max(widest, width), width = 0;
+    else if ((static_cast<unsigned char>(c) & 0xC0) != 0x80) ++width;
+  }
+  return std::max(widest, width);
 }
 
 inline int line_count(const std::string& s) {

@@ -26,7 +26,9 @@ TEST(SimulateCommand, TriangleSceneRelaxesToTable1AndWritesEveryOutput) {
   const CommandResult r = run_vacuumatics("simulate " + scenes + "triangle_rs50.toml --out " + out.string());
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_TRUE(r.err.empty()) << r.err;  // not a terminal: silent apart from the summary
-  EXPECT_EQ(line_count(r.out), 1);
+  EXPECT_NE(r.out.find("triangle_rs50: relaxed in"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("atmospheric_pressure: pressure_MPa 0.1, skin_radius_mm 50"), std::string::npos) << r.out;
+  EXPECT_LE(widest_line(r.out), 100u) << r.out;
   const auto summary = nlohmann::json::parse(slurp(out / "summary.json"));
   for (const char* key : {"steps", "residual", "wall_seconds", "particles", "contacts"}) EXPECT_TRUE(summary.contains(key));
   ASSERT_EQ(summary["contacts"].size(), 3u);

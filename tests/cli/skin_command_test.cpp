@@ -91,3 +91,22 @@ TEST(SkinCommand, AFailedSvgLeavesTheUsersFileAlone) {
 
 }  // namespace
 }  // namespace vac::test
+
+namespace vac::test {
+namespace {
+
+// The skin's totals and the packing's header fit 100 columns (they were 130 and 129 wide).
+TEST(TerminalOutput, SkinTotalsAndPackingHeadersFitOneHundredColumns) {
+  for (const std::string& args : {"skin " + std::string(VACUUMATICS_DATA_DIR) + "/packings/hexagon7.csv --pv 0.1 --rs 50",
+                                 "skin " + std::string(VACUUMATICS_DATA_DIR) + "/packings/cluster15.csv --pv 0.1 --length 150",
+                                 std::string("packing hexagon --rings 1 --rp 50 --pv 0.1 --rs 50"),
+                                 std::string("packing beam --rows 3 --cols 4 --rp 50 --pv 0.1 --rs 50 --law hertz"),
+                                 std::string("calc --ri 50 --rj 40 --rk 60 --dij 90 --dik 110 --djk 150 --rs-ij 20 --rs-ik 80 --pv 0.1")}) {
+    const CommandResult r = run_vacuumatics(args);
+    EXPECT_EQ(r.exit_code, 0) << args << ": " << r.err;
+    EXPECT_LE(widest_line(r.out), 100u) << args << ":\n" << r.out;
+  }
+}
+
+}  // namespace
+}  // namespace vac::test

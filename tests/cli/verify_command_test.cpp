@@ -35,6 +35,8 @@ TEST(VerifyCommand, ShippedDataPassesAndReportsTheKnownDiscrepancy) {
   EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
   EXPECT_NE(r.out.find("F_n @ R_s = 50 mm"), std::string::npos);
   EXPECT_NE(r.out.find("discrepancy"), std::string::npos);
+  // The terminal summary fits 100 columns: one line per scenario, a line or two per discrepancy.
+  EXPECT_LE(widest_line(r.out), 100u) << r.out;
   for (const char* f : {"report.md", "report.json", "junit.xml"}) EXPECT_TRUE(fs::exists(out / f)) << f;
   const std::string junit = slurp(out / "junit.xml");
   EXPECT_NE(junit.find("<testsuites"), std::string::npos);
@@ -58,7 +60,7 @@ TEST(VerifyCommand, AChangedTabulatedCellFailsAndIsNamed) {
   replace_in_file(data / "paper" / "table1.csv", "F_v;dir,N/mm,8.2,", "F_v;dir,N/mm,8.3,");
   const CommandResult r = run_vacuumatics("verify --only table1 --data " + data.string() + " --out " + (data / "out").string());
   EXPECT_EQ(r.exit_code, 1) << r.out << r.err;
-  EXPECT_NE(r.out.find("FAIL: table1: F_v;dir @ R_s = 5 mm"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("FAIL: table1, F_v;dir @ R_s = 5 mm"), std::string::npos) << r.out;
   const std::string junit = slurp(data / "out" / "junit.xml");
   EXPECT_NE(junit.find("<failure"), std::string::npos);
   fs::remove_all(data);
@@ -76,7 +78,7 @@ TEST(VerifyCommand, ABrokenScenarioNamesFileLineAndKeyAndTheOthersStillRun) {
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("table1_copy.toml:8: key 'case.P_v_MPa': must be a number"), std::string::npos) << r.err;
   EXPECT_NE(r.out.find("input error: "), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("table1  printed_cells_match_closed_form"), std::string::npos) << r.out;  // table1 itself still ran
+  EXPECT_NE(r.out.find("table1      21    20     0            1"), std::string::npos) << r.out;  // table1 itself still ran
   fs::remove_all(data);
 }
 

@@ -1,0 +1,39 @@
+#include "io/progress.hpp"
+
+#include <unistd.h>
+
+#include <cstdio>
+
+#include "core/number_format.hpp"
+#include "io/text_wrap.hpp"
+
+namespace vac::io {
+
+Progress::Progress(std::string label, bool quiet)
+    : label_(std::move(label)), quiet_(quiet), terminal_(::isatty(STDERR_FILENO) != 0), start_(std::chrono::steady_clock::now()),
+      last_(start_) {}
+
+Progress::~Progress() {
+  if (shown_ && terminal_) std::fprintf(stderr, "\r%*s\r", static_cast<int>(terminal_width - 1), "");
+}
+
+void Progress::update(double done, const std::string& detail) {
+  if (quiet_) return;
+  const auto now = std::chrono::steady_clock::now();
+  const double elapsed = std::chrono::duration<double>(now - start_).count();
+  if (elapsed < 2.0) return;
+  const double since = std::chrono::duration<double>(now - last_).count();
+  if (since < (terminal_ ? 0.2 : 10.0)) return;
+  last_ = now;
+  std::string line = label_ + ": " + significant(100 * done, 3) + " %";
+  if (done > 0 && done < 1) line += ", about " + significant(elapsed * (1 - done) / done, 2) + " s left";
+  line += " (" + significant(elapsed, 3) + " s)";
+  if (!detail.empty()) line += "; " + detail;
+  if (display_width(line) > terminal_width - 1) line = wrap(line, terminal_width - 4, "", 1)[0] + "...";
+  if (terminal_) std::fprintf(stderr, "\r%-*s", static_cast<int>(terminal_width - 1), line.c_str());
+  else std::fprintf(stderr, "%s\n", line.c_str());
+  std::fflush(stderr);
+  shown_ = true;
+}
+
+}  // namespace vac::io
