@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "analytic/vec2.hpp"
+#include "core/input_error.hpp"
 
 namespace vac {
 
@@ -24,9 +25,14 @@ public:
     if (positions.empty()) return;
     Vec2 lo = positions[0], hi = positions[0];
     for (const Vec2& p : positions) {
+      if (!std::isfinite(p.x) || !std::isfinite(p.y))
+        throw InputError("a position (" + format_number(p.x) + ", " + format_number(p.y) + ") mm is not finite");
       lo = {std::min(lo.x, p.x), std::min(lo.y, p.y)};
       hi = {std::max(hi.x, p.x), std::max(hi.y, p.y)};
     }
+    if (!std::isfinite(hi.x - lo.x) || !std::isfinite(hi.y - lo.y) || !(cell_size > 0) || !std::isfinite(cell_size))
+      throw InputError("the positions span more than a double can hold, or the cell size " + format_number(cell_size) +
+                       " mm is not positive and finite");
     origin_ = lo;
     // Cap the cell count near the item count: for a huge spread, fewer cells than that only means more
     // items per cell, never a wrong neighbour set.

@@ -93,7 +93,9 @@ void NativeEngine::write_restart(const std::filesystem::path& file) const {
     out.record("scene").word(fingerprint_).count(s.size());
     out.record("clock").count(w.step).real(w.time).real(w.time_step).real(sim_.initial_time_step());
     out.record("fire").real(sim_.fire().time_step).real(sim_.fire().alpha).count(sim_.fire().positive_steps);
-    out.record("residual").real(sim_.residual().max_relative).real(sim_.residual().mean_relative).real(sim_.residual().mean_contact_force);
+    const Residual& res = sim_.residual();
+    out.record("residual").real(res.max_relative).real(res.mean_relative).real(res.max_torque_relative).real(res.mean_torque_relative)
+        .real(res.mean_contact_force);
     for (std::size_t i = 0; i < s.size(); ++i)
       out.record("p").vec(s.position[i]).vec(s.velocity[i]).real(s.angle[i]).real(s.angular_velocity[i]).vec(s.force[i]).real(s.torque[i]);
     out.record("contacts").count(w.contacts.pairs().size());
@@ -147,27 +149,31 @@ void NativeEngine::read_restart_content(const std::string& content, const std::f
            "): a restart continues the scene that wrote it");
   r.record("clock");
   w.step = r.count();
-  w.time = r.real();
-  w.time_step = r.real();
-  const double initial = r.real();
+  w.time = r.finite();
+  w.time_step = r.finite();
+  const double initial = r.finite();
   r.record("fire");
   FireState f;
-  f.time_step = r.real();
-  f.alpha = r.real();
+  f.time_step = r.finite();
+  f.alpha = r.finite();
   f.positive_steps = r.count();
+  if (!(w.time_step > 0) || !(initial > 0) || !(f.time_step > 0) || !(f.alpha >= 0 && f.alpha <= 1))
+    r.fail("the clock is not a run's: time steps must be positive and FIRE's alpha in [0, 1]");
   r.record("residual");
   Residual residual;
-  residual.max_relative = r.real();
+  residual.max_relative = r.real();  // infinite before the first check
   residual.mean_relative = r.real();
-  residual.mean_contact_force = r.real();
+  residual.max_torque_relative = r.real();
+  residual.mean_torque_relative = r.real();
+  residual.mean_contact_force = r.finite();
   for (std::size_t i = 0; i < n; ++i) {
     r.record("p");
     s.position[i] = r.vec();
     s.velocity[i] = r.vec();
-    s.angle[i] = r.real();
-    s.angular_velocity[i] = r.real();
+    s.angle[i] = r.finite();
+    s.angular_velocity[i] = r.finite();
     s.force[i] = r.vec();
-    s.torque[i] = r.real();
+    s.torque[i] = r.finite();
   }
   r.record("contacts");
   const std::uint64_t m = r.count();
@@ -181,11 +187,11 @@ void NativeEngine::read_restart_content(const std::string& content, const std::f
     c.j = static_cast<std::uint32_t>(j);
     c.tangential_spring = r.vec();
     c.normal = r.vec();
-    c.overlap = r.real();
-    c.normal_force = r.real();
+    c.overlap = r.finite();
+    c.normal_force = r.finite();
     c.force_on_j = r.vec();
-    c.torque_on_i = r.real();
-    c.torque_on_j = r.real();
+    c.torque_on_i = r.finite();
+    c.torque_on_j = r.finite();
   }
   for (std::size_t k = 1; k < pairs.size(); ++k)
     if (pairs[k].i < pairs[k - 1].i || (pairs[k].i == pairs[k - 1].i && pairs[k].j <= pairs[k - 1].j))

@@ -1,5 +1,6 @@
 #include "dem/state_io.hpp"
 
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 
@@ -60,6 +61,12 @@ double StateReader::real() {
   char* end = nullptr;
   const double v = std::strtod(w.c_str(), &end);
   if (end != w.c_str() + w.size()) fail(concat("'", w.substr(0, 40), "' is not a number"));
+  return v;
+}
+
+double StateReader::finite() {
+  const double v = real();
+  if (!std::isfinite(v)) fail("a state value is " + format_number(v) + ": must be finite");
   return v;
 }
 

@@ -35,7 +35,8 @@ public:
   StateReader(std::istream& in, std::string source) : in_(in), source_(std::move(source)) {}
   StateReader& record(const std::string& tag);  // reads the next line, which must start with `tag`
   double real();
-  Vec2 vec() { const double x = real(); return {x, real()}; }
+  double finite();  // a real that must be finite (a position, a velocity, a force)
+  Vec2 vec() { const double x = finite(); return {x, finite()}; }
   std::uint64_t count();
   std::string word();
   std::vector<double> reals(const std::string& tag);

@@ -41,7 +41,7 @@ public:
   void save(StateWriter& out) const override { out.record("point_loads").real(factor_).count(ramp_); }
   void restore(StateReader& in, const World&) override {
     in.record("point_loads");
-    factor_ = in.real();
+    factor_ = in.finite();
     ramp_ = in.count();
   }
 

@@ -111,9 +111,10 @@ void PressureModel::save(StateWriter& out) const {
 
 void PressureModel::restore(StateReader& in, const World& w) {
   in.record("skin");
-  radius_ = in.real();
-  target_length_ = in.real();
-  length_ = in.real();
+  radius_ = in.finite();
+  target_length_ = in.finite();
+  length_ = in.finite();
+  if (radius_ < 0 || target_length_ < 0 || length_ < 0) in.fail("the skin's radius and lengths must not be negative");
   updated_ = in.count() != 0;
   prestress_ = in.vecs("prestress");
   torque_ = in.reals("prestress_torque");
