@@ -5,6 +5,8 @@
 #include "cli/commands.hpp"
 #include "io/progress.hpp"
 #include "output/output_directory.hpp"
+#include "core/input_error.hpp"
+#include "verify/baseline.hpp"
 #include "verify/driver.hpp"
 #include "verify/reports.hpp"
 
@@ -14,6 +16,7 @@ void add_verify_command(CLI::App& app, int& exit_code) {
   auto options = std::make_shared<verify::VerifyOptions>();
   auto out_dir = std::make_shared<std::string>("verify-report");
   auto verbose = std::make_shared<bool>(false), quiet = std::make_shared<bool>(false);
+  auto baseline = std::make_shared<std::string>();
   CLI::App* cmd = app.add_subcommand("verify", "Run the verification scenarios in a data directory");
   cmd->add_option("--data", options->data_dir, "directory of scenario files (*.toml)")->capture_default_str();
   cmd->add_option("--out", *out_dir, "directory for report.md, report.json and junit.xml")->capture_default_str();
@@ -21,8 +24,12 @@ void add_verify_command(CLI::App& app, int& exit_code) {
   cmd->add_flag("--fast", options->fast, "skip the expensive settings of DEM studies");
   cmd->add_flag("--verbose", *verbose, "also print every result in one wide table");
   cmd->add_flag("--quiet", *quiet, "no progress lines on stderr");
-  cmd->callback([options, out_dir, verbose, quiet, &exit_code] {
+  cmd->add_option("--baseline", *baseline,
+                  "an earlier report.json: list every result and figure that drifted from it (exit 1 on drift)");
+  cmd->callback([options, out_dir, verbose, quiet, baseline, &exit_code] {
     output::OutputDirectory reports(*out_dir);  // before any check runs: a bad --out fails at once
+    if (!baseline->empty() && !std::filesystem::is_regular_file(*baseline))
+      throw InputError("--baseline " + *baseline + ": no such file (give the report.json of an earlier run)");
     verify::VerificationRun run;
     {
       io::Progress progress("verify", *quiet);
@@ -34,6 +41,11 @@ void add_verify_command(CLI::App& app, int& exit_code) {
     std::cout << "reports: " << *out_dir << "/report.md, report.json, junit.xml\n";
     for (const auto& e : run.input_errors) std::cerr << "vacuumatics: error: " << e.message << '\n';
     exit_code = run.exit_code();
+    if (!baseline->empty()) {
+      const verify::BaselineComparison c = verify::compare_with_baseline(run, *baseline);
+      verify::print_comparison(c, std::cout);
+      if (c.drifted() && exit_code == 0) exit_code = 1;
+    }
   });
 }
 

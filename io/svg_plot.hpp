@@ -19,6 +19,7 @@ struct PlotFigure {
   std::string title, x_label, y_label;
   bool log_x = false, log_y = false;
   std::vector<PlotSeries> series;
+  bool timing = false;  // its values are wall times, or chosen by them: a baseline reports them, never fails on them
 };
 
 void render_svg_plot(const PlotFigure& figure, std::ostream& out);

@@ -13,5 +13,6 @@ add_library(vacuumatics_verify
   beam_checks.cpp
   checks.cpp
   driver.cpp
-  reports.cpp)
-target_link_libraries(vacuumatics_verify PUBLIC vacuumatics_analytic vacuumatics_dem vacuumatics_protocols vacuumatics_output vacuumatics_io tomlplusplus::tomlplusplus NLopt::nlopt)
+  reports.cpp
+  baseline.cpp)
+target_link_libraries(vacuumatics_verify PUBLIC vacuumatics_analytic vacuumatics_dem vacuumatics_protocols vacuumatics_output vacuumatics_io tomlplusplus::tomlplusplus NLopt::nlopt nlohmann_json::nlohmann_json)

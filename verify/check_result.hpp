@@ -26,6 +26,7 @@ struct CheckResult {
   std::string expected_text;  // the reference as printed, when it was printed
   std::string note;           // the tolerance's reason, or the discrepancy's likely cause
   double seconds = 0;         // wall time of the computation behind it
+  bool timing = false;        // the figure is chosen by wall times (the cheapest setting): a baseline reports it only
 
   // What the verdict weighs besides the figures.
   std::optional<std::string> declared_cause;   // the scenario declares this item a known discrepancy

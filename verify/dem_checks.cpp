@@ -263,15 +263,18 @@ std::vector<CheckResult> dem_speed_accuracy_trade(const CheckContext& ctx) {
        << " steps: error " << significant(best->error, 3) << " in " << significant(best->seconds, 3) << " s.\n";
   io::PlotFigure fig{ctx.scenario.name + "_trade_off", "DEM error against wall time (" + ctx.scenario.name + ")", "wall time (s)",
                      "error / largest truss force", true, true, {}};
+  fig.timing = true;
   for (auto& [E, ser] : by_E) fig.series.push_back(ser);
   ctx.extras.figures.push_back(fig);
   ctx.extras.markdown.push_back(md.str());
-  return {ctx.result("cheapest setting meeting the requested accuracy", 0, best ? best->error : INFINITY, requested,
+  CheckResult cheapest = ctx.result("cheapest setting meeting the requested accuracy", 0, best ? best->error : INFINITY, requested,
                      "of the largest force",
                      best ? "E = " + significant(best->E) + " MPa, dt safety " + significant(best->safety) + ", tolerance " +
                                 significant(best->tol) + ", prestress every " + significant(best->interval) + " steps, " +
                                 significant(best->seconds, 3) + " s"
-                          : "no setting reached the requested accuracy")};
+                          : "no setting reached the requested accuracy");
+  cheapest.timing = true;
+  return {cheapest};
 }
 
 }  // namespace vac::verify

@@ -130,12 +130,14 @@ void write_reports(const VerificationRun& run, output::OutputDirectory& director
           .field("outcome", outcome_name(r.outcome)).field("computed", r.got).field("reference", r.expected)
           .field("reference_as_printed", r.expected_text).field("deviation", r.deviation())
           .field("tolerance", r.tolerance).field("unit", r.unit).field("note", r.note).field("seconds", r.seconds)
+          .field("timing", r.timing)
           .end_object();
     }
     w.end_array();
     w.key("figures").begin_array();
     for (const auto& f : run.figures) {
-      w.begin_object().field("name", f.name).field("title", f.title).field("x_label", f.x_label).field("y_label", f.y_label);
+      w.begin_object().field("name", f.name).field("title", f.title).field("x_label", f.x_label).field("y_label", f.y_label)
+          .field("timing", f.timing);
       w.key("series").begin_array();
       for (const auto& ser : f.series) {
         w.begin_object().field("label", ser.label).key("x").begin_array();

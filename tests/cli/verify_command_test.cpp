@@ -84,3 +84,35 @@ TEST(VerifyCommand, ABrokenScenarioNamesFileLineAndKeyAndTheOthersStillRun) {
 
 }  // namespace
 }  // namespace vac::test
+
+namespace vac::test {
+namespace {
+
+// --baseline: the same data against its own report passes; one result and one figure point moved beyond
+// their tolerance in the baseline exit 1 and are named, with old, new and the difference.
+TEST(VerifyCommand, ABaselineNamesWhatDriftedAndPassesWhenNothingDid) {
+  const fs::path dir = fs::temp_directory_path() / ("vac_baseline_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  const std::string data = std::string(" --only table1 --quiet --data ") + VACUUMATICS_DATA_DIR;
+  ASSERT_EQ(run_vacuumatics("verify" + data + " --out " + (dir / "first").string()).exit_code, 0);
+  const CommandResult same = run_vacuumatics("verify" + data + " --out " + (dir / "second").string() + " --baseline " +
+                                             (dir / "first" / "report.json").string());
+  EXPECT_EQ(same.exit_code, 0) << same.out;
+  EXPECT_NE(same.out.find("0 drifts"), std::string::npos) << same.out;
+  auto report = nlohmann::json::parse(slurp(dir / "first" / "report.json"));
+  for (auto& r : report["results"])
+    if (r["item"] == "F_v;indir @ R_s = 250 mm") r["computed"] = r["computed"].get<double>() + 0.1;  // tolerance 0.05
+  report["figures"][0]["series"][0]["y"][3] = report["figures"][0]["series"][0]["y"][3].get<double>() * (1 + 1e-6);
+  std::ofstream(dir / "changed.json") << report.dump();
+  const CommandResult drift = run_vacuumatics("verify" + data + " --out " + (dir / "third").string() + " --baseline " +
+                                              (dir / "changed.json").string());
+  EXPECT_EQ(drift.exit_code, 1) << drift.out;
+  EXPECT_NE(drift.out.find("DRIFT: table1: F_v;indir @ R_s = 250 mm: old 46.96"), std::string::npos) << drift.out;
+  EXPECT_NE(drift.out.find("difference -0.1"), std::string::npos) << drift.out;
+  EXPECT_NE(drift.out.find("DRIFT: " + report["figures"][0]["name"].get<std::string>()), std::string::npos) << drift.out;
+  EXPECT_NE(drift.out.find("2 drifts"), std::string::npos) << drift.out;
+  fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace vac::test
