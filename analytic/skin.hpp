@@ -75,6 +75,11 @@ Skin evaluate_skin(const Packing& disks, const SkinTopology& topology, double sk
 // trace_skin + evaluate_skin at a uniform radius.
 Skin compute_skin(const Packing& disks, double skin_radius, double pressure);
 
+// The skin as a closed polyline (mm) for drawing: every covered arc and skin arc sampled at about one
+// point per 3 degrees (at least 2 per arc); a skin arc of more than 1e6 times the mean particle radius
+// is drawn as its chord.
+std::vector<Vec2> skin_outline(const Skin& skin, const Packing& disks);
+
 // Perimeter of the skin at a uniform R_s (mm), re-tracing the topology: L(R_s) is continuous and
 // decreasing, from the tight wrap (R_s -> 0) to the convex hull (R_s -> infinity).
 double skin_length(const Packing& disks, double skin_radius);

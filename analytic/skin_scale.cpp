@@ -130,4 +130,29 @@ double skin_length(const Packing& disks, double skin_radius) {
   return evaluate_skin(disks, trace_skin(disks, skin_radius), skin_radius, 1.0).perimeter;
 }
 
+std::vector<Vec2> skin_outline(const Skin& skin, const Packing& disks) {
+  std::vector<Vec2> points;
+  if (skin.covered.empty()) return points;
+  double r_mean = 0;
+  for (const Disk& d : disks) r_mean += d.radius / static_cast<double>(disks.size());
+  auto sample = [&](Vec2 centre, double radius, double from, double sweep) {
+    const int n = std::max(2, static_cast<int>(std::ceil(std::fabs(sweep) / (3.0 * 3.14159265358979323846 / 180.0))));
+    for (int k = 0; k <= n; ++k) points.push_back(centre + radius * unit_at_angle(from + sweep * k / n));
+  };
+  const std::size_t n = skin.covered.size();
+  for (std::size_t k = 0; k < n; ++k) {
+    const CoveredArc& a = skin.covered[k];
+    const Disk& d = disks[a.particle];
+    sample(d.centre, d.radius, a.theta_start, a.alpha);
+    if (k < skin.arcs.size()) {
+      const SkinArc& s = skin.arcs[k];
+      const Vec2 from = a.end_point - s.centre;
+      // The skin arc turns clockwise around its probe centre from this arc's end to the next's start.
+      if (s.radius < 1e6 * r_mean) sample(s.centre, s.radius, std::atan2(from.y, from.x), -s.angle);
+    }
+  }
+  points.push_back(points.front());
+  return points;
+}
+
 }  // namespace vac

@@ -13,7 +13,8 @@
 #include "core/number_format.hpp"
 #include "io/atomic_file.hpp"
 #include "io/json_writer.hpp"
-#include "io/svg_writer.hpp"
+#include "analytic/skin.hpp"
+#include "output/network_figure.hpp"
 #include "io/text_table.hpp"
 #include "io/text_wrap.hpp"
 
@@ -46,20 +47,15 @@ Packing make_packing(const PackingOptions& o) {
   throw InputError("packing kind '" + o.kind + "': use triangle, hexagon, beam or square");
 }
 
-void write_svg(const std::string& file, const Packing& p, const NetworkSolution& s) {
-  io::BoundingBox box{INFINITY, INFINITY, -INFINITY, -INFINITY};
-  for (const Disk& d : p)
-    box = {std::min(box.x_min, d.centre.x - d.radius), std::min(box.y_min, d.centre.y - d.radius),
-           std::max(box.x_max, d.centre.x + d.radius), std::max(box.y_max, d.centre.y + d.radius)};
-  io::SvgWriter svg(box, 900);
-  for (const Disk& d : p) svg.circle(d.centre.x, d.centre.y, d.radius, "#bbb", "none", 0.7);
-  for (const ContactForce& c : s.contacts) {
-    const double width = 0.5 + 8.0 * std::fabs(c.normal_force) / s.max_contact_force;  // width ~ force
-    svg.line(p[c.i].centre.x, p[c.i].centre.y, p[c.j].centre.x, p[c.j].centre.y, c.tension ? "red" : "black", width);
-  }
-  svg.text_px(10, 18, "contact forces: line width proportional to F_n (max " + significant(s.max_contact_force) +
-                          " N/mm); red: tension");
-  io::write_file_atomically(file, [&](std::ostream& out) { svg.write(out); });
+void write_svg(const std::string& file, const Packing& p, const NetworkSolution& s, double skin_radius, double pressure,
+               const std::string& what) {
+  output::NetworkFigure f;
+  f.title = what + ": " + count_of(s.contacts.size(), "contact", "contacts") + ", the largest F_n " +
+            significant(s.max_contact_force, 4) + " N/mm";
+  f.particles = p;
+  for (const ContactForce& c : s.contacts) f.contacts.push_back({c.i, c.j, c.normal_force, c.tension});
+  output::add_skin(f, compute_skin(p, skin_radius, pressure), p);
+  output::write_network_svg(file, f);
 }
 
 // The contact forces of the chosen law, plus, for Hertz, the linear network with the Hertz tangent
@@ -106,7 +102,7 @@ void run_packing(const PackingOptions& o) {
   const std::vector<Contact> contacts = find_contacts(p);
   const Solved solved = solve(o, p, contacts);
   const NetworkSolution& s = solved.network;
-  if (!o.svg.empty()) write_svg(o.svg, solved.geometry, s);
+  if (!o.svg.empty()) write_svg(o.svg, solved.geometry, s, o.rs, o.pv, o.kind + " (law " + o.law + ")");
   if (o.json) {
     io::JsonWriter w(std::cout);
     w.begin_object().field("law", o.law).key("particles").begin_array();

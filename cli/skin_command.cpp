@@ -12,7 +12,7 @@
 #include "core/number_format.hpp"
 #include "io/atomic_file.hpp"
 #include "io/json_writer.hpp"
-#include "io/svg_writer.hpp"
+#include "output/network_figure.hpp"
 #include "io/text_table.hpp"
 #include "io/text_wrap.hpp"
 
@@ -27,42 +27,12 @@ struct SkinOptions {
 };
 
 void write_svg(const std::string& file, const Packing& disks, const Skin& skin) {
-  io::BoundingBox box{INFINITY, INFINITY, -INFINITY, -INFINITY};
-  double r_mean = 0;
-  for (const Disk& d : disks) {
-    box = {std::min(box.x_min, d.centre.x - d.radius), std::min(box.y_min, d.centre.y - d.radius),
-           std::max(box.x_max, d.centre.x + d.radius), std::max(box.y_max, d.centre.y + d.radius)};
-    r_mean += d.radius / static_cast<double>(disks.size());
-  }
-  const double pad = 2 * r_mean;
-  box = {box.x_min - pad, box.y_min - pad, box.x_max + pad, box.y_max + pad};
-  io::SvgWriter svg(box, 900);
-  for (const Disk& d : disks) svg.circle(d.centre.x, d.centre.y, d.radius, "#888", "#eee", 0.7);
-  const std::size_t n = skin.covered.size();
-  double f_max = 0;
-  for (const CoveredArc& a : skin.covered)
-    f_max = std::max({f_max, norm(a.prestress.direct), norm(a.prestress.skin_start), norm(a.prestress.skin_end)});
-  const double scale = f_max > 0 ? 1.5 * r_mean / f_max : 0;  // the largest vector is 1.5 mean radii long
-  for (std::size_t k = 0; k < n; ++k) {
-    const CoveredArc& a = skin.covered[k];
-    const Disk& d = disks[a.particle];
-    svg.arc(d.centre.x, d.centre.y, d.radius, a.theta_start, a.theta_start + a.alpha, "black", 1.5);
-    if (n > 1) {
-      const SkinArc& s = skin.arcs[k];
-      const Vec2 p = a.end_point - s.centre;
-      const double t0 = std::atan2(p.y, p.x);
-      if (s.radius * s.angle < 1e6 * r_mean) svg.arc(s.centre.x, s.centre.y, s.radius, t0, t0 - s.angle, "black", 1.5);
-      else svg.line(a.end_point.x, a.end_point.y, skin.covered[(k + 1) % n].start_point.x,
-                    skin.covered[(k + 1) % n].start_point.y, "black", 1.5);
-    }
-    const Vec2 mid = d.centre + d.radius * unit_at_angle(a.theta_start + 0.5 * a.alpha);
-    svg.arrow(mid.x, mid.y, scale * a.prestress.direct.x, scale * a.prestress.direct.y, "red", 1.5);
-    svg.arrow(a.start_point.x, a.start_point.y, scale * a.prestress.skin_start.x, scale * a.prestress.skin_start.y, "blue", 1.5);
-    svg.arrow(a.end_point.x, a.end_point.y, scale * a.prestress.skin_end.x, scale * a.prestress.skin_end.y, "blue", 1.5);
-  }
-  svg.text_px(10, 18, "skin at R_s = " + significant(skin.arcs.empty() ? 0 : skin.arcs[0].radius) +
-                          " mm; red: direct forces, blue: skin forces (N/mm, to scale)");
-  io::write_file_atomically(file, [&](std::ostream& out) { svg.write(out); });
+  output::NetworkFigure f;
+  f.title = "skin at R_s = " + significant(skin.arcs.empty() ? 0 : skin.arcs[0].radius) + " mm, P_v = " + significant(skin.pressure) +
+            " MPa: " + count_of(skin.edge_particles.size(), "edge particle", "edge particles");
+  f.particles = disks;
+  output::add_skin(f, skin, disks);
+  output::write_network_svg(file, f);
 }
 
 void run_skin(const SkinOptions& o) {

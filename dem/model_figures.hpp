@@ -13,12 +13,21 @@
 
 namespace vac::dem {
 
+struct FigureArrow {
+  Vec2 at;      // mm
+  Vec2 vector;  // N/mm (a force)
+};
+
 struct ModelFigures {
   std::string model;  // the Model's type name, as in a scene's [[models]] type
   std::vector<std::pair<std::string, double>> scalars;
   std::vector<std::pair<std::string, std::vector<Vec2>>> particle_vectors;
   std::vector<std::pair<std::string, std::vector<double>>> particle_scalars;
   std::vector<std::pair<std::string, std::vector<double>>> series;
+  // For drawings: lines (the skin's outline) and forces at points (the skin forces at the inflection
+  // points). Computed when reported, not every step.
+  std::vector<std::pair<std::string, std::vector<Vec2>>> polylines;
+  std::vector<std::pair<std::string, std::vector<FigureArrow>>> arrows;
 
   std::optional<double> scalar(std::string_view name) const {
     for (const auto& [n, v] : scalars)

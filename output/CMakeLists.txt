@@ -1,2 +1,2 @@
-add_library(vacuumatics_output diagnosis.cpp output_directory.cpp run_output.cpp network_svg.cpp figure_columns.cpp)
+add_library(vacuumatics_output diagnosis.cpp network_figure.cpp output_directory.cpp run_output.cpp network_svg.cpp figure_columns.cpp)
 target_link_libraries(vacuumatics_output PUBLIC vacuumatics_dem vacuumatics_io)

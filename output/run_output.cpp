@@ -161,7 +161,9 @@ void write_summary_json(const std::filesystem::path& file, const dem::Snapshot& 
 void RunOutput::finish(const dem::Snapshot& s, const dem::RunReport& report, const std::string& scene_name) {
   if (s.step != last_frame_step_) write_frame(s);
   write_summary_json(dir_.file("summary.json"), s, report, scene_name);
-  if (options_.svg) write_network_svg(dir_.file("network.svg"), s);
+  if (options_.svg)
+    write_network_svg(dir_.file("network.svg"), s, scene_name + ": step " + std::to_string(s.step) + ", " +
+                                                       std::to_string(s.contacts.size()) + " contacts");
 }
 
 }  // namespace vac::output

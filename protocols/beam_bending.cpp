@@ -138,6 +138,7 @@ BeamBendingResult run_beam_bending(const BeamBendingSpec& spec,
   if (!relax(0)) return result;  // interrupted before the beam relaxed under vacuum: nothing to keep
   dem::Snapshot state = engine->snapshot();
   const double deflection0 = deflection(state);
+  result.vacuum_state = state;
   const double vacuum_mean_contact_force = state.residual.mean_contact_force;
   if (spec.control == BeamControl::load && spec.levels.back() < 100 * spec.relax.tolerance * vacuum_mean_contact_force)
     throw InputError("bending.levels: the largest load, " + format_number(spec.levels.back()) + " N/mm, is below what the "

@@ -48,6 +48,7 @@ struct BeamBendingSpec {
   std::vector<double> levels;           // total load F (N/mm) or midspan displacement (mm), increasing
   std::vector<double> snapshot_levels;  // levels at which the network is kept for figures
   dem::RunControls relax;               // relaxation controls of every level
+  double snapshot_magnification = 1;    // displacements from the vacuum state, drawn this many times larger
   std::string engine = "native";
 };
 
@@ -73,6 +74,7 @@ struct BeamBendingResult {
   std::optional<double> first_opening_load;       // N/mm
   std::vector<ContactOpening> first_openings;     // the contacts that opened at that level
   std::vector<BeamSnapshot> snapshots;
+  dem::Snapshot vacuum_state;  // under vacuum alone (level 0): the reference of displacements and openings
   std::vector<double> skin_lengths, skin_radii;   // at every prestress update (mm)
   double seconds = 0;
   // Load control: the first level that found no equilibrium (past the peak load), 0 if none.

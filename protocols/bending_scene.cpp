@@ -8,7 +8,8 @@
 #include "io/json_writer.hpp"
 #include "io/svg_plot.hpp"
 #include "io/toml_reader.hpp"
-#include "output/network_svg.hpp"
+#include "core/number_format.hpp"
+#include "output/network_figure.hpp"
 
 namespace vac::protocols {
 
@@ -55,7 +56,7 @@ BendingScene read_bending_scene(const std::filesystem::path& file) {
   skin_defaults.skin_radius_mm = 40;
   b.skin = dem::read_skin(skin, skin_defaults);
   const io::TomlTable bt = root.required_table("bending");
-  bt.only_keys({"loading", "control", "levels", "snapshot_levels"});
+  bt.only_keys({"loading", "control", "levels", "snapshot_levels", "snapshot_magnification"});
   b.loading = bt.choice("loading", "three_point", {"three_point", "four_point"}) == "three_point" ? BeamLoading::three_point
                                                                                                   : BeamLoading::four_point;
   b.control = bt.choice("control", "load", {"load", "displacement"}) == "load" ? BeamControl::load : BeamControl::displacement;
@@ -65,6 +66,7 @@ BendingScene read_bending_scene(const std::filesystem::path& file) {
   for (std::size_t i = 0; i < b.levels.size(); ++i)
     if (!(b.levels[i] > (i ? b.levels[i - 1] : 0.0))) bt.fail("levels", "must be positive and increasing");
   b.snapshot_levels = bt.numbers("snapshot_levels").value_or(std::vector<double>{});
+  b.snapshot_magnification = bt.positive("snapshot_magnification", 1.0);
   b.relax.relaxation = dem::Relaxation::fire;
   if (const auto run = root.table("run")) {
     run->only_keys({"tolerance", "max_steps_per_level", "threads", "time_step_safety", "engine"});
@@ -102,7 +104,13 @@ void write_bending_outputs(output::OutputDirectory& dir, const BendingScene& sce
   for (const BeamSnapshot& s : res.snapshots) {
     char name[64];
     std::snprintf(name, sizeof name, "network_F%.6g.svg", s.level);
-    output::write_network_svg(dir.file(name), s.state);
+    const double m = scene.spec.snapshot_magnification;
+    const std::string what = scene.spec.control == BeamControl::load ? "load " + significant(s.level) + " N/mm"
+                                                                     : "midspan displacement " + significant(s.level) + " mm";
+    output::write_network_svg(dir.file(name),
+                              output::network_of(s.state, scene.name + ": " + what +
+                                                              (m != 1 ? ", displacements from the vacuum state x " + significant(m) : ""),
+                                                 &res.vacuum_state, m));
   }
   io::write_file_atomically(dir.file("bending.json"), [&](std::ostream& out) {
     io::JsonWriter w(out);

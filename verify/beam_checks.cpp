@@ -110,7 +110,7 @@ std::vector<CheckResult> beam_sweep(const CheckContext& ctx) {
   md << "### Sweeps of " << base.name << "\n\n| parameter | value | EI (N·mm²/mm) | first opening (N/mm) |\n|---|---|---|---|\n";
   std::vector<CheckResult> out;
   auto sweep = [&](const std::string& name, const std::vector<double>& values, auto apply) {
-    io::PlotSeries ei{"EI", {}, {}, true, true}, open{"first opening load x 1e8", {}, {}, true, true};
+    io::PlotSeries ei{"EI", {}, {}, true, true}, open{"first opening load", {}, {}, true, true, "", true};
     std::vector<double> eis;
     for (double v : values) {
       protocols::BeamBendingSpec spec = base.spec;
@@ -119,11 +119,13 @@ std::vector<CheckResult> beam_sweep(const CheckContext& ctx) {
       md << "| " << name << " | " << significant(v) << " | " << significant(r.flexural_rigidity) << " | "
          << (r.first_opening_load ? significant(*r.first_opening_load) : "–") << " |\n";
       ei.x.push_back(v), ei.y.push_back(r.flexural_rigidity);
-      if (r.first_opening_load) open.x.push_back(v), open.y.push_back(*r.first_opening_load * 1e8);
+      open.x.push_back(v), open.y.push_back(r.first_opening_load ? *r.first_opening_load : NAN);  // NaN: no opening, noted
       eis.push_back(r.flexural_rigidity);
     }
-    ctx.extras.figures.push_back({ctx.scenario.name + "_sweep_" + name, base.name + ": EI and first opening load against " + name,
-                                  name, "EI (N mm^2/mm); opening load (N/mm) x 1e8", false, false, {ei, open}});
+    io::PlotFigure figure{ctx.scenario.name + "_sweep_" + name, base.name + ": EI and first opening load against " + name, name,
+                          "EI (N mm^2/mm)", false, false, {ei, open}};
+    figure.y2_label = "first opening load (N/mm)";
+    ctx.extras.figures.push_back(figure);
     return eis;
   };
   if (!pressures.empty()) {

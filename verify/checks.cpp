@@ -45,12 +45,12 @@ std::vector<CheckResult> printed_cells_match_closed_form(const CheckContext& ctx
     io::PlotFigure f{s.name + "_forces", s.name + ": prestress forces against the skin radius (closed form; dots: as printed)",
                      "R_s (mm)", "force (N/mm)", true, false, {}};
     for (const char* q : {"F_v;dir", "F_v;indir", "F_n"}) {
-      io::PlotSeries line{std::string(q) + " closed form", {}, {}, true, false};
+      io::PlotSeries line{std::string(q) + " closed form", {}, {}, true, false, q};
       for (double rs = 1; rs <= 1000 * (1 + 1e-9); rs *= std::pow(10.0, 0.05)) {
         line.x.push_back(rs);
         line.y.push_back(regular_quantity(evaluate_regular_edge_particle(R_p, gamma, rs, P_v), q, s, 0));
       }
-      io::PlotSeries dots{std::string(q) + " printed", {}, {}, false, true};
+      io::PlotSeries dots{std::string(q) + " printed", {}, {}, false, true, q};
       for (const auto& row : table.rows)
         if (row.quantity == q)
           for (std::size_t col = 0; col < table.column_labels.size(); ++col) {

@@ -85,7 +85,7 @@ void PressureModel::add_forces(World& w) {
   }
 }
 
-void PressureModel::report(ModelFigures& f, const World&) const {
+void PressureModel::report(ModelFigures& f, const World& w) const {
   f.scalars.push_back({"pressure_MPa", skin_.pressure_MPa});
   f.scalars.push_back({"skin_radius_mm", radius_});
   f.scalars.push_back({"skin_length_mm", length_});
@@ -96,6 +96,28 @@ void PressureModel::report(ModelFigures& f, const World&) const {
   if (skin_.record_history) {
     f.series.push_back({"skin_length_mm", lengths_});
     f.series.push_back({"skin_radius_mm", radii_});
+  }
+  // The skin on the current positions, for drawings: its outline, and the direct (through the centre)
+  // and skin (at the inflection points) forces of every covered arc.
+  if (radius_ <= 0) return;
+  Packing disks;
+  auto particle_of = [&](std::size_t k) { return members_.empty() ? k : members_[k]; };
+  const std::size_t n = members_.empty() ? w.particles.size() : members_.size();
+  for (std::size_t k = 0; k < n; ++k) disks.push_back({w.particles.position[particle_of(k)], w.particles.radius[particle_of(k)]});
+  try {
+    const Skin skin = compute_skin(disks, radius_, skin_.pressure_MPa);
+    f.polylines.push_back({"skin_outline_mm", skin_outline(skin, disks)});
+    std::vector<FigureArrow> direct, tension;
+    for (const CoveredArc& a : skin.covered) {
+      const Disk& d = disks[a.particle];
+      direct.push_back({d.centre + d.radius * unit_at_angle(a.theta_start + 0.5 * a.alpha), a.prestress.direct});
+      tension.push_back({a.start_point, a.prestress.skin_start});
+      tension.push_back({a.end_point, a.prestress.skin_end});
+    }
+    f.arrows.push_back({"direct_force_N_per_mm", direct});
+    f.arrows.push_back({"skin_force_N_per_mm", tension});
+  } catch (const InputError&) {
+    // A state whose skin no longer closes (a run that blew up) is drawn without it.
   }
 }
 
