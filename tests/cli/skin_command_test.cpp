@@ -46,8 +46,8 @@ TEST(SkinCommand, SolvesTheRadiusFromALengthAndWritesAnSvg) {
   EXPECT_NEAR(nlohmann::json::parse(r.out)["perimeter"].get<double>(), 950.0, 1e-9);
   const std::string text = slurp(svg);
   EXPECT_NE(text.find("</svg>"), std::string::npos);
-  EXPECT_NE(text.find("stroke=\"red\""), std::string::npos);
-  EXPECT_NE(text.find("stroke=\"blue\""), std::string::npos);
+  EXPECT_NE(text.find("stroke=\"#d62728\""), std::string::npos);
+  EXPECT_NE(text.find("stroke=\"#1f77b4\""), std::string::npos);
   fs::remove(svg);
 }
 
