@@ -38,7 +38,7 @@ void add_verify_command(CLI::App& app, int& exit_code) {
     if (*verbose) verify::print_table(run, std::cout);
     verify::print_summary(run, std::cout);
     verify::write_reports(run, reports);
-    std::cout << "reports: " << *out_dir << "/report.md, report.json, junit.xml\n";
+    std::cout << "reports: " << *out_dir << "/report.html, report.md, report.json, junit.xml\n";
     for (const auto& e : run.input_errors) std::cerr << "vacuumatics: error: " << e.message << '\n';
     exit_code = run.exit_code();
     if (!baseline->empty()) {

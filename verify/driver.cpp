@@ -96,10 +96,12 @@ VerificationRun run_verification(const VerifyOptions& options,
       }
       for (CheckResult& r : results) judge(r);
       run.results.insert(run.results.end(), results.begin(), results.end());
+      ScenarioSummary summary{s.name, s.title, s.source, file,
+                              std::chrono::duration<double>(std::chrono::steady_clock::now() - scenario_start).count(),
+                              run.figures.size(), extras.figures.size(), run.markdown.size(), extras.markdown.size()};
       run.figures.insert(run.figures.end(), extras.figures.begin(), extras.figures.end());
       run.markdown.insert(run.markdown.end(), extras.markdown.begin(), extras.markdown.end());
-      run.scenarios.push_back({s.name, s.title, s.source, file,
-                               std::chrono::duration<double>(std::chrono::steady_clock::now() - scenario_start).count()});
+      run.scenarios.push_back(summary);
       ++run.scenarios_run;
     } catch (const io::TomlError& e) {
       run.input_errors.push_back({file, e.what()});

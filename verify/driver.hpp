@@ -27,6 +27,8 @@ struct ScenarioSummary {
   std::string name, title, source;
   std::filesystem::path file;
   double seconds = 0;
+  std::size_t first_figure = 0, figure_count = 0;      // its figures in VerificationRun::figures
+  std::size_t first_markdown = 0, markdown_count = 0;  // its sections in VerificationRun::markdown
 };
 
 struct VerificationRun {

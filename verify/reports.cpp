@@ -1,5 +1,6 @@
 #include "verify/reports.hpp"
 
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <map>
@@ -8,6 +9,7 @@
 #include "core/number_format.hpp"
 #include "io/atomic_file.hpp"
 #include "io/json_writer.hpp"
+#include "io/svg_plot.hpp"
 #include "io/text_table.hpp"
 #include "io/text_wrap.hpp"
 
@@ -41,6 +43,153 @@ int count(const VerificationRun& run, Outcome o) {
   int n = 0;
   for (const auto& r : run.results) n += r.outcome == o;
   return n;
+}
+
+// A Markdown table cell: '|' would end the cell, a newline the row.
+std::string cell(const std::string& text) {
+  std::string out;
+  for (char c : text) out += c == '|' ? std::string("\\|") : c == '\n' ? std::string(" ") : std::string(1, c);
+  return out;
+}
+
+std::string html_escape(const std::string& s) { return xml_escape(s); }
+
+std::string anchor_of(const std::string& name) {
+  std::string a = "s-";
+  for (char c : name) a += std::isalnum(static_cast<unsigned char>(c)) ? c : '-';
+  return a;
+}
+
+std::string reference_of(const CheckResult& r) { return r.expected_text.empty() ? significant(r.expected, 8) : r.expected_text; }
+
+void write_markdown(const VerificationRun& run, std::ostream& out) {
+  out << "# vacuumatics verification report\n\n"
+      << count(run, Outcome::pass) << " checks pass, " << count(run, Outcome::fail) << " fail, "
+      << count(run, Outcome::known_discrepancy) << " are known discrepancies; " << run.input_errors.size()
+      << " scenario files are broken. Wall time " << significant(run.seconds, 3) << " s.\n\n"
+      << "Tolerance policy: a tabulated value matches when the computed value lies within half a unit of its "
+         "last printed digit. Anything outside is a discrepancy, shown with its size; none is widened.\n\n";
+  for (const ScenarioSummary& sc : run.scenarios) {
+    out << "\n## " << sc.name << ": " << sc.title << "\n\n" << (sc.source.empty() ? "" : "Source: " + sc.source + ". ") << "File "
+        << sc.file.filename().string() << ", " << significant(sc.seconds, 3) << " s.\n\n| check | item | outcome | computed | "
+        << "reference | deviation | tolerance | note |\n|---|---|---|---|---|---|---|---|\n";
+    for (const auto& r : run.results)
+      if (r.scenario == sc.name)
+        out << "| " << cell(r.check) << " | " << cell(r.item) << " | " << outcome_name(r.outcome) << " | " << significant(r.got, 8)
+            << " | " << cell(reference_of(r)) << " | " << significant(r.deviation(), 3) << " | " << significant(r.tolerance, 3) << " "
+            << cell(r.unit) << " | " << cell(r.note) << " |\n";
+    for (std::size_t k = sc.first_markdown; k < sc.first_markdown + sc.markdown_count; ++k) out << '\n' << run.markdown[k] << '\n';
+    for (std::size_t k = sc.first_figure; k < sc.first_figure + sc.figure_count; ++k)
+      out << "\n![" << run.figures[k].title << "](" << run.figures[k].name << ".svg)\n";
+  }
+  if (!run.input_errors.empty()) {
+    out << "\n## Broken scenario files\n\n";
+    for (const auto& e : run.input_errors) out << "- " << e.message << '\n';
+  }
+}
+
+// The Markdown the checks write (headings, paragraphs, "- " lists, pipe tables), as HTML.
+std::string markdown_to_html(const std::string& md) {
+  std::ostringstream html;
+  std::istringstream in(md);
+  std::string line;
+  bool in_table = false, in_list = false, header_row = false;
+  auto split_cells = [](const std::string& row) {
+    std::vector<std::string> cells;
+    std::string current;
+    for (std::size_t i = 1; i + 1 < row.size(); ++i) {
+      if (row[i] == '\\' && row[i + 1] == '|') current += '|', ++i;
+      else if (row[i] == '|') cells.push_back(current), current.clear();
+      else current += row[i];
+    }
+    cells.push_back(current);
+    for (auto& c : cells) {
+      const auto a = c.find_first_not_of(' '), b = c.find_last_not_of(' ');
+      c = a == std::string::npos ? "" : c.substr(a, b - a + 1);
+    }
+    return cells;
+  };
+  auto close = [&] {
+    if (in_table) html << "</table>\n";
+    if (in_list) html << "</ul>\n";
+    in_table = in_list = false;
+  };
+  while (std::getline(in, line)) {
+    if (line.rfind("|", 0) == 0) {
+      if (line.find("|---") == 0) continue;
+      if (!in_table) close(), html << "<table>\n", in_table = true, header_row = true;
+      html << "<tr>";
+      for (const auto& c : split_cells(line)) html << (header_row ? "<th>" : "<td>") << html_escape(c) << (header_row ? "</th>" : "</td>");
+      html << "</tr>\n";
+      header_row = false;
+    } else if (line.rfind("- ", 0) == 0) {
+      if (!in_list) close(), html << "<ul>\n", in_list = true;
+      html << "<li>" << html_escape(line.substr(2)) << "</li>\n";
+    } else if (line.rfind("#", 0) == 0) {
+      close();
+      const std::size_t level = line.find_first_not_of('#');
+      html << "<h" << level + 1 << ">" << html_escape(line.substr(level + 1)) << "</h" << level + 1 << ">\n";
+    } else if (line.empty()) {
+      close();
+    } else {
+      close();
+      html << "<p>" << html_escape(line) << "</p>\n";
+    }
+  }
+  close();
+  return html.str();
+}
+
+// One self-contained page: the failures and discrepancies first, a table of contents, then every
+// scenario with its results, sections and figures (inline SVG, no other file needed).
+void write_html(const VerificationRun& run, const std::vector<std::string>& svgs, std::ostream& out) {
+  out << "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>vacuumatics verification report</title>\n"
+      << "<style>body{font-family:sans-serif;max-width:1100px;margin:2em auto;padding:0 1em;color:#222}"
+         "table{border-collapse:collapse;margin:0.6em 0;font-size:0.9em}td,th{border:1px solid #ccc;padding:3px 6px;"
+         "vertical-align:top}th{background:#f3f3f3}.pass{color:#2a7d2a}.FAIL{color:#b00020;font-weight:bold}"
+         ".discrepancy{color:#a05a00;font-weight:bold}.box{border-left:4px solid #b00020;padding:0.3em 1em;background:#fff4f4}"
+         ".known{border-left-color:#a05a00;background:#fff9ef}figure{margin:1em 0}svg{max-width:100%;height:auto}"
+         "nav ul{columns:2}</style></head><body>\n<h1>vacuumatics verification report</h1>\n<p>"
+      << count(run, Outcome::pass) << " checks pass, " << count(run, Outcome::fail) << " fail, "
+      << count(run, Outcome::known_discrepancy) << " are known discrepancies, " << run.input_errors.size()
+      << " scenario files are broken; " << run.scenarios_run << " scenarios in " << significant(run.seconds, 3) << " s.</p>\n";
+  const bool failures = count(run, Outcome::fail) > 0 || !run.input_errors.empty();
+  out << "<h2 id=\"first\">" << (failures ? "Failures and discrepancies" : "Discrepancies") << "</h2>\n";
+  for (const auto& e : run.input_errors) out << "<div class=\"box\"><b>broken scenario</b>: " << html_escape(e.message) << "</div>\n";
+  for (Outcome o : {Outcome::fail, Outcome::known_discrepancy})
+    for (const auto& r : run.results)
+      if (r.outcome == o)
+        out << "<div class=\"box" << (o == Outcome::known_discrepancy ? " known" : "") << "\"><p><span class=\"" << outcome_name(o)
+            << "\">" << outcome_name(o) << "</span> <a href=\"#" << anchor_of(r.scenario) << "\">" << html_escape(r.scenario)
+            << "</a>: " << html_escape(r.item) << ": computed " << significant(r.got, 8) << " against " << html_escape(reference_of(r))
+            << " (deviation " << significant(r.deviation(), 3) << ", tolerance " << significant(r.tolerance, 3) << " "
+            << html_escape(r.unit) << ")</p><p>" << html_escape(r.note) << "</p></div>\n";
+  if (!failures && count(run, Outcome::known_discrepancy) == 0) out << "<p>None.</p>\n";
+  out << "<nav><h2>Contents</h2><ul>\n";
+  for (const ScenarioSummary& sc : run.scenarios)
+    out << "<li><a href=\"#" << anchor_of(sc.name) << "\">" << html_escape(sc.name) << "</a>: " << html_escape(sc.title) << "</li>\n";
+  out << "</ul></nav>\n";
+  for (const ScenarioSummary& sc : run.scenarios) {
+    out << "<h2 id=\"" << anchor_of(sc.name) << "\">" << html_escape(sc.name) << ": " << html_escape(sc.title) << "</h2>\n<p>"
+        << (sc.source.empty() ? "" : "Source: " + html_escape(sc.source) + ". ") << "File " << html_escape(sc.file.filename().string())
+        << ", " << significant(sc.seconds, 3) << " s.</p>\n<table><tr><th>check</th><th>item</th><th>outcome</th><th>computed</th>"
+           "<th>reference</th><th>deviation</th><th>tolerance</th><th>note</th></tr>\n";
+    for (const auto& r : run.results)
+      if (r.scenario == sc.name)
+        out << "<tr><td>" << html_escape(r.check) << "</td><td>" << html_escape(r.item) << "</td><td class=\"" << outcome_name(r.outcome)
+            << "\">" << outcome_name(r.outcome) << "</td><td>" << significant(r.got, 8) << "</td><td>" << html_escape(reference_of(r))
+            << "</td><td>" << significant(r.deviation(), 3) << "</td><td>" << significant(r.tolerance, 3) << " " << html_escape(r.unit)
+            << "</td><td>" << html_escape(r.note) << "</td></tr>\n";
+    out << "</table>\n";
+    for (std::size_t k = sc.first_markdown; k < sc.first_markdown + sc.markdown_count; ++k) out << markdown_to_html(run.markdown[k]);
+    for (std::size_t k = sc.first_figure; k < sc.first_figure + sc.figure_count; ++k) {
+      const std::string& svg = svgs[k];
+      const std::size_t start = svg.find("<svg");  // inline: without the XML declaration
+      out << "<figure>" << (start == std::string::npos ? svg : svg.substr(start)) << "<figcaption>" << html_escape(run.figures[k].title)
+          << "</figcaption></figure>\n";
+    }
+  }
+  out << "</body></html>\n";
 }
 
 }  // namespace
@@ -89,37 +238,16 @@ void print_summary(const VerificationRun& run, std::ostream& out) {
 }
 
 void write_reports(const VerificationRun& run, output::OutputDirectory& directory) {
-  io::write_file_atomically(directory.file("report.md"), [&](std::ostream& out) {
-    out << "# vacuumatics verification report\n\n"
-        << count(run, Outcome::pass) << " checks pass, " << count(run, Outcome::fail) << " fail, "
-        << count(run, Outcome::known_discrepancy) << " are known discrepancies; " << run.input_errors.size()
-        << " scenario files are broken. Wall time " << significant(run.seconds, 3) << " s.\n\n"
-        << "Tolerance policy: a tabulated value matches when the computed value lies within half a unit of its "
-           "last printed digit. Anything outside is a discrepancy, shown with its size; none is widened.\n\n";
-    std::string scenario;
-    for (const auto& r : run.results) {
-      if (r.scenario != scenario) {
-        scenario = r.scenario;
-        out << "\n## " << scenario;
-        for (const auto& sc : run.scenarios)
-          if (sc.name == scenario)
-            out << ": " << sc.title << "\n\n" << (sc.source.empty() ? "" : "Source: " + sc.source + ". ") << "File "
-                << sc.file.filename().string() << ", " << significant(sc.seconds, 3) << " s.";
-        out << "\n\n| check | item | outcome | computed | reference | deviation | tolerance | "
-               "note |\n|---|---|---|---|---|---|---|---|\n";
-      }
-      out << "| " << r.check << " | " << r.item << " | " << outcome_name(r.outcome) << " | " << significant(r.got, 8)
-          << " | " << (r.expected_text.empty() ? significant(r.expected, 8) : r.expected_text) << " | "
-          << significant(r.deviation(), 3) << " | " << significant(r.tolerance, 3) << " " << r.unit << " | " << r.note << " |\n";
-    }
-    for (const std::string& section : run.markdown) out << '\n' << section << '\n';
-    if (!run.figures.empty()) out << "\n## Figures\n\n";
-    for (const auto& f : run.figures) out << "![" << f.title << "](" << f.name << ".svg)\n\n";
-    if (!run.input_errors.empty()) {
-      out << "\n## Broken scenario files\n\n";
-      for (const auto& e : run.input_errors) out << "- " << e.message << '\n';
-    }
-  });
+  io::write_file_atomically(directory.file("report.md"), [&](std::ostream& out) { write_markdown(run, out); });
+  // The figures first: report.html inlines them.
+  std::vector<std::string> svgs;
+  for (const auto& f : run.figures) {
+    std::ostringstream svg;
+    io::render_svg_plot(f, svg);
+    svgs.push_back(svg.str());
+    io::write_file_atomically(directory.file(f.name + ".svg"), [&](std::ostream& out) { out << svgs.back(); });
+  }
+  io::write_file_atomically(directory.file("report.html"), [&](std::ostream& out) { write_html(run, svgs, out); });
   io::write_file_atomically(directory.file("report.json"), [&](std::ostream& out) {
     io::JsonWriter w(out);
     w.begin_object().field("seconds", run.seconds).field("scenarios_run", run.scenarios_run);
@@ -157,8 +285,6 @@ void write_reports(const VerificationRun& run, output::OutputDirectory& director
     w.end_array().end_object();
     out << '\n';
   });
-  for (const auto& f : run.figures)
-    io::write_file_atomically(directory.file(f.name + ".svg"), [&](std::ostream& out) { io::render_svg_plot(f, out); });
   io::write_file_atomically(directory.file("junit.xml"), [&](std::ostream& out) {
     std::map<std::string, std::vector<const CheckResult*>> by_scenario;
     for (const auto& r : run.results) by_scenario[r.scenario].push_back(&r);

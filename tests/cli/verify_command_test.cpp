@@ -37,7 +37,12 @@ TEST(VerifyCommand, ShippedDataPassesAndReportsTheKnownDiscrepancy) {
   EXPECT_NE(r.out.find("discrepancy"), std::string::npos);
   // The terminal summary fits 100 columns: one line per scenario, a line or two per discrepancy.
   EXPECT_LE(widest_line(r.out), 100u) << r.out;
-  for (const char* f : {"report.md", "report.json", "junit.xml"}) EXPECT_TRUE(fs::exists(out / f)) << f;
+  for (const char* f : {"report.md", "report.json", "junit.xml", "report.html"}) EXPECT_TRUE(fs::exists(out / f)) << f;
+  // report.html stands alone: every figure inline, the discrepancies before the scenarios.
+  const std::string html = slurp(out / "report.html");
+  EXPECT_EQ(html.find("<img"), std::string::npos);
+  EXPECT_NE(html.find("<svg"), std::string::npos);
+  EXPECT_LT(html.find("Discrepancies"), html.find("id=\"s-table1\""));
   const std::string junit = slurp(out / "junit.xml");
   EXPECT_NE(junit.find("<testsuites"), std::string::npos);
   EXPECT_NE(junit.find("<testsuite name=\"table1\""), std::string::npos);
