@@ -24,7 +24,9 @@ namespace {
 struct PackingOptions {
   std::string kind;
   long long rings = 1, rows = 0, cols = 0;
-  bool shift_even_rows = false, json = false, allow_square = false;
+  bool shift_even_rows = false, json = false, allow_square = false, numbers = false;
+  long long count = 50, seed = 1;
+  double rmin = 20, rmax = 60;
   double kn = 1e4, young = 3000, poisson = 0.35, depth = 0;
   double rp = 50, pv = 0.1, rs = 50;
   std::string law = "rigid", svg, csv;
@@ -32,6 +34,8 @@ struct PackingOptions {
 
 Packing make_packing(const PackingOptions& o) {
   if (o.kind == "triangle") return triangle_packing(o.rp);
+  if (o.kind == "cluster")
+    return grown_cluster(static_cast<std::size_t>(o.count), o.rmin, o.rmax, static_cast<std::uint64_t>(o.seed));
   if (o.kind == "hexagon") return hexagon_packing(static_cast<std::size_t>(o.rings), o.rp);
   if (o.kind == "beam" || o.kind == "square") {
     if (o.rows < 1) throw InputError("--rows = " + std::to_string(o.rows) + ": must be at least 1");
@@ -44,12 +48,13 @@ Packing make_packing(const PackingOptions& o) {
     }
     return beam_packing(static_cast<std::size_t>(o.rows), static_cast<std::size_t>(o.cols), o.rp, o.shift_even_rows ? RowOffset::shift_even_rows : RowOffset::shift_odd_rows);
   }
-  throw InputError("packing kind '" + o.kind + "': use triangle, hexagon, beam or square");
+  throw InputError("packing kind '" + o.kind + "': use triangle, hexagon, beam, cluster or square");
 }
 
 void write_svg(const std::string& file, const Packing& p, const NetworkSolution& s, double skin_radius, double pressure,
-               const std::string& what) {
+               const std::string& what, bool numbers) {
   output::NetworkFigure f;
+  f.numbers = numbers;
   f.title = what + ": " + count_of(s.contacts.size(), "contact", "contacts") + ", the largest F_n " +
             significant(s.max_contact_force, 4) + " N/mm";
   f.particles = p;
@@ -102,7 +107,7 @@ void run_packing(const PackingOptions& o) {
   const std::vector<Contact> contacts = find_contacts(p);
   const Solved solved = solve(o, p, contacts);
   const NetworkSolution& s = solved.network;
-  if (!o.svg.empty()) write_svg(o.svg, solved.geometry, s, o.rs, o.pv, o.kind + " (law " + o.law + ")");
+  if (!o.svg.empty()) write_svg(o.svg, solved.geometry, s, o.rs, o.pv, o.kind + " (law " + o.law + ")", o.numbers);
   if (o.json) {
     io::JsonWriter w(std::cout);
     w.begin_object().field("law", o.law).key("particles").begin_array();
@@ -162,7 +167,11 @@ void run_packing(const PackingOptions& o) {
 void add_packing_command(CLI::App& app, int& exit_code) {
   auto o = std::make_shared<PackingOptions>();
   CLI::App* cmd = app.add_subcommand("packing", "A regular packing and its contact forces by truss equilibrium");
-  cmd->add_option("kind", o->kind, "triangle, hexagon, beam, or square (a mechanism: reported, not solved)")->required();
+  cmd->add_option("kind", o->kind, "triangle, hexagon, beam, cluster, or square (a mechanism: reported, not solved)")->required();
+  cmd->add_option("--count", o->count, "cluster: disks")->check(CLI::Range(1LL, static_cast<long long>(max_packing_particles)));
+  cmd->add_option("--rmin", o->rmin, "cluster: smallest radius [mm]")->capture_default_str();
+  cmd->add_option("--rmax", o->rmax, "cluster: largest radius [mm]")->capture_default_str();
+  cmd->add_option("--seed", o->seed, "cluster: random seed")->check(CLI::Range(0LL, 1LL << 62));
   const auto most = static_cast<long long>(max_packing_particles);
   cmd->add_option("--rings", o->rings, "hexagon: rings around the centre disk (1: 7 disks)")
       ->check(CLI::Range(1LL, static_cast<long long>(max_hexagon_rings)));
@@ -189,7 +198,8 @@ void add_packing_command(CLI::App& app, int& exit_code) {
           "NONNEGATIVE"));
   cmd->add_flag("--allow-square", o->allow_square, "build the square packing (a mechanism: the solver says so)");
   cmd->add_flag("--json", o->json, "print {particles: [...], contacts: [{i, j, F_n}]}, compression positive");
-  cmd->add_option("--svg", o->svg, "draw the centre-line grid, line width proportional to force");
+  cmd->add_option("--svg", o->svg, "draw the contact network, the skin and its forces");
+  cmd->add_flag("--numbers", o->numbers, "--svg: label every particle with its index");
   cmd->add_option("--csv", o->csv, "write the disks as x,y,r (the input of `vacuumatics skin`)");
   cmd->callback([o, &exit_code] {
     run_packing(*o);

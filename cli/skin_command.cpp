@@ -22,12 +22,13 @@ namespace {
 struct SkinOptions {
   std::string disks_file;
   double pv = NAN, rs = NAN, length = NAN, ea = NAN, rest_length = NAN;
-  bool json = false;
+  bool json = false, numbers = false;
   std::string svg;
 };
 
-void write_svg(const std::string& file, const Packing& disks, const Skin& skin) {
+void write_svg(const std::string& file, const Packing& disks, const Skin& skin, bool numbers) {
   output::NetworkFigure f;
+  f.numbers = numbers;
   f.title = "skin at R_s = " + significant(skin.arcs.empty() ? 0 : skin.arcs[0].radius) + " mm, P_v = " + significant(skin.pressure) +
             " MPa: " + count_of(skin.edge_particles.size(), "edge particle", "edge particles");
   f.particles = disks;
@@ -56,7 +57,7 @@ void run_skin(const SkinOptions& o) {
     require_positive_finite("--rs", rs, "mm");
   }
   const Skin skin = compute_skin(disks, rs, o.pv);
-  if (!o.svg.empty()) write_svg(o.svg, disks, skin);
+  if (!o.svg.empty()) write_svg(o.svg, disks, skin, o.numbers);
   if (o.json) {
     io::JsonWriter w(std::cout);
     w.begin_object().field("R_s", rs).field("perimeter", skin.perimeter).field("area", skin.area);
@@ -103,6 +104,7 @@ void add_skin_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--ea", o->ea, "elastic skin: axial stiffness EA [N/mm per mm of depth]");
   cmd->add_option("--rest-length", o->rest_length, "elastic skin: rest length L0 [mm]");
   cmd->add_flag("--json", o->json, "print {R_s, perimeter, area, edges: [{i, alpha, fx, fy, torque}]}");
+  cmd->add_flag("--numbers", o->numbers, "--svg: label every particle with its index");
   cmd->add_option("--svg", o->svg, "draw particles, skin, direct (red) and skin (blue) forces");
   cmd->callback([o, &exit_code] {
     run_skin(*o);

@@ -184,6 +184,12 @@ void render_network_svg(const NetworkFigure& f, std::ostream& out) {
   for (const NetworkArrow& a : f.skin) arrow(out, c, a.at, a.force, p_mm, "#1f77b4", 1.6);
   for (const NetworkArrow& a : f.loads) arrow(out, c, a.at - l_mm * a.force, a.force, l_mm, "#2ca02c", 2.4);
   for (const NetworkArrow& a : f.reactions) arrow(out, c, a.at - l_mm * a.force, a.force, l_mm, "#9467bd", 2.4);
+  // Particle numbers on top of everything, with a white halo so lines do not hide them.
+  if (f.numbers)
+    for (std::size_t i = 0; i < f.particles.size(); ++i)
+      out << "<text x=\"" << c.px(f.particles[i].centre) << "\" y=\"" << c.py(f.particles[i].centre) + 5
+          << "\" text-anchor=\"middle\" font-size=\"" << std::clamp(0.6 * f.particles[i].radius * c.scale, 8.0, 15.0)
+          << "\" font-weight=\"bold\" fill=\"#111\" stroke=\"white\" stroke-width=\"3\" paint-order=\"stroke\">" << i << "</text>\n";
   // Legend: the title, the colour bar of F_n with its ticks, the scale arrows, the key.
   const double ly = drawing_h + 8;
   std::string title;

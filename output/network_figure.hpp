@@ -41,6 +41,7 @@ struct NetworkFigure {
   std::vector<std::vector<Vec2>> outline;  // polylines (mm)
   std::vector<NetworkArrow> direct, skin, loads, reactions;
   std::vector<bool> held;
+  bool numbers = false;  // label every particle with its index (the generators' numbering)
 };
 
 void render_network_svg(const NetworkFigure& figure, std::ostream& out);
