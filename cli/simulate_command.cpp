@@ -64,17 +64,22 @@ int run_bending(const SimulateOptions& o) {
     throw InputError("bending.levels: no level's load reached what the relaxation resolves (" +
                      format_number(result.resolved_load) + " N/mm = 100 x run.tolerance x the mean contact force under "
                      "vacuum), so EI is not determined; raise the levels or lower run.tolerance (outputs are in " + out_dir + ")");
-  std::printf("%s: %zu levels in %.3f s; span %.6g mm; EI = %.6g N mm^2/mm (Euler-Bernoulli, from the initial slope); "
-              "linearity %.3g; first tensile-side opening %s; outputs in %s\n",
-              scene.name.c_str(), result.load.size() - 1, result.seconds, result.span_mm, result.flexural_rigidity,
-              result.linearity,
-              result.first_opening_load ? ("at F = " + std::to_string(*result.first_opening_load) + " N/mm").c_str()
-                                        : "not reached",
-              out_dir.c_str());
+  std::fputs(io::wrapped(scene.name + ": " + count_of(result.load.size() - 1, "level", "levels") + " in " +
+                         significant(result.seconds, 3) + " s; span " + significant(result.span_mm) + " mm; EI = " +
+                         significant(result.flexural_rigidity) + " N mm^2/mm (Euler-Bernoulli, from the initial slope); linearity " +
+                         significant(result.linearity, 3) + "; first tensile-side opening " +
+                         (result.first_opening_load ? "at F = " + significant(*result.first_opening_load) + " N/mm" : "not reached") +
+                         "; outputs in " + out_dir)
+                 .c_str(),
+             stdout);
   if (result.unstable_level)
-    std::printf("%s: load level %zu found no equilibrium: the peak load lies below %.6g N/mm (use control = \"displacement\" "
-                "to follow the curve past it)\n",
-                scene.name.c_str(), result.unstable_level, scene.spec.levels[result.unstable_level - 1]);
+    std::fputs(io::wrapped(scene.name + ": load level " + std::to_string(result.unstable_level) + " (" +
+                           significant(scene.spec.levels[result.unstable_level - 1]) +
+                           " N/mm) found no equilibrium; the peak load lies between " + significant(result.peak_lower) + " and " +
+                           significant(result.peak_upper) + " N/mm (bisected to " + significant(100 * scene.spec.peak_tolerance) +
+                           " %; control = \"displacement\" follows the curve past it)")
+                   .c_str(),
+               stdout);
   return 0;
 }
 

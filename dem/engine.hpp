@@ -47,6 +47,9 @@ public:
   // Restart: everything the next step reads. A file from another scene, or a damaged one, is refused.
   virtual void write_restart(const std::filesystem::path& file) const = 0;
   virtual void read_restart(const std::filesystem::path& file) = 0;
+  // The same in memory: a state to return to (a protocol's bisection tries a level from it, again and again).
+  virtual std::string checkpoint() const = 0;
+  virtual void restore(const std::string& checkpoint) = 0;
 };
 
 // The engine the scene names (spec.engine), or `engine` when not empty. InputError for an engine that

@@ -84,6 +84,11 @@ void NativeEngine::place(const std::vector<std::size_t>& particles, const std::v
 }
 
 void NativeEngine::write_restart(const std::filesystem::path& file) const {
+  const std::string text = checkpoint();
+  io::write_file_atomically(file, [&](std::ostream& f) { f << text; });
+}
+
+std::string NativeEngine::checkpoint() const {
   const World& w = sim_.world();
   const ParticleState& s = w.particles;
   std::ostringstream text;
@@ -111,7 +116,7 @@ void NativeEngine::write_restart(const std::filesystem::path& file) const {
   }
   text << '\n';
   const std::string body = text.str();
-  io::write_file_atomically(file, [&](std::ostream& f) { f << body << "checksum " << fingerprint_of(body) << '\n'; });
+  return body + "checksum " + fingerprint_of(body) + "\n";
 }
 
 void NativeEngine::read_restart(const std::filesystem::path& file) {

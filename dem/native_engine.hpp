@@ -21,6 +21,8 @@ public:
   void add_supports(const std::vector<std::size_t>& particles, std::uint8_t hold) override;
   void place(const std::vector<std::size_t>& particles, const std::vector<Vec2>& positions) override;
   void write_restart(const std::filesystem::path& file) const override;
+  std::string checkpoint() const override;
+  void restore(const std::string& checkpoint) override { read_restart_content(checkpoint, "checkpoint"); }
   void read_restart(const std::filesystem::path& file) override;
   // The same from a restart file's content, as if read from `file` (tests, fuzzing).
   void read_restart_content(const std::string& content, const std::filesystem::path& file);

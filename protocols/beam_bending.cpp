@@ -113,6 +113,24 @@ BeamBendingResult run_beam_bending(const BeamBendingSpec& spec,
     for (std::size_t i : l.bottom_mid) y += s.position[i].y / static_cast<double>(l.bottom_mid.size());
     return 0.5 * (s.position[l.left].y + s.position[l.right].y) - y;
   };
+  // The peak between a load that relaxed (the state `relaxed_at` holds) and one that found no
+  // equilibrium: bisected, every try from the last state that relaxed, until the bracket is within
+  // peak_tolerance of the peak. Each try that fails costs a level's step budget.
+  auto locate_peak = [&](dem::Engine& e, std::string relaxed_at, double lo, double hi) {
+    dem::RunObserver observer;
+    observer.stop_requested = stop_requested;
+    while (hi - lo > spec.peak_tolerance * hi) {
+      const double mid = 0.5 * (lo + hi);
+      e.restore(relaxed_at);
+      e.set_control("load_factor", mid);
+      const dem::RunReport r = e.run(observer);
+      if (r.interrupted) break;
+      if (r.converged) lo = mid, relaxed_at = e.checkpoint();
+      else hi = mid;
+    }
+    result.peak_lower = lo;
+    result.peak_upper = hi;
+  };
   // Under load control a level beyond the peak cannot come to rest: the run stops there and reports it.
   auto relax = [&](std::size_t level) {
     dem::RunObserver observer;
@@ -163,9 +181,13 @@ BeamBendingResult run_beam_bending(const BeamBendingSpec& spec,
   for (std::size_t level = 0; level < spec.levels.size(); ++level) {
     double total_load = 0;
     if (spec.control == BeamControl::load) {
+      const std::string before = engine->checkpoint();
       engine->set_control("load_factor", spec.levels[level]);
       total_load = spec.levels[level];
-      if (!relax(level + 1)) break;
+      if (!relax(level + 1)) {
+        if (result.unstable_level) locate_peak(*engine, before, level == 0 ? 0.0 : spec.levels[level - 1], spec.levels[level]);
+        break;
+      }
       state = engine->snapshot();
     } else {
       std::vector<Vec2> placed = held_start;

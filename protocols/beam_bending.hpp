@@ -21,6 +21,7 @@
 // lumped into it): three-point delta = F L^3 / (48 EI); four-point (loads F/2 at L/3 and 2L/3)
 // delta = 23 F L^3 / (1296 EI). EI from the slope through the origin of the first two levels whose load
 // the relaxation resolves (at least 100 x tolerance x the mean contact force under vacuum).
+#include <cmath>
 #include <cstddef>
 #include <functional>
 #include <optional>
@@ -49,6 +50,7 @@ struct BeamBendingSpec {
   std::vector<double> snapshot_levels;  // levels at which the network is kept for figures
   dem::RunControls relax;               // relaxation controls of every level
   double snapshot_magnification = 1;    // displacements from the vacuum state, drawn this many times larger
+  double peak_tolerance = 0.01;         // load control: the peak's bracket is bisected to this fraction of it
   std::string engine = "native";
 };
 
@@ -77,8 +79,10 @@ struct BeamBendingResult {
   dem::Snapshot vacuum_state;  // under vacuum alone (level 0): the reference of displacements and openings
   std::vector<double> skin_lengths, skin_radii;   // at every prestress update (mm)
   double seconds = 0;
-  // Load control: the first level that found no equilibrium (past the peak load), 0 if none.
+  // Load control: the first level that found no equilibrium (past the peak load), 0 if none, and the
+  // peak load bisected between the last level that relaxed and that one, to peak_tolerance of the peak.
   std::size_t unstable_level = 0;
+  double peak_lower = NAN, peak_upper = NAN;  // N/mm: relaxed at peak_lower, no equilibrium at peak_upper
   bool interrupted = false;  // stopped on request: the levels done are kept
 };
 

@@ -56,7 +56,7 @@ BendingScene read_bending_scene(const std::filesystem::path& file) {
   skin_defaults.skin_radius_mm = 40;
   b.skin = dem::read_skin(skin, skin_defaults);
   const io::TomlTable bt = root.required_table("bending");
-  bt.only_keys({"loading", "control", "levels", "snapshot_levels", "snapshot_magnification"});
+  bt.only_keys({"loading", "control", "levels", "snapshot_levels", "snapshot_magnification", "peak_tolerance"});
   b.loading = bt.choice("loading", "three_point", {"three_point", "four_point"}) == "three_point" ? BeamLoading::three_point
                                                                                                   : BeamLoading::four_point;
   b.control = bt.choice("control", "load", {"load", "displacement"}) == "load" ? BeamControl::load : BeamControl::displacement;
@@ -67,6 +67,8 @@ BendingScene read_bending_scene(const std::filesystem::path& file) {
     if (!(b.levels[i] > (i ? b.levels[i - 1] : 0.0))) bt.fail("levels", "must be positive and increasing");
   b.snapshot_levels = bt.numbers("snapshot_levels").value_or(std::vector<double>{});
   b.snapshot_magnification = bt.positive("snapshot_magnification", 1.0);
+  b.peak_tolerance = bt.positive("peak_tolerance", 0.01);
+  if (b.peak_tolerance >= 1) bt.fail("peak_tolerance", format_number(b.peak_tolerance) + " must lie in (0, 1): a fraction of the peak load");
   b.relax.relaxation = dem::Relaxation::fire;
   if (const auto run = root.table("run")) {
     run->only_keys({"tolerance", "max_steps_per_level", "threads", "time_step_safety", "engine"});
@@ -117,7 +119,8 @@ void write_bending_outputs(output::OutputDirectory& dir, const BendingScene& sce
     w.begin_object().field("scene", scene.name).field("span_mm", res.span_mm).field("height_mm", res.height_mm)
         .field("flexural_rigidity_N_mm2_per_mm", res.flexural_rigidity).field("linearity", res.linearity)
         .field("first_opening_load_N_per_mm", res.first_opening_load ? *res.first_opening_load : NAN)
-        .field("unstable_level", res.unstable_level).field("wall_seconds", res.seconds);
+        .field("unstable_level", res.unstable_level).field("peak_load_lower_N_per_mm", res.peak_lower)
+        .field("peak_load_upper_N_per_mm", res.peak_upper).field("wall_seconds", res.seconds);
     w.key("first_openings").begin_array();
     for (const ContactOpening& o : res.first_openings)
       w.begin_object().field("i", o.i).field("j", o.j).field("x", o.midpoint.x).field("y", o.midpoint.y)

@@ -103,6 +103,26 @@ TEST(BeamBending, ADashpotSceneRelaxesAndKeepsTheStaticState) {
   EXPECT_NEAR(damped.flexural_rigidity / undamped.flexural_rigidity, 1.0, 2e-3);
 }
 
+// Under load control a level past the peak is bisected: the bracket is within peak_tolerance, it lies
+// between the last level that relaxed and the first that did not, and each end behaves as reported
+// when the beam is loaded straight to it from the vacuum state.
+TEST(BeamBending, LoadControlBracketsThePeakLoad) {
+  BeamBendingSpec s = small_beam();
+  s.levels = {1, 12};
+  s.peak_tolerance = 0.02;
+  const BeamBendingResult r = run_beam_bending(s);
+  ASSERT_EQ(r.unstable_level, 2u) << "12 N/mm is expected past the peak of the 3 x 12 beam";
+  std::printf("peak load between %.6g and %.6g N/mm\n", r.peak_lower, r.peak_upper);
+  EXPECT_GE(r.peak_lower, 1.0);
+  EXPECT_LE(r.peak_upper, 12.0);
+  EXPECT_LT(r.peak_lower, r.peak_upper);
+  EXPECT_LE(r.peak_upper - r.peak_lower, s.peak_tolerance * r.peak_upper);
+  s.levels = {r.peak_lower};
+  EXPECT_EQ(run_beam_bending(s).unstable_level, 0u) << "the lower end must relax";
+  s.levels = {r.peak_upper};
+  EXPECT_EQ(run_beam_bending(s).unstable_level, 1u) << "the upper end must find no equilibrium";
+}
+
 TEST(BeamBending, ConstantLengthKeepsTheSkinLengthAndElasticKeepsItsLaw) {
   BeamBendingSpec s = small_beam();
   s.levels = {0.5, 1.0};
