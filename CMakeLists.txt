@@ -5,11 +5,14 @@ set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+# The libraries also go into the Python module, a shared object.
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 
 option(VACUUMATICS_WERROR "Treat compiler warnings as errors (on in CI)" OFF)
 option(VACUUMATICS_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(VACUUMATICS_BENCH "Build the Google Benchmark programs in bench/" ON)
 option(VACUUMATICS_TESTS "Build the GoogleTest suites in tests/" ON)
+option(VACUUMATICS_PYTHON "Build the Python module in python/ (pybind11-dev, python3-dev, python3-numpy)" ON)
 option(VACUUMATICS_FUZZ "Build the libFuzzer programs in tests/fuzz (clang only; `make fuzz`)" OFF)
 
 # Shared compile settings for every target of the project.
@@ -48,6 +51,20 @@ add_subdirectory(output)
 add_subdirectory(protocols)
 add_subdirectory(verify)
 add_subdirectory(cli)
+
+if(VACUUMATICS_PYTHON)
+  # Debian's python3, which python3-numpy and pybind11-dev are built for, before any other on the PATH.
+  if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python3_EXECUTABLE /usr/bin/python3)
+  endif()
+  find_package(Python3 COMPONENTS Interpreter Development.Module NumPy)
+  find_package(pybind11 2.6 CONFIG)
+  if(NOT Python3_FOUND OR NOT Python3_NumPy_FOUND OR NOT pybind11_FOUND)
+    message(FATAL_ERROR "The Python module needs python3-dev, python3-numpy and pybind11-dev (scripts/install-deps.sh "
+                        "installs them), or configure with -DVACUUMATICS_PYTHON=OFF to build without it")
+  endif()
+  add_subdirectory(python)
+endif()
 
 if(VACUUMATICS_TESTS)
   enable_testing()

@@ -9,7 +9,7 @@ WERROR     ?= ON
 REPORT_DIR ?= build/verify-report
 CMAKE_FLAGS = -DVACUUMATICS_WERROR=$(WERROR)
 
-.PHONY: verify test test-long bench deps release sanitize clean fuzz
+.PHONY: verify test test-long bench deps release sanitize clean fuzz python
 
 deps:
 	@scripts/install-deps.sh
@@ -36,6 +36,14 @@ test-long: release
 
 bench: release
 	@for b in build/release/bench/bench_*; do echo "== $$b"; $$b; done
+	@echo "== bench/python_calc_sweep.py"; PYTHONPATH=build/release/python /usr/bin/python3 bench/python_calc_sweep.py
+
+# The Python module alone (it is also part of the release build): build/release/python/vacuumatics*.so
+python: deps
+	@cmake --preset release $(CMAKE_FLAGS) > build-release-configure.log 2>&1 || (cat build-release-configure.log; exit 1)
+	@rm -f build-release-configure.log
+	cmake --build --preset release -j $(JOBS) --target vacuumatics_python
+	@echo "import it with: PYTHONPATH=$(CURDIR)/build/release/python python3 -c 'import vacuumatics'"
 
 clean:
 	rm -rf build

@@ -9,5 +9,6 @@ add_library(vacuumatics_analytic
   contact_network.cpp
   truss_solve.cpp
   hertz_network.cpp
+  packing_forces.cpp
   supported_network.cpp)
 target_link_libraries(vacuumatics_analytic PUBLIC vacuumatics_core vacuumatics_io GSL::gsl Eigen3::Eigen)

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "analytic/compensated.hpp"
+#include "core/concat.hpp"
 #include "core/input_error.hpp"
 #include "analytic/prestress_kernels.hpp"
 #include "analytic/triangle_angle.hpp"
@@ -157,6 +158,13 @@ RegularEdgeForces evaluate_regular_edge_particle(double R_p, double gamma, doubl
   scale_forces(r.forces, f, P_v);
   r.F_n = r.forces.F_v / (2.0 * std::cos(0.5 * gamma));
   return r;
+}
+
+void require_packing_overlap(double R_a, double R_b, double d, std::string_view name) {
+  const double overlap = R_a + R_b - d;
+  if (overlap > 0.1 * std::min(R_a, R_b))
+    throw InputError(concat(name, " = ", format_number(d), " mm: the disks overlap by ", format_number(overlap),
+                            " mm, more than 10 % of the smaller radius: not a packing of touching disks"));
 }
 
 }  // namespace vac

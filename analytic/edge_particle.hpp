@@ -11,6 +11,8 @@
 // i-j to the one with the skin arc i-k. "Across" is positive towards the i-k end; the torque is
 // counter-clockwise positive. Units: mm, MPa, N/mm, N mm/mm, rad.
 
+#include <string_view>
+
 namespace vac {
 
 struct EdgeParticleGeometry {
@@ -79,5 +81,10 @@ struct RegularEdgeForces {
   double F_n = 0;  // [N/mm], compression positive
 };
 RegularEdgeForces evaluate_regular_edge_particle(double R_p, double gamma, double R_s, double P_v);
+
+// The skin model is one of rigid disks that touch or nearly touch: an overlap beyond 10 % of the smaller
+// radius is no packing (a contact of a stiff polymer bead under 1 bar overlaps by about 1e-3 of it).
+// InputError naming the distance `name` (e.g. "--dij", "d_ij") otherwise.
+void require_packing_overlap(double R_a, double R_b, double d, std::string_view name);
 
 }  // namespace vac

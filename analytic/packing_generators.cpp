@@ -7,6 +7,7 @@
 #include <unordered_map>
 #include <vector>
 
+#include "core/concat.hpp"
 #include "core/input_error.hpp"
 
 namespace vac {
@@ -118,6 +119,38 @@ Packing grown_cluster(std::size_t count, double r_min, double r_max, std::uint64
     disks.push_back({c, r});
   }
   return disks;
+}
+
+}  // namespace vac
+
+namespace vac {
+namespace {
+// A count from a signed option: negative values are named before the cast could wrap them.
+std::size_t count_option(std::string_view prefix, const char* name, long long value) {
+  if (value < 1) throw InputError(concat(prefix, name, " = ", std::to_string(value), ": must be at least 1"));
+  return static_cast<std::size_t>(value);
+}
+}  // namespace
+
+Packing generate_packing(const PackingRequest& q, std::string_view prefix) {
+  if (q.kind == "triangle") return triangle_packing(q.radius_mm);
+  if (q.kind == "hexagon") return hexagon_packing(count_option(prefix, "rings", q.rings), q.radius_mm);
+  if (q.kind == "cluster") {
+    if (q.seed < 0) throw InputError(concat(prefix, "seed = ", std::to_string(q.seed), ": must not be negative"));
+    return grown_cluster(count_option(prefix, "count", q.count), q.r_min_mm, q.r_max_mm, static_cast<std::uint64_t>(q.seed));
+  }
+  if (q.kind == "beam" || q.kind == "square") {
+    const std::size_t rows = count_option(prefix, "rows", q.rows);
+    const std::size_t columns = count_option(prefix, "cols", q.columns);
+    if (q.kind == "beam")
+      return beam_packing(rows, columns, q.radius_mm, q.shift_even_rows ? RowOffset::shift_even_rows : RowOffset::shift_odd_rows);
+    if (!q.allow_square)
+      throw InputError(concat("square packing: it is not triangulated, so the truss solve cannot give its forces; it is "
+                              "built only when asked for explicitly with ",
+                              prefix, prefix == "--" ? "allow-square" : "allow_square"));
+    return square_packing(rows, columns, q.radius_mm);
+  }
+  throw InputError(concat("packing kind '", q.kind, "': use triangle, hexagon, beam, cluster or square"));
 }
 
 }  // namespace vac

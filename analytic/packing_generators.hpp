@@ -2,6 +2,8 @@
 // Regular packings of equal disks of radius r (mm), touching exactly: centres 2r apart.
 #include <cstddef>
 #include <cstdint>
+#include <string>
+#include <string_view>
 
 #include "analytic/disk.hpp"
 
@@ -31,5 +33,21 @@ Packing grown_cluster(std::size_t count, double r_min, double r_max, std::uint64
 
 // A square packing: not triangulated, so a mechanism under any load. Only built when asked for.
 Packing square_packing(std::size_t rows, std::size_t columns, double radius);
+
+// A packing by name, as the command line and the Python module ask for one: kind is triangle, hexagon,
+// beam, cluster or square. Errors name the parameter with `option_prefix` before it ("--rows" on the
+// command line, "rows" in Python); the square packing, a mechanism, only with allow_square.
+struct PackingRequest {
+  std::string kind;
+  double radius_mm = 50;          // triangle, hexagon, beam, square
+  long long rings = 1;            // hexagon
+  long long rows = 0, columns = 0;  // beam, square
+  bool shift_even_rows = false;     // beam
+  long long count = 50;             // cluster
+  double r_min_mm = 20, r_max_mm = 60;
+  long long seed = 1;
+  bool allow_square = false;
+};
+Packing generate_packing(const PackingRequest& request, std::string_view option_prefix);
 
 }  // namespace vac

@@ -77,19 +77,10 @@ void run_regular(const CalcOptions& o) {
   t.print(std::cout);
 }
 
-// The skin model is one of rigid disks that touch or nearly touch: an overlap beyond 10 % of the smaller
-// radius is no packing (a contact of a stiff polymer bead under 1 bar overlaps by about 1e-3 of it).
-void check_overlap(double R_a, double R_b, double d, const char* option) {
-  const double overlap = R_a + R_b - d;
-  if (overlap > 0.1 * std::min(R_a, R_b))
-    throw InputError(std::string(option) + " = " + format_number(d) + " mm: the disks overlap by " + format_number(overlap) +
-                     " mm, more than 10 % of the smaller radius: not a packing of touching disks");
-}
-
 void run_general(const CalcOptions& o) {
   EdgeParticleGeometry g{o.ri, o.rj, o.rk, o.dij, o.dik, o.djk, o.rs_ij, o.rs_ik};
-  check_overlap(o.ri, o.rj, o.dij, "--dij");
-  check_overlap(o.ri, o.rk, o.dik, "--dik");
+  require_packing_overlap(o.ri, o.rj, o.dij, "--dij");
+  require_packing_overlap(o.ri, o.rk, o.dik, "--dik");
   const EdgeParticleForces f = evaluate_edge_particle(g, o.pv);
   if (o.json) {
     io::JsonWriter w(std::cout);

@@ -6,9 +6,8 @@
 
 #include "analytic/disk_csv.hpp"
 #include "core/input_error.hpp"
-#include "analytic/contact_laws.hpp"
+#include "analytic/packing_forces.hpp"
 #include "analytic/packing_generators.hpp"
-#include "analytic/truss_solve.hpp"
 #include "cli/commands.hpp"
 #include "core/number_format.hpp"
 #include "io/atomic_file.hpp"
@@ -32,23 +31,20 @@ struct PackingOptions {
   std::string law = "rigid", svg, csv;
 };
 
-Packing make_packing(const PackingOptions& o) {
-  if (o.kind == "triangle") return triangle_packing(o.rp);
-  if (o.kind == "cluster")
-    return grown_cluster(static_cast<std::size_t>(o.count), o.rmin, o.rmax, static_cast<std::uint64_t>(o.seed));
-  if (o.kind == "hexagon") return hexagon_packing(static_cast<std::size_t>(o.rings), o.rp);
-  if (o.kind == "beam" || o.kind == "square") {
-    if (o.rows < 1) throw InputError("--rows = " + std::to_string(o.rows) + ": must be at least 1");
-    if (o.cols < 1) throw InputError("--cols = " + std::to_string(o.cols) + ": must be at least 1");
-    if (o.kind == "square") {
-      if (!o.allow_square)
-        throw InputError("square packing: it is not triangulated, so the truss solve cannot give its forces; it is "
-                         "built only when asked for explicitly with --allow-square");
-      return square_packing(static_cast<std::size_t>(o.rows), static_cast<std::size_t>(o.cols), o.rp);
-    }
-    return beam_packing(static_cast<std::size_t>(o.rows), static_cast<std::size_t>(o.cols), o.rp, o.shift_even_rows ? RowOffset::shift_even_rows : RowOffset::shift_odd_rows);
-  }
-  throw InputError("packing kind '" + o.kind + "': use triangle, hexagon, beam, cluster or square");
+PackingRequest packing_request(const PackingOptions& o) {
+  PackingRequest q;
+  q.kind = o.kind;
+  q.radius_mm = o.rp;
+  q.rings = o.rings;
+  q.rows = o.rows;
+  q.columns = o.cols;
+  q.shift_even_rows = o.shift_even_rows;
+  q.count = o.count;
+  q.r_min_mm = o.rmin;
+  q.r_max_mm = o.rmax;
+  q.seed = o.seed;
+  q.allow_square = o.allow_square;
+  return q;
 }
 
 void write_svg(const std::string& file, const Packing& p, const NetworkSolution& s, double skin_radius, double pressure,
@@ -63,49 +59,22 @@ void write_svg(const std::string& file, const Packing& p, const NetworkSolution&
   output::write_network_svg(file, f);
 }
 
-// The contact forces of the chosen law, plus, for Hertz, the linear network with the Hertz tangent
-// stiffness of the solved state on the undeformed geometry (identical to the linear solve where the
-// packing is statically determinate).
-struct Solved {
-  Packing geometry;  // undeformed, or the Hertz static state
-  NetworkSolution network;
-  std::vector<double> linearized;  // Hertz only: F_n of the linearised network
-  int iterations = 0;
-};
-
-Solved solve(const PackingOptions& o, const Packing& p, const std::vector<Contact>& contacts) {
-  Solved out;
-  out.geometry = p;
-  const std::vector<Vec2> loads = skin_prestress_loads(p, o.rs, o.pv);
-  if (o.law == "rigid") {
-    out.network = solve_linear_network(p, contacts, loads);
-  } else if (o.law == "linear") {
-    require_positive_finite("--kn", o.kn, "MPa");
-    out.network = solve_linear_network(p, contacts, loads, std::vector<double>(contacts.size(), o.kn));
-  } else {
-    HertzContactLaw law{o.young, o.poisson, o.depth};
-    const HertzSolution h = solve_hertz_network(p, contacts, o.rs, o.pv, law);
-    out.geometry = h.deformed;
-    out.network = h.network;
-    out.iterations = h.iterations;
-    std::vector<double> tangent(contacts.size());
-    for (std::size_t c = 0; c < contacts.size(); ++c) {
-      const double overlap = p[contacts[c].i].radius + p[contacts[c].j].radius -
-                             norm(h.deformed[contacts[c].j].centre - h.deformed[contacts[c].i].centre);
-      tangent[c] = hertz_tangent_stiffness(hertz_coefficient(law, p[contacts[c].i].radius, p[contacts[c].j].radius), overlap);
-    }
-    for (const ContactForce& f : solve_linear_network(p, contacts, loads, tangent).contacts) out.linearized.push_back(f.normal_force);
-  }
-  return out;
+NetworkLawSpec network_law(const PackingOptions& o) {
+  NetworkLawSpec law;
+  law.law = parse_network_law(o.law, "--law");
+  if (law.law == NetworkLaw::linear) require_positive_finite("--kn", o.kn, "MPa");
+  law.kn_MPa = o.kn;
+  law.hertz = {o.young, o.poisson, o.depth};
+  return law;
 }
 
 void run_packing(const PackingOptions& o) {
   require_positive_finite("--pv", o.pv, "MPa");
   require_positive_finite("--rs", o.rs, "mm");
-  const Packing p = make_packing(o);
+  const Packing p = generate_packing(packing_request(o), "--");
   if (!o.csv.empty()) io::write_file_atomically(o.csv, [&](std::ostream& out) { write_disks_csv(out, p); });
   const std::vector<Contact> contacts = find_contacts(p);
-  const Solved solved = solve(o, p, contacts);
+  const PackingForces solved = solve_packing_forces(p, contacts, o.rs, o.pv, network_law(o));
   const NetworkSolution& s = solved.network;
   if (!o.svg.empty()) write_svg(o.svg, solved.geometry, s, o.rs, o.pv, o.kind + " (law " + o.law + ")", o.numbers);
   if (o.json) {

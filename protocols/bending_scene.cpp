@@ -22,8 +22,8 @@ bool is_bending_scene(const std::filesystem::path& file) {
   }
 }
 
-BendingScene read_bending_scene(const std::filesystem::path& file) {
-  const io::TomlReader reader(file);
+namespace {
+BendingScene read_bending(const io::TomlReader& reader, const std::filesystem::path& file) {
   const io::TomlTable root = reader.root();
   root.only_keys({"scene", "beam", "material", "skin", "bending", "run"});
   BendingScene scene;
@@ -82,6 +82,13 @@ BendingScene read_bending_scene(const std::filesystem::path& file) {
     b.relax.max_steps = 20000;
   }
   return scene;
+}
+}  // namespace
+
+BendingScene read_bending_scene(const std::filesystem::path& file) { return read_bending(io::TomlReader(file), file); }
+
+BendingScene read_bending_scene_text(std::string_view text, const std::filesystem::path& name) {
+  return read_bending(io::TomlReader(text, name), name);
 }
 
 void write_bending_outputs(output::OutputDirectory& dir, const BendingScene& scene, const BeamBendingResult& res) {

@@ -5,6 +5,7 @@
 // the same parsers. `vacuumatics simulate` runs either kind.
 #include <filesystem>
 #include <string>
+#include <string_view>
 
 #include "output/output_directory.hpp"
 #include "protocols/beam_bending.hpp"
@@ -18,6 +19,8 @@ struct BendingScene {
   BeamBendingSpec spec;
 };
 BendingScene read_bending_scene(const std::filesystem::path& file);
+// The same from text, as if read from `name` (the Python module's scene dicts).
+BendingScene read_bending_scene_text(std::string_view text, const std::filesystem::path& name);
 
 // Writes load_deflection.csv and .svg, network_<level>.svg for every snapshot, and bending.json
 // (span, EI, linearity, first opening, the curve) into `directory`, each atomically.

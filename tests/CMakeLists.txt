@@ -23,3 +23,8 @@ target_compile_definitions(test_cli PRIVATE
   VACUUMATICS_CLI="$<TARGET_FILE:vacuumatics>"
   VACUUMATICS_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 add_dependencies(test_cli vacuumatics)
+
+# The Python module's tests (unittest, Debian's python3), run against the built module and program.
+if(VACUUMATICS_PYTHON)
+  add_subdirectory(python)
+endif()

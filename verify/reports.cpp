@@ -14,8 +14,6 @@
 #include "io/text_wrap.hpp"
 
 namespace vac::verify {
-namespace {
-
 const char* outcome_name(Outcome o) {
   switch (o) {
     case Outcome::pass: return "pass";
@@ -24,6 +22,8 @@ const char* outcome_name(Outcome o) {
   }
   return "?";
 }
+
+namespace {
 
 std::string xml_escape(const std::string& s) {
   std::string out;

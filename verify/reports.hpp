@@ -8,6 +8,9 @@
 
 namespace vac::verify {
 
+// "pass", "FAIL" or "discrepancy", as report.json and the Python module write it.
+const char* outcome_name(Outcome outcome);
+
 // One line per scenario and a line or two per failure or discrepancy, in 100 columns.
 void print_summary(const VerificationRun& run, std::ostream& out);
 // Every result in one wide table (verify --verbose).

@@ -1,0 +1,179 @@
+"""vacuumatics.simulate against the CLI's summary.json, scene dicts, interrupts and the GIL, and
+vacuumatics.verify against the CLI's report.json."""
+import json
+import os
+import signal
+import tempfile
+import threading
+import time
+import tomllib
+import unittest
+
+import numpy as np
+
+import vacuumatics as vac
+from support import DATA, cli_error, run_cli
+
+TRIANGLE = os.path.join(DATA, "scenes", "triangle_rs50.toml")
+
+
+class Simulate(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        cls.tmp = tempfile.TemporaryDirectory()
+        out = os.path.join(cls.tmp.name, "cli")
+        code, _, err = run_cli("simulate", TRIANGLE, "--out", out, "--quiet")
+        assert code == 0, err
+        with open(os.path.join(out, "summary.json")) as f:
+            cls.summary = json.load(f)
+
+    @classmethod
+    def tearDownClass(cls):
+        cls.tmp.cleanup()
+
+    def check_against_summary(self, got):
+        s = self.summary
+        self.assertTrue(got["converged"])
+        self.assertEqual(got["steps"], s["steps"])
+        self.assertEqual(got["time_s"], s["time_s"])
+        self.assertEqual(got["skin_radius_mm"], s["skin_radius_mm"])
+        for key, value in s["residual"].items():
+            self.assertEqual(got["residual"][key], value, key)
+        for k, p in enumerate(s["particles"]):
+            self.assertEqual(got["position"][k, 0], p["x"])
+            self.assertEqual(got["position"][k, 1], p["y"])
+            self.assertEqual(got["radius"][k], p["r"])
+            self.assertEqual(got["prestress"][k, 0], p["fx"])
+            self.assertEqual(got["prestress"][k, 1], p["fy"])
+        c = got["contacts"]
+        self.assertEqual([(int(i), int(j)) for i, j in zip(c["i"], c["j"])], [(x["i"], x["j"]) for x in s["contacts"]])
+        for k, x in enumerate(s["contacts"]):
+            self.assertEqual(c["F_n"][k], x["F_n"])
+
+    def test_the_triangle_matches_summary_json(self):
+        self.check_against_summary(vac.simulate(TRIANGLE))
+
+    def test_a_scene_dict_runs_like_its_file(self):
+        with open(TRIANGLE, "rb") as f:
+            scene = tomllib.load(f)
+        self.check_against_summary(vac.simulate(scene))
+
+    def test_out_writes_what_the_cli_writes(self):
+        out = os.path.join(self.tmp.name, "python")
+        vac.simulate(TRIANGLE, out=out)
+        with open(os.path.join(out, "summary.json")) as f:
+            mine = json.load(f)
+        for key in ("steps", "time_s", "converged", "residual", "particles", "contacts"):
+            self.assertEqual(mine[key], self.summary[key], key)
+        self.assertTrue(os.path.isfile(os.path.join(out, "state.restart")))
+
+    def test_bad_scenes_raise_the_clis_message(self):
+        with tempfile.TemporaryDirectory() as d:
+            path = os.path.join(d, "bad.toml")
+            with open(TRIANGLE) as f:
+                text = f.read().replace("radius_mm = 50.0", "radius_mm = -50.0")
+            with open(path, "w") as f:
+                f.write(text)
+            cli = cli_error("simulate", path, "--out", os.path.join(d, "out"))
+            with self.assertRaises(ValueError) as e:
+                vac.simulate(path)
+            self.assertEqual(str(e.exception), cli)
+        with open(TRIANGLE, "rb") as f:
+            scene = tomllib.load(f)
+        scene["run"]["tolerence"] = 1e-9
+        with self.assertRaises(ValueError) as e:
+            vac.simulate(scene)
+        self.assertIn("tolerence", str(e.exception))
+        scene["run"].pop("tolerence")
+        scene["run"]["tolerance"] = None
+        with self.assertRaises(ValueError) as e:
+            vac.simulate(scene)
+        self.assertIn("scene['run']['tolerance']", str(e.exception))
+        with self.assertRaises(ValueError) as e:
+            vac.simulate(os.path.join(DATA, "scenes", "no_such_scene.toml"))
+        self.assertIn("no such file", str(e.exception))
+        with self.assertRaises(ValueError) as e:
+            vac.simulate(TRIANGLE, engine="warp")
+        self.assertIn("warp", str(e.exception))
+
+    def long_scene(self):
+        with open(TRIANGLE, "rb") as f:
+            scene = tomllib.load(f)
+        scene["run"] = {"relaxation": "none", "max_steps": 10**9}  # runs until stopped
+        return scene
+
+    def test_ctrl_c_stops_the_run_and_raises_keyboard_interrupt(self):
+        def interrupt(signum, frame):
+            raise KeyboardInterrupt
+        previous = signal.signal(signal.SIGALRM, interrupt)
+        try:
+            signal.setitimer(signal.ITIMER_REAL, 0.3)
+            start = time.perf_counter()
+            with self.assertRaises(KeyboardInterrupt):
+                vac.simulate(self.long_scene())
+            elapsed = time.perf_counter() - start
+        finally:
+            signal.setitimer(signal.ITIMER_REAL, 0)
+            signal.signal(signal.SIGALRM, previous)
+        self.assertLess(elapsed, 5.0)  # 1e9 steps would take hours; the run stopped at the signal
+
+    def test_the_gil_is_released_while_the_engine_runs(self):
+        # Another Python thread keeps running while simulate() works: it counts while the triangle relaxes.
+        done = threading.Event()
+        counts = []
+
+        def count():
+            n = 0
+            while not done.is_set():
+                n += 1
+            counts.append(n)
+
+        t = threading.Thread(target=count)
+        t.start()
+        try:
+            start = time.perf_counter()
+            scene = self.long_scene()
+            scene["run"]["max_steps"] = 200_000
+            vac.simulate(scene)
+            elapsed = time.perf_counter() - start
+        finally:
+            done.set()
+            t.join()
+        print(f"\nsimulate ran {elapsed:.3f} s while another thread counted to {counts[0]}")
+        # With the GIL held throughout, the counter would only run in the switch interval before the
+        # call (5 ms): far fewer than 1e5 increments.
+        self.assertGreater(counts[0], 100_000)
+
+    def test_a_bending_scene_runs_its_protocol(self):
+        with open(os.path.join(DATA, "scenes", "beam_4x20_fixed.toml"), "rb") as f:
+            scene = tomllib.load(f)
+        scene["bending"]["levels"] = scene["bending"]["levels"][:2]
+        scene["bending"]["snapshot_levels"] = [0.5]
+        got = vac.simulate(scene)
+        self.assertEqual(len(got["load_N_per_mm"]), 3)
+        self.assertGreater(got["flexural_rigidity_N_mm2_per_mm"], 0)
+        self.assertEqual(got["vacuum_state"]["position"].shape[1], 2)
+
+
+class Verify(unittest.TestCase):
+    def test_table1_matches_the_clis_report(self):
+        with tempfile.TemporaryDirectory() as d:
+            code, _, err = run_cli("verify", "--data", DATA, "--only", "table1", "--out", d, "--quiet")
+            self.assertEqual(code, 0, err)
+            with open(os.path.join(d, "report.json")) as f:
+                cli = json.load(f)["results"]
+        got = vac.verify(DATA, only="table1")
+        self.assertEqual(len(got), len(cli))
+        for mine, theirs in zip(got, cli):
+            for key, value in theirs.items():
+                if key != "seconds":
+                    self.assertEqual(mine[key], value, f"{theirs['item']}: {key}")
+        self.assertIn("discrepancy", [r["outcome"] for r in got])  # F_n at R_s = 50: the paper prints 11.6
+
+    def test_a_missing_directory_raises(self):
+        with self.assertRaises(ValueError):
+            vac.verify("/no/such/data")
+
+
+if __name__ == "__main__":
+    unittest.main()
