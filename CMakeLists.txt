@@ -13,6 +13,7 @@ option(VACUUMATICS_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSa
 option(VACUUMATICS_BENCH "Build the Google Benchmark programs in bench/" ON)
 option(VACUUMATICS_TESTS "Build the GoogleTest suites in tests/" ON)
 option(VACUUMATICS_PYTHON "Build the Python module in python/ (pybind11-dev, python3-dev, python3-numpy)" ON)
+option(VACUUMATICS_LAMMPS "Build the LAMMPS engine, when Debian's liblammps-dev is installed" ON)
 option(VACUUMATICS_FUZZ "Build the libFuzzer programs in tests/fuzz (clang only; `make fuzz`)" OFF)
 
 # Shared compile settings for every target of the project.
@@ -42,6 +43,18 @@ find_package(NLopt REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(tomlplusplus REQUIRED)
+# The second engine (dem/lammps/): built when LAMMPS' CMake package is there; otherwise asking for it is
+# an InputError that names the package, and its tests are skipped with that reason.
+if(VACUUMATICS_LAMMPS)
+  find_package(LAMMPS CONFIG QUIET)
+  find_package(MPI COMPONENTS CXX QUIET)
+  if(LAMMPS_FOUND AND MPI_FOUND)
+    message(STATUS "LAMMPS engine: built (LAMMPS::lammps, ${MPI_CXX_LIBRARY_VERSION_STRING})")
+  else()
+    message(STATUS "LAMMPS engine: not built (Debian's liblammps-dev not found)")
+    set(VACUUMATICS_LAMMPS OFF)
+  endif()
+endif()
 
 add_subdirectory(core)
 add_subdirectory(io)

@@ -10,7 +10,10 @@
 #include <string>
 #include <vector>
 
+#include <cstdio>
+
 #include "core/input_error.hpp"
+#include "dem/lammps/mpi_context.hpp"
 #include "cli/commands.hpp"
 #include "commit.hpp"  // generated: VACUUMATICS_COMMIT
 
@@ -49,6 +52,20 @@ void refuse_unknown_subcommand(const CLI::App& app, int argc, char** argv) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // Under mpirun every rank runs this program. Each learns its rank before anything else; only rank 0
+  // speaks (the others' output would repeat it) and writes files; only `simulate` with the LAMMPS
+  // engine divides its work between them.
+  if (vac::dem::started_by_mpirun()) {
+    vac::dem::start_mpi();
+    if (vac::dem::mpi_rank() != 0) {
+      if (!std::freopen("/dev/null", "w", stdout) || !std::freopen("/dev/null", "w", stderr)) return 3;
+    }
+    if (vac::dem::mpi_size() > 1 && (argc < 2 || std::string(argv[1]) != "simulate")) {
+      std::cerr << "vacuumatics: error: under mpirun only `simulate SCENE --engine lammps` runs (on "
+                << vac::dem::mpi_size() << " ranks); run other commands without mpirun\n";
+      return 2;
+    }
+  }
   CLI::App app{"vacuumatics: mechanics of vacuumatic structures (closed forms, skin, packings, DEM, verification)"};
   app.require_subcommand(1);
   app.set_version_flag("--version", "vacuumatics " VACUUMATICS_VERSION " (commit " VACUUMATICS_COMMIT ")");

@@ -18,6 +18,7 @@
 #include "output/output_directory.hpp"
 #include "core/input_error.hpp"
 #include "dem/engine.hpp"
+#include "dem/lammps/mpi_context.hpp"
 #include "dem/scene_reader.hpp"
 #include "dem/simulation_error.hpp"
 #include "output/run_output.hpp"
@@ -83,15 +84,37 @@ int run_bending(const SimulateOptions& o) {
   return 0;
 }
 
+// A rank other than 0 of an mpirun: it takes part in every collective step of the engine (the run, each
+// frame's and the final snapshot) and writes nothing; rank 0 writes every output.
+int run_simulate_worker(dem::SceneSpec scene, const SimulateOptions& o, const std::string& out_dir) {
+  const std::unique_ptr<dem::Engine> engine = dem::make_engine(scene, o.engine);
+  if (!o.restart.empty()) engine->read_restart(o.restart);
+  if (const char* log = engine->log_file_name()) engine->set_log_file(std::filesystem::path(out_dir) / log);
+  const InterruptGuard interrupt;
+  dem::RunObserver observer;
+  observer.frame_interval = scene.output.frame_interval;
+  observer.stop_requested = [&] { return interrupt.requested(); };
+  const dem::RunReport report = engine->run(observer);
+  engine->snapshot();
+  if (report.interrupted) return interrupt.exit_code();
+  return report.converged || scene.run.relaxation == dem::Relaxation::none ? 0 : 1;
+}
+
 int run_simulate(const SimulateOptions& o) {
-  if (protocols::is_bending_scene(o.scene)) return run_bending(o);
+  if (protocols::is_bending_scene(o.scene)) {
+    if (dem::mpi_size() > 1)
+      throw InputError(o.scene + ": a bending test runs on one process (its levels write as they go); run it without mpirun");
+    return run_bending(o);
+  }
   dem::SceneSpec scene = dem::read_scene(o.scene);
   if (o.threads >= 0) scene.run.threads = o.threads;
   if (o.max_steps > 0) scene.run.max_steps = static_cast<std::uint64_t>(o.max_steps);
   const std::string out_dir = o.out.empty() ? output::file_name_of(scene.name) + "-out" : o.out;
+  if (dem::mpi_rank() != 0) return run_simulate_worker(scene, o, out_dir);
   const std::unique_ptr<dem::Engine> engine = dem::make_engine(scene, o.engine);
   if (!o.restart.empty()) engine->read_restart(o.restart);
   output::OutputDirectory directory(out_dir);
+  if (const char* log = engine->log_file_name()) engine->set_log_file(directory.file(log));
   output::RunOutput output(directory, scene.output);
   const InterruptGuard interrupt;
   io::Progress progress("simulate " + scene.name, o.quiet);
@@ -115,11 +138,15 @@ int run_simulate(const SimulateOptions& o) {
   }
   const dem::Snapshot final_state = engine->snapshot();
   output.finish(final_state, report, scene.name);
-  engine->write_restart(directory.file("state.restart"));
+  if (engine->restartable()) engine->write_restart(directory.file("state.restart"));
   if (report.interrupted) {
-    std::fprintf(stderr, "vacuumatics: interrupted by %s at step %llu; summary.json and state.restart are in %s: continue with "
-                 "--restart %s\n", interrupt.name(), static_cast<unsigned long long>(final_state.step), out_dir.c_str(),
-                 directory.file("state.restart").c_str());
+    if (engine->restartable())
+      std::fprintf(stderr, "vacuumatics: interrupted by %s at step %llu; summary.json and state.restart are in %s: continue with "
+                   "--restart %s\n", interrupt.name(), static_cast<unsigned long long>(final_state.step), out_dir.c_str(),
+                   directory.file("state.restart").c_str());
+    else
+      std::fprintf(stderr, "vacuumatics: interrupted by %s at step %llu; summary.json is in %s (the %s engine writes no restart)\n",
+                   interrupt.name(), static_cast<unsigned long long>(final_state.step), out_dir.c_str(), engine->name());
     return interrupt.exit_code();
   }
   std::fputs(output::run_summary(scene.name, scene, final_state, report, out_dir).c_str(), stdout);
@@ -144,7 +171,8 @@ void add_simulate_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--threads", o->threads, "threads (0: automatic, one per 2000 particles up to the cores; overrides run.threads)")
       ->check(CLI::Range(0, static_cast<int>(dem::max_threads)));
   cmd->add_option("--max-steps", o->max_steps, "steps at most (overrides run.max_steps)")->check(CLI::Range(1LL, dem::max_run_steps));
-  cmd->add_option("--engine", o->engine, "the engine: native (overrides run.engine)");
+  cmd->add_option("--engine", o->engine,
+                  "the engine: native, or lammps when built with it (overrides run.engine; under mpirun -np N: lammps)");
   cmd->add_flag("--quiet", o->quiet, "no progress lines on stderr");
   cmd->callback([o, &exit_code] { exit_code = run_simulate(*o); });
 }

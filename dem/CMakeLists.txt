@@ -15,5 +15,13 @@ add_library(vacuumatics_dem
   models/damping_model.cpp
   scene_reader.cpp
   simulation.cpp
-  native_engine.cpp)
+  native_engine.cpp
+  lammps/lammps_mapping.cpp
+  lammps/mpi_context.cpp)
 target_link_libraries(vacuumatics_dem PUBLIC vacuumatics_analytic vacuumatics_io OpenMP::OpenMP_CXX)
+# The LAMMPS engine, when Debian's liblammps-dev is installed (CMake package LAMMPS, with Open MPI).
+if(VACUUMATICS_LAMMPS)
+  target_sources(vacuumatics_dem PRIVATE lammps/lammps_engine.cpp)
+  target_compile_definitions(vacuumatics_dem PUBLIC VACUUMATICS_HAVE_LAMMPS)
+  target_link_libraries(vacuumatics_dem PUBLIC LAMMPS::lammps MPI::MPI_CXX)
+endif()

@@ -44,7 +44,14 @@ public:
   // Places particles (held ones, moved by a displacement-controlled protocol).
   virtual void place(const std::vector<std::size_t>& particles, const std::vector<Vec2>& positions) = 0;
 
+  // The engine's own log (LAMMPS'): its file name in a run's output directory, or nullptr (the native
+  // engine has none); set_log_file starts it there.
+  virtual const char* log_file_name() const { return nullptr; }
+  virtual void set_log_file(const std::filesystem::path& /*file*/) {}
+
   // Restart: everything the next step reads. A file from another scene, or a damaged one, is refused.
+  // An engine that is not restartable refuses all four with InputError, naming why.
+  virtual bool restartable() const { return true; }
   virtual void write_restart(const std::filesystem::path& file) const = 0;
   virtual void read_restart(const std::filesystem::path& file) = 0;
   // The same in memory: a state to return to (a protocol's bisection tries a level from it, again and again).

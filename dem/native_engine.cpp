@@ -3,7 +3,12 @@
 #include <fstream>
 #include <sstream>
 
+#include "dem/lammps/lammps_mapping.hpp"
+#include "dem/lammps/mpi_context.hpp"
 #include "dem/models/support_model.hpp"
+#ifdef VACUUMATICS_HAVE_LAMMPS
+#include "dem/lammps/lammps_engine.hpp"
+#endif
 #include "io/atomic_file.hpp"
 
 namespace vac::dem {
@@ -218,13 +223,32 @@ void NativeEngine::read_restart_content(const std::string& content, const std::f
 
 std::unique_ptr<Engine> make_engine(const SceneSpec& spec, std::string_view engine) {
   const std::string_view chosen = engine.empty() ? std::string_view(spec.engine) : engine;
-  if (chosen == "native") return std::make_unique<NativeEngine>(spec);
-  if (chosen == "lammps")
-    throw InputError("engine \"lammps\": this build of vacuumatics has no LAMMPS engine (install Debian's liblammps-dev and "
-                     "rebuild)");
-  throw InputError("engine \"" + std::string(chosen) + "\" is not one of native, lammps");
+  if (chosen == "native") {
+    // Each rank of an mpirun would run the whole scene and write the same files.
+    if (mpi_size() > 1)
+      throw InputError("engine \"native\" runs on one process; under mpirun (" + std::to_string(mpi_size()) +
+                       " ranks) use --engine lammps, or run without mpirun");
+    return std::make_unique<NativeEngine>(spec);
+  }
+  if (chosen == "lammps") {
+#ifdef VACUUMATICS_HAVE_LAMMPS
+    return std::make_unique<LammpsEngine>(spec);
+#else
+    check_lammps_can_run(spec);  // a scene LAMMPS could not run is told so, with or without LAMMPS
+    throw InputError("engine \"lammps\": this build of vacuumatics has no LAMMPS engine: Debian's liblammps-dev was not "
+                     "found when it was configured (install it, as scripts/install-deps.sh does, and rebuild)");
+#endif
+  }
+  throw InputError("engine \"" + std::string(chosen) + "\" is not one of " +
+                   (engine_names().size() > 1 ? "native, lammps" : "native (lammps: not built)"));
 }
 
-std::vector<std::string> engine_names() { return {"native"}; }
+std::vector<std::string> engine_names() {
+#ifdef VACUUMATICS_HAVE_LAMMPS
+  return {"native", "lammps"};
+#else
+  return {"native"};
+#endif
+}
 
 }  // namespace vac::dem

@@ -6,7 +6,8 @@ set -euo pipefail
 packages=(cmake make g++ libeigen3-dev libgsl-dev libnlopt-cxx-dev libgtest-dev libgmock-dev
           libbenchmark-dev libcli11-dev libtomlplusplus-dev nlohmann-json3-dev
           libboost-dev   # Boost.Multiprecision for the 50-digit reference tests
-          python3-dev python3-numpy pybind11-dev)  # the Python module
+          python3-dev python3-numpy pybind11-dev  # the Python module
+          liblammps-dev openmpi-bin lammps)      # the LAMMPS engine (MPI: Open MPI); lmp for tests/lammps/
 for a in "$@"; do
   case "$a" in
     --fuzz) packages+=(clang-14 libfuzzer-14-dev libclang-rt-14-dev) ;;

@@ -5,6 +5,7 @@ add_library(vacuumatics_verify
   scenario.cpp
   fits.cpp
   check_helpers.cpp
+  engine_checks.cpp
   check_context.cpp
   run_cache.cpp
   fit_checks.cpp

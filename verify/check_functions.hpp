@@ -13,6 +13,7 @@ std::vector<CheckResult> dem_fit_skin_radius(const CheckContext&);
 std::vector<CheckResult> dem_matches_printed_cells(const CheckContext&);
 std::vector<CheckResult> dem_speed_accuracy_trade(const CheckContext&);
 std::vector<CheckResult> dem_free_cluster_balances(const CheckContext&);
+std::vector<CheckResult> engines_agree(const CheckContext&);
 std::vector<CheckResult> beam_linear_small_loads(const CheckContext&);
 std::vector<CheckResult> beam_opening_tensile_midspan(const CheckContext&);
 std::vector<CheckResult> beam_skin_modes(const CheckContext&);

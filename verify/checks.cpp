@@ -103,6 +103,7 @@ const std::map<std::string, CheckType>& check_registry() {
        {dem_speed_accuracy_trade, {"requested_accuracy"}, {"generator", "R_p_mm", "P_v_MPa", "R_s_mm"}, {},
         {"young_modulus_MPa", "time_step_safety", "tolerance", "update_interval"}}},
       {"dem_free_cluster_balances", {dem_free_cluster_balances, {"tolerance_relative", "reason"}, dem_case, {}, {}}},
+      {"engines_agree", {engines_agree, {"tolerance_relative", "reason"}, dem_case, {}, {}}},
       {"beam_linear_small_loads", {beam_linear_small_loads, {"scene", "tolerance_relative"}, {}, {}, {}}},
       {"beam_opening_tensile_midspan", {beam_opening_tensile_midspan, {"scene"}, {}, {}, {}}},
       {"beam_skin_modes", {beam_skin_modes, {"inextensible_scene", "elastic_scene", "tolerance_relative"}, {}, {}, {}}},

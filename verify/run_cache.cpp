@@ -18,7 +18,7 @@ std::string budget_of(const dem::RunControls& c) {
 const SceneRun& RunCache::scene(const std::filesystem::path& file) { return scene(dem::read_scene(file)); }
 
 const SceneRun& RunCache::scene(const dem::SceneSpec& spec) {
-  const std::string key = spec.describe() + budget_of(spec.run);
+  const std::string key = spec.describe() + budget_of(spec.run) + "engine " + spec.engine + "\n";
   auto it = scenes_.find(key);
   if (it != scenes_.end()) return it->second;
   if (on_run) on_run("scene " + spec.name);
