@@ -16,12 +16,14 @@ add_subdirectory(fuzz)
 # The CLI tests run the real program, as a user does.
 vacuumatics_test(test_cli
   SOURCES cli/calc_command_test.cpp cli/skin_command_test.cpp cli/packing_command_test.cpp cli/simulate_command_test.cpp
-          cli/verify_command_test.cpp cli/reliability_test.cpp
+          cli/verify_command_test.cpp cli/reliability_test.cpp cli/lammps_command_test.cpp
   LIBS nlohmann_json::nlohmann_json vacuumatics_output
   LABELS cli)
 target_compile_definitions(test_cli PRIVATE
   VACUUMATICS_CLI="$<TARGET_FILE:vacuumatics>"
-  VACUUMATICS_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+  VACUUMATICS_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
+  VACUUMATICS_MPIEXEC="${MPIEXEC_EXECUTABLE}"
+  $<$<BOOL:${VACUUMATICS_LAMMPS}>:VACUUMATICS_HAVE_LAMMPS>)
 add_dependencies(test_cli vacuumatics)
 
 # The Python module's tests (unittest, Debian's python3), run against the built module and program.

@@ -118,8 +118,15 @@ void LammpsEngine::command(const std::string& line) const {
 }
 
 void LammpsEngine::set_log_file(const std::filesystem::path& file) {
-  // LAMMPS opens it on rank 0 only, from here on; the setup's commands are in the private log before it.
-  command("log " + file.string());
+  // The setup so far (the processor grid, the commands) is in the private log: LAMMPS closes that, rank
+  // 0 copies it to the run's log, and LAMMPS appends to the copy from here on (it logs on rank 0 only).
+  command("log none");
+  if (mpi_rank() == 0) {
+    std::error_code ignored;
+    std::filesystem::copy_file(private_log_, file, std::filesystem::copy_options::overwrite_existing, ignored);
+  }
+  MPI_Barrier(MPI_COMM_WORLD);
+  command("log " + file.string() + " append");
   log_ = file;
   set_live_log(file.string());
 }

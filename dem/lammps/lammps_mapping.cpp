@@ -92,7 +92,13 @@ LammpsContactMapping map_contact_law(const SceneSpec& scene) {
   m.dashpot_alpha = 2.0 * law.damping_ratio * std::sqrt(tangent_over_secant);
   std::string damping;
   if (m.dashpot_alpha > 0) {
-    m.tsuji_restitution = lammps_tsuji_restitution_for_alpha(m.dashpot_alpha);
+    try {
+      m.tsuji_restitution = lammps_tsuji_restitution_for_alpha(m.dashpot_alpha);
+    } catch (const InputError& e) {
+      throw InputError("engine \"lammps\": material.restitution = " + format_number(scene.material.restitution) + ": " + e.what() +
+                       "; its most viscous dashpot matches our restitution of about " +
+                       (law.law == NormalLaw::hertz ? "0.148 (Hertz)" : "0.075 (linear)"));
+    }
     damping = "damping tsuji";
   } else {
     damping = "damping viscoelastic";  // with a normal damping coefficient of 0: no dashpot

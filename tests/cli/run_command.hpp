@@ -24,13 +24,14 @@ inline std::string slurp(const std::filesystem::path& p) {
 }
 
 // `timeout_s` > 0 runs it under timeout(1): a hang then ends in exit code 124.
-inline CommandResult run_vacuumatics(const std::string& arguments, int timeout_s = 0) {
+// `launcher` goes before the program (mpirun -np 2).
+inline CommandResult run_vacuumatics(const std::string& arguments, int timeout_s = 0, const std::string& launcher = {}) {
   static int counter = 0;
   const auto dir = std::filesystem::temp_directory_path();
   const std::string tag = std::to_string(::getpid()) + "_" + std::to_string(counter++);
   const auto out = dir / ("vac_out_" + tag), err = dir / ("vac_err_" + tag);
   const std::string command = (timeout_s > 0 ? "timeout " + std::to_string(timeout_s) + " " : std::string()) +
-                              std::string(VACUUMATICS_CLI) + " " + arguments + " >" + out.string() + " 2>" + err.string();
+                              (launcher.empty() ? std::string() : launcher + " ") + std::string(VACUUMATICS_CLI) + " " + arguments + " >" + out.string() + " 2>" + err.string();
   const int status = std::system(command.c_str());
   CommandResult r;
   r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;

@@ -6,3 +6,11 @@ vacuumatics_test(test_dem_engine
   SOURCES contact_list_test.cpp restart_test.cpp scene_reader_test.cpp friction_test.cpp
   LIBS vacuumatics_dem
   LABELS dem)
+
+# The LAMMPS engine: its mapping (no LAMMPS needed) and its runs against the native engine (skipped,
+# with the reason, in a build without LAMMPS).
+vacuumatics_test(test_lammps_engine
+  SOURCES lammps_mapping_test.cpp lammps_engine_test.cpp
+  LIBS vacuumatics_dem
+  LABELS "dem;lammps")
+target_compile_definitions(test_lammps_engine PRIVATE VACUUMATICS_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
