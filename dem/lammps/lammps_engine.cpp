@@ -132,7 +132,10 @@ void LammpsEngine::set_log_file(const std::filesystem::path& file) {
 }
 
 void LammpsEngine::forces_callback(void* self, std::int64_t step, int nlocal, int* ids, double**, double** f_external) {
-  static_cast<LammpsEngine*>(self)->on_forces(step, nlocal, ids, f_external);
+  auto* engine = static_cast<LammpsEngine*>(self);
+  const auto start = std::chrono::steady_clock::now();
+  engine->on_forces(step, nlocal, ids, f_external);
+  engine->callback_seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
 void LammpsEngine::on_forces(std::int64_t step, int nlocal, const int* ids, double** f_external) {

@@ -49,6 +49,8 @@ public:
 
   const LammpsSetup& setup() const { return setup_; }  // the commands it ran (tests, docs)
   int ranks() const;
+  // Wall time this rank spent in the callback (the gather and our Models) since the engine started, s.
+  double callback_seconds() const { return callback_seconds_; }
 
 private:
   static void forces_callback(void* self, std::int64_t step, int nlocal, int* ids, double** x, double** f_external);
@@ -71,6 +73,7 @@ private:
   // free particles, of |tau|/r over those free to turn, and their counts.
   double max_force_ = 0, sum_force_ = 0, max_torque_ = 0, sum_torque_ = 0;
   std::size_t free_count_ = 0, turning_count_ = 0;
+  double callback_seconds_ = 0;
 };
 
 }  // namespace vac::dem
