@@ -214,6 +214,7 @@ py::dict simulate(const py::object& scene, const std::string& engine, std::optio
     observer.stop_requested = [&] { return watch(); };
     if (out) {
       directory = std::make_unique<output::OutputDirectory>(*out, "out");
+      if (const char* log = e->log_file_name()) e->set_log_file(directory->file(log));
       output = std::make_unique<output::RunOutput>(*directory, spec.output);
       observer.frame_interval = spec.output.frame_interval;
       observer.on_frame = [&](const dem::Snapshot& s) { output->write_frame(s); };
@@ -222,7 +223,7 @@ py::dict simulate(const py::object& scene, const std::string& engine, std::optio
     final_state = e->snapshot();
     if (output) {
       output->finish(final_state, report, spec.name);
-      e->write_restart(directory->file("state.restart"));
+      if (e->restartable()) e->write_restart(directory->file("state.restart"));
     }
   }
   watch.raise_if_interrupted();
@@ -238,12 +239,14 @@ py::dict simulate(const py::object& scene, const std::string& engine, std::optio
 }  // namespace
 
 void bind_simulate(py::module_& m) {
+  m.def("engines", &dem::engine_names, "The engines this build can run: \"native\", and \"lammps\" when built with LAMMPS.");
   m.def("simulate", &simulate, py::arg("scene"), py::kw_only(), py::arg("engine") = "", py::arg("threads") = py::none(),
         py::arg("max_steps") = py::none(), py::arg("out") = py::none(),
         R"(Runs a DEM scene, as `vacuumatics simulate` does, and returns its final state.
 
 scene: the path of a scene file (docs/scenes.md) or a dict of the same keys (relative paths in it
-count from the working directory). engine: "native" (default: the scene's run.engine); threads: 0 for
+count from the working directory). engine: "native" or "lammps" (a build with LAMMPS; docs/lammps.md)
+(default: the scene's run.engine); threads: 0 for
 automatic (overrides run.threads); max_steps (overrides run.max_steps); out: a directory to write
 summary.json, the frames, network.svg and state.restart into, as the command line does.
 

@@ -144,6 +144,18 @@ class Simulate(unittest.TestCase):
         # call (5 ms): far fewer than 1e5 increments.
         self.assertGreater(counts[0], 100_000)
 
+    @unittest.skipUnless("lammps" in vac.engines(), "the LAMMPS engine is not built (liblammps-dev not found)")
+    def test_the_lammps_engine_gives_the_native_forces(self):
+        scene = os.path.join(DATA, "scenes", "engines", "triangle_rs50.toml")
+        native, lammps = vac.simulate(scene), vac.simulate(scene, engine="lammps", out=os.path.join(self.tmp.name, "lmp"))
+        self.assertEqual(lammps["engine"], "lammps")
+        # The figure, 1e-6 of the largest contact force (measured 2e-12).
+        np.testing.assert_allclose(lammps["contacts"]["F_n"], native["contacts"]["F_n"], rtol=1e-6)
+        self.assertTrue(os.path.exists(os.path.join(self.tmp.name, "lmp", "lammps.log")))
+        self.assertFalse(os.path.exists(os.path.join(self.tmp.name, "lmp", "state.restart")))
+        with self.assertRaisesRegex(ValueError, 'relaxation = "fire" is not mapped'):
+            vac.simulate(TRIANGLE, engine="lammps")
+
     def test_a_bending_scene_runs_its_protocol(self):
         with open(os.path.join(DATA, "scenes", "beam_4x20_fixed.toml"), "rb") as f:
             scene = tomllib.load(f)
