@@ -58,6 +58,7 @@ std::vector<CheckResult> engines_agree(const CheckContext& ctx) {
         "prestress | skin radius |\n|---|---|---|---|---|---|---|---|---|\n";
   for (const std::string& name : c.strings("scenes")) {
     dem::SceneSpec native = dem::read_scene(ctx.scenario.relative(name));
+    if (ctx.fast && native.particles.size() > 20) continue;  // --fast: the triangles and the hexagon
     if (!lammps_built()) {
       CheckResult r = ctx.result("contact forces, LAMMPS against native, " + name, 0, NAN, tol, "of the largest contact force", reason);
       r.failed_precondition = "this build has no LAMMPS engine (Debian's liblammps-dev was not found when it was configured)";

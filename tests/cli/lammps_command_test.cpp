@@ -18,7 +18,7 @@ namespace fs = std::filesystem;
 #ifndef VACUUMATICS_HAVE_LAMMPS
 #define REQUIRE_LAMMPS() GTEST_SKIP() << "the LAMMPS engine is not built: Debian's liblammps-dev was not found at configure time"
 #else
-#define REQUIRE_LAMMPS() (void)0
+#define REQUIRE_LAMMPS() allow_mpi_leaks()
 #endif
 
 const std::string scenes = std::string(VACUUMATICS_DATA_DIR) + "/scenes/";

@@ -23,6 +23,12 @@ inline std::string slurp(const std::filesystem::path& p) {
   return s.str();
 }
 
+// For a program that starts MPI (the LAMMPS engine), in the sanitizer build: Open MPI and LAMMPS keep
+// about 120 kB in 3400 allocations until the process ends (MPI's own state), reported by LeakSanitizer
+// through frames of unloaded components that no suppression can name. Leak checking stays on for every
+// test that does not start MPI.
+inline void allow_mpi_leaks() { ::setenv("ASAN_OPTIONS", "detect_leaks=0", 1); }
+
 // `timeout_s` > 0 runs it under timeout(1): a hang then ends in exit code 124.
 // `launcher` goes before the program (mpirun -np 2).
 inline CommandResult run_vacuumatics(const std::string& arguments, int timeout_s = 0, const std::string& launcher = {}) {

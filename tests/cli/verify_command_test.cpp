@@ -31,6 +31,7 @@ void replace_in_file(const fs::path& file, const std::string& from, const std::s
 TEST(VerifyCommand, ShippedDataPassesAndReportsTheKnownDiscrepancy) {
   const fs::path out = fs::temp_directory_path() / ("vac_report_" + std::to_string(::getpid()));
   // --fast: every scenario and check, at their cheapest settings (the full run is make verify).
+  allow_mpi_leaks();  // dem_engines runs the LAMMPS engine
   const CommandResult r = run_vacuumatics(std::string("verify --fast --data ") + VACUUMATICS_DATA_DIR + " --out " + out.string());
   EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
   EXPECT_NE(r.out.find("F_n @ R_s = 50 mm"), std::string::npos);
