@@ -13,6 +13,6 @@ vacuumatics_test(test_dem_engine
 vacuumatics_test(test_lammps_engine
   SOURCES lammps_mapping_test.cpp lammps_engine_test.cpp
   LIBS vacuumatics_dem
-  LABELS "dem;lammps"
+  LABELS lammps
   ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
 target_compile_definitions(test_lammps_engine PRIVATE VACUUMATICS_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
