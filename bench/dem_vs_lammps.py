@@ -1,0 +1,128 @@
+#!/usr/bin/env python3
+"""The native DEM against LAMMPS on the same dense packing, side by side in one run (issue 16's workload).
+
+A hexagonal lattice of spacing 1.99 mm with diameters uniform in [1.95, 2.05] mm (about 4.9 contacts a
+disk), Hertz with tangential history, friction 0.5, no pressure, no dashpot, the same time step and
+2000 steps. LAMMPS runs Debian's `lmp` with `pair_style gran/hertz/history`, units lj read as mm, s, N/mm;
+ours runs `vacuumatics simulate` on the same disks (a CSV) with depth_mm = 2 so that one k_n holds for both
+(docs/lammps.md: k_n = (4/3) E* / depth; k_t = 1.5 x 0.79 k_n). Wall times are each engine's own run loop:
+LAMMPS' "Loop time", our summary.json's wall_seconds.
+
+usage: bench/dem_vs_lammps.py [--disks 100000] [--steps 2000] [--threads 1]
+"""
+import argparse
+import json
+import math
+import os
+import re
+import subprocess
+import sys
+import tempfile
+
+import numpy as np
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+CLI = os.path.join(HERE, "..", "build", "release", "cli", "vacuumatics")
+
+
+def packing(n, seed=2026):
+    columns = int(math.ceil(math.sqrt(n * 2 / math.sqrt(3))))
+    rows = int(math.ceil(n / columns))
+    k = np.arange(rows * columns)[:n]
+    row, col = k // columns, k % columns
+    x = 1.99 * (col + 0.5 * (row % 2))
+    y = 1.99 * math.sqrt(3) / 2 * row
+    d = np.random.default_rng(seed).uniform(1.95, 2.05, n)
+    return x, y, d / 2
+
+
+def main():
+    a = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    a.add_argument("--disks", type=int, default=100000)
+    a.add_argument("--steps", type=int, default=2000)
+    a.add_argument("--threads", type=int, default=1)
+    o = a.parse_args()
+    x, y, r = packing(o.disks)
+    E, nu, depth, density = 3000.0, 0.35, 2.0, 1000e-12  # MPa, -, mm, t/mm^3
+    kn = 4.0 / 3.0 * E / (2 * (1 - nu * nu)) / depth
+    kt = 1.5 * 0.79 * kn
+    # Both take this step, 1/50 of the stability limit of the stiffest contact (omega dt < 2 at about 5 us):
+    # small enough that in 2000 steps (0.2 ms) the free edges' expansion, at the packing's sound speed of
+    # about 360 m/s, reaches only 72 mm into the 630 mm packing, so it stays dense for the whole run.
+    dt = 1e-7
+    with tempfile.TemporaryDirectory() as tmp:
+        np.savetxt(os.path.join(tmp, "disks.csv"), np.column_stack([x, y, r]), delimiter=",", header="x,y,r",
+                   comments="", fmt="%.17g")
+        scene = os.path.join(tmp, "scene.toml")
+        with open(scene, "w") as f:
+            f.write(f"""[scene]
+name = "dem_vs_lammps"
+[particles]
+source = "csv"
+file = "disks.csv"
+max_initial_overlap = 0.07
+[material]
+density_kg_m3 = 1000.0
+young_modulus_MPa = {E}
+poisson_ratio = {nu}
+depth_mm = {depth}
+restitution = 1.0
+friction = 0.5
+[[models]]
+type = "contact"
+law = "hertz"
+[run]
+relaxation = "none"
+max_steps = {o.steps}
+time_step_s = {dt}
+threads = {o.threads}
+[output]
+csv = false
+vtk = false
+svg = false
+""")
+        with open(os.path.join(tmp, "atoms.data"), "w") as f:
+            f.write(f"dem_vs_lammps\n\n{o.disks} atoms\n1 atom types\n\n")
+            f.write(f"{x.min() - 5} {x.max() + 5} xlo xhi\n{y.min() - 5} {y.max() + 5} ylo yhi\n-0.5 0.5 zlo zhi\n\nAtoms # sphere\n\n")
+            for i in range(o.disks):
+                f.write(f"{i + 1} 1 {2 * r[i]!r} 1.0 {x[i]!r} {y[i]!r} 0.0\n")
+        with open(os.path.join(tmp, "in.lammps"), "w") as f:
+            f.write(f"""units lj
+dimension 2
+atom_style sphere
+boundary m m p
+comm_modify vel yes
+read_data atoms.data
+# read_data gave sphere masses; a disk's mass is rho pi r^2
+set type 1 density/disc {density}
+pair_style gran/hertz/history {kn!r} {kt!r} 0.0 0.0 0.5 0
+pair_coeff * *
+neighbor {0.2 * r.min()!r} bin
+neigh_modify delay 0 every 1 check yes
+fix 1 all nve/sphere disc
+fix 2 all enforce2d
+timestep {dt}
+thermo 0
+run {o.steps}
+""")
+        env = dict(os.environ, OMP_NUM_THREADS="1")
+        lmp = subprocess.run(["lmp", "-in", "in.lammps", "-log", "none", "-nocite"], cwd=tmp, capture_output=True, text=True, env=env)
+        if lmp.returncode != 0:
+            sys.exit("lmp failed:\n" + lmp.stdout[-2000:] + lmp.stderr[-2000:])
+        loop = float(re.search(r"Loop time of ([0-9.eE+-]+)", lmp.stdout).group(1))
+        ours = subprocess.run([CLI, "simulate", scene, "--out", os.path.join(tmp, "out"), "--quiet"], capture_output=True, text=True)
+        if ours.returncode != 0:
+            sys.exit("vacuumatics failed:\n" + ours.stderr)
+        with open(os.path.join(tmp, "out", "summary.json")) as f:
+            summary = json.load(f)
+        wall = summary["wall_seconds"]
+        contacts = len(summary["contacts"])
+    per = lambda s: s / o.steps / o.disks * 1e9
+    print(f"{o.disks} disks, {contacts} contacts ({2 * contacts / o.disks:.2f} a disk), {o.steps} steps, dt {dt} s")
+    print(f"LAMMPS gran/hertz/history, 1 rank:  {loop:8.3f} s  {per(loop):7.1f} ns/particle-step")
+    print(f"vacuumatics native, {o.threads} thread(s):   {wall:8.3f} s  {per(wall):7.1f} ns/particle-step")
+    print(f"ratio ours / LAMMPS: {wall / loop:.3f}  (goal: <= 0.25)")
+
+
+if __name__ == "__main__":
+    main()
