@@ -89,6 +89,7 @@ LammpsEngine::LammpsEngine(const SceneSpec& spec)
   for (const std::string& c : setup_.before_atoms) command(c);
   const ParticleState& p = shadow_.world().particles;
   const int n = static_cast<int>(p.size());
+  for (double r : p.radius) min_radius_ = std::min(min_radius_, r);
   std::vector<int> ids(p.size()), types(p.size(), 1);
   std::vector<double> x(3 * p.size(), 0.0);
   for (int i = 0; i < n; ++i) {
@@ -191,8 +192,20 @@ void LammpsEngine::on_forces(std::int64_t step, int nlocal, const int* ids, doub
           throw SimulationError("step " + std::to_string(step) + ": particle " + std::to_string(i) +
                                 " has a non-finite position or force (NaN): the run blew up");
       auto run_stage = [&](ModelStage stage) {
-        for (auto& m : shadow_.models())
-          if (m->stage() == stage && std::string_view(m->name()) != "contact") m->add_forces(w);
+        for (auto& m : shadow_.models()) {
+          if (m->stage() != stage || std::string_view(m->name()) == "contact") continue;
+          try {
+            m->add_forces(w);
+          } catch (const InputError& e) {
+            // As the native engine says it: a Model that fails because the particles flew apart.
+            const bool forced = spec_.run.force_time_step && spec_.run.time_step_s > 0;
+            throw SimulationError("step " + std::to_string(step) + ": " +
+                                  (forced ? "the run blew up (the scene forces run.time_step_s = " +
+                                                format_number(spec_.run.time_step_s) + " s past its stability check), and "
+                                          : std::string()) +
+                                  "the " + m->name() + " Model failed: " + e.what());
+          }
+        }
       };
       run_stage(ModelStage::force);
       run_stage(ModelStage::support);
@@ -210,17 +223,35 @@ void LammpsEngine::on_forces(std::int64_t step, int nlocal, const int* ids, doub
         }
       }
       run_stage(ModelStage::damping);
+      // A disk that moves more than half the smallest radius in one step has left every contact law's
+      // range: the run blew up. Said here, every step, before LAMMPS meets the disk far away (its bins
+      // overflow and it ends the process). The native engine's runaway-overlap check catches it there.
+      const double limit = 0.5 * min_radius_;
+      for (std::size_t i = 0; i < s.size(); ++i)
+        if (!(norm(s.velocity[i]) * dt <= limit))
+          throw SimulationError("step " + std::to_string(step) + ": the run blew up: particle " + std::to_string(i) + " moves " +
+                                format_number(norm(s.velocity[i]) * dt) + " mm in one step, more than half the smallest radius (" +
+                                format_number(limit) + " mm); the time step is too large for the contacts, or the loads too high");
     } catch (const std::exception& e) {
       failure_ = e.what();
     }
   }
+  if (!failure_.empty()) {
+    // Hold every particle still until the run command returns and the failure is raised.
+    for (std::size_t k = 0; k < local; ++k) {
+      v[k][0] = v[k][1] = v[k][2] = 0;
+      omega[k][0] = omega[k][1] = omega[k][2] = 0;
+      f_external[k][0] = -f[k][0], f_external[k][1] = -f[k][1], f_external[k][2] = 0;
+      torque[k][2] = 0;
+    }
+    return;
+  }
   for (std::size_t k = 0; k < local; ++k) {
     const auto i = static_cast<std::size_t>(ids[k]) - 1;
-    const bool ok = failure_.empty();
-    f_external[k][0] = ok ? s.force[i].x - f[k][0] : 0.0;
-    f_external[k][1] = ok ? s.force[i].y - f[k][1] : 0.0;
+    f_external[k][0] = s.force[i].x - f[k][0];
+    f_external[k][1] = s.force[i].y - f[k][1];
     f_external[k][2] = 0;
-    if (ok) torque[k][2] = s.torque[i];
+    torque[k][2] = s.torque[i];
   }
 }
 

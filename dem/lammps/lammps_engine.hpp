@@ -16,6 +16,7 @@
 // residual_interval-th step; its scale, the mean contact force, is LAMMPS' own (compute pair/local) at the
 // end of that step. Restart files are refused: LAMMPS' restart would carry its tangential history but not
 // our Models' state, and a restart that drops state silently is worse than none.
+#include <cmath>
 #include <memory>
 #include <string>
 #include <vector>
@@ -74,6 +75,7 @@ private:
   double max_force_ = 0, sum_force_ = 0, max_torque_ = 0, sum_torque_ = 0;
   std::size_t free_count_ = 0, turning_count_ = 0;
   double callback_seconds_ = 0;
+  double min_radius_ = INFINITY;  // mm
 };
 
 }  // namespace vac::dem

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <nlohmann/json.hpp>
 
 #include "tests/cli/run_command.hpp"
@@ -109,6 +110,23 @@ TEST(LammpsCommand, WhatLammpsCannotRunIsRefusedWithTheReason) {
   EXPECT_NE(r.err.find("engine \"native\" runs on one process"), std::string::npos) << r.err;
   EXPECT_EQ(r.err.find("engine \"native\" runs on one process"), r.err.rfind("engine \"native\" runs on one process"))
       << "only rank 0 speaks: " << r.err;
+}
+
+TEST(LammpsCommand, ARunThatBlowsUpStopsWithTheStepAndTheParticle) {
+  REQUIRE_LAMMPS();
+  // A disk dropped with a forced time step of 1 ms moves further in one step than its radius: LAMMPS
+  // would go on until its neighbour bins overflow and it ends the process; the engine stops first.
+  const fs::path dir = scratch("blowup");
+  fs::create_directories(dir);
+  std::ofstream(dir / "drop.toml") << "[scene]\nname = \"drop\"\n[particles]\nsource = \"inline\"\n"
+                                      "disks = [[0.0, 0.0, 10.0], [3.0, 18.2, 8.0]]\n[material]\ndepth_mm = 20.0\n"
+                                      "[[models]]\ntype = \"contact\"\nlaw = \"hertz\"\n[[models]]\ntype = \"gravity\"\n"
+                                      "acceleration_mm_s2 = [0.0, -9.81e6]\n[run]\nrelaxation = \"none\"\nmax_steps = 1000\n"
+                                      "time_step_s = 0.001\nforce_time_step = true\n";
+  const CommandResult r = run_vacuumatics("simulate " + (dir / "drop.toml").string() + " --engine lammps --out " +
+                                          (dir / "out").string());
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find("step 1: the run blew up: particle 0 moves"), std::string::npos) << r.err;
 }
 
 }  // namespace
