@@ -84,33 +84,42 @@ void Simulation::compute_forces() {
   run_stage(ModelStage::damping);
 }
 
-void Simulation::measure_residual() {
-  const ParticleState& s = world_.particles;
-  double max_f = 0, sum_f = 0, max_t = 0, sum_t = 0;
-  std::size_t count = 0, rotating = 0;
+UnbalancedSums unbalanced_sums(const ParticleState& s) {
+  UnbalancedSums u;
   for (std::size_t i = 0; i < s.size(); ++i) {
     if (!(s.constraint[i] & hold_rotation)) {
       const double t = std::fabs(s.torque[i]) / s.radius[i];
-      max_t = std::max(max_t, t);
-      sum_t += t;
-      ++rotating;
+      u.max_torque = std::max(u.max_torque, t);
+      u.sum_torque += t;
+      ++u.turning;
     }
     if ((s.constraint[i] & (hold_x | hold_y)) == (hold_x | hold_y)) continue;
     const double f = norm(s.force[i]);
-    max_f = std::max(max_f, f);
-    sum_f += f;
-    ++count;
+    u.max_force = std::max(u.max_force, f);
+    u.sum_force += f;
+    ++u.free;
   }
+  return u;
+}
+
+Residual residual_of(const UnbalancedSums& u, double mean_contact_force) {
+  Residual r;
+  r.mean_contact_force = mean_contact_force;
+  const double scale = mean_contact_force > 0 ? mean_contact_force : 1.0;
+  r.max_relative = u.max_force / scale;
+  r.mean_relative = u.free ? u.sum_force / static_cast<double>(u.free) / scale : 0.0;
+  r.max_torque_relative = u.max_torque / scale;
+  r.mean_torque_relative = u.turning ? u.sum_torque / static_cast<double>(u.turning) / scale : 0.0;
+  return r;
+}
+
+void Simulation::measure_residual() {
+  const UnbalancedSums u = unbalanced_sums(world_.particles);
   double sum_contact = 0;
   std::size_t contacts = 0;
   for (const ContactPair& p : world_.contacts.candidates())
     if (p.normal_force > 0) sum_contact += p.normal_force, ++contacts;
-  residual_.mean_contact_force = contacts ? sum_contact / static_cast<double>(contacts) : 0.0;
-  const double scale = residual_.mean_contact_force > 0 ? residual_.mean_contact_force : 1.0;
-  residual_.max_relative = max_f / scale;
-  residual_.mean_relative = count ? sum_f / static_cast<double>(count) / scale : 0.0;
-  residual_.max_torque_relative = max_t / scale;
-  residual_.mean_torque_relative = rotating ? sum_t / static_cast<double>(rotating) / scale : 0.0;
+  residual_ = residual_of(u, contacts ? sum_contact / static_cast<double>(contacts) : 0.0);
 }
 
 double Simulation::current_critical_time_step() const {

@@ -33,6 +33,15 @@ namespace vac::dem {
 inline constexpr std::size_t particles_per_thread = 2000;
 int automatic_threads(std::size_t particles, int cores);
 
+// The residual's numerators over the free degrees of freedom (the header's definition), and the
+// Residual they give over a mean contact force; both engines measure it so.
+struct UnbalancedSums {
+  double max_force = 0, sum_force = 0, max_torque = 0, sum_torque = 0;  // |F| N/mm, |tau|/r N/mm
+  std::size_t free = 0, turning = 0;  // particles not held in x and y; not held in rotation
+};
+UnbalancedSums unbalanced_sums(const ParticleState& particles);
+Residual residual_of(const UnbalancedSums& sums, double mean_contact_force);
+
 // FIRE, with the defaults of Bitzek et al. (2006): N_min 5, f_inc 1.1, f_dec 0.5, alpha_start 0.1,
 // f_alpha 0.99, dt_max 10 dt_0 (capped at half the stability limit).
 struct FireState {

@@ -209,19 +209,7 @@ void LammpsEngine::on_forces(std::int64_t step, int nlocal, const int* ids, doub
       };
       run_stage(ModelStage::force);
       run_stage(ModelStage::support);
-      if (w.step % spec_.run.residual_interval == 0) {
-        max_force_ = sum_force_ = max_torque_ = sum_torque_ = 0;
-        free_count_ = turning_count_ = 0;
-        for (std::size_t i = 0; i < s.size(); ++i) {
-          if (!(s.constraint[i] & hold_rotation)) {
-            const double t = std::fabs(s.torque[i]) / s.radius[i];
-            max_torque_ = std::max(max_torque_, t), sum_torque_ += t, ++turning_count_;
-          }
-          if ((s.constraint[i] & (hold_x | hold_y)) == (hold_x | hold_y)) continue;
-          const double fi = norm(s.force[i]);
-          max_force_ = std::max(max_force_, fi), sum_force_ += fi, ++free_count_;
-        }
-      }
+      if (w.step % spec_.run.residual_interval == 0) unbalanced_ = unbalanced_sums(s);
       run_stage(ModelStage::damping);
       // A disk that moves more than half the smallest radius in one step has left every contact law's
       // range: the run blew up. Said here, every step, before LAMMPS meets the disk far away (its bins
@@ -317,14 +305,8 @@ void LammpsEngine::measure_residual() {
                           format_number(deepest) + " of the smaller radius (limit " +
                           format_number(spec_.run.runaway_overlap_fraction) +
                           "); the contacts are too soft for the loads, or the time step too large");
-  Residual r;
-  r.mean_contact_force = count ? sum / static_cast<double>(count) : 0.0;
-  const double scale = r.mean_contact_force > 0 ? r.mean_contact_force : 1.0;
-  r.max_relative = max_force_ / scale;
-  r.mean_relative = free_count_ ? sum_force_ / static_cast<double>(free_count_) / scale : 0.0;
-  r.max_torque_relative = max_torque_ / scale;
-  r.mean_torque_relative = turning_count_ ? sum_torque_ / static_cast<double>(turning_count_) / scale : 0.0;
-  shadow_.restore_clock(shadow_.fire(), shadow_.initial_time_step(), r);
+  shadow_.restore_clock(shadow_.fire(), shadow_.initial_time_step(),
+                        residual_of(unbalanced_, count ? sum / static_cast<double>(count) : 0.0));
 }
 
 RunReport LammpsEngine::run(const RunObserver& o) {

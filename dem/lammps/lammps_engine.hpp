@@ -70,10 +70,7 @@ private:
   std::string failure_;      // a Model's failure in the callback, raised after the run command returns
   std::vector<double> send_, gathered_;
   std::vector<int> counts_, offsets_;
-  // The residual's numerators, measured in the callback at a checked step: max and sum of |F| over the
-  // free particles, of |tau|/r over those free to turn, and their counts.
-  double max_force_ = 0, sum_force_ = 0, max_torque_ = 0, sum_torque_ = 0;
-  std::size_t free_count_ = 0, turning_count_ = 0;
+  UnbalancedSums unbalanced_;  // the residual's numerators, taken in the callback at a checked step
   double callback_seconds_ = 0;
   double min_radius_ = INFINITY;  // mm
 };
