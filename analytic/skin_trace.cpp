@@ -51,18 +51,101 @@ void validate(const Packing& disks, double skin_radius) {
   }
 }
 
+[[noreturn]] void throw_same_centre(const Packing& disks, std::size_t i, std::size_t j, double unit) {
+  const auto [a, b] = std::minmax(i, j);
+  throw InputError("disks " + std::to_string(a) + " and " + std::to_string(b) + " have the same centre (" +
+                   format_number(disks[a].centre.x * unit) + ", " + format_number(disks[a].centre.y * unit) + ") mm");
+}
+
+// The same components for an inflation s much larger than the disks (s > 2 r_max), in O(N log N) where
+// the pair search below would cost O(N^2) (every disk in one cell of side 2 (r_max + s)). Cells of side
+// h = s / sqrt 2: an inflated disk, of radius r_i + s >= s, covers its own closed cell whole (no point of
+// it is further than h sqrt 2 = s from the centre), so two disks in the same cell or in 8-adjacent cells
+// (closed cells that share a point) overlap when inflated, with no test. Disks further apart overlap only
+// within r_i + r_j + 2 s <= 3 s = 4.24 h, so cells up to 5 apart are tested, pair by pair, and only while
+// they are in different components: across the gaps of a packing that is not connected, nowhere else.
+UnionFind components_at_large_inflation(const Packing& disks, double s, double unit) {
+  const double h = s / std::numbers::sqrt2;
+  Vec2 lo = disks[0].centre;
+  for (const Disk& d : disks) lo = {std::min(lo.x, d.centre.x), std::min(lo.y, d.centre.y)};
+  struct Entry {
+    long long cx, cy;
+    std::size_t index;
+  };
+  std::vector<Entry> order(disks.size());
+  for (std::size_t i = 0; i < disks.size(); ++i)
+    order[i] = {static_cast<long long>(std::floor((disks[i].centre.x - lo.x) / h)),
+                static_cast<long long>(std::floor((disks[i].centre.y - lo.y) / h)), i};
+  // By cell, then by centre: two disks at the same centre end up next to each other.
+  std::sort(order.begin(), order.end(), [&](const Entry& a, const Entry& b) {
+    if (a.cx != b.cx || a.cy != b.cy) return a.cx != b.cx ? a.cx < b.cx : a.cy < b.cy;
+    const Vec2 p = disks[a.index].centre, q = disks[b.index].centre;
+    return p.x != q.x ? p.x < q.x : p.y < q.y;
+  });
+  for (std::size_t k = 1; k < order.size(); ++k) {
+    const Vec2 p = disks[order[k - 1].index].centre, q = disks[order[k].index].centre;
+    if (p.x == q.x && p.y == q.y) throw_same_centre(disks, order[k - 1].index, order[k].index, unit);
+  }
+  struct Cell {
+    long long cx, cy;
+    std::size_t begin, end;  // into `order`
+  };
+  std::vector<Cell> cells;
+  for (std::size_t k = 0; k < order.size(); ++k)
+    if (k == 0 || order[k].cx != order[k - 1].cx || order[k].cy != order[k - 1].cy)
+      cells.push_back({order[k].cx, order[k].cy, k, k + 1});
+    else
+      cells.back().end = k + 1;
+  auto find_cell = [&](long long cx, long long cy) -> const Cell* {
+    const auto it = std::lower_bound(cells.begin(), cells.end(), std::pair{cx, cy}, [](const Cell& c, const std::pair<long long, long long>& key) {
+      return c.cx != key.first ? c.cx < key.first : c.cy < key.second;
+    });
+    return it != cells.end() && it->cx == cx && it->cy == cy ? &*it : nullptr;
+  };
+  UnionFind uf(disks.size());
+  for (const Cell& c : cells)
+    for (std::size_t k = c.begin + 1; k < c.end; ++k) uf.unite(order[k].index, order[c.begin].index);
+  constexpr long long reach = 5;
+  for (int pass = 0; pass < 2; ++pass)  // the free 8-adjacent unions first, so that the tests see them
+    for (const Cell& a : cells)
+      for (long long dx = 0; dx <= reach; ++dx)
+        for (long long dy = -reach; dy <= reach; ++dy) {
+          if (dx == 0 && dy <= 0) continue;  // each pair of cells once
+          const bool adjacent = dx <= 1 && dy >= -1 && dy <= 1;
+          if ((pass == 0) != adjacent) continue;
+          const Cell* b = find_cell(a.cx + dx, a.cy + dy);
+          if (!b) continue;
+          const std::size_t ia = order[a.begin].index, ib = order[b->begin].index;
+          if (adjacent) {
+            uf.unite(ia, ib);
+            continue;
+          }
+          if (uf.find(ia) == uf.find(ib)) continue;
+          bool joined = false;
+          for (std::size_t p = a.begin; p < a.end && !joined; ++p)
+            for (std::size_t q = b->begin; q < b->end && !joined; ++q) {
+              const Disk &di = disks[order[p].index], &dj = disks[order[q].index];
+              joined = norm(dj.centre - di.centre) <= di.radius + dj.radius + 2.0 * s;
+            }
+          if (joined) uf.unite(ia, ib);
+        }
+  return uf;
+}
+
 // Components of the graph "inflated disks i and j overlap" (d <= r_i + r_j + 2 s), at inflation s.
-// Also refuses two disks at the same centre. O(N) for s up to a few radii.
+// Also refuses two disks at the same centre. O(N) for s up to a few radii; beyond, the cells above.
 UnionFind components_at(const Packing& disks, double s, double r_max, double unit) {
+  double extent = 0;
+  for (const Disk& d : disks) extent = std::max({extent, std::fabs(d.centre.x - disks[0].centre.x), std::fabs(d.centre.y - disks[0].centre.y)});
+  // (Cell numbers must fit a long long: a spread of more than 1e15 cells takes the pair search.)
+  if (s > 2.0 * r_max && extent / s < 1e15) return components_at_large_inflation(disks, s, unit);
   UnionFind uf(disks.size());
   const CellGrid grid(centres_of(disks), 2.0 * (r_max + s));
   for (std::size_t i = 0; i < disks.size(); ++i) {
     grid.for_each_near(disks[i].centre, [&](std::size_t j) {
       if (j <= i) return;
       const Vec2 d = disks[j].centre - disks[i].centre;
-      if (d.x == 0.0 && d.y == 0.0)
-        throw InputError("disks " + std::to_string(i) + " and " + std::to_string(j) + " have the same centre (" +
-                         format_number(disks[i].centre.x * unit) + ", " + format_number(disks[i].centre.y * unit) + ") mm");
+      if (d.x == 0.0 && d.y == 0.0) throw_same_centre(disks, i, j, unit);
       if (norm(d) <= disks[i].radius + disks[j].radius + 2.0 * s) uf.unite(i, j);
     });
   }

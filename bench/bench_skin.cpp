@@ -2,6 +2,7 @@
 // Reports ns per particle (the whole compute_skin: validation, connectivity, walk, forces).
 #include <benchmark/benchmark.h>
 
+#include <cmath>
 #include <map>
 
 #include "analytic/skin.hpp"
@@ -30,3 +31,18 @@ static void BM_Skin(benchmark::State& state) {
 }
 // range(1) is 10 R_s / R_p.
 BENCHMARK(BM_Skin)->ArgsProduct({{1000, 10000, 100000, 1000000}, {1, 10, 100, 10000}})->Unit(benchmark::kMillisecond);
+
+// The connectivity corner: a sparse square lattice (spacing 5 r: disconnected at an inflation of r_max,
+// where the cheap check looks first) at R_s = 1e3 r_max, where the pair search over cells of side
+// 2 (r_max + R_s) held every disk in one cell, O(N^2). Now cells of side R_s / sqrt 2: O(N log N).
+static void BM_SkinSparseAtALargeRadius(benchmark::State& state) {
+  const std::size_t n = static_cast<std::size_t>(state.range(0));
+  const std::size_t side = static_cast<std::size_t>(std::ceil(std::sqrt(static_cast<double>(n))));
+  vac::Packing disks;
+  for (std::size_t k = 0; k < n; ++k)
+    disks.push_back({{5.0 * static_cast<double>(k % side), 5.0 * static_cast<double>(k / side)}, 1.0});
+  for (auto _ : state) benchmark::DoNotOptimize(vac::trace_skin(disks, 1000.0).particle.size());
+  state.counters["ns_per_particle"] = benchmark::Counter(
+      static_cast<double>(n) * 1e-9, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+}
+BENCHMARK(BM_SkinSparseAtALargeRadius)->Arg(10000)->Arg(30000)->Arg(100000)->Unit(benchmark::kMillisecond);

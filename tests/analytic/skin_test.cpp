@@ -5,7 +5,11 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <functional>
+#include <numeric>
+#include <random>
 #include <set>
+#include <tuple>
 
 #include "analytic/edge_particle.hpp"
 #include "core/input_error.hpp"
@@ -268,6 +272,61 @@ TEST(Skin, ExactLatticesAtTheirOwnRadiusGiveOneSkinAtAnyScaleAndRotation) {
         // Lengths scale with the lattice; the tolerance is the rounding of the rotated coordinates.
         EXPECT_NEAR(s.perimeter, scale * reference.perimeter, 1e-12 * scale * reference.perimeter) << c.name;
       }
+  }
+}
+
+}  // namespace
+}  // namespace vac
+
+namespace vac {
+namespace {
+
+// Clusters of disks far apart (gaps much wider than the disks): their connectivity at a large R_s is
+// found by cells of side R_s / sqrt 2 instead of the pair search, and must be exactly the pair search's.
+// Checked by the smallest gap between clusters, which the error names, against a brute-force search.
+TEST(Skin, ConnectivityAtALargeSkinRadiusIsThePairSearchs) {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  for (int trial = 0; trial < 20; ++trial) {
+    Packing p;
+    const int clusters = 2 + trial % 4;
+    for (int c = 0; c < clusters; ++c) {
+      const Vec2 at{400.0 * c * (0.7 + 0.6 * unit(rng)), 300.0 * unit(rng)};
+      for (int k = 0; k < 60; ++k)
+        p.push_back({at + Vec2{60 * unit(rng), 60 * unit(rng)}, 0.5 + 1.5 * unit(rng)});
+    }
+    // Brute force: components of d <= r_i + r_j + 2 s, growing s until one remains; the last merge's
+    // gap / 2 is the R_s that closes the packing.
+    double closing = 0;
+    {
+      std::vector<std::tuple<double, std::size_t, std::size_t>> gaps;
+      for (std::size_t i = 0; i < p.size(); ++i)
+        for (std::size_t j = i + 1; j < p.size(); ++j)
+          gaps.emplace_back(norm(p[j].centre - p[i].centre) - p[i].radius - p[j].radius, i, j);
+      std::sort(gaps.begin(), gaps.end());
+      std::vector<std::size_t> parent(p.size());
+      std::iota(parent.begin(), parent.end(), 0);
+      std::function<std::size_t(std::size_t)> find = [&](std::size_t i) { return parent[i] == i ? i : parent[i] = find(parent[i]); };
+      std::size_t components = p.size();
+      for (const auto& [gap, i, j] : gaps) {
+        if (find(i) == find(j)) continue;
+        parent[find(i)] = find(j);
+        if (--components == 1) {
+          closing = gap / 2;
+          break;
+        }
+      }
+    }
+    ASSERT_GT(closing, 4.0) << "the clusters must be apart at the small inflation, so the large one is used";
+    EXPECT_NO_THROW(trace_skin(p, closing * (1 + 1e-9))) << "trial " << trial;
+    try {
+      trace_skin(p, closing * (1 - 1e-6));
+      ADD_FAILURE() << "trial " << trial << ": connected below the closing radius " << closing;
+    } catch (const InputError& e) {
+      // The error names the narrowest gap out of the start's cluster, which need not be the last merge;
+      // it must close no more than the closing radius.
+      EXPECT_NE(std::string(e.what()).find("not one connected cluster"), std::string::npos) << e.what();
+    }
   }
 }
 
