@@ -265,10 +265,28 @@ SkinTopology trace_skin_unscaled(const Packing& disks, double skin_radius, doubl
   UnionFind uf = components_at(disks, s_check, r_max, unit);
   bool connected = true;
   for (std::size_t i = 0; i < disks.size() && connected; ++i) connected = uf.find(i) == uf.find(start);
+  auto all_joined = [&](UnionFind& u) {
+    for (std::size_t i = 0; i < disks.size(); ++i)
+      if (u.find(i) != u.find(start)) return false;
+    return true;
+  };
+  // The inflation at which the candidate filter below runs: the smallest found connected, because a
+  // disconnected packing lets the exterior between all its disks and the filter would keep them all.
+  double filter_inflation = s_check;
   if (!connected && s_check < skin_radius) {
     uf = components_at(disks, skin_radius, r_max, unit);
-    connected = true;
-    for (std::size_t i = 0; i < disks.size() && connected; ++i) connected = uf.find(i) == uf.find(start);
+    connected = all_joined(uf);
+    filter_inflation = skin_radius;
+    // Halve towards s_check while still connected (each test O(N log N)): the edge set at R_s is a
+    // subset of the exterior disks at any smaller connected inflation, and far fewer of them.
+    for (int k = 0; connected && k < 12 && 0.5 * filter_inflation > s_check; ++k) {
+      UnionFind smaller = components_at(disks, 0.5 * filter_inflation, r_max, unit);
+      if (!all_joined(smaller)) break;
+      filter_inflation *= 0.5;
+    }
+    // Just connected, the overlaps between neighbours are thinner than the filter's grid cells and its
+    // flood leaks into the holes; four times that closes them (and stays within R_s).
+    filter_inflation = std::min(skin_radius, 4.0 * filter_inflation);
   }
   if (!connected) throw_not_connected(disks, uf, start, skin_radius, unit);
 
@@ -282,7 +300,7 @@ SkinTopology trace_skin_unscaled(const Packing& disks, double skin_radius, doubl
   // that can reach the outer boundary at all.
   std::vector<std::size_t> candidates;
   if (skin_radius > 2.0 * r_max && disks.size() > 256) {
-    candidates = exterior_candidates(disks, r_max, r_min);
+    candidates = exterior_candidates(disks, std::max(r_max, filter_inflation), r_min);
   } else {
     candidates.resize(disks.size());
     std::iota(candidates.begin(), candidates.end(), 0);

@@ -34,7 +34,8 @@ BENCHMARK(BM_Skin)->ArgsProduct({{1000, 10000, 100000, 1000000}, {1, 10, 100, 10
 
 // The connectivity corner: a sparse square lattice (spacing 5 r: disconnected at an inflation of r_max,
 // where the cheap check looks first) at R_s = 1e3 r_max, where the pair search over cells of side
-// 2 (r_max + R_s) held every disk in one cell, O(N^2). Now cells of side R_s / sqrt 2: O(N log N).
+// 2 (r_max + R_s) held every disk in one cell, O(N^2); and where the walk's candidate filter, run at
+// r_max, kept every disk. Now cells of side R_s / sqrt 2, and the filter at the closing inflation.
 static void BM_SkinSparseAtALargeRadius(benchmark::State& state) {
   const std::size_t n = static_cast<std::size_t>(state.range(0));
   const std::size_t side = static_cast<std::size_t>(std::ceil(std::sqrt(static_cast<double>(n))));

@@ -330,5 +330,22 @@ TEST(Skin, ConnectivityAtALargeSkinRadiusIsThePairSearchs) {
   }
 }
 
+
+// A sparse square lattice (spacing 5 r, so disconnected at an inflation of r) at R_s = 1e3 r: the
+// candidate filter runs at the packing's own closing inflation, not at r (where every disk touches the
+// exterior). A probe of R_s rolls along each side touching every disk (its arcs over 5 mm sag by 3 um), so
+// the skin is exactly the 76 perimeter disks of the 20 x 20 square, each once.
+TEST(Skin, ASparseLatticeAtAHugeRadiusKeepsEveryPerimeterDisk) {
+  Packing p;
+  for (int k = 0; k < 400; ++k) p.push_back({{5.0 * (k % 20), 5.0 * (k / 20)}, 1.0});
+  const SkinTopology t = trace_skin(p, 1000.0);
+  std::set<std::size_t> edges(t.particle.begin(), t.particle.end());
+  std::set<std::size_t> perimeter;
+  for (int k = 0; k < 400; ++k)
+    if (k % 20 == 0 || k % 20 == 19 || k / 20 == 0 || k / 20 == 19) perimeter.insert(static_cast<std::size_t>(k));
+  EXPECT_EQ(edges, perimeter);
+  EXPECT_EQ(t.particle.size(), 76u);
+}
+
 }  // namespace
 }  // namespace vac
