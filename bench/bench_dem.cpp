@@ -38,6 +38,35 @@ void BM_ContactStep(benchmark::State& state) {
 }
 BENCHMARK(BM_ContactStep)->ArgsProduct({{10000, 100000}, {1, 2}})->UseRealTime();
 
+// A packing that moves: the dense lattice, pressed 0.5 % together, springs apart for 4000 steps at a
+// time step of 1e-6 s (its free edges expand at the packing's sound speed), so the Verlet list is
+// searched again many times. Reports the rebuilds and their share of the wall time (the goal: <= 15 %).
+void BM_MovingPackingRebuilds(benchmark::State& state) {
+  const std::size_t n = static_cast<std::size_t>(state.range(0));
+  double share = 0, rebuilds = 0, ns = 0;
+  for (auto _ : state) {
+    vac::dem::ContactLawParameters law;
+    law.friction = 0.5;
+    std::vector<std::unique_ptr<vac::dem::Model>> models;
+    models.push_back(std::make_unique<vac::dem::ContactModel>(law));
+    vac::dem::RunControls rc;
+    rc.relaxation = vac::dem::Relaxation::none;
+    rc.threads = 1;
+    rc.time_step_s = 1e-6;
+    rc.max_steps = 4000;
+    vac::dem::Simulation sim(dense_world(n), std::move(models), rc);
+    const auto report = sim.run();
+    const auto& stats = sim.world().contacts.rebuild_stats();
+    share = stats.seconds / report.wall_seconds;
+    rebuilds = static_cast<double>(stats.rebuilds);
+    ns = report.wall_seconds / static_cast<double>(report.steps) / static_cast<double>(n) * 1e9;
+  }
+  state.counters["rebuilds"] = rebuilds;
+  state.counters["rebuild_share"] = share;
+  state.counters["ns_per_particle_step"] = ns;
+}
+BENCHMARK(BM_MovingPackingRebuilds)->Arg(10000)->Unit(benchmark::kMillisecond)->Iterations(1);
+
 void BM_Relax(benchmark::State& state) {
   const bool beam = state.range(0) == 1;
   const bool fire = state.range(1) == 1;

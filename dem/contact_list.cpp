@@ -1,6 +1,7 @@
 #include "dem/contact_list.hpp"
 
 #include <algorithm>
+#include <chrono>
 
 namespace vac::dem {
 
@@ -13,7 +14,11 @@ void ContactList::update(const ParticleState& s, int threads) {
       stale = d.x * d.x + d.y * d.y > limit;
     }
   }
-  if (stale) rebuild(s, threads);
+  if (!stale) return;
+  const auto start = std::chrono::steady_clock::now();
+  rebuild(s, threads);
+  ++stats_.rebuilds;
+  stats_.seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
 void ContactList::rebuild(const ParticleState& s, int threads) {

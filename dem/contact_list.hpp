@@ -45,6 +45,14 @@ public:
   // For restart: the pairs in contact with their histories; the next update searches afresh.
   void restore(std::vector<ContactPair> pairs, std::size_t particle_count);
 
+  // How often the candidates were searched again, and the wall time it took (bench/bench_dem shows the
+  // share of the step).
+  struct RebuildStats {
+    std::uint64_t rebuilds = 0;
+    double seconds = 0;
+  };
+  const RebuildStats& rebuild_stats() const { return stats_; }
+
 private:
   void rebuild(const ParticleState& state, int threads);
   void rebuild_incidence(std::size_t particle_count);
@@ -57,6 +65,7 @@ private:
   CellGrid grid_;
   mutable std::vector<ContactPair> active_;
   mutable bool active_valid_ = false;
+  RebuildStats stats_;
 };
 
 }  // namespace vac::dem

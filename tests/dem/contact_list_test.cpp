@@ -90,6 +90,12 @@ TEST(ContactList, NoRebuildWhileEveryParticleMovedLessThanHalfTheSkin) {
   for (Vec2& x : s.position) x += Vec2{0.09 * r_min, 0};  // < skin / 2 = 0.1 r_min
   list.update(s, 1);
   for (const ContactPair& p : list.candidates()) EXPECT_EQ(p.tangential_spring.x, 1);  // untouched: no new search
+  // The counts say the same: one search so far; one more once a particle has moved past skin / 2.
+  EXPECT_EQ(list.rebuild_stats().rebuilds, 1u);
+  s.position[7] += Vec2{0.02 * r_min, 0};  // 0.11 r_min in all
+  list.update(s, 1);
+  EXPECT_EQ(list.rebuild_stats().rebuilds, 2u);
+  EXPECT_GT(list.rebuild_stats().seconds, 0.0);
 }
 
 }  // namespace
