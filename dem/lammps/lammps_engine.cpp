@@ -112,8 +112,6 @@ LammpsEngine::~LammpsEngine() {
   if (mpi_rank() == 0) std::filesystem::remove(private_log_, ignored);
 }
 
-int LammpsEngine::ranks() const { return mpi_size(); }
-
 void LammpsEngine::command(const std::string& line) const {
   lammps_command(lammps_, line.c_str());
 }
@@ -374,15 +372,12 @@ Snapshot LammpsEngine::snapshot() const {
   s.angle = w.particles.angle;
   s.held = w.particles.constraint;
   s.contacts = contacts();
-  const ContactModelSpec* law = nullptr;
-  for (const auto& m : spec_.models)
-    if (const auto* cm = dynamic_cast<const ContactModelSpec*>(m.get())) law = cm;
   for (const auto& m : shadow_.models()) {
     ModelFigures figures;
     figures.model = m->name();
-    if (figures.model == "contact" && law) {
+    if (figures.model == "contact") {
       // The contact Model's figures from LAMMPS' contacts: the stiffest tangent stiffness and the deepest overlap.
-      const ContactLawParameters p = contact_law_of(spec_.material, law->law, law->linear_stiffness_MPa);
+      const ContactLawParameters& p = setup_.contact.law;
       double stiffest = 0, deepest = 0;
       for (const SnapshotContact& c : s.contacts) {
         const double ri = s.radius[c.i], rj = s.radius[c.j];

@@ -48,8 +48,6 @@ public:
   const char* log_file_name() const override { return "lammps.log"; }
   void set_log_file(const std::filesystem::path& file) override;
 
-  const LammpsSetup& setup() const { return setup_; }  // the commands it ran (tests, docs)
-  int ranks() const;
   // Wall time this rank spent in the callback (the gather and our Models) since the engine started, s.
   double callback_seconds() const { return callback_seconds_; }
 

@@ -62,8 +62,9 @@ LammpsContactMapping map_contact_law(const SceneSpec& scene) {
   if (!contact)
     throw InputError("engine \"lammps\": the scene has no contact Model; LAMMPS computes the contacts, so the scene needs one "
                      "([[models]] type = \"contact\")");
-  const ContactLawParameters law = contact_law_of(scene.material, contact->law, contact->linear_stiffness_MPa);
   LammpsContactMapping m;
+  m.law = contact_law_of(scene.material, contact->law, contact->linear_stiffness_MPa);
+  const ContactLawParameters& law = m.law;
   std::string normal;
   // Our dashpot is c = 2 zeta sqrt(m* k_tangent); LAMMPS' tsuji dashpot is alpha sqrt(m* k_secant). The
   // linear law has k_tangent = k_secant; Hertz has k_tangent = 1.5 K sqrt(delta) = 1.5 k_secant.

@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "dem/contact_force.hpp"
 #include "dem/scene_spec.hpp"
 
 namespace vac::dem {
@@ -25,8 +26,9 @@ double lammps_tsuji_alpha(double restitution);
 double lammps_tsuji_restitution_for_alpha(double alpha);
 
 struct LammpsContactMapping {
-  std::string pair_coeff;  // the whole `pair_coeff * * ...` command
-  double normal_stiffness = 0;       // k_n as LAMMPS reads it (hertz: N/mm^(5/2) per mm... see docs)
+  ContactLawParameters law;  // ours, which it maps (the engine reports the contact figures by it)
+  std::string pair_coeff;    // the whole `pair_coeff * * ...` command
+  double normal_stiffness = 0;       // k_n as LAMMPS reads it: hertz N/mm^2 per mm of depth, hooke N/mm per mm
   double tangential_stiffness = 0;   // k_t as LAMMPS reads it; 0 without friction
   double dashpot_alpha = 0;          // LAMMPS' eta_n / sqrt(m* k_secant); 0: no dashpot
   double tsuji_restitution = 0;      // what pair_coeff gives `damping tsuji` (when dashpot_alpha > 0)
@@ -36,8 +38,8 @@ struct LammpsContactMapping {
 // LAMMPS' kn cannot hold exactly (the default Hertz depth of a polydisperse packing: it varies per pair).
 LammpsContactMapping map_contact_law(const SceneSpec& scene);
 
-// Every command that sets the scene up in LAMMPS, before the atoms are created (`atoms_region` is then
-// filled with create_atoms through the library) and after (`after_atoms`). `log_file` is LAMMPS' own log.
+// Every command that sets the scene up in LAMMPS: before the atoms are created (through the library, with
+// their radii) and after.
 struct LammpsSetup {
   std::vector<std::string> before_atoms, after_atoms;
   LammpsContactMapping contact;

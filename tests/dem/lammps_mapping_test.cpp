@@ -129,7 +129,7 @@ TEST(LammpsMapping, EveryModelOfTheSceneHasItsPlaceAndFireIsRefused) {
   EXPECT_NO_THROW(check_lammps_can_run(scene(triangle, "depth_mm = 100.0", "law = \"hertz\"", "", "none")));
 }
 
-TEST(LammpsMapping, AScenWithoutAContactModelIsRefused) {
+TEST(LammpsMapping, ASceneWithoutAContactModelIsRefused) {
   const SceneSpec s = read_scene_text("[scene]\nname = \"free\"\n[particles]\ngenerator = \"triangle\"\nradius_mm = 50.0\n"
                                       "[[models]]\ntype = \"gravity\"\n[run]\nrelaxation = \"none\"\nmax_steps = 10\n",
                                       "free.toml");
