@@ -4,6 +4,7 @@ add_library(vacuumatics_analytic
   skin_trace.cpp
   skin_evaluate.cpp
   skin_scale.cpp
+  skin_sampling.cpp
   skin_length_solve.cpp
   packing_generators.cpp
   contact_network.cpp

@@ -28,6 +28,9 @@ public:
   virtual ~Model() = default;
   virtual const char* name() const = 0;  // the scene's type name
   virtual ModelStage stage() const { return ModelStage::force; }
+  // Once, before any Model is initialised: bodies this Model brings, appended after the scene's
+  // particles (a bead chain's beads).
+  virtual void add_bodies(World&) {}
   // Once, before the first force evaluation (a support marks its particles' held degrees of freedom).
   virtual void initialise(World&) {}
   virtual void add_forces(World& world) = 0;

@@ -1,5 +1,6 @@
 #include "dem/model_registry.hpp"
 
+#include "dem/models/bead_chain_model.hpp"
 #include "dem/models/contact_model.hpp"
 #include "dem/models/damping_model.hpp"
 #include "dem/models/gravity_model.hpp"
@@ -17,6 +18,7 @@ const std::vector<ModelType>& model_types() {
       {"point_loads", read_point_load_model},
       {"supports", read_support_model},
       {"damping", read_damping_model},
+      {"bead_chain", read_bead_chain_model},
   };
   return types;
 }

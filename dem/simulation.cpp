@@ -21,6 +21,7 @@ int automatic_threads(std::size_t particles, int cores) {
 
 Simulation::Simulation(World world, std::vector<std::unique_ptr<Model>> models, RunControls controls)
     : world_(std::move(world)), models_(std::move(models)), controls_(controls) {
+  for (auto& m : models_) m->add_bodies(world_);
   world_.threads = controls_.threads > 0 ? controls_.threads : automatic_threads(world_.particles.size(), omp_get_num_procs());
   for (auto& m : models_) m->initialise(world_);
   double scale = 0;

@@ -97,6 +97,11 @@ NetworkFigure network_of(const dem::Snapshot& s, const std::string& title, const
         for (Vec2 p : line) points.push_back(moved(p));
         f.outline.push_back(points);
       }
+    for (const auto& [name, line] : m.polylines)
+      if (name == "bead_chain_mm") {
+        for (Vec2 p : line) f.membrane.push_back(moved(p));
+        if (const auto* t = m.history("segment_tension_N_per_mm")) f.membrane_tension = *t;
+      }
     for (const auto& [name, arrows] : m.arrows) {
       std::vector<NetworkArrow>* to = name == "direct_force_N_per_mm" ? &f.direct : name == "skin_force_N_per_mm" ? &f.skin : nullptr;
       if (to)
@@ -130,7 +135,7 @@ void render_network_svg(const NetworkFigure& f, std::ostream& out) {
   const bool any_tension = std::any_of(f.contacts.begin(), f.contacts.end(), [](const NetworkContact& k) { return k.tension; });
   const bool any_held = std::find(f.held.begin(), f.held.end(), true) != f.held.end();
   const int keys = !f.loads.empty() + !f.reactions.empty() + 2 * !(f.loads.empty() && f.reactions.empty()) + !f.opened.empty() +
-                   any_tension + any_held;
+                   any_tension + any_held + !f.membrane.empty();
   const double legend_h = std::max(96.0, 44.0 + 16.0 * keys), H = drawing_h + legend_h;
   out << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << width << "\" height=\"" << H
       << "\" viewBox=\"0 0 " << width << ' ' << H << "\" font-family=\"sans-serif\" font-size=\"12\">\n"
@@ -172,6 +177,15 @@ void render_network_svg(const NetworkFigure& f, std::ostream& out) {
     out << "<polyline fill=\"none\" stroke=\"black\" stroke-width=\"1.4\" points=\"";
     for (Vec2 p : line) out << c.px(p) << ',' << c.py(p) << ' ';
     out << "\"/>\n";
+  }
+  // The membrane: each segment's width by its tension, on a scale of its own.
+  double t_max = 0;
+  for (double t : f.membrane_tension) t_max = std::max(t_max, t);
+  for (std::size_t k = 0; k < f.membrane.size(); ++k) {
+    const Vec2 a = f.membrane[k], b = f.membrane[(k + 1) % f.membrane.size()];
+    const double t = k < f.membrane_tension.size() && t_max > 0 ? f.membrane_tension[k] / t_max : 0.0;
+    out << "<line x1=\"" << c.px(a) << "\" y1=\"" << c.py(a) << "\" x2=\"" << c.px(b) << "\" y2=\"" << c.py(b)
+        << "\" stroke=\"#e6770b\" stroke-width=\"" << 0.6 + 3.4 * t << "\" stroke-linecap=\"round\"/>\n";
   }
   // Prestress arrows, one scale: the largest force drawn 1.5 mean radii long.
   double p_max = 0, l_max = 0;
@@ -234,6 +248,7 @@ void render_network_svg(const NetworkFigure& f, std::ostream& out) {
     out << "<text x=\"" << kx + s * l_mm * c.scale + 8 << "\" y=\"" << ky + 6 << "\">" << significant(s) << " N/mm</text>\n";
     ky += 18;
   }
+  if (!f.membrane.empty()) key("#e6770b", "membrane, width by tension (max " + significant(t_max, 3) + " N/mm)", false);
   if (!f.opened.empty()) key("#d62728", "opened contact (×)", true);
   if (any_tension) key("#d62728", "would pull (tension)", true);
   if (any_held) {

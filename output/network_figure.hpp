@@ -5,7 +5,7 @@
 //   - contact lines between centres, width and colour by F_n on one scale, with a colour bar in N/mm;
 //     a contact that would have to pull (a truss's tension) dashed red, an opened one (contact lost
 //     since the reference state) marked by a dotted line and a cross;
-//   - the skin outline in black;
+//   - the skin outline in black; a bead chain as its segments in orange, width by tension;
 //   - prestress as arrows: direct forces (eq. 2) red, through the centre; skin forces (eq. 1) blue, at
 //     the inflection points; one scale for both, with a scale arrow;
 //   - point loads and support reactions as arrows (dark green, purple), on a scale of their own.
@@ -39,6 +39,8 @@ struct NetworkFigure {
   std::vector<NetworkContact> contacts;
   std::vector<std::pair<std::size_t, std::size_t>> opened;
   std::vector<std::vector<Vec2>> outline;  // polylines (mm)
+  std::vector<Vec2> membrane;              // a bead chain's bead centres (mm), closed ...
+  std::vector<double> membrane_tension;    // ... and the tension of each segment k -> k+1 (N/mm)
   std::vector<NetworkArrow> direct, skin, loads, reactions;
   std::vector<bool> held;
   bool numbers = false;  // label every particle with its index (the generators' numbering)

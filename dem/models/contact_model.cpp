@@ -41,6 +41,7 @@ void ContactModel::add_forces(World& w) {
   ParticleState& s = w.particles;
   w.contacts.update(s, w.threads);
   auto& pairs = w.contacts.candidates();
+  const ChainBodies& chain = w.chain;
   const long count = static_cast<long>(pairs.size());
   double stiffest = 0, deepest = 0;
 #pragma omp parallel for schedule(static) num_threads(w.threads) if (w.threads > 1) reduction(max : stiffest, deepest)
@@ -50,6 +51,9 @@ void ContactModel::add_forces(World& w) {
     const double distance = norm(d);
     p.normal = (1.0 / distance) * d;
     p.overlap = s.radius[p.i] + s.radius[p.j] - distance;
+    // A bead's contact takes the chain's friction; two beads joined by the chain's springs are no contact.
+    const bool bead_contact = chain.count > 0 && chain.contains(p.j);
+    if (bead_contact && chain.contains(p.i) && chain.joined(p.i - chain.first, p.j - chain.first)) p.overlap = 0;
     if (p.overlap <= 0) {  // a candidate not (or no longer) in contact: no force, no history
       p.tangential_spring = {};
       p.normal_force = 0;
@@ -62,7 +66,7 @@ void ContactModel::add_forces(World& w) {
     const PairInput in{p.normal, p.overlap, s.radius[p.i], s.radius[p.j], mi * mj / (mi + mj), p.hertz_coefficient,
                        s.velocity[p.j] - s.velocity[p.i], s.angular_velocity[p.i], s.angular_velocity[p.j],
                        w.time_step};
-    const PairOutput out = contact_force(parameters_, in, p.tangential_spring);
+    const PairOutput out = contact_force(bead_contact ? chain_parameters_ : parameters_, in, p.tangential_spring);
     p.normal_force = out.normal_force;
     p.force_on_j = out.force_on_j;
     p.torque_on_i = out.torque_on_i;
@@ -93,6 +97,9 @@ void ContactModel::add_forces(World& w) {
 
 void ContactModel::initialise(World& w) {
   for (double m : w.particles.mass) min_mass_ = std::min(min_mass_, m);
+  chain_parameters_ = parameters_;
+  chain_parameters_.friction = w.chain.friction;
+  if (w.chain.count > 0 && w.chain.friction > 0) mode_factor_ = std::max(1.0, 3.0 * parameters_.tangential_stiffness_ratio);
 }
 
 double ContactModel::critical_time_step(const World& w, double load_scale) const {

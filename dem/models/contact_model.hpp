@@ -3,6 +3,9 @@
 // is dem/contact_force.hpp). Pair forces are computed in parallel into the pair array, then summed per
 // particle over its pairs in ascending order, so the result is bit-identical for any number of threads.
 //
+// A bead chain's contacts (dem/models/bead_chain_model.hpp) use the same law with the chain's friction
+// (skin_friction); beads joined by the chain's springs do not touch.
+//
 // Scene entry: type = "contact", law = "hertz" | "linear", normal_stiffness_MPa (linear law); the rest
 // of the law comes from [material].
 #include <algorithm>
@@ -50,6 +53,7 @@ private:
     return damping_factor_ * 2.0 / std::sqrt(2.0 * mode_factor_ * k / min_mass_);
   }
   ContactLawParameters parameters_;
+  ContactLawParameters chain_parameters_;  // a bead chain's contacts: the same law with the chain's friction
   double stiffest_ = 0;   // N/mm per mm, the largest normal tangent stiffness of the last evaluation
   double deepest_ = 0;    // the largest overlap over the smaller radius
   double min_mass_ = INFINITY;  // t per mm of depth, the lightest particle
