@@ -110,6 +110,13 @@ void read_models(const TomlTable& root, SceneSpec& scene) {
       for (const auto& earlier : scene.models)
         if (std::string_view(earlier->type()) == type)
           entry.fail("type", "a second '" + type + "' Model: a scene may list it once");
+    // Two models of one skin: the APM would trace the beads as particles, and the vacuum would act twice.
+    for (const auto& earlier : scene.models) {
+      const std::string_view other = earlier->type();
+      if ((type == "bead_chain" && other == "atmospheric_pressure") || (type == "atmospheric_pressure" && other == "bead_chain"))
+        entry.fail("type", "'" + type + "' after '" + std::string(other) + "': the bead chain and the atmospheric pressure Model "
+                           "are two models of the same skin; a scene takes one");
+    }
     scene.models.push_back(std::move(spec));
   }
 }

@@ -1,13 +1,20 @@
 #include "dem/skin_spec.hpp"
 
+#include <cmath>
+
 #include "analytic/skin.hpp"
 
 namespace vac::dem {
 
 double SkinSpec::rest_length(const Packing& enclosed) const {
   if (rest_length_mm) return *rest_length_mm;
-  if (rest_length_fraction) return *rest_length_fraction * skin_length(enclosed, skin_radius_mm);
+  if (rest_length_fraction) return *rest_length_fraction * skin_length(inflated(enclosed), skin_radius_mm);
   throw InputError("an elastic skin needs rest_length_mm or rest_length_fraction");
+}
+
+Packing SkinSpec::inflated(Packing disks) const {
+  for (Disk& d : disks) d.radius += inflation_mm;
+  return disks;
 }
 
 void SkinSpec::describe(SpecWriter& out) const {
@@ -17,6 +24,7 @@ void SkinSpec::describe(SpecWriter& out) const {
   out.value("axial_stiffness_N_per_mm", axial_stiffness_N_per_mm);
   if (rest_length_mm) out.value("rest_length_mm", *rest_length_mm);
   if (rest_length_fraction) out.value("rest_length_fraction", *rest_length_fraction);
+  if (inflation_mm != 0) out.value("inflation_mm", inflation_mm);  // absent when 0: older restarts keep their fingerprint
   out.value("update_interval", update_interval);
   out.value("record_history", record_history);
 }
@@ -25,6 +33,9 @@ SkinSpec read_skin(const io::TomlTable& t, const SkinSpec& defaults) {
   SkinSpec s = defaults;
   s.pressure_MPa = t.positive("pressure_MPa", s.pressure_MPa);
   s.skin_radius_mm = t.positive("skin_radius_mm", s.skin_radius_mm);
+  if (t.has("skin_mode") && t.string("skin_mode") == "bead_chain")
+    t.fail("skin_mode", "\"bead_chain\" is a Model of its own: [[models]] type = \"bead_chain\" (in a bending scene's [skin]: "
+                        "skin_mode = \"bead_chain\")");
   const std::string mode = t.choice("skin_mode", "fixed", {"fixed", "constant_length", "elastic"});
   s.mode = mode == "fixed" ? SkinMode::fixed_radius : mode == "constant_length" ? SkinMode::constant_length : SkinMode::elastic;
   const bool any_elastic_key = t.has("axial_stiffness_N_per_mm") || t.has("rest_length_mm") || t.has("rest_length_fraction");
@@ -42,6 +53,8 @@ SkinSpec read_skin(const io::TomlTable& t, const SkinSpec& defaults) {
     t.fail_here("axial_stiffness_N_per_mm, rest_length_mm and rest_length_fraction belong to skin_mode = \"elastic\", "
                 "not \"" + mode + "\"");
   }
+  s.inflation_mm = t.number("inflation_mm", s.inflation_mm);
+  if (!(s.inflation_mm >= 0) || !std::isfinite(s.inflation_mm)) t.fail("inflation_mm", format_number(s.inflation_mm) + " must be finite and not negative");
   s.update_interval = static_cast<int>(t.integer_in("update_interval", s.update_interval, 1, 1000000000));
   s.record_history = t.boolean("record_history", s.record_history);
   return s;

@@ -68,18 +68,27 @@ dem::SceneSpec bending_scene_spec(const BeamBendingSpec& spec, const std::string
   scene.name = name;
   scene.particles = l.beam;
   const std::size_t n_beam = l.beam.size();
-  for (std::size_t end : {l.left, l.right}) scene.particles.push_back({l.beam[end].centre - Vec2{0, 2 * spec.radius_mm}, spec.radius_mm});
+  const double membrane = spec.bead_chain ? 2 * spec.bead_chain->bead_radius_mm : 0.0;  // between the beam and a support
+  for (std::size_t end : {l.left, l.right})
+    scene.particles.push_back({l.beam[end].centre - Vec2{0, 2 * spec.radius_mm + membrane}, spec.radius_mm});
   scene.material = spec.material;
   scene.run = spec.relax;
   scene.engine = spec.engine;
   auto contact = std::make_shared<dem::ContactModelSpec>();
   scene.models.push_back(contact);
-  auto skin = std::make_shared<dem::PressureModelSpec>();
-  skin->skin = spec.skin;
-  skin->skin.record_history = true;  // the skin-mode checks read L and R_s of every update
-  skin->members.resize(n_beam);
-  for (std::size_t i = 0; i < n_beam; ++i) skin->members[i] = i;
-  scene.models.push_back(skin);
+  if (spec.bead_chain) {
+    auto chain = std::make_shared<dem::BeadChainSpec>(*spec.bead_chain);
+    chain->members.resize(n_beam);
+    for (std::size_t i = 0; i < n_beam; ++i) chain->members[i] = i;
+    scene.models.push_back(chain);
+  } else {
+    auto skin = std::make_shared<dem::PressureModelSpec>();
+    skin->skin = spec.skin;
+    skin->skin.record_history = true;  // the skin-mode checks read L and R_s of every update
+    skin->members.resize(n_beam);
+    for (std::size_t i = 0; i < n_beam; ++i) skin->members[i] = i;
+    scene.models.push_back(skin);
+  }
   auto loads = std::make_shared<dem::PointLoadModelSpec>();
   for (std::size_t i : l.loaded) loads->loads.push_back({i, {0, -1.0 / static_cast<double>(l.loaded.size())}});  // unit total
   loads->initial_factor = 0;

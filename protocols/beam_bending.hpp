@@ -31,6 +31,7 @@
 #include "analytic/packing_generators.hpp"
 #include "dem/engine.hpp"
 #include "dem/material.hpp"
+#include "dem/models/bead_chain_model.hpp"
 #include "dem/skin_spec.hpp"
 
 namespace vac::protocols {
@@ -44,6 +45,9 @@ struct BeamBendingSpec {
   RowOffset offset = RowOffset::shift_odd_rows;
   dem::MaterialSpec material;
   dem::SkinSpec skin;
+  // skin_mode = "bead_chain": the membrane instead of the APM's skin (its members become the beam, and
+  // the supports sit 2 r_b lower, the membrane between them and the beam).
+  std::shared_ptr<const dem::BeadChainSpec> bead_chain;
   BeamLoading loading = BeamLoading::three_point;
   BeamControl control = BeamControl::load;
   std::vector<double> levels;           // total load F (N/mm) or midspan displacement (mm), increasing

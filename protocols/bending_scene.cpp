@@ -51,10 +51,20 @@ BendingScene read_bending(const io::TomlReader& reader, const std::filesystem::p
   material_defaults.restitution = 1.0;
   b.material = dem::read_material(root.table("material"), material_defaults);
   const io::TomlTable skin = root.required_table("skin");
-  skin.only_keys(std::vector<std::string_view>(std::begin(dem::skin_keys), std::end(dem::skin_keys)));
-  dem::SkinSpec skin_defaults;
-  skin_defaults.skin_radius_mm = 40;
-  b.skin = dem::read_skin(skin, skin_defaults);
+  if (skin.has("skin_mode") && skin.string("skin_mode") == "bead_chain") {
+    std::vector<std::string_view> keys(std::begin(dem::bead_chain_keys), std::end(dem::bead_chain_keys));
+    keys.push_back("skin_mode");
+    skin.only_keys(keys);
+    auto chain = dem::read_bead_chain(skin);
+    if (!skin.has("skin_radius_mm")) chain->skin_radius_mm = 40;  // the APM skins' default here
+    b.skin.pressure_MPa = chain->pressure_MPa;
+    b.bead_chain = chain;
+  } else {
+    skin.only_keys(std::vector<std::string_view>(std::begin(dem::skin_keys), std::end(dem::skin_keys)));
+    dem::SkinSpec skin_defaults;
+    skin_defaults.skin_radius_mm = 40;
+    b.skin = dem::read_skin(skin, skin_defaults);
+  }
   const io::TomlTable bt = root.required_table("bending");
   bt.only_keys({"loading", "control", "levels", "snapshot_levels", "snapshot_magnification", "peak_tolerance"});
   b.loading = bt.choice("loading", "three_point", {"three_point", "four_point"}) == "three_point" ? BeamLoading::three_point

@@ -12,6 +12,8 @@ add_library(vacuumatics_verify
   friction_checks.cpp
   dem_checks.cpp
   beam_checks.cpp
+  membrane_measures.cpp
+  membrane_checks.cpp
   checks.cpp
   driver.cpp
   reports.cpp

@@ -18,5 +18,9 @@ std::vector<CheckResult> beam_linear_small_loads(const CheckContext&);
 std::vector<CheckResult> beam_opening_tensile_midspan(const CheckContext&);
 std::vector<CheckResult> beam_skin_modes(const CheckContext&);
 std::vector<CheckResult> beam_sweep(const CheckContext&);
+std::vector<CheckResult> bead_chain_young_laplace(const CheckContext&);
+std::vector<CheckResult> bead_chain_wrapped_disk(const CheckContext&);
+std::vector<CheckResult> bead_chain_converges_to_apm(const CheckContext&);
+std::vector<CheckResult> bead_chain_beam_bending(const CheckContext&);
 
 }  // namespace vac::verify

@@ -110,6 +110,13 @@ const std::map<std::string, CheckType>& check_registry() {
       {"beam_sweep",
        {beam_sweep, {"scene", "pressure_MPa", "radius_mm", "axial_stiffness_N_per_mm", "rest_length_fraction", "friction"}, {},
         {}, {}}},
+      {"bead_chain_young_laplace", {bead_chain_young_laplace, {"tolerance_relative", "reason"}, {"scenes"}, {}, {}}},
+      {"bead_chain_wrapped_disk",
+       {bead_chain_wrapped_disk, {"scene", "tolerance_relative", "net_force_tolerance", "reason"}, {}, {}, {}}},
+      {"bead_chain_converges_to_apm",
+       {bead_chain_converges_to_apm, {"tolerance_relative", "order_min", "reason"}, {"scenes", "bead_fractions"}, {}, {}}},
+      {"bead_chain_beam_bending",
+       {bead_chain_beam_bending, {}, {"bead_chain_scene", "apm_scenes", "skin_friction", "axial_stiffness_N_per_mm"}, {}, {}}},
   };
   return registry;
 }

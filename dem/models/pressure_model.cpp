@@ -41,7 +41,7 @@ PressureModel::PressureModel(SkinSpec skin, std::vector<std::size_t> members, do
 double PressureModel::force_scale(const World& w) const {
   double r = 0;
   for (double x : w.particles.radius) r = r > x ? r : x;
-  return 2 * skin_.pressure_MPa * (r + (radius_ > 0 ? radius_ : skin_.skin_radius_mm));
+  return 2 * skin_.pressure_MPa * (r + skin_.inflation_mm + (radius_ > 0 ? radius_ : skin_.skin_radius_mm));
 }
 
 void PressureModel::update(World& w) {
@@ -49,9 +49,9 @@ void PressureModel::update(World& w) {
   Packing disks;
   if (members_.empty()) {
     disks.resize(s.size());
-    for (std::size_t i = 0; i < s.size(); ++i) disks[i] = {s.position[i], s.radius[i]};
+    for (std::size_t i = 0; i < s.size(); ++i) disks[i] = {s.position[i], s.radius[i] + skin_.inflation_mm};
   } else {
-    for (std::size_t i : members_) disks.push_back({s.position[i], s.radius[i]});
+    for (std::size_t i : members_) disks.push_back({s.position[i], s.radius[i] + skin_.inflation_mm});
   }
   auto particle_of = [&](std::size_t k) { return members_.empty() ? k : members_[k]; };
   if (radius_ == 0) radius_ = skin_.skin_radius_mm;
@@ -103,7 +103,8 @@ void PressureModel::report(ModelFigures& f, const World& w) const {
   Packing disks;
   auto particle_of = [&](std::size_t k) { return members_.empty() ? k : members_[k]; };
   const std::size_t n = members_.empty() ? w.particles.size() : members_.size();
-  for (std::size_t k = 0; k < n; ++k) disks.push_back({w.particles.position[particle_of(k)], w.particles.radius[particle_of(k)]});
+  for (std::size_t k = 0; k < n; ++k)
+    disks.push_back({w.particles.position[particle_of(k)], w.particles.radius[particle_of(k)] + skin_.inflation_mm});
   try {
     const Skin skin = compute_skin(disks, radius_, skin_.pressure_MPa);
     f.polylines.push_back({"skin_outline_mm", skin_outline(skin, disks)});
