@@ -213,9 +213,13 @@ std::vector<CheckResult> bead_chain_converges_to_apm(const CheckContext& ctx) {
      << "\n\nEach scene's elastic APM skin (EA, L0 as a fraction of the initial length) against a bead chain of the same EA and "
         "rest-length fraction, laid on the APM skin of the packing inflated by r_b at the same R_s. Two references: the APM on "
         "the inflated packing (the same skin: the bead centres' line), and the plain APM (the limit r_b → 0). Deviations: the "
-        "largest |ΔF_n| over the particle contacts, of the largest F_n; R_s of the chain = its mean tension / P_v.\n\n"
-        "| scene | r_b/R_p | beads | steps | ΔF_n vs inflated APM | ΔF_n vs APM | R_s chain (mm) | R_s APM (mm) | ΔR_s/R_s vs APM |\n"
-        "|---|---|---|---|---|---|---|---|---|\n";
+        "largest |ΔF_n| over the particle contacts, of the largest F_n; R_s of the chain = its mean tension / P_v. The APM's skin is "
+        "rigid where it lies on a particle; the chain's beads press into it by their Hertz overlap δ, which shortens the chain by "
+        "about 2π δ and, through T = EA (L/L0 − 1), moves the tension by EA 2π δ / L0. δ falls only as r_b^(1/3) (a bead's "
+        "load is the line load times its spacing, and Hertz gives δ ∝ (F/√r_b)^(2/3)), so the deviation from the inflated APM "
+        "stops falling once that compliance outweighs the polygon's error: the table shows δ beside it.\n\n"
+        "| scene | r_b/R_p | beads | steps | bead overlap δ (mm) | ΔF_n vs inflated APM | ΔF_n vs APM | R_s chain (mm) | R_s APM (mm) | "
+        "ΔR_s/R_s vs APM |\n|---|---|---|---|---|---|---|---|---|---|\n";
   std::vector<io::PlotSeries> series;
   for (const std::string& name : c.strings("scenes")) {
     const dem::SceneSpec base = dem::read_scene(ctx.scenario.relative(name));
@@ -256,8 +260,12 @@ std::vector<CheckResult> bead_chain_converges_to_apm(const CheckContext& ctx) {
       e_same.push_back(contact_deviation(run.final, same.final, n));
       e_limit.push_back(contact_deviation(run.final, plain.final, n));
       e_radius.push_back(std::fabs(Rs_chain - Rs_apm) / Rs_apm);
+      double overlap = 0;
+      std::size_t touching = 0;
+      for (const dem::SnapshotContact& k : run.final.contacts)
+        if (k.i < n && k.j >= n) overlap += k.overlap, ++touching;
       md << "| " << base.name << " | " << significant(fraction, 3) << " | " << m.beads.size() << " | " << run.report.steps << " | "
-         << significant(e_same.back(), 3) << " | " << significant(e_limit.back(), 3) << " | " << significant(Rs_chain, 7) << " | "
+         << significant(touching ? overlap / static_cast<double>(touching) : 0.0, 3) << " | " << significant(e_same.back(), 3) << " | " << significant(e_limit.back(), 3) << " | " << significant(Rs_chain, 7) << " | "
          << significant(Rs_apm, 7) << " | " << significant(e_radius.back(), 3) << " |\n";
       for (const SceneRun* r : {&run, &same, &plain})
         if (!r->report.converged)
@@ -267,10 +275,12 @@ std::vector<CheckResult> bead_chain_converges_to_apm(const CheckContext& ctx) {
             return f;
           }());
     }
+    // --fast stops at the two coarsest beads, where the chain is still far from the APM: only the order is judged.
+    if (!ctx.fast) {
     CheckResult finest = ctx.result("ΔF_n against the APM on the inflated packing at r_b/R_p = " + significant(x.back(), 3) + ", " + base.name,
                                     0, e_same.back(), tol, "", reason);
-    finest.seconds = 0;
     results.push_back(finest);
+    }
     CheckResult order = ctx.result("order of convergence of F_n to the APM in r_b/R_p, " + base.name, order_min,
                                    log_log_slope(x, e_limit), 0, "",
                                    "the bead line lies r_b outside the skin, so the chain's forces differ from the APM's by O(r_b): "
@@ -281,8 +291,8 @@ std::vector<CheckResult> bead_chain_converges_to_apm(const CheckContext& ctx) {
     const double order_same = log_log_slope(x, e_same), order_radius = log_log_slope(x, e_radius);
     md << "\nOrders (log-log slopes) for " << base.name << ": ΔF_n vs APM " << significant(log_log_slope(x, e_limit), 3)
        << ", vs the inflated APM " << significant(order_same, 3) << ", ΔR_s " << significant(order_radius, 3) << ".\n\n"
-       << (&name == &c.strings("scenes").back() ? "" : "| scene | r_b/R_p | beads | steps | ΔF_n vs inflated APM | ΔF_n vs APM | "
-                                                         "R_s chain (mm) | R_s APM (mm) | ΔR_s/R_s vs APM |\n|---|---|---|---|---|---|---|---|---|\n");
+       << "| scene | r_b/R_p | beads | steps | bead overlap δ (mm) | ΔF_n vs inflated APM | ΔF_n vs APM | R_s chain (mm) | R_s APM (mm) | "
+          "ΔR_s/R_s vs APM |\n|---|---|---|---|---|---|---|---|---|---|\n";
     series.push_back({base.name + ": vs APM", x, e_limit, true, true, base.name});
     series.push_back({base.name + ": vs inflated APM", x, e_same, true, false, base.name});
   }
@@ -312,7 +322,8 @@ std::vector<CheckResult> bead_chain_beam_bending(const CheckContext& ctx) {
        << " |\n";
     curves.push_back({beam + ", " + skin + (ea.empty() ? "" : " EA " + ea) + (mu.empty() ? "" : " μ_s " + mu), r.deflection, r.load, true, true});
   };
-  for (const std::string& file : c.strings("apm_scenes")) {
+  // --fast: the two first EA values of the sweep only (enough for its one judged claim).
+  for (const std::string& file : ctx.fast ? std::vector<std::string>{} : c.strings("apm_scenes")) {
     const protocols::BendingScene s = protocols::read_bending_scene(ctx.scenario.relative(file));
     const auto& r = ctx.cache.bending(s.spec);
     const char* mode = s.spec.skin.mode == dem::SkinMode::fixed_radius ? "APM fixed R_s"
@@ -320,8 +331,9 @@ std::vector<CheckResult> bead_chain_beam_bending(const CheckContext& ctx) {
     row(s.name, mode, s.spec.skin.mode == dem::SkinMode::elastic ? significant(s.spec.skin.axial_stiffness_N_per_mm) : "", "", r);
   }
   // The sweeps: skin friction, then EA, each from the bead-chain scene.
-  const auto frictions = c.numbers("skin_friction").value_or(std::vector<double>{});
-  const auto stiffnesses = c.numbers("axial_stiffness_N_per_mm").value_or(std::vector<double>{});
+  const auto frictions = ctx.fast ? std::vector<double>{} : c.numbers("skin_friction").value_or(std::vector<double>{});
+  auto stiffnesses = c.numbers("axial_stiffness_N_per_mm").value_or(std::vector<double>{});
+  if (ctx.fast && stiffnesses.size() > 2) stiffnesses.resize(2);
   for (double mu : frictions) {
     protocols::BeamBendingSpec spec = chain_scene.spec;
     auto chain = std::make_shared<dem::BeadChainSpec>(*spec.bead_chain);
