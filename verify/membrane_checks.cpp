@@ -80,7 +80,7 @@ std::vector<CheckResult> bead_chain_young_laplace(const CheckContext& ctx) {
   std::ostringstream md;
   md << "### Young–Laplace on the bead chain's free spans: " << ctx.scenario.name
      << "\n\nρ fitted to the bead centres of each free span, against the discrete law ρ = (T/P_v)·√(1 + (P_v l/2T)²) and the "
-        "continuum law ρ = T/P_v (eq. 1 read backwards), whose error √(1 + (l/2ρ)²) − 1 ≈ (l/ρ)²/8 falls with the square of the "
+        "continuum law ρ = T/P_v (eq. 1 read backwards), whose error 1/√(1 − (l/2ρ)²) − 1 ≈ (l/ρ)²/8 falls with the square of the "
         "spacing l. On wrapped arcs: the line load F/l against P_v cos(Δθ/2) + T/a (continuum: P_v + T/a).\n\n"
         "| scene | r_b (mm) | span | beads | T (N/mm) | ρ fit (mm) | ρ discrete | ρ = T/P_v | l/ρ | continuum error | fit rms (mm) |\n"
         "|---|---|---|---|---|---|---|---|---|---|---|\n";
@@ -125,11 +125,11 @@ std::vector<CheckResult> bead_chain_young_laplace(const CheckContext& ctx) {
      << " on a log-log scale (2 expected).\n";
   ctx.extras.markdown.push_back(md.str());
   std::vector<double> bound;
-  for (double x : spacing_ratio) bound.push_back(std::sqrt(1 + 0.25 * x * x) - 1);
+  for (double x : spacing_ratio) bound.push_back(1 / std::sqrt(1 - 0.25 * x * x) - 1);
   ctx.extras.figures.push_back({ctx.scenario.name + "_continuum_error", "Young–Laplace: the continuum law's error on the free spans",
                                 "segment length / span radius, l/ρ", "ρ_fit / (T/P_v) − 1", true, true,
                                 {{"free spans (DEM)", spacing_ratio, continuum_error, false, true},
-                                 {"√(1 + (l/2ρ)²) − 1 (derived)", spacing_ratio, bound, false, true}}});
+                                 {"1/√(1 − (l/2ρ)²) − 1 (derived)", spacing_ratio, bound, false, true}}});
   return results;
 }
 
@@ -217,9 +217,7 @@ std::vector<CheckResult> bead_chain_converges_to_apm(const CheckContext& ctx) {
         "rigid where it lies on a particle; the chain's beads press into it by their Hertz overlap δ, which shortens the chain by "
         "about 2π δ and, through T = EA (L/L0 − 1), moves the tension by EA 2π δ / L0. δ falls only as r_b^(1/3) (a bead's "
         "load is the line load times its spacing, and Hertz gives δ ∝ (F/√r_b)^(2/3)), so the deviation from the inflated APM "
-        "stops falling once that compliance outweighs the polygon's error: the table shows δ beside it.\n\n"
-        "| scene | r_b/R_p | beads | steps | bead overlap δ (mm) | ΔF_n vs inflated APM | ΔF_n vs APM | R_s chain (mm) | R_s APM (mm) | "
-        "ΔR_s/R_s vs APM |\n|---|---|---|---|---|---|---|---|---|---|\n";
+        "stops falling once that compliance outweighs the polygon's error: the table shows δ beside it.\n";
   std::vector<io::PlotSeries> series;
   for (const std::string& name : c.strings("scenes")) {
     const dem::SceneSpec base = dem::read_scene(ctx.scenario.relative(name));
@@ -230,6 +228,8 @@ std::vector<CheckResult> bead_chain_converges_to_apm(const CheckContext& ctx) {
     if (!apm || apm->skin.mode != dem::SkinMode::elastic || !apm->skin.rest_length_fraction)
       throw InputError(name + ": bead_chain_converges_to_apm needs an elastic atmospheric_pressure skin with rest_length_fraction");
     const double Rp = mean_radius(base.particles);
+    md << "\n| scene | r_b/R_p | beads | steps | bead overlap δ (mm) | ΔF_n vs inflated APM | ΔF_n vs APM | R_s chain (mm) | R_s APM (mm) | "
+          "ΔR_s/R_s vs APM |\n|---|---|---|---|---|---|---|---|---|---|\n";
     const SceneRun& plain = ctx.cache.scene(base);
     const double Rs_apm = plain.final.scalar("atmospheric_pressure", "skin_radius_mm").value_or(NAN);
     std::vector<double> x, e_same, e_limit, e_radius;
@@ -290,9 +290,7 @@ std::vector<CheckResult> bead_chain_converges_to_apm(const CheckContext& ctx) {
     results.push_back(order);
     const double order_same = log_log_slope(x, e_same), order_radius = log_log_slope(x, e_radius);
     md << "\nOrders (log-log slopes) for " << base.name << ": ΔF_n vs APM " << significant(log_log_slope(x, e_limit), 3)
-       << ", vs the inflated APM " << significant(order_same, 3) << ", ΔR_s " << significant(order_radius, 3) << ".\n\n"
-       << "| scene | r_b/R_p | beads | steps | bead overlap δ (mm) | ΔF_n vs inflated APM | ΔF_n vs APM | R_s chain (mm) | R_s APM (mm) | "
-          "ΔR_s/R_s vs APM |\n|---|---|---|---|---|---|---|---|---|---|\n";
+       << ", vs the inflated APM " << significant(order_same, 3) << ", ΔR_s " << significant(order_radius, 3) << ".\n";
     series.push_back({base.name + ": vs APM", x, e_limit, true, true, base.name});
     series.push_back({base.name + ": vs inflated APM", x, e_same, true, false, base.name});
   }

@@ -8,8 +8,8 @@
 // of radius rho = l / (2 sin(dtheta/2)). Together:
 //     rho = (T / P_v) sqrt(1 + (P_v l / 2T)^2),
 // the discrete Young–Laplace law. The continuum law rho = T / P_v (eq. 1 read backwards) is its limit,
-// with the discretisation error sqrt(1 + (l / 2 rho)^2) - 1 ~ (l / rho)^2 / 8: it falls with the square
-// of the bead spacing.
+// with the discretisation error 1 / cos(dtheta/2) - 1 = 1 / sqrt(1 - (l / 2 rho)^2) - 1 ~ (l / rho)^2 / 8:
+// it falls with the square of the bead spacing.
 //
 // On a wrapped arc (a bead on particle p, its neighbours on the same circle of radius a about p's
 // centre, the chords l1 and l2 and tensions T1 and T2 of its two segments) the radial balance gives the

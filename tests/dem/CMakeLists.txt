@@ -16,3 +16,9 @@ vacuumatics_test(test_lammps_engine
   LABELS lammps
   ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
 target_compile_definitions(test_lammps_engine PRIVATE VACUUMATICS_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+
+vacuumatics_test(test_bead_chain
+  SOURCES bead_chain_test.cpp
+  LIBS vacuumatics_verify
+  LABELS dem)
+target_compile_definitions(test_bead_chain PRIVATE VACUUMATICS_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
