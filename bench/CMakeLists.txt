@@ -10,3 +10,7 @@ if(VACUUMATICS_LAMMPS)
   add_executable(engines_side_by_side engines_side_by_side.cpp)
   target_link_libraries(engines_side_by_side PRIVATE vacuumatics_dem vacuumatics_options)
 endif()
+
+add_executable(bench_bead_chain bench_bead_chain.cpp)
+target_link_libraries(bench_bead_chain PRIVATE vacuumatics_dem benchmark::benchmark benchmark::benchmark_main)
+target_compile_definitions(bench_bead_chain PRIVATE VACUUMATICS_DATA_DIR="${PROJECT_SOURCE_DIR}/data")

@@ -36,15 +36,23 @@ particles = [1, 2]
 [[models]]
 type = "damping"
 )", "s.toml");
-  ASSERT_EQ(s.models.size(), model_types().size());
+  // The bead chain is the other model of the skin: a scene takes it or the APM, so it reads in a scene of its own.
+  const SceneSpec chained = read_scene_text(particles + R"(
+[[models]]
+type = "bead_chain"
+bead_radius_mm = 0.5
+axial_stiffness_N_per_mm = 100.0
+)", "c.toml");
+  ASSERT_EQ(s.models.size() + chained.models.size(), model_types().size());
   for (std::size_t k = 0; k < s.models.size(); ++k) EXPECT_EQ(s.models[k]->type(), model_types()[k].type);
+  EXPECT_EQ(chained.models[0]->type(), model_types().back().type);
   EXPECT_EQ(s.particles.size(), 3u);
 }
 
 TEST(SceneReader, AMissingTypeOrGeneratorNamesTheLineAndTheKey) {
   EXPECT_EQ(error_of(particles + "[[models]]\nlaw = \"hertz\"\n"),
             "s.toml:4: key 'models[0].type': missing (every Model names its type: one of contact, atmospheric_pressure, "
-            "gravity, point_loads, supports, damping)");
+            "gravity, point_loads, supports, damping, bead_chain)");
   EXPECT_EQ(error_of(particles + "[[models]]\ntyve = \"contact\"\n").rfind("s.toml:4: key 'models[0].type': missing", 0), 0u);
   EXPECT_EQ(error_of("[particles]\nsource = \"generator\"\n[[models]]\ntype = \"contact\"\n"),
             "s.toml:1: key 'particles.generator': missing (one of triangle, hexagon, beam, cluster is required)");
