@@ -3,6 +3,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
 #include <random>
 
 #include "dem/models/bead_chain_layout.hpp"
@@ -61,6 +65,59 @@ TEST(BeadChain, ASpacingThatLetsAParticleThroughIsRefusedBeforeTheRun) {
     EXPECT_NE(std::string(e.what()).find("bead spacing at most 2 bead_radius_mm + R_min = 55 mm"), std::string::npos) << e.what();
   }
   EXPECT_NO_THROW(make_engine(read_scene_text(triangle_scene("bead_radius_mm = 2.5\nbead_spacing_mm = 50.0"), "ok.toml")));
+}
+
+// beads_csv: a clockwise ring of 60 beads around one disk is turned counter-clockwise, relaxes, and a
+// bead dropped from the file opens a gap the rule refuses.
+TEST(BeadChain, AnExplicitChainFromCsvRunsAndItsGapsAreChecked) {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("vac_beads_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  auto write_ring = [&](const std::string& name, int skip) {
+    std::ofstream f(dir / name);
+    f << "x_mm,y_mm\n";
+    for (int k = 59; k >= 0; --k)
+      if (k != skip) {
+        const Vec2 p = 13.0 * unit_at_angle(2 * 3.14159265358979323846 * k / 60.0);
+        f << p.x << ',' << p.y << '\n';
+      }
+  };
+  write_ring("ring.csv", -1);
+  write_ring("gappy.csv", 7);
+  auto scene = [&](const std::string& csv) {
+    return R"([particles]
+source = "inline"
+disks = [[0.0, 0.0, 10.0]]
+[material]
+restitution = 1.0
+[[models]]
+type = "contact"
+[[models]]
+type = "bead_chain"
+bead_radius_mm = 0.75
+beads_csv = ")" + csv + R"("
+axial_stiffness_N_per_mm = 200.0
+bead_mass = "quasi_static"
+[run]
+tolerance = 1e-9
+)";
+  };
+  auto engine = make_engine(read_scene_text(scene("ring.csv"), dir / "ring.toml"));
+  EXPECT_TRUE(engine->run().converged);
+  const auto m = verify::membrane_view(engine->snapshot());
+  ASSERT_TRUE(m);
+  EXPECT_EQ(m->beads.size(), 60u);
+  EXPECT_GT(twice_signed_area(m->beads), 0);
+  // 60 beads on r = 13 mm are 1.36 mm apart; without bead 7 two are 2.72 mm apart, a gap of 1.22 mm: below
+  // R_min = 10 mm, so around a disk of 0.5 mm, where it is not.
+  std::string small = scene("gappy.csv");
+  small.replace(small.find("10.0]]"), 6, "0.5]]");
+  try {
+    make_engine(read_scene_text(small, dir / "gappy.toml"));
+    FAIL() << "a gap wider than R_min was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("beads 6 and 7"), std::string::npos) << e.what();
+  }
+  std::filesystem::remove_all(dir);
 }
 
 TEST(BeadChain, AScenePairingTheChainWithTheApmIsRefused) {
