@@ -12,6 +12,7 @@
 //
 // Accuracy: angles from skin_contact_angle() (within 1e-14 rad of a 50-digit reference); the forces on
 // a closed skin sum to zero, and so do their moments, to about 1e-15 of sum |F| (tests demand 1e-10).
+#include <cmath>
 #include <cstddef>
 #include <vector>
 
@@ -75,6 +76,16 @@ Skin evaluate_skin(const Packing& disks, const SkinTopology& topology, double sk
 // trace_skin + evaluate_skin at a uniform radius.
 Skin compute_skin(const Packing& disks, double skin_radius, double pressure);
 
+// The skin's outline as circular arcs, in order from the first covered arc: each covered arc
+// (counter-clockwise about its particle, positive sweep) followed by its skin arc (clockwise about the
+// probe centre, negative sweep).
+struct OutlineArc {
+  Vec2 centre;
+  double radius = 0, from = 0, sweep = 0;  // mm, rad, rad
+  double length() const { return radius * std::fabs(sweep); }
+  Vec2 at_length(double s) const { return centre + radius * unit_at_angle(from + std::copysign(s / radius, sweep)); }
+};
+std::vector<OutlineArc> skin_outline_arcs(const Skin& skin, const Packing& disks);
 // The skin as a closed polyline (mm) for drawing: every covered arc and skin arc sampled at about one
 // point per 3 degrees (at least 2 per arc); a skin arc of more than 1e6 times the mean particle radius
 // is drawn as its chord.

@@ -7,35 +7,13 @@
 #include "core/number_format.hpp"
 
 namespace vac {
-namespace {
-
-// One circular piece of the outline: from angle `from` about `centre`, through `sweep` (rad; negative:
-// clockwise, the skin arcs around their probe centres).
-struct OutlinePiece {
-  Vec2 centre;
-  double radius, from, sweep;
-  double length() const { return radius * std::fabs(sweep); }
-  Vec2 at(double s) const { return centre + radius * unit_at_angle(from + std::copysign(s / radius, sweep)); }
-};
-
-}  // namespace
 
 std::vector<Vec2> skin_points_at_spacing(const Skin& skin, const Packing& disks, double max_spacing, std::size_t max_points) {
   if (!(max_spacing > 0) || !std::isfinite(max_spacing))
     throw InputError("bead spacing " + format_number(max_spacing) + " mm: must be a positive, finite length");
-  std::vector<OutlinePiece> pieces;
-  for (std::size_t k = 0; k < skin.covered.size(); ++k) {
-    const CoveredArc& a = skin.covered[k];
-    const Disk& d = disks[a.particle];
-    if (a.alpha > 0) pieces.push_back({d.centre, d.radius, a.theta_start, a.alpha});
-    if (k < skin.arcs.size()) {
-      const SkinArc& s = skin.arcs[k];
-      const Vec2 from = a.end_point - s.centre;
-      if (s.angle > 0) pieces.push_back({s.centre, s.radius, std::atan2(from.y, from.x), -s.angle});
-    }
-  }
+  const std::vector<OutlineArc> pieces = skin_outline_arcs(skin, disks);
   double total = 0;
-  for (const OutlinePiece& p : pieces) total += p.length();
+  for (const OutlineArc& p : pieces) total += p.length();
   const double wanted = std::ceil(total / max_spacing);
   if (!(wanted <= static_cast<double>(max_points)))
     throw InputError("bead spacing " + format_number(max_spacing) + " mm along a skin of " + format_number(total) +
@@ -49,7 +27,7 @@ std::vector<Vec2> skin_points_at_spacing(const Skin& skin, const Packing& disks,
   for (std::size_t k = 0; k < n; ++k) {
     const double s = total * static_cast<double>(k) / static_cast<double>(n);
     while (piece + 1 < pieces.size() && s >= piece_start + pieces[piece].length()) piece_start += pieces[piece++].length();
-    points.push_back(pieces[piece].at(std::min(s - piece_start, pieces[piece].length())));
+    points.push_back(pieces[piece].at_length(std::min(s - piece_start, pieces[piece].length())));
   }
   return points;
 }

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "core/number_format.hpp"
+#include "dem/membrane_view.hpp"
 #include "io/atomic_file.hpp"
 #include "io/svg_plot.hpp"
 
@@ -97,16 +98,15 @@ NetworkFigure network_of(const dem::Snapshot& s, const std::string& title, const
         for (Vec2 p : line) points.push_back(moved(p));
         f.outline.push_back(points);
       }
-    for (const auto& [name, line] : m.polylines)
-      if (name == "bead_chain_mm") {
-        for (Vec2 p : line) f.membrane.push_back(moved(p));
-        if (const auto* t = m.history("segment_tension_N_per_mm")) f.membrane_tension = *t;
-      }
     for (const auto& [name, arrows] : m.arrows) {
       std::vector<NetworkArrow>* to = name == "direct_force_N_per_mm" ? &f.direct : name == "skin_force_N_per_mm" ? &f.skin : nullptr;
       if (to)
         for (const dem::FigureArrow& a : arrows) to->push_back({moved(a.at), a.vector});
     }
+  }
+  if (const auto m = dem::membrane_view(s)) {
+    for (Vec2 p : m->beads) f.membrane.push_back(moved(p));
+    f.membrane_tension = m->tension;
   }
   const std::vector<Vec2> loads = s.particle_vector_sum("point_load_N_per_mm"), reactions = s.reactions();
   for (std::size_t i = 0; i < s.size(); ++i) {

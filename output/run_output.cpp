@@ -2,10 +2,10 @@
 
 #include <algorithm>
 #include <cstdio>
-#include <optional>
 
 #include "io/atomic_file.hpp"
 #include "io/json_writer.hpp"
+#include "dem/membrane_view.hpp"
 #include "output/figure_columns.hpp"
 #include "output/network_svg.hpp"
 
@@ -24,39 +24,14 @@ std::string exact(double v) {
   return b;
 }
 
-// A bead chain's membrane, as its Model reports it: bead centres, and per segment k (bead k to k+1)
-// the tension, the length and the rest length.
-struct Membrane {
-  const std::vector<Vec2>* beads = nullptr;
-  const std::vector<double>*tension = nullptr, *length = nullptr, *rest = nullptr;
-  double radius = 0, first = 0, total_length = 0;
-};
-
-std::optional<Membrane> membrane_of(const dem::Snapshot& s) {
-  const dem::ModelFigures* m = s.model("bead_chain");
-  if (!m) return std::nullopt;
-  Membrane b;
-  for (const auto& [name, line] : m->polylines)
-    if (name == "bead_chain_mm") b.beads = &line;
-  b.tension = m->history("segment_tension_N_per_mm");
-  b.length = m->history("segment_length_mm");
-  b.rest = m->history("segment_rest_length_mm");
-  if (!b.beads || !b.tension || !b.length || !b.rest) return std::nullopt;
-  b.radius = m->scalar("bead_radius_mm").value_or(0);
-  b.first = m->scalar("first_bead").value_or(0);
-  b.total_length = m->scalar("membrane_length_mm").value_or(0);
-  return b;
-}
-
-void write_membrane_frame(OutputDirectory& dir, const Membrane& m, const std::string& tag, bool csv, bool vtk) {
-  const std::size_t n = m.beads->size();
+void write_membrane_frame(OutputDirectory& dir, const dem::MembraneView& m, const std::string& tag, bool csv, bool vtk) {
+  const std::size_t n = m.beads.size();
   if (csv)
     io::write_file_atomically(dir.file("membrane_" + tag + ".csv"), [&](std::ostream& out) {
       out << "bead,particle,x_mm,y_mm,r_mm,tension_to_next_N_per_mm,length_to_next_mm,rest_length_to_next_mm\n";
       for (std::size_t k = 0; k < n; ++k)
-        out << k << ',' << static_cast<std::size_t>(m.first) + k << ',' << exact((*m.beads)[k].x) << ',' << exact((*m.beads)[k].y)
-            << ',' << exact(m.radius) << ',' << exact((*m.tension)[k]) << ',' << exact((*m.length)[k]) << ',' << exact((*m.rest)[k])
-            << '\n';
+        out << k << ',' << m.first + k << ',' << exact(m.beads[k].x) << ',' << exact(m.beads[k].y) << ',' << exact(m.bead_radius)
+            << ',' << exact(m.tension[k]) << ',' << exact(m.length[k]) << ',' << exact(m.rest_length[k]) << '\n';
     });
   if (vtk)
     io::write_file_atomically(dir.file("membrane_" + tag + ".vtp"), [&](std::ostream& out) {
@@ -65,10 +40,10 @@ void write_membrane_frame(OutputDirectory& dir, const Membrane& m, const std::st
       out << "<?xml version=\"1.0\"?>\n<VTKFile type=\"PolyData\" version=\"0.1\" byte_order=\"LittleEndian\">\n<PolyData>\n"
           << "<Piece NumberOfPoints=\"" << n << "\" NumberOfLines=\"" << n << "\">\n<Points><DataArray type=\"Float64\" "
           << "NumberOfComponents=\"3\" format=\"ascii\">\n";
-      for (Vec2 p : *m.beads) out << p.x << ' ' << p.y << " 0\n";
+      for (Vec2 p : m.beads) out << p.x << ' ' << p.y << " 0\n";
       out << "</DataArray></Points>\n<CellData Scalars=\"tension_N_per_mm\">\n<DataArray type=\"Float64\" Name=\"tension_N_per_mm\" "
           << "format=\"ascii\">\n";
-      for (double t : *m.tension) out << t << '\n';
+      for (double t : m.tension) out << t << '\n';
       out << "</DataArray>\n</CellData>\n<Lines><DataArray type=\"Int64\" Name=\"connectivity\" format=\"ascii\">\n";
       for (std::size_t k = 0; k < n; ++k) out << k << ' ' << (k + 1) % n << '\n';
       out << "</DataArray><DataArray type=\"Int64\" Name=\"offsets\" format=\"ascii\">\n";
@@ -108,7 +83,7 @@ void RunOutput::write_frame(const dem::Snapshot& s) {
             << ',' << exact(c.force_on_j.y) << '\n';
     });
   }
-  if (const auto m = membrane_of(s)) write_membrane_frame(dir_, *m, tag, options_.csv, options_.vtk);
+  if (const auto m = dem::membrane_view(s)) write_membrane_frame(dir_, *m, tag, options_.csv, options_.vtk);
   if (options_.vtk) {
     const std::string name = "frame_" + tag + ".vtp";
     io::write_file_atomically(dir_.file(name), [&](std::ostream& out) {
@@ -197,12 +172,12 @@ void write_summary_json(const std::filesystem::path& file, const dem::Snapshot& 
       j.end_object();
     }
     j.end_array();
-    if (const auto m = membrane_of(s)) {
+    if (const auto m = dem::membrane_view(s)) {
       j.key("membrane").begin_object().field("length_mm", m->total_length).field("first_bead", static_cast<long long>(m->first));
       j.key("beads").begin_array();
-      for (Vec2 p : *m->beads) j.begin_object().field("x", p.x).field("y", p.y).field("r", m->radius).end_object();
+      for (Vec2 p : m->beads) j.begin_object().field("x", p.x).field("y", p.y).field("r", m->bead_radius).end_object();
       j.end_array().key("tension_N_per_mm").begin_array();
-      for (double t : *m->tension) j.value(t);
+      for (double t : m->tension) j.value(t);
       j.end_array().end_object();
     }
     j.key("particles").begin_array();

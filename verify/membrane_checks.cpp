@@ -219,6 +219,12 @@ std::vector<CheckResult> bead_chain_converges_to_apm(const CheckContext& ctx) {
         "load is the line load times its spacing, and Hertz gives δ ∝ (F/√r_b)^(2/3)), so the deviation from the inflated APM "
         "stops falling once that compliance outweighs the polygon's error: the table shows δ beside it.\n";
   std::vector<io::PlotSeries> series;
+  auto must_relax = [&](const SceneRun& r) {
+    if (r.report.converged) return;
+    CheckResult f = ctx.result(r.spec.name + " relaxed", 1, 0, 0, "", "every run of the study must relax");
+    require_relaxed(f, r);
+    results.push_back(f);
+  };
   for (const std::string& name : c.strings("scenes")) {
     const dem::SceneSpec base = dem::read_scene(ctx.scenario.relative(name));
     std::shared_ptr<const dem::PressureModelSpec> apm;
@@ -267,20 +273,14 @@ std::vector<CheckResult> bead_chain_converges_to_apm(const CheckContext& ctx) {
       md << "| " << base.name << " | " << significant(fraction, 3) << " | " << m.beads.size() << " | " << run.report.steps << " | "
          << significant(touching ? overlap / static_cast<double>(touching) : 0.0, 3) << " | " << significant(e_same.back(), 3) << " | " << significant(e_limit.back(), 3) << " | " << significant(Rs_chain, 7) << " | "
          << significant(Rs_apm, 7) << " | " << significant(e_radius.back(), 3) << " |\n";
-      for (const SceneRun* r : {&run, &same, &plain})
-        if (!r->report.converged)
-          results.push_back([&] {
-            CheckResult f = ctx.result(r->spec.name + " relaxed", 1, 0, 0, "", "every run of the study must relax");
-            require_relaxed(f, *r);
-            return f;
-          }());
+      must_relax(run);
+      must_relax(same);
     }
+    must_relax(plain);
     // --fast stops at the two coarsest beads, where the chain is still far from the APM: only the order is judged.
-    if (!ctx.fast) {
-    CheckResult finest = ctx.result("ΔF_n against the APM on the inflated packing at r_b/R_p = " + significant(x.back(), 3) + ", " + base.name,
-                                    0, e_same.back(), tol, "", reason);
-    results.push_back(finest);
-    }
+    if (!ctx.fast)
+      results.push_back(ctx.result("ΔF_n against the APM on the inflated packing at r_b/R_p = " + significant(x.back(), 3) + ", " +
+                                       base.name, 0, e_same.back(), tol, "", reason));
     CheckResult order = ctx.result("order of convergence of F_n to the APM in r_b/R_p, " + base.name, order_min,
                                    log_log_slope(x, e_limit), 0, "",
                                    "the bead line lies r_b outside the skin, so the chain's forces differ from the APM's by O(r_b): "
@@ -320,7 +320,8 @@ std::vector<CheckResult> bead_chain_beam_bending(const CheckContext& ctx) {
        << " |\n";
     curves.push_back({beam + ", " + skin + (ea.empty() ? "" : " EA " + ea) + (mu.empty() ? "" : " μ_s " + mu), r.deflection, r.load, true, true});
   };
-  // --fast: the two first EA values of the sweep only (enough for its one judged claim).
+  // --fast: no APM scenes and no friction sweep, and the first two EA values only (enough for the one
+  // judged claim).
   for (const std::string& file : ctx.fast ? std::vector<std::string>{} : c.strings("apm_scenes")) {
     const protocols::BendingScene s = protocols::read_bending_scene(ctx.scenario.relative(file));
     const auto& r = ctx.cache.bending(s.spec);
@@ -328,34 +329,33 @@ std::vector<CheckResult> bead_chain_beam_bending(const CheckContext& ctx) {
                        : s.spec.skin.mode == dem::SkinMode::constant_length ? "APM constant length" : "APM elastic";
     row(s.name, mode, s.spec.skin.mode == dem::SkinMode::elastic ? significant(s.spec.skin.axial_stiffness_N_per_mm) : "", "", r);
   }
-  // The sweeps: skin friction, then EA, each from the bead-chain scene.
-  const auto frictions = ctx.fast ? std::vector<double>{} : c.numbers("skin_friction").value_or(std::vector<double>{});
-  auto stiffnesses = c.numbers("axial_stiffness_N_per_mm").value_or(std::vector<double>{});
-  if (ctx.fast && stiffnesses.size() > 2) stiffnesses.resize(2);
-  for (double mu : frictions) {
+  // The sweeps: skin friction, then EA, each a change of the bead-chain scene's membrane.
+  auto bend_with = [&](double mu, double ea) -> const protocols::BeamBendingResult& {
     protocols::BeamBendingSpec spec = chain_scene.spec;
     auto chain = std::make_shared<dem::BeadChainSpec>(*spec.bead_chain);
     chain->skin_friction = mu;
-    spec.bead_chain = chain;
-    row(chain_scene.name, "bead chain", significant(chain->axial_stiffness_N_per_mm), significant(mu), ctx.cache.bending(spec));
-  }
-  std::vector<double> ei;
-  for (double ea : stiffnesses) {
-    protocols::BeamBendingSpec spec = chain_scene.spec;
-    auto chain = std::make_shared<dem::BeadChainSpec>(*spec.bead_chain);
     chain->axial_stiffness_N_per_mm = ea;
     spec.bead_chain = chain;
     const auto& r = ctx.cache.bending(spec);
-    row(chain_scene.name, "bead chain", significant(ea), significant(chain->skin_friction), r);
-    ei.push_back(r.flexural_rigidity);
-  }
+    row(chain_scene.name, "bead chain", significant(ea), significant(mu), r);
+    return r;
+  };
+  const dem::BeadChainSpec& base = *chain_scene.spec.bead_chain;
+  for (double mu : ctx.fast ? std::vector<double>{} : c.numbers("skin_friction").value_or(std::vector<double>{}))
+    bend_with(mu, base.axial_stiffness_N_per_mm);
+  auto stiffnesses = c.numbers("axial_stiffness_N_per_mm").value_or(std::vector<double>{});
+  if (ctx.fast && stiffnesses.size() > 2) stiffnesses.resize(2);
+  std::vector<double> ei;
+  for (double ea : stiffnesses) ei.push_back(bend_with(base.skin_friction, ea).flexural_rigidity);
   bool increasing = ei.size() >= 2;
   for (std::size_t k = 1; k < ei.size(); ++k) increasing = increasing && ei[k] > ei[k - 1];
-  std::ostringstream values;
-  for (std::size_t k = 0; k < ei.size(); ++k) values << (k ? ", " : "") << significant(ei[k]);
-  results.push_back(ctx.result("EI grows with the membrane's EA (" + values.str() + " N·mm²/mm for EA " +
-                                   [&] { std::ostringstream s; for (std::size_t k = 0; k < stiffnesses.size(); ++k) s << (k ? ", " : "") << significant(stiffnesses[k]); return s.str(); }() +
-                                   " N/mm), " + chain_scene.name,
+  auto listed = [](const std::vector<double>& v) {
+    std::string text;
+    for (double x : v) text += (text.empty() ? "" : ", ") + significant(x);
+    return text;
+  };
+  results.push_back(ctx.result("EI grows with the membrane's EA (" + listed(ei) + " N·mm²/mm for EA " + listed(stiffnesses) + " N/mm), " +
+                                   chain_scene.name,
                                1, increasing ? 1 : 0, 0, "", "the paper's experiments: a stiffer, less extensible skin makes a stiffer beam"));
   ctx.extras.markdown.push_back(md.str());
   ctx.extras.figures.push_back({ctx.scenario.name + "_load_deflection", chain_scene.name + " and the APM skins: load against midspan deflection",

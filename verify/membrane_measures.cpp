@@ -7,21 +7,6 @@
 
 namespace vac::verify {
 
-std::optional<MembraneView> membrane_view(const dem::Snapshot& s) {
-  const dem::ModelFigures* f = s.model("bead_chain");
-  if (!f) return std::nullopt;
-  MembraneView m;
-  for (const auto& [name, line] : f->polylines)
-    if (name == "bead_chain_mm") m.beads = line;
-  if (const auto* t = f->history("segment_tension_N_per_mm")) m.tension = *t;
-  if (const auto* l = f->history("segment_length_mm")) m.length = *l;
-  m.first = static_cast<std::size_t>(f->scalar("first_bead").value_or(0));
-  m.pressure = f->scalar("pressure_MPa").value_or(0);
-  m.bead_radius = f->scalar("bead_radius_mm").value_or(0);
-  if (m.beads.size() < 3 || m.tension.size() != m.beads.size() || m.length.size() != m.beads.size()) return std::nullopt;
-  return m;
-}
-
 Circle fit_circle(const std::vector<Vec2>& p) {
   // Algebraic (Kasa) fit about the centroid: x^2 + y^2 + D x + E y + F = 0 in least squares.
   Vec2 c0;

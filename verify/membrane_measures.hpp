@@ -21,18 +21,12 @@
 #include <optional>
 #include <vector>
 
-#include "dem/snapshot.hpp"
+#include "dem/membrane_view.hpp"
 
 namespace vac::verify {
 
-struct MembraneView {
-  std::vector<Vec2> beads;
-  std::vector<double> tension, length;  // per segment k (bead k to k+1)
-  std::size_t first = 0;                // the body index of bead 0
-  double pressure = 0, bead_radius = 0;
-};
-// nullopt: the Snapshot has no bead chain.
-std::optional<MembraneView> membrane_view(const dem::Snapshot& s);
+using dem::MembraneView;
+using dem::membrane_view;
 
 struct Circle {
   Vec2 centre;

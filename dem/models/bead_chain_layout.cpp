@@ -27,8 +27,8 @@ std::optional<std::size_t> segment_breaking_spacing_rule(const std::vector<Vec2>
   return std::nullopt;
 }
 
-void PolygonStrips::build(const std::vector<Vec2>& polygon) {
-  polygon_ = &polygon;
+void PolygonStrips::build(std::span<const Vec2> polygon) {
+  polygon_ = polygon;
   const std::size_t n = polygon.size();
   double y1 = -INFINITY;
   y0_ = INFINITY;
@@ -55,7 +55,7 @@ void PolygonStrips::build(const std::vector<Vec2>& polygon) {
 }
 
 bool PolygonStrips::contains(Vec2 p) const {
-  const std::vector<Vec2>& poly = *polygon_;
+  const std::span<const Vec2> poly = polygon_;
   const std::size_t strips = start_.size() - 1;
   const double s = std::floor((p.y - y0_) / height_);
   if (!(s >= 0) || s >= static_cast<double>(strips) + 1) return false;  // above or below the whole polygon
@@ -70,7 +70,7 @@ bool PolygonStrips::contains(Vec2 p) const {
   return inside;
 }
 
-std::size_t nearest_segment(const std::vector<Vec2>& polygon, Vec2 p) {
+std::size_t nearest_segment(std::span<const Vec2> polygon, Vec2 p) {
   std::size_t best = 0;
   double d_best = INFINITY;
   for (std::size_t k = 0; k < polygon.size(); ++k) {

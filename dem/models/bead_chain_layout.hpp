@@ -13,6 +13,7 @@
 // before any particle can leave (and the leakage check catches one that does).
 #include <cstddef>
 #include <optional>
+#include <span>
 #include <vector>
 
 #include "analytic/disk.hpp"
@@ -34,16 +35,17 @@ std::optional<std::size_t> segment_breaking_spacing_rule(const std::vector<Vec2>
 // short against its height.
 class PolygonStrips {
 public:
-  void build(const std::vector<Vec2>& polygon);
+  // Keeps a view of `polygon`, which must outlive the queries; the buffers are reused by the next build.
+  void build(std::span<const Vec2> polygon);
   bool contains(Vec2 p) const;
 
 private:
-  const std::vector<Vec2>* polygon_ = nullptr;
+  std::span<const Vec2> polygon_;
   double y0_ = 0, height_ = 1;
   std::vector<std::size_t> start_, segments_, fill_;
 };
 
 // The segment (bead k to k+1) nearest to p.
-std::size_t nearest_segment(const std::vector<Vec2>& polygon, Vec2 p);
+std::size_t nearest_segment(std::span<const Vec2> polygon, Vec2 p);
 
 }  // namespace vac::dem

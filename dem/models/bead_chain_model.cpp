@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 
-#include "dem/models/bead_chain_layout.hpp"
 #include "dem/scene_spec.hpp"
 #include "dem/simulation_error.hpp"
 #include "io/csv_reader.hpp"
@@ -88,14 +87,15 @@ void BeadChainSpec::describe(SpecWriter& out) const {
 }
 
 BeadChainLayout lay_out_bead_chain(const BeadChainSpec& spec, const SceneSpec& scene) {
-  std::vector<std::size_t> members = spec.members;
-  if (members.empty())
-    for (std::size_t i = 0; i < scene.particles.size(); ++i) members.push_back(i);
+  BeadChainLayout l;
+  l.members = spec.members;
+  if (l.members.empty())
+    for (std::size_t i = 0; i < scene.particles.size(); ++i) l.members.push_back(i);
+  const std::vector<std::size_t>& members = l.members;
   Packing enclosed;
   double smallest = INFINITY;
   for (std::size_t i : members) enclosed.push_back(scene.particles.at(i)), smallest = std::min(smallest, scene.particles[i].radius);
   if (enclosed.empty()) throw InputError("bead_chain: the chain encloses no particle");
-  BeadChainLayout l;
   const std::string where = spec.explicit_beads.empty() ? "bead_chain" : "bead_chain (beads_csv " + spec.beads_source + ")";
   if (spec.explicit_beads.empty()) {
     try {
@@ -145,16 +145,13 @@ BeadChainLayout lay_out_bead_chain(const BeadChainSpec& spec, const SceneSpec& s
 }
 
 std::unique_ptr<Model> BeadChainSpec::create(const SceneSpec& scene) const {
-  std::vector<std::size_t> enclosed = members;
-  if (enclosed.empty())
-    for (std::size_t i = 0; i < scene.particles.size(); ++i) enclosed.push_back(i);
-  return std::make_unique<BeadChainModel>(*this, lay_out_bead_chain(*this, scene), std::move(enclosed));
+  return std::make_unique<BeadChainModel>(*this, lay_out_bead_chain(*this, scene));
 }
 
-BeadChainModel::BeadChainModel(const BeadChainSpec& spec, BeadChainLayout layout, std::vector<std::size_t> members)
+BeadChainModel::BeadChainModel(const BeadChainSpec& spec, BeadChainLayout layout)
     : pressure_(spec.pressure_MPa), bead_radius_(spec.bead_radius_mm), axial_stiffness_(spec.axial_stiffness_N_per_mm),
       bending_stiffness_(spec.bending_stiffness_N_mm2_per_mm), friction_(spec.skin_friction), skin_radius_(spec.skin_radius_mm),
-      layout_(std::move(layout)), members_(std::move(members)) {
+      layout_(std::move(layout)) {
   tension_.assign(layout_.beads.size(), 0.0);
 }
 
@@ -205,7 +202,7 @@ void BeadChainModel::add_forces(World& w) {
 
 double BeadChainModel::force_scale(const World& w) const {
   double r = 0;
-  for (std::size_t i : members_) r = std::max(r, w.particles.radius[i]);
+  for (std::size_t i : layout_.members) r = std::max(r, w.particles.radius[i]);
   return 2 * pressure_ * (r + skin_radius_);
 }
 
@@ -223,14 +220,12 @@ std::vector<Vec2> BeadChainModel::bead_positions(const World& w) const {
 }
 
 void BeadChainModel::check_health(const World& w, const RunControls&) const {
-  polygon_.assign(w.particles.position.begin() + static_cast<long>(first_),
-                  w.particles.position.begin() + static_cast<long>(first_ + layout_.beads.size()));
-  PolygonStrips inside;
-  inside.build(polygon_);
-  for (std::size_t i : members_) {
+  const std::span<const Vec2> polygon(w.particles.position.data() + first_, layout_.beads.size());
+  inside_.build(polygon);
+  for (std::size_t i : layout_.members) {
     const Vec2 p = w.particles.position[i];
-    if (inside.contains(p)) continue;
-    const std::size_t k = nearest_segment(polygon_, p);
+    if (inside_.contains(p)) continue;
+    const std::size_t k = nearest_segment(polygon, p);
     throw SimulationError("step " + std::to_string(w.step) + ": particle " + std::to_string(i) + " escaped the bead chain: its centre (" +
                           format_number(p.x) + ", " + format_number(p.y) + ") mm left the polygon of bead centres through segment " +
                           std::to_string(k) + " (beads " + std::to_string(first_ + k) + " and " +

@@ -26,6 +26,7 @@
 #include <vector>
 
 #include "dem/model.hpp"
+#include "dem/models/bead_chain_layout.hpp"
 #include "io/toml_reader.hpp"
 
 namespace vac::dem {
@@ -63,6 +64,7 @@ std::shared_ptr<const ModelSpec> read_bead_chain_model(const io::TomlTable& entr
 
 // The chain as create() lays it out, before the run: bead centres and rest lengths.
 struct BeadChainLayout {
+  std::vector<std::size_t> members;  // the enclosed particles (the spec's, or all the scene's)
   std::vector<Vec2> beads;          // mm, counter-clockwise
   std::vector<double> rest_length;  // mm, segment k joins bead k to bead k+1 (mod n)
   double bead_mass = 0, physical_bead_mass = 0;  // t per mm of depth
@@ -74,7 +76,7 @@ BeadChainLayout lay_out_bead_chain(const BeadChainSpec& spec, const SceneSpec& s
 
 class BeadChainModel final : public Model {
 public:
-  BeadChainModel(const BeadChainSpec& spec, BeadChainLayout layout, std::vector<std::size_t> members);
+  BeadChainModel(const BeadChainSpec& spec, BeadChainLayout layout);
   const char* name() const override { return "bead_chain"; }
   void add_bodies(World& world) override;
   void add_forces(World& world) override;
@@ -90,10 +92,9 @@ private:
   std::vector<Vec2> bead_positions(const World& w) const;
   double pressure_, bead_radius_, axial_stiffness_, bending_stiffness_, friction_, skin_radius_;
   BeadChainLayout layout_;
-  std::vector<std::size_t> members_;
   std::size_t first_ = 0;
   std::vector<double> tension_;  // N/mm per segment, of the last evaluation
-  mutable std::vector<Vec2> polygon_;  // scratch of the leakage check
+  mutable PolygonStrips inside_;  // the leakage check's strips, rebuilt after every step
 };
 
 }  // namespace vac::dem

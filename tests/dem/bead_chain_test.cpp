@@ -11,6 +11,7 @@
 
 #include "dem/models/bead_chain_layout.hpp"
 #include "dem/models/bead_chain_model.hpp"
+#include "dem/models/contact_model.hpp"
 #include "dem/native_engine.hpp"
 #include "dem/scene_reader.hpp"
 #include "dem/scene_spec.hpp"
@@ -118,6 +119,43 @@ tolerance = 1e-9
     EXPECT_NE(std::string(e.what()).find("beads 6 and 7"), std::string::npos) << e.what();
   }
   std::filesystem::remove_all(dir);
+}
+
+// A thin loop of beads (r_b = 0.75 mm, 1 mm apart: neighbours overlap) whose two long sides lie 1.2 mm
+// apart: the sides touch each other (the membrane cannot pass through itself), consecutive beads do not
+// (the springs join them). Also the mass from the areal density and the chain's time-step bound.
+TEST(BeadChain, JoinedBeadsDoNotTouchOtherBeadsDoAndTheMassAndTimeStepFollowTheSpec) {
+  SceneSpec scene;
+  scene.particles = {{{10, 0.6}, 0.1}};
+  scene.models.push_back(std::make_shared<ContactModelSpec>());
+  auto chain = std::make_shared<BeadChainSpec>();
+  chain->bead_radius_mm = 0.75;
+  chain->axial_stiffness_N_per_mm = 1e6;
+  chain->areal_density_kg_per_m2 = 2.0;
+  for (int k = 0; k <= 20; ++k) chain->explicit_beads.push_back({static_cast<double>(k), 0.0});
+  for (int k = 20; k >= 0; --k) chain->explicit_beads.push_back({static_cast<double>(k), 1.2});
+  scene.models.push_back(chain);
+  scene.run.relaxation = Relaxation::none;
+  scene.run.max_steps = 1;
+  scene.run.runaway_overlap_fraction = 5;  // the disk inside (r = 0.1 mm) overlaps the beads by 2.5 r: one step only
+  auto engine = make_engine(scene);
+  engine->run();
+  const Snapshot s = engine->snapshot();
+  const std::size_t first = 1, n = chain->explicit_beads.size();
+  std::size_t across = 0;
+  for (const SnapshotContact& c : s.contacts) {
+    if (c.i < first) continue;  // the disk's contacts
+    const std::size_t d = c.j - c.i;
+    EXPECT_GT(std::min(d, n - d), 1u) << "beads " << c.i << " and " << c.j << " are joined by a spring, not a contact";
+    ++across;
+  }
+  EXPECT_GE(across, 19u);  // each interior bead of one side touches the one facing it
+  double length = 0;
+  for (std::size_t k = 0; k < n; ++k) length += norm(chain->explicit_beads[(k + 1) % n] - chain->explicit_beads[k]);
+  const double mass = 2.0 * 1e-9 * length / static_cast<double>(n);  // kg/m^2 -> t/mm^2, times the mean spacing
+  EXPECT_DOUBLE_EQ(*s.scalar("bead_chain", "bead_mass_t_per_mm"), mass);
+  // The springs bound the step: 2 / omega, omega^2 = 4 EA / (l0 m), the shortest l0 = 1 mm; dt = 0.1 of it.
+  EXPECT_NEAR(s.time_step_s, 0.1 * 2 / std::sqrt(4 * 1e6 / 1.0 / mass), 1e-12 * s.time_step_s);
 }
 
 TEST(BeadChain, AScenePairingTheChainWithTheApmIsRefused) {
