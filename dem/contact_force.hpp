@@ -51,7 +51,7 @@ struct PairInput {
   double hertz_coefficient;  // K of the pair (hertz_coefficient(law, r_i, r_j)), cached by the caller
   Vec2 relative_velocity;   // v_j - v_i at the centres, mm/s
   double omega_i, omega_j;  // rad/s
-  double time_step;         // s
+  double time_step;         // s, over which the tangential spring advances (World::elapsed)
 };
 
 struct PairOutput {

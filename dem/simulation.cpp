@@ -42,7 +42,8 @@ Simulation::Simulation(World world, std::vector<std::unique_ptr<Model>> models, 
   initial_time_step_ = world_.time_step;
   fire_.time_step = world_.time_step;
   fire_.alpha = fire_alpha_start;
-  compute_forces();  // forces at t = 0, for the first half kick
+  world_.elapsed = 0;
+  compute_forces();  // forces at t = 0, for the first half kick, on the springs as given
 }
 
 void Simulation::add_model(std::unique_ptr<Model> model) {
@@ -200,6 +201,7 @@ void Simulation::step() {
     s.angle[i] += dt * s.angular_velocity[i];
   }
   world_.time += dt;
+  world_.elapsed = dt;
   ++world_.step;
   compute_forces();
   kick(0.5 * dt);

@@ -31,6 +31,10 @@ struct World {
   ContactList contacts;
   double time = 0;       // s
   double time_step = 0;  // s
+  // s since the state of the last force evaluation: the time over which the contacts' tangential springs
+  // advance. 0 at the first evaluation of a run, whose springs are the state's own (LAMMPS' setup does
+  // not advance its shear history either); the step's dt after every drift.
+  double elapsed = 0;
   std::uint64_t step = 0;
   int threads = 1;
 };

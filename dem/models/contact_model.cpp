@@ -65,7 +65,7 @@ void ContactModel::add_forces(World& w) {
     if (p.hertz_coefficient == 0) p.hertz_coefficient = hertz_coefficient(parameters_.hertz, s.radius[p.i], s.radius[p.j]);
     const PairInput in{p.normal, p.overlap, s.radius[p.i], s.radius[p.j], mi * mj / (mi + mj), p.hertz_coefficient,
                        s.velocity[p.j] - s.velocity[p.i], s.angular_velocity[p.i], s.angular_velocity[p.j],
-                       w.time_step};
+                       w.elapsed};
     const PairOutput out = contact_force(bead_contact ? chain_parameters_ : parameters_, in, p.tangential_spring);
     p.normal_force = out.normal_force;
     p.force_on_j = out.force_on_j;

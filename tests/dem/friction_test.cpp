@@ -265,3 +265,37 @@ TEST(Friction, ARelaxedFrictionalPackingBalancesEveryForceAndTorqueOfItsContacts
 
 }  // namespace
 }  // namespace vac::dem
+
+namespace vac::dem {
+namespace {
+
+// The first force evaluation of a run takes the tangential springs as the state gives them: no time has
+// passed, so two disks that start overlapping and sliding carry no tangential force until the first step
+// (LAMMPS' setup does not advance its shear history either; data: LAMMPS' examples/pour/in.pour.2d pile,
+// both engines equal to 2e-16 in force after one step). The step then advances the spring by v_t dt.
+TEST(Friction, TheFirstEvaluationTakesTheSpringsAsGiven) {
+  World w;
+  w.particles.add({0, 0}, 10, density);
+  w.particles.add({19.9, 0}, 10, density);
+  w.particles.velocity[1] = {0, 50};  // sliding along the contact's tangent
+  std::vector<std::unique_ptr<Model>> models;
+  models.push_back(std::make_unique<ContactModel>(frictional_law()));
+  RunControls rc;
+  rc.relaxation = Relaxation::none;
+  rc.time_step_s = 1e-6;
+  rc.max_steps = 1;
+  rc.threads = 1;
+  Simulation sim(std::move(w), std::move(models), rc);
+  ASSERT_EQ(sim.world().contacts.pairs().size(), 1u);
+  const ContactPair before = sim.world().contacts.pairs()[0];
+  EXPECT_EQ(before.force_on_j.y, 0.0);  // normal along x: no tangential part
+  EXPECT_EQ(before.torque_on_i, 0.0);
+  sim.run();
+  const ContactPair after = sim.world().contacts.pairs()[0];
+  // One step of v_t dt = 50 mm/s x 1e-6 s against the spring k_t, opposing the slip (on j: -y).
+  EXPECT_LT(after.force_on_j.y, 0.0);
+  EXPECT_NEAR(norm(after.tangential_spring), 50 * 1e-6, 1e-3 * 50 * 1e-6);  // the rim speed is 0: only the translation
+}
+
+}  // namespace
+}  // namespace vac::dem
