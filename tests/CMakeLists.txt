@@ -30,3 +30,8 @@ add_dependencies(test_cli vacuumatics)
 if(VACUUMATICS_PYTHON)
   add_subdirectory(python)
 endif()
+
+# The native half of the outside reference problem tests/lammps/pour_release/run.sh (not a test: it needs
+# LAMMPS' examples and takes a few seconds).
+add_executable(pour_release_native lammps/pour_release/pour_release_native.cpp)
+target_link_libraries(pour_release_native PRIVATE vacuumatics_dem)
