@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
 #include <nlohmann/json.hpp>
 
 #include "tests/cli/run_command.hpp"
@@ -12,12 +13,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-fs::path scratch(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("vac_chain_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
+fs::path scratch(const std::string& name) { return fresh_directory("chain_" + name); }
 
 TEST(BeadChainCommand, SimulateWritesTheMembrane) {
   const fs::path out = scratch("simulate");
@@ -41,6 +37,44 @@ TEST(BeadChainCommand, SimulateWritesTheMembrane) {
   EXPECT_TRUE(vtp);
   EXPECT_NE(slurp(out / "run" / "network.svg").find("membrane, width by tension"), std::string::npos);
   fs::remove_all(out);
+}
+
+// A disk pushed through a soft chain: the run stops at the step it leaks, naming the particle and the
+// segment, with exit code 2, and keeps the frames written before.
+TEST(BeadChainCommand, ALeakStopsTheRunAndKeepsTheFramesWrittenBefore) {
+  const fs::path dir = scratch("leak");
+  {
+    std::ofstream f(dir / "leak.toml");
+    f << R"([particles]
+source = "inline"
+disks = [[0.0, 0.0, 10.0]]
+[material]
+restitution = 1.0
+[[models]]
+type = "contact"
+[[models]]
+type = "bead_chain"
+pressure_MPa = 0.001
+bead_radius_mm = 1.0
+axial_stiffness_N_per_mm = 1.0
+bead_mass = "quasi_static"
+[[models]]
+type = "point_loads"
+loads = [{particle = 0, fx_N_per_mm = 0.0, fy_N_per_mm = -50.0}]
+[run]
+relaxation = "none"
+max_steps = 200000
+[output]
+frame_interval = 100
+)";
+  }
+  const CommandResult r = run_vacuumatics("simulate " + (dir / "leak.toml").string() + " --out " + (dir / "out").string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("particle 0 escaped the bead chain"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("through segment"), std::string::npos) << r.err;
+  EXPECT_TRUE(fs::exists(dir / "out" / "membrane_000000100.csv"));
+  EXPECT_TRUE(fs::exists(dir / "out" / "particles_000000500.csv"));
+  fs::remove_all(dir);
 }
 
 // The convergence order of the contact forces to the APM, measured by verify (--fast: r_b = R_p/5 and

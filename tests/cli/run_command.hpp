@@ -1,6 +1,7 @@
 #pragma once
 // Runs the built `vacuumatics` program as a user would, capturing exit code, stdout and stderr.
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cstdlib>
@@ -27,6 +28,14 @@ inline std::string slurp(const std::filesystem::path& p) {
 // about 120 kB in 3400 allocations until the process ends (MPI's own state), reported by LeakSanitizer
 // through frames of unloaded components that no suppression can name. Leak checking stays on for every
 // test that does not start MPI.
+// An empty directory of this test process under the system's temporary one: /tmp/vac_<name>_<pid>.
+inline std::filesystem::path fresh_directory(const std::string& name) {
+  const std::filesystem::path d = std::filesystem::temp_directory_path() / ("vac_" + name + "_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(d);
+  std::filesystem::create_directories(d);
+  return d;
+}
+
 inline void allow_mpi_leaks() { ::setenv("ASAN_OPTIONS", "detect_leaks=0", 1); }
 
 // `timeout_s` > 0 runs it under timeout(1): a hang then ends in exit code 124.

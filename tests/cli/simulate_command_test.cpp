@@ -12,12 +12,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-fs::path scratch(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("vac_sim_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
+fs::path scratch(const std::string& name) { return fresh_directory("sim_" + name); }
 
 const std::string scenes = std::string(VACUUMATICS_DATA_DIR) + "/scenes/";
 
