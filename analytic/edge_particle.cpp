@@ -13,15 +13,7 @@
 #include "analytic/triangle_angle.hpp"
 
 namespace vac {
-namespace {
-
-// pi = std::numbers::pi + pi_lo exactly to about 1e-32: the bits of pi that the double drops.
-constexpr double pi_lo = 1.2246467991473532e-16;
-
-}  // namespace
-
 AngleAndComplement skin_contact_angle(double R_i, double R_j, double d, double R_s, const char* pair, double unit) {
-  const std::string p(pair);
   // Triangle i, j, c: sides a = |ic| = R_i + R_s and b = |ij| = d enclose beta; c = |jc| = R_j + R_s.
   // The factors use the exact differences a - c = R_i - R_j and a + c - b = 2 R_s + (R_i + R_j - d).
   HalfAngleFactors f;
@@ -30,20 +22,27 @@ AngleAndComplement skin_contact_angle(double R_i, double R_j, double d, double R
   f.a_plus_b_minus_c = accurate_sum(d, R_i, -R_j);
   f.a_plus_b_plus_c = d + R_i + R_j + 2.0 * R_s;
   if (f.c_plus_a_minus_b < 0.0) {
+    const std::string p(pair);
     throw InputError("gap " + p + " = " + format_number((d - R_i - R_j) * unit) + " mm is wider than 2 R_s;" + p + " = " +
                      format_number(2.0 * R_s * unit) + " mm: no skin arc of that radius touches both particles");
   }
   if (f.c_minus_a_plus_b < 0.0 || f.a_plus_b_minus_c < 0.0) {
+    const std::string p(pair);
     throw InputError("centre distance " + p + " = " + format_number(d * unit) + " mm is less than the difference of the radii (" +
                      format_number(std::fabs(R_i - R_j) * unit) + " mm): one particle lies inside the other");
   }
-  // x^2 - y^2 = 2 (a^2 + b^2 - c^2) = 2 (d^2 + (R_i - R_j)(R_i + R_j + 2 R_s)), from exact products.
+  const HalfAngleLegs legs = half_angle_legs(f);
+  const double beta = angle_from_legs(legs);
+  const double complement = complement_by_subtraction(beta);
+  if (std::fabs(complement) >= subtract_above_rad) return {beta, complement};
+  // Near a right angle: x^2 - y^2 = 2 (a^2 + b^2 - c^2) = 2 (d^2 + (R_i - R_j)(R_i + R_j + 2 R_s)), from
+  // exact products.
   const SumWithError delta = two_sum(R_i, -R_j);
   const double sigma = R_i + R_j + 2.0 * R_s;
   const SumWithError dd = two_product(d, d);
   const SumWithError ds = two_product(delta.sum, sigma);
   const double cos_numerator = accurate_sum(dd.sum, ds.sum, dd.error + ds.error + delta.error * sigma);
-  return {angle_from_factors(f), complement_from_factors(f, 2.0 * cos_numerator)};
+  return {beta, complement_from_legs(legs, 2.0 * cos_numerator)};
 }
 
 AngleAndComplement configuration_angle(double d_ij, double d_ik, double d_jk, double unit) {
@@ -56,7 +55,9 @@ AngleAndComplement configuration_angle(double d_ij, double d_ik, double d_jk, do
     throw InputError("distances d_ij = " + format_number(d_ij * unit) + " mm, d_ik = " + format_number(d_ik * unit) +
                      " mm, d_jk = " + format_number(d_jk * unit) + " mm violate the triangle inequality");
   }
-  return {angle_from_factors(f), supplement_from_factors(f)};
+  const HalfAngleLegs legs = half_angle_legs(f);
+  const double gamma = angle_from_legs(legs);
+  return {gamma, supplement_from_legs(legs, gamma)};
 }
 
 CoveredAngle covered_angle(const AngleAndComplement& gamma, const AngleAndComplement& beta_ij,
@@ -103,7 +104,9 @@ namespace {
 double length_scale(std::initializer_list<double> lengths) {
   double largest = 0;
   for (double l : lengths) largest = std::max(largest, l);
-  return std::ldexp(1.0, 2 * static_cast<int>(std::floor(std::log2(largest) / 2)));
+  // ilogb is floor(log2) exactly (log2 may round up just below a power of two; either is a power of 4).
+  const int exponent = std::ilogb(largest);
+  return std::ldexp(1.0, 2 * (exponent >= 0 ? exponent / 2 : -((1 - exponent) / 2)));
 }
 
 void scale_forces(EdgeParticleForces& f, double scale, double P_v) {
@@ -149,7 +152,7 @@ RegularEdgeForces evaluate_regular_edge_particle(double R_p, double gamma, doubl
   // Touching equal disks, d = 2 R_p: tan(beta/2) = y/x = sqrt(R_s / (2 R_p + R_s)), so x^2 - y^2 = 2 R_p
   // exactly and neither beta nor pi/2 - beta suffers cancellation.
   const double y = std::sqrt(R_s), x = std::sqrt(2.0 * R_p + R_s);
-  const AngleAndComplement beta{2.0 * std::atan2(y, x), 2.0 * std::atan2(2.0 * R_p, (x + y) * (x + y))};
+  const AngleAndComplement beta{2.0 * fast_atan2(y, x), 2.0 * fast_atan2(2.0 * R_p, (x + y) * (x + y))};
   // pi - gamma from the unevaluated sum pi = pi_hi + pi_lo; pi_hi - gamma is exact for gamma near pi.
   const AngleAndComplement configuration{gamma, (std::numbers::pi - gamma) + pi_lo};
   const CoveredAngle a = covered_angle(configuration, beta, beta);

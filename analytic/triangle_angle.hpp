@@ -11,6 +11,8 @@
 
 #include <cmath>
 
+#include "analytic/fast_atan.hpp"
+
 namespace vac {
 
 struct HalfAngleFactors {
@@ -23,28 +25,45 @@ struct HalfAngleFactors {
   }
 };
 
-// Angle in [0, pi] rad. Precondition: f.is_triangle().
-inline double angle_from_factors(const HalfAngleFactors& f) {
-  // sqrt of each factor separately keeps products of huge or tiny sides (1e12 mm, 1e-12 mm) in range.
-  const double opposite = std::sqrt(f.c_minus_a_plus_b) * std::sqrt(f.c_plus_a_minus_b);
-  const double adjacent = std::sqrt(f.a_plus_b_minus_c) * std::sqrt(f.a_plus_b_plus_c);
-  return 2.0 * std::atan2(opposite, adjacent);
+// The two legs of the half-angle: tan(theta/2) = opposite / adjacent. The sqrt of each factor
+// separately keeps products of huge or tiny sides (1e12 mm, 1e-12 mm) in range. Precondition:
+// f.is_triangle().
+struct HalfAngleLegs {
+  double opposite = 0, adjacent = 0;
+};
+inline HalfAngleLegs half_angle_legs(const HalfAngleFactors& f) {
+  return {std::sqrt(f.c_minus_a_plus_b) * std::sqrt(f.c_plus_a_minus_b), std::sqrt(f.a_plus_b_minus_c) * std::sqrt(f.a_plus_b_plus_c)};
 }
 
+// Angle in [0, pi] rad.
+inline double angle_from_legs(const HalfAngleLegs& l) { return 2.0 * fast_atan2(l.opposite, l.adjacent); }
+
+// The bits of pi and pi/2 that a double drops: pi = std::numbers::pi + pi_lo to about 1e-32.
+inline constexpr double pi_lo = 1.2246467991473532e-16;
+
+// Where the result is at least this (rad), pi - theta and pi/2 - theta are taken by subtraction from the
+// angle: pi_hi - theta is exact for theta in [pi/2, 2 pi], pi_hi/2 - theta for theta in [pi/4, pi] (Sterbenz),
+// and either rounds once outside that, so the result carries the angle's absolute error (a few ulps of pi, against the 1e-14 rad the precision sweep asks)
+// and at most 2.2e-16 / 0.5 of relative error. Below it a second atan2 keeps the relative accuracy that
+// a small supplement or complement needs. The threshold saves one atan2 in most evaluations, and for the
+// complement the exact products its atan2 needs.
+inline constexpr double subtract_above_rad = 0.5;
+
 // pi - theta, with the same relative accuracy when theta is close to pi: cot(theta/2) = 1 / tan(theta/2).
-inline double supplement_from_factors(const HalfAngleFactors& f) {
-  const double opposite = std::sqrt(f.c_minus_a_plus_b) * std::sqrt(f.c_plus_a_minus_b);
-  const double adjacent = std::sqrt(f.a_plus_b_minus_c) * std::sqrt(f.a_plus_b_plus_c);
-  return 2.0 * std::atan2(adjacent, opposite);
+inline double supplement_from_legs(const HalfAngleLegs& l, double theta) {
+  const double by_subtraction = (3.14159265358979323846 - theta) + pi_lo;
+  return by_subtraction >= subtract_above_rad ? by_subtraction : 2.0 * fast_atan2(l.adjacent, l.opposite);
 }
+
+// pi/2 - theta by subtraction: accurate where it is at least subtract_above_rad in magnitude.
+inline double complement_by_subtraction(double theta) { return (0.5 * 3.14159265358979323846 - theta) + 0.5 * pi_lo; }
 
 // pi/2 - theta, accurate when theta is close to pi/2. With tan(theta/2) = y/x,
 // tan(pi/4 - theta/2) = (x - y)/(x + y) = (x^2 - y^2)/(x + y)^2, and x^2 - y^2 is handed in by the
 // caller, computed without cancellation (it is 4ab cos(theta) times a positive scale, see its callers).
-inline double complement_from_factors(const HalfAngleFactors& f, double x2_minus_y2) {
-  const double y = std::sqrt(f.c_minus_a_plus_b) * std::sqrt(f.c_plus_a_minus_b);
-  const double x = std::sqrt(f.a_plus_b_minus_c) * std::sqrt(f.a_plus_b_plus_c);
-  return 2.0 * std::atan2(x2_minus_y2, (x + y) * (x + y));
+inline double complement_from_legs(const HalfAngleLegs& l, double x2_minus_y2) {
+  const double sum = l.adjacent + l.opposite;
+  return 2.0 * fast_atan2(x2_minus_y2, sum * sum);
 }
 
 }  // namespace vac
