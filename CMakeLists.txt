@@ -21,7 +21,10 @@ add_library(vacuumatics_options INTERFACE)
 target_compile_options(vacuumatics_options INTERFACE
   -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion
   # The compensated sums in analytic/ rely on every operation being rounded on its own.
-  -ffp-contract=off)
+  -ffp-contract=off
+  # Nothing reads errno after a maths call; with it set, every sqrt carries a branch to glibc for a
+  # negative argument (the results are the same either way: sqrt is correctly rounded in hardware).
+  -fno-math-errno)
 if(VACUUMATICS_WERROR)
   target_compile_options(vacuumatics_options INTERFACE -Werror)
 endif()

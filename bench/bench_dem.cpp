@@ -2,6 +2,11 @@
 // on one and two threads; and the steps and wall time to relax the triangle and a beam to a residual
 // of 1e-6 with damped dynamics and with FIRE.
 #include <benchmark/benchmark.h>
+#include <malloc.h>
+
+#include <chrono>
+#include <cmath>
+#include <random>
 
 #include "analytic/packing_generators.hpp"
 #include "dem/models/contact_model.hpp"
@@ -32,11 +37,64 @@ void BM_ContactStep(benchmark::State& state) {
   rc.time_step_s = 1e-7;
   vac::dem::Simulation sim(dense_world(n), std::move(models), rc);
   for (auto _ : state) sim.step();
-  state.counters["contacts"] = static_cast<double>(sim.world().contacts.pairs().size());
+  state.counters["contacts"] = static_cast<double>(sim.world().contact_pairs().size());
   state.counters["ns_per_particle_step"] = benchmark::Counter(
       static_cast<double>(n) * 1e-9, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
 BENCHMARK(BM_ContactStep)->ArgsProduct({{10000, 100000}, {1, 2}})->UseRealTime();
+
+// Heap bytes in use (glibc's mallinfo2: small blocks plus mmapped ones). Unlike the resident size,
+// it does not count memory a previous benchmark freed and the allocator kept.
+double heap_bytes() {
+  const struct mallinfo2 m = mallinfo2();
+  return static_cast<double>(m.uordblks + m.hblkhd);
+}
+
+// Issue 16's workload, the one bench/dem_vs_lammps.py runs on both engines: a hexagonal lattice of
+// spacing 1.99 mm, diameters uniform in [1.95, 2.05] mm (about 4.2 contacts a disk), Hertz with
+// tangential history (E 3000 MPa, nu 0.35, depth 2 mm), friction 0.5, no dashpot, dt 1e-7 s. The
+// memory per particle (the heap in use beside what it was before the world was built: the particles,
+// the contact list and the Models' buffers) is reported beside the time.
+void BM_SideBySideWorkload(benchmark::State& state) {
+  const std::size_t n = static_cast<std::size_t>(state.range(0));
+  const double before = heap_bytes();
+  vac::dem::World w;
+  {
+    const std::size_t columns = static_cast<std::size_t>(std::ceil(std::sqrt(static_cast<double>(n) * 2 / std::sqrt(3.0))));
+    std::mt19937_64 rng(2026);
+    std::uniform_real_distribution<double> diameter(1.95, 2.05);
+    for (std::size_t k = 0; k < n; ++k) {
+      const double row = static_cast<double>(k / columns), col = static_cast<double>(k % columns);
+      const double x = 1.99 * (col + 0.5 * static_cast<double>((k / columns) % 2)), y = 1.99 * std::sqrt(3.0) / 2 * row;
+      w.particles.add({x, y}, diameter(rng) / 2, 1000e-12);
+    }
+  }
+  vac::dem::ContactLawParameters law;
+  law.hertz.young_modulus_MPa = 3000;
+  law.hertz.poisson_ratio = 0.35;
+  law.hertz.depth_mm = 2;
+  law.friction = 0.5;
+  std::vector<std::unique_ptr<vac::dem::Model>> models;
+  models.push_back(std::make_unique<vac::dem::ContactModel>(law));
+  vac::dem::RunControls rc;
+  rc.relaxation = vac::dem::Relaxation::none;
+  rc.threads = static_cast<int>(state.range(1));
+  rc.time_step_s = 1e-7;
+  vac::dem::Simulation sim(std::move(w), std::move(models), rc);
+  for (int k = 0; k < 3; ++k) sim.step();
+  const auto stats_before = sim.world().contacts.rebuild_stats();
+  const auto start = std::chrono::steady_clock::now();
+  for (auto _ : state) sim.step();
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const auto& stats = sim.world().contacts.rebuild_stats();
+  state.counters["rebuilds"] = static_cast<double>(stats.rebuilds - stats_before.rebuilds);
+  state.counters["rebuild_share"] = (stats.seconds - stats_before.seconds) / wall;
+  state.counters["bytes_per_particle"] = (heap_bytes() - before) / static_cast<double>(n);
+  state.counters["contacts_per_disk"] = 2.0 * static_cast<double>(sim.world().contact_pairs().size()) / static_cast<double>(n);
+  state.counters["ns_per_particle_step"] = benchmark::Counter(
+      static_cast<double>(n) * 1e-9, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+}
+BENCHMARK(BM_SideBySideWorkload)->ArgsProduct({{10000, 100000, 1000000}, {1, 2}})->UseRealTime()->Unit(benchmark::kMillisecond);
 
 // A packing that moves: the dense lattice, pressed 0.5 % together, springs apart for 4000 steps at a
 // time step of 1e-6 s (its free edges expand at the packing's sound speed), so the Verlet list is

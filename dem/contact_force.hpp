@@ -7,9 +7,11 @@
 // (exact restitution e for the linear law; for Hertz the same zeta on the tangent stiffness gives e
 // only approximately, within a few % for e >= 0.5).
 // Tangential (friction mu > 0): a spring k_t = ratio * k(delta) on the accumulated tangential slip,
-// capped at Coulomb's mu F (the spring then slides back to the cap). As the contact turns, the spring
-// is rotated into the new tangent line at constant length (LAMMPS' pair granular projects it and
-// rescales it to its old length, which in 2D is the same rotation). The slip rate is that of the
+// capped at Coulomb's mu F (the spring then slides back to the cap). In 2D the tangent line is one
+// direction, t = n rotated by +90 degrees, so the spring is one signed length along t: as the contact
+// turns it stays in the new tangent line at constant length (LAMMPS' pair granular projects its 3D
+// spring onto the tangent plane and rescales it to its old length, which in 2D is the same thing, the
+// sign kept while the contact turns less than 90 degrees in a step). The slip rate is that of the
 // material points at r_i and r_j from the centres, (v_j - v_i).t - (w_i r_i + w_j r_j), as in LAMMPS'
 // pair granular.
 //
@@ -54,46 +56,72 @@ struct PairInput {
   double time_step;         // s, over which the tangential spring advances (World::elapsed)
 };
 
+// The force on j is normal_force n + tangential_force t (i gets the opposite); the torques follow from
+// the lever arms (pair_torques).
 struct PairOutput {
-  double normal_force;  // N/mm, compression positive
-  double stiffness;     // N/mm per mm, the normal tangent stiffness (for the time-step check)
-  Vec2 force_on_j;      // N/mm
-  double torque_on_i, torque_on_j;  // N mm/mm
+  double normal_force;      // N/mm, compression positive
+  double tangential_force;  // N/mm, along t
+  double stiffness;         // N/mm per mm, the normal tangent stiffness (for the time-step check)
 };
 
-inline PairOutput contact_force(const ContactLawParameters& p, const PairInput& in, Vec2& tangential_spring) {
-  const ElasticResponse e = p.law == NormalLaw::linear ? linear_response(p.linear_stiffness_MPa, in.overlap)
-                                                        : hertz_response(in.hertz_coefficient, in.overlap);
-  const double elastic = e.force, k = e.stiffness;
-  const double v_n = dot(in.relative_velocity, in.normal);
+// The variant of the law a run needs, fixed for the whole pair loop so that it compiles without the
+// branches of the others: Hertz or linear, with or without a dashpot, with or without friction.
+struct LawVariant {
+  bool hertz, damped, friction;
+};
+inline LawVariant variant_of(const ContactLawParameters& p, double other_friction) {
+  return {p.law == NormalLaw::hertz, p.damping_ratio > 0, p.friction > 0 || other_friction > 0};
+}
+
+// `tangential_spring`: mm along t, the pair's history, advanced in place. `friction`: the pair's mu
+// (a bead's contact takes the chain's). A candidate not in contact (overlap <= 0) gets zero forces and
+// loses its history, without a branch (each choice is a select): in a packing where a random part of
+// the candidates touches, a branch would be mispredicted on every other pair. Sliding is a branch: it
+// is rare in the dense packings where speed matters, and it costs a division.
+template <bool Hertz, bool Damped, bool Friction>
+inline PairOutput contact_force(const ContactLawParameters& p, double friction, const PairInput& in,
+                                double& tangential_spring) {
+  const bool touching = in.overlap > 0;
+  const double overlap = touching ? in.overlap : 0.0;
+  double elastic, k;
+  if constexpr (Hertz) {  // hertz_response, without its branch: the root of 0 is 0
+    const double root = std::sqrt(overlap);
+    elastic = in.hertz_coefficient * overlap * root;
+    k = 1.5 * in.hertz_coefficient * root;
+  } else {
+    k = touching ? p.linear_stiffness_MPa : 0.0;
+    elastic = k * overlap;
+  }
   double fn = elastic;
-  if (p.damping_ratio > 0) fn -= 2.0 * p.damping_ratio * std::sqrt(in.reduced_mass * k) * v_n;
-  if (fn < 0) fn = 0;
-  PairOutput out{fn, k, fn * in.normal, 0.0, 0.0};
-  if (p.friction > 0) {
+  if constexpr (Damped) fn -= 2.0 * p.damping_ratio * std::sqrt(in.reduced_mass * k) * dot(in.relative_velocity, in.normal);
+  fn = fn > 0 ? fn : 0.0;
+  PairOutput out{fn, 0.0, k};
+  if constexpr (Friction) {
     const Vec2 t{-in.normal.y, in.normal.x};
-    // Slip velocity of j's contact point relative to i's: (v_j - v_i) - (w_i r_i + w_j r_j) t, tangential part.
     const double v_t = dot(in.relative_velocity, t) - (in.omega_i * in.radius_i + in.omega_j * in.radius_j);
-    // Keep the spring in the tangent plane as the contact turns, at its length.
-    const double along_t = dot(tangential_spring, t);
-    const double length = norm(tangential_spring);
-    Vec2 spring = (along_t >= 0 ? length : -length) * t;
-    spring += v_t * in.time_step * t;
+    double spring = touching ? tangential_spring + v_t * in.time_step : 0.0;
     const double kt = p.tangential_stiffness_ratio * k;
-    Vec2 ft = -kt * spring;  // on j
-    const double cap = p.friction * fn;
-    const double ft_norm = norm(ft);
-    if (ft_norm > cap) {
-      ft = (ft_norm > 0 ? cap / ft_norm : 0.0) * ft;
-      spring = kt > 0 ? (-1.0 / kt) * ft : Vec2{};
+    double ft = -kt * spring;
+    const double cap = friction * fn;
+    if (std::fabs(ft) > cap) {
+      ft = ft > 0 ? cap : -cap;
+      spring = kt > 0 ? -ft / kt : 0.0;
     }
     tangential_spring = spring;
-    out.force_on_j += ft;
-    const double arm_i = in.radius_i - 0.5 * in.overlap, arm_j = in.radius_j - 0.5 * in.overlap;
-    out.torque_on_i = cross(arm_i * in.normal, -1.0 * ft);
-    out.torque_on_j = cross(-arm_j * in.normal, ft);
+    out.tangential_force = ft;
+  } else {
+    tangential_spring = 0;
   }
   return out;
+}
+
+// The torques of the tangential force f t on j (and -f t on i) about each centre, from the contact
+// point at r - delta/2 along the line of centres (derivation above): -arm f for both, since n x t = 1.
+struct PairTorques {
+  double on_i, on_j;  // N mm/mm
+};
+inline PairTorques pair_torques(double radius_i, double radius_j, double overlap, double tangential_force) {
+  return {-(radius_i - 0.5 * overlap) * tangential_force, -(radius_j - 0.5 * overlap) * tangential_force};
 }
 
 }  // namespace vac::dem

@@ -3,25 +3,33 @@
 #include <algorithm>
 #include <chrono>
 
+#include "dem/contact_force.hpp"
+
 namespace vac::dem {
 
-void ContactList::update(const ParticleState& s, int threads) {
+std::size_t pairing_block_size(std::size_t n) { return std::max<std::size_t>(1024, (n + 15) / 16); }
+
+void ContactList::update(const ParticleState& s, const ChainBodies& chain, int threads) {
   bool stale = force_rebuild_ || searched_at_.size() != s.size();
   if (!stale) {
     const double limit = 0.25 * skin_ * skin_;  // (skin/2)^2
-    for (std::size_t i = 0; i < s.size() && !stale; ++i) {
-      const Vec2 d = s.position[i] - searched_at_[i];
-      stale = d.x * d.x + d.y * d.y > limit;
+    const long n = static_cast<long>(s.size());
+    const Vec2* now = s.position.data();
+    const Vec2* then = searched_at_.data();
+#pragma omp parallel for schedule(static) num_threads(threads) if (threads > 1) reduction(|| : stale)
+    for (long i = 0; i < n; ++i) {
+      const Vec2 d = now[i] - then[i];
+      stale = stale || d.x * d.x + d.y * d.y > limit;
     }
   }
   if (!stale) return;
   const auto start = std::chrono::steady_clock::now();
-  rebuild(s, threads);
+  rebuild(s, chain, threads);
   ++stats_.rebuilds;
   stats_.seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
-void ContactList::rebuild(const ParticleState& s, int threads) {
+void ContactList::rebuild(const ParticleState& s, const ChainBodies& chain, int threads) {
   const std::size_t n = s.size();
   double r_min = INFINITY, r_max = 0;
   for (double r : s.radius) r_min = std::min(r_min, r), r_max = std::max(r_max, r);
@@ -35,61 +43,121 @@ void ContactList::rebuild(const ParticleState& s, int threads) {
   for (std::size_t i = 0; i < n; ++i) {
     auto& mine = scratch_[i];
     mine.clear();
+    const bool bead_i = chain.count > 0 && chain.contains(i);
     grid.for_each_near(s.position[i], [&](std::size_t j) {
       if (j <= i) return;
+      if (bead_i && chain.contains(j) && chain.joined(i - chain.first, j - chain.first)) return;
       const Vec2 d = s.position[j] - s.position[i];
       const double reach = s.radius[i] + s.radius[j] + skin;
       if (d.x * d.x + d.y * d.y < reach * reach) mine.push_back(static_cast<std::uint32_t>(j));
     });
     std::sort(mine.begin(), mine.end());
   }
-  next_.clear();
-  std::size_t old = 0;
-  for (std::size_t i = 0; i < n; ++i)
+  // Merge with the old candidates (both in (i, j) order): a persisting pair keeps its spring and forces.
+  std::size_t total = 0;
+  for (const auto& mine : scratch_) total += mine.size();
+  std::vector<std::uint32_t> first(total), second(total);
+  std::vector<double> spring(total, 0.0), normal(total, 0.0), tangential(total, 0.0);
+  std::size_t old = 0, c = 0;
+  const std::size_t old_count = first_.size();
+  for (std::uint32_t i = 0; i < n; ++i)
     for (std::uint32_t j : scratch_[i]) {
-      ContactPair p;
-      p.i = static_cast<std::uint32_t>(i);
-      p.j = j;
-      while (old < candidates_.size() &&
-             (candidates_[old].i < p.i || (candidates_[old].i == p.i && candidates_[old].j < p.j)))
-        ++old;
-      if (old < candidates_.size() && candidates_[old].i == p.i && candidates_[old].j == p.j) p = candidates_[old];
-      next_.push_back(p);
+      while (old < old_count && (first_[old] < i || (first_[old] == i && second_[old] < j))) ++old;
+      if (old < old_count && first_[old] == i && second_[old] == j) {
+        spring[c] = spring_[old];
+        normal[c] = normal_force_[old];
+        tangential[c] = tangential_force_[old];
+      }
+      first[c] = i;
+      second[c] = j;
+      ++c;
     }
-  candidates_.swap(next_);
+  first_.swap(first);
+  second_.swap(second);
+  spring_.swap(spring);
+  normal_force_.swap(normal);
+  tangential_force_.swap(tangential);
   searched_at_ = s.position;
   force_rebuild_ = false;
-  rebuild_incidence(n);
+  rebuild_blocks(n);
+  ++generation_;
   active_valid_ = false;
 }
 
-const std::vector<ContactPair>& ContactList::pairs() const {
+void ContactList::rebuild_blocks(std::size_t n) {
+  block_size_ = pairing_block_size(n);
+  const std::size_t blocks = (n + block_size_ - 1) / block_size_;
+  block_start_.assign(blocks + 1, 0);
+  cross_.clear();
+  for (std::uint32_t c = 0; c < first_.size(); ++c) {
+    ++block_start_[first_[c] / block_size_ + 1];
+    if (first_[c] / block_size_ != second_[c] / block_size_) cross_.push_back(c);
+  }
+  for (std::size_t b = 1; b <= blocks; ++b) block_start_[b] += block_start_[b - 1];
+  // Per particle, its positions in cross_ (ascending k, so ascending pair index); only particles with any.
+  std::vector<std::uint32_t> count(n + 1, 0);
+  for (std::uint32_t c : cross_) ++count[first_[c] + 1], ++count[second_[c] + 1];
+  cross_particles_.clear();
+  cross_incident_start_.assign(1, 0);
+  fill_.assign(n, 0);
+  for (std::uint32_t p = 0; p < n; ++p)
+    if (count[p + 1] > 0) {
+      fill_[p] = cross_incident_start_.back();
+      cross_particles_.push_back(p);
+      cross_incident_start_.push_back(cross_incident_start_.back() + count[p + 1]);
+    }
+  cross_incident_.resize(cross_incident_start_.back());
+  for (std::uint32_t k = 0; k < cross_.size(); ++k) {
+    cross_incident_[fill_[first_[cross_[k]]]++] = k;
+    cross_incident_[fill_[second_[cross_[k]]]++] = k;
+  }
+}
+
+const std::vector<ContactPair>& ContactList::pairs(const ParticleState& s) const {
   if (!active_valid_) {
     active_.clear();
-    for (const ContactPair& p : candidates_)
-      if (p.overlap > 0) active_.push_back(p);
+    for (std::size_t c = 0; c < first_.size(); ++c) {
+      const std::uint32_t i = first_[c], j = second_[c];
+      // The same expressions as the pair loop's, so the same pairs are in contact.
+      const Vec2 d = s.position[j] - s.position[i];
+      const double distance = norm(d);
+      const double overlap = s.radius[i] + s.radius[j] - distance;
+      if (!(overlap > 0)) continue;
+      ContactPair p;
+      p.i = i;
+      p.j = j;
+      p.tangential_spring = spring_[c];
+      p.normal = (1.0 / distance) * d;
+      p.overlap = overlap;
+      p.normal_force = normal_force_[c];
+      p.tangential_force = tangential_force_[c];
+      p.force_on_j = p.normal_force * p.normal + p.tangential_force * Vec2{-p.normal.y, p.normal.x};
+      const PairTorques t = pair_torques(s.radius[i], s.radius[j], overlap, p.tangential_force);
+      p.torque_on_i = t.on_i;
+      p.torque_on_j = t.on_j;
+      active_.push_back(p);
+    }
     active_valid_ = true;
   }
   return active_;
 }
 
-void ContactList::restore(std::vector<ContactPair> pairs, std::size_t particle_count) {
-  candidates_ = std::move(pairs);
-  force_rebuild_ = true;
-  rebuild_incidence(particle_count);
-  active_valid_ = false;
-}
-
-void ContactList::rebuild_incidence(std::size_t n) {
-  incident_start_.assign(n + 1, 0);
-  for (const ContactPair& p : candidates_) ++incident_start_[p.i + 1], ++incident_start_[p.j + 1];
-  for (std::size_t k = 1; k <= n; ++k) incident_start_[k] += incident_start_[k - 1];
-  incident_.resize(incident_start_[n]);
-  fill_.assign(incident_start_.begin(), incident_start_.end() - 1);
-  for (std::uint32_t c = 0; c < candidates_.size(); ++c) {  // ascending c, so each particle's list is ascending
-    incident_[fill_[candidates_[c].i]++] = c;
-    incident_[fill_[candidates_[c].j]++] = c;
+void ContactList::restore(const std::vector<ContactPair>& pairs) {
+  first_.resize(pairs.size());
+  second_.resize(pairs.size());
+  spring_.resize(pairs.size());
+  normal_force_.resize(pairs.size());
+  tangential_force_.resize(pairs.size());
+  for (std::size_t c = 0; c < pairs.size(); ++c) {
+    first_[c] = pairs[c].i;
+    second_[c] = pairs[c].j;
+    spring_[c] = pairs[c].tangential_spring;
+    normal_force_[c] = pairs[c].normal_force;
+    tangential_force_[c] = pairs[c].tangential_force;
   }
+  force_rebuild_ = true;
+  ++generation_;
+  active_valid_ = false;
 }
 
 }  // namespace vac::dem

@@ -6,44 +6,80 @@
 // again only when some particle has moved more than skin/2 since (so no pair can have come into
 // contact unseen). skin = 0.2 r_min. Candidates are kept sorted by (i, j), i < j, so carrying history
 // across a rebuild is a linear merge and every loop has one order whatever the thread count.
+//
+// The candidates are parallel arrays (structure of arrays): the pair loop reads i, j and the spring
+// and writes the spring and the two force components, 40 bytes a pair with the contact Model's cached
+// coefficient; the normal, the overlap and the force vector of a pair in contact are derived from the
+// positions when a consumer asks (pairs()).
+//
+// Deterministic sums on any number of threads: the particles fall into blocks of consecutive indices
+// whose size depends on the particle count only (pairing_block_size). A pair of two particles in one
+// block is interior: each block's interior pairs are summed into its own particles by one thread, in
+// (i, j) order. The other pairs, the cross pairs, are evaluated in parallel into a scratch record and
+// then added to each of their particles in (i, j) order, after the interior ones. Each particle's sum
+// thus has one order for 1 or 2 threads, and the results are bit-identical.
 #include <cstdint>
 #include <vector>
 
 #include "analytic/cell_grid.hpp"
 #include "analytic/vec2.hpp"
+#include "dem/chain_bodies.hpp"
 #include "dem/particle_state.hpp"
 
 namespace vac::dem {
 
+// One pair in contact at the last force evaluation, with its derived figures (for reports, restarts
+// and checks; the pair loop does not use this record).
 struct ContactPair {
   std::uint32_t i = 0, j = 0;
-  Vec2 tangential_spring;  // mm, the elastic tangential displacement (history)
-  Vec2 normal;             // unit, from i to j
-  double overlap = 0;      // mm; <= 0: not in contact
-  double normal_force = 0;  // N/mm, elastic + viscous, compression positive
-  Vec2 force_on_j;         // N/mm, total (normal + tangential); i gets the opposite
+  double tangential_spring = 0;  // mm along t (t = n rotated by +90 degrees), the elastic tangential displacement
+  Vec2 normal;                   // unit, from i to j
+  double overlap = 0;            // mm
+  double normal_force = 0;       // N/mm, elastic + viscous, compression positive
+  double tangential_force = 0;   // N/mm along t, on j
+  Vec2 force_on_j;               // N/mm, total (normal + tangential); i gets the opposite
   double torque_on_i = 0, torque_on_j = 0;  // N mm/mm, from the tangential force
-  double hertz_coefficient = 0;  // cache of the pair's Hertz K (0: not yet computed)
 };
+
+// Particles per block of the deterministic parallel sums: at least 1024, and at most 16 blocks (enough
+// to balance a few threads; larger blocks make fewer cross pairs, which cost a scratch record each).
+std::size_t pairing_block_size(std::size_t particle_count);
 
 class ContactList {
 public:
-  // Refreshes the candidates if any particle moved more than skin/2 since the last search.
-  void update(const ParticleState& state, int threads);
+  // Refreshes the candidates if any particle moved more than skin/2 since the last search. Pairs of
+  // beads that `chain` joins are never candidates.
+  void update(const ParticleState& state, const ChainBodies& chain, int threads);
+  void update(const ParticleState& state, int threads) { update(state, ChainBodies{}, threads); }
 
-  // Every candidate pair, in contact or not (the contact Model computes over these).
-  std::vector<ContactPair>& candidates() { return candidates_; }
-  const std::vector<ContactPair>& candidates() const { return candidates_; }
-  // Per particle, the indices into candidates() of its pairs, ascending (for the deterministic sums).
-  const std::vector<std::uint32_t>& incident_start() const { return incident_start_; }
-  const std::vector<std::uint32_t>& incident() const { return incident_; }
+  // The candidates, in (i, j) order, in contact or not.
+  std::size_t candidate_count() const { return first_.size(); }
+  const std::vector<std::uint32_t>& first() const { return first_; }    // i
+  const std::vector<std::uint32_t>& second() const { return second_; }  // j > i
+  std::vector<double>& spring() { return spring_; }  // mm along t; 0 for a pair not in contact
+  std::vector<double>& normal_force() { return normal_force_; }            // N/mm of the last evaluation
+  std::vector<double>& tangential_force() { return tangential_force_; }    // N/mm along t
+  const std::vector<double>& normal_force() const { return normal_force_; }
 
-  // The pairs in contact (overlap > 0), in (i, j) order; built on demand after the forces changed.
-  const std::vector<ContactPair>& pairs() const;
+  // The blocks (see above): the pairs whose i lies in block b are [block_start()[b], block_start()[b + 1]).
+  std::size_t block_size() const { return block_size_; }
+  const std::vector<std::uint32_t>& block_start() const { return block_start_; }
+  // The cross pairs, ascending; per particle that has any, its positions in cross(), ascending:
+  // cross_particles()[q] owns cross_incident()[cross_incident_start()[q] .. cross_incident_start()[q + 1]).
+  const std::vector<std::uint32_t>& cross() const { return cross_; }
+  const std::vector<std::uint32_t>& cross_particles() const { return cross_particles_; }
+  const std::vector<std::uint32_t>& cross_incident_start() const { return cross_incident_start_; }
+  const std::vector<std::uint32_t>& cross_incident() const { return cross_incident_; }
+  // Changes whenever the candidates do (a rebuild or a restore): per-pair caches are refreshed then.
+  std::uint64_t generation() const { return generation_; }
+
+  // The pairs in contact (overlap > 0 at the positions of the last evaluation), in (i, j) order;
+  // built on demand after the forces changed.
+  const std::vector<ContactPair>& pairs(const ParticleState& state) const;
   void forces_changed() { active_valid_ = false; }
 
-  // For restart: the pairs in contact with their histories; the next update searches afresh.
-  void restore(std::vector<ContactPair> pairs, std::size_t particle_count);
+  // For restart: the pairs in contact with their springs and forces; the next update searches afresh.
+  void restore(const std::vector<ContactPair>& pairs);
 
   // How often the candidates were searched again, and the wall time it took (bench/bench_dem shows the
   // share of the step).
@@ -54,14 +90,17 @@ public:
   const RebuildStats& rebuild_stats() const { return stats_; }
 
 private:
-  void rebuild(const ParticleState& state, int threads);
-  void rebuild_incidence(std::size_t particle_count);
-  std::vector<ContactPair> candidates_, next_;
-  std::vector<std::uint32_t> incident_start_, incident_, fill_;
+  void rebuild(const ParticleState& state, const ChainBodies& chain, int threads);
+  void rebuild_blocks(std::size_t particle_count);
+  std::vector<std::uint32_t> first_, second_;
+  std::vector<double> spring_, normal_force_, tangential_force_;
+  std::size_t block_size_ = 1;
+  std::vector<std::uint32_t> block_start_, cross_, cross_particles_, cross_incident_start_, cross_incident_, fill_;
   std::vector<std::vector<std::uint32_t>> scratch_;
   std::vector<Vec2> searched_at_;
   double skin_ = 0;
   bool force_rebuild_ = true;
+  std::uint64_t generation_ = 0;
   CellGrid grid_;
   mutable std::vector<ContactPair> active_;
   mutable bool active_valid_ = false;

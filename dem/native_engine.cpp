@@ -21,7 +21,8 @@ std::vector<std::unique_ptr<Model>> create_models(const SceneSpec& spec) {
 }
 
 constexpr const char* restart_magic = "vacuumatics-restart";
-constexpr int restart_version = 2;
+// 3: a contact's spring is one length along its tangent (2: a vector, still read).
+constexpr int restart_version = 3;
 
 }  // namespace
 
@@ -57,7 +58,7 @@ Snapshot NativeEngine::snapshot() const {
   s.held = p.constraint;
   s.force = p.force;
   s.torque = p.torque;
-  for (const ContactPair& c : w.contacts.pairs()) s.contacts.push_back({c.i, c.j, c.normal_force, c.force_on_j, c.overlap});
+  for (const ContactPair& c : w.contact_pairs()) s.contacts.push_back({c.i, c.j, c.normal_force, c.force_on_j, c.overlap});
   for (const auto& m : sim_.models()) {
     ModelFigures f;
     f.model = m->name();
@@ -108,10 +109,9 @@ std::string NativeEngine::checkpoint() const {
         .real(res.mean_contact_force);
     for (std::size_t i = 0; i < s.size(); ++i)
       out.record("p").vec(s.position[i]).vec(s.velocity[i]).real(s.angle[i]).real(s.angular_velocity[i]).vec(s.force[i]).real(s.torque[i]);
-    out.record("contacts").count(w.contacts.pairs().size());
-    for (const ContactPair& c : w.contacts.pairs())
-      out.record("c").count(c.i).count(c.j).vec(c.tangential_spring).vec(c.normal).real(c.overlap).real(c.normal_force)
-          .vec(c.force_on_j).real(c.torque_on_i).real(c.torque_on_j);
+    out.record("contacts").count(w.contact_pairs().size());
+    for (const ContactPair& c : w.contact_pairs())
+      out.record("c").count(c.i).count(c.j).real(c.tangential_spring).real(c.normal_force).real(c.tangential_force);
     std::size_t k = 0;
     for (const auto& m : sim_.models()) {
       out.record("model").count(k++).word(m->name());
@@ -146,7 +146,8 @@ void NativeEngine::read_restart_content(const std::string& content, const std::f
   std::istringstream text(body);
   StateReader r(text, file.string());
   r.record(restart_magic);
-  if (r.count() != static_cast<std::uint64_t>(restart_version)) r.fail("unknown restart version");
+  const std::uint64_t version = r.count();
+  if (version != 2 && version != static_cast<std::uint64_t>(restart_version)) r.fail("unknown restart version");
   r.record("scene");
   const std::string fingerprint = r.word();
   const std::uint64_t n = r.count();
@@ -195,18 +196,28 @@ void NativeEngine::read_restart_content(const std::string& content, const std::f
     if (i >= n || j >= n || i >= j) r.fail("a contact's particle indices are out of range or out of order");
     c.i = static_cast<std::uint32_t>(i);
     c.j = static_cast<std::uint32_t>(j);
-    c.tangential_spring = r.vec();
-    c.normal = r.vec();
-    c.overlap = r.finite();
-    c.normal_force = r.finite();
-    c.force_on_j = r.vec();
-    c.torque_on_i = r.finite();
-    c.torque_on_j = r.finite();
+    if (version == 2) {
+      // The spring and the force as vectors, with the pair's normal: their lengths along the tangent,
+      // the spring's signed as the next evaluation of version 2 would have taken it.
+      const Vec2 spring = r.vec(), normal = r.vec();
+      r.finite();  // the overlap, derived from the positions now
+      c.normal_force = r.finite();
+      const Vec2 force_on_j = r.vec();
+      r.finite();  // the torques, derived from the tangential force
+      r.finite();
+      const Vec2 t{-normal.y, normal.x};
+      c.tangential_spring = dot(spring, t) >= 0 ? norm(spring) : -norm(spring);
+      c.tangential_force = dot(force_on_j, t);
+    } else {
+      c.tangential_spring = r.finite();
+      c.normal_force = r.finite();
+      c.tangential_force = r.finite();
+    }
   }
   for (std::size_t k = 1; k < pairs.size(); ++k)
     if (pairs[k].i < pairs[k - 1].i || (pairs[k].i == pairs[k - 1].i && pairs[k].j <= pairs[k - 1].j))
       r.fail("the contact pairs are not in (i, j) order");
-  w.contacts.restore(std::move(pairs), n);
+  w.contacts.restore(pairs);
   std::size_t k = 0;
   for (const auto& model : sim_.models()) {
     r.record("model");

@@ -86,10 +86,11 @@ void check_initial_overlaps(const TomlTable& t, const Packing& packing, double l
   for (const Disk& d : packing) s.add(d.centre, d.radius, 1.0);
   ContactList probe;
   probe.update(s, 1);
-  for (const ContactPair& c : probe.candidates()) {
-    const double overlap = s.radius[c.i] + s.radius[c.j] - norm(s.position[c.j] - s.position[c.i]);
-    if (overlap > limit * std::min(s.radius[c.i], s.radius[c.j]))
-      t.fail_here("particles " + std::to_string(c.i) + " and " + std::to_string(c.j) + " overlap by " +
+  for (std::size_t c = 0; c < probe.candidate_count(); ++c) {
+    const std::uint32_t i = probe.first()[c], j = probe.second()[c];
+    const double overlap = s.radius[i] + s.radius[j] - norm(s.position[j] - s.position[i]);
+    if (overlap > limit * std::min(s.radius[i], s.radius[j]))
+      t.fail_here("particles " + std::to_string(i) + " and " + std::to_string(j) + " overlap by " +
                   format_number(overlap) + " mm, more than particles.max_initial_overlap = " + format_number(limit) +
                   " of the smaller radius");
   }

@@ -24,6 +24,7 @@ Simulation::Simulation(World world, std::vector<std::unique_ptr<Model>> models, 
   for (auto& m : models_) m->add_bodies(world_);
   world_.threads = controls_.threads > 0 ? controls_.threads : automatic_threads(world_.particles.size(), omp_get_num_procs());
   for (auto& m : models_) m->initialise(world_);
+  take_inverse_masses();
   double scale = 0;
   for (const auto& m : models_) scale = std::max(scale, m->force_scale(world_));
   double critical = INFINITY;
@@ -43,7 +44,14 @@ Simulation::Simulation(World world, std::vector<std::unique_ptr<Model>> models, 
   fire_.time_step = world_.time_step;
   fire_.alpha = fire_alpha_start;
   world_.elapsed = 0;
-  compute_forces();  // forces at t = 0, for the first half kick, on the springs as given
+  compute_forces(false);  // forces at t = 0, for the first half kick, on the springs as given
+}
+
+void Simulation::take_inverse_masses() {
+  const ParticleState& s = world_.particles;
+  inverse_mass_.resize(s.size());
+  inverse_inertia_.resize(s.size());
+  for (std::size_t i = 0; i < s.size(); ++i) inverse_mass_[i] = 1.0 / s.mass[i], inverse_inertia_[i] = 1.0 / s.inertia[i];
 }
 
 void Simulation::add_model(std::unique_ptr<Model> model) {
@@ -51,10 +59,12 @@ void Simulation::add_model(std::unique_ptr<Model> model) {
   models_.push_back(std::move(model));
 }
 
-void Simulation::compute_forces() {
+void Simulation::compute_forces(bool zeroed) {
   ParticleState& s = world_.particles;
-  std::fill(s.force.begin(), s.force.end(), Vec2{});
-  std::fill(s.torque.begin(), s.torque.end(), 0.0);
+  if (!zeroed) {
+    std::fill(s.force.begin(), s.force.end(), Vec2{});
+    std::fill(s.torque.begin(), s.torque.end(), 0.0);
+  }
   // A Model that cannot evaluate (a skin that no longer closes around particles that flew apart) stops
   // the run, naming the step and the Model.
   auto run_stage = [&](ModelStage stage) {
@@ -119,8 +129,8 @@ void Simulation::measure_residual() {
   const UnbalancedSums u = unbalanced_sums(world_.particles);
   double sum_contact = 0;
   std::size_t contacts = 0;
-  for (const ContactPair& p : world_.contacts.candidates())
-    if (p.normal_force > 0) sum_contact += p.normal_force, ++contacts;
+  for (double f : world_.contacts.normal_force())
+    if (f > 0) sum_contact += f, ++contacts;
   residual_ = residual_of(u, contacts ? sum_contact / static_cast<double>(contacts) : 0.0);
 }
 
@@ -130,13 +140,14 @@ double Simulation::current_critical_time_step() const {
   return critical;
 }
 
-void Simulation::check_health() const {
+void Simulation::check_health(bool finite) const {
   const std::string at = "step " + std::to_string(world_.step) + ": ";
   const ParticleState& s = world_.particles;
-  for (std::size_t i = 0; i < s.size(); ++i)
-    if (!std::isfinite(s.position[i].x) || !std::isfinite(s.position[i].y) || !std::isfinite(s.force[i].x) ||
-        !std::isfinite(s.force[i].y))
-      throw SimulationError(at + "particle " + std::to_string(i) + " has a non-finite position or force (NaN): the run blew up");
+  if (!finite)
+    for (std::size_t i = 0; i < s.size(); ++i)
+      if (!std::isfinite(s.position[i].x) || !std::isfinite(s.position[i].y) || !std::isfinite(s.force[i].x) ||
+          !std::isfinite(s.force[i].y))
+        throw SimulationError(at + "particle " + std::to_string(i) + " has a non-finite position or force (NaN): the run blew up");
   for (const auto& m : models_) m->check_health(world_, controls_);
   const double critical = current_critical_time_step();
   if (!controls_.force_time_step && world_.time_step > critical)
@@ -180,32 +191,50 @@ void Simulation::fire_mix() {
   world_.time_step = fire_.time_step;
 }
 
+// Velocity Verlet in two fused passes over the particles, each in parallel (every particle on its own,
+// so the thread count changes nothing): the half kick, the drift and the clearing of the force the kick
+// used; then, after the forces, the second half kick with the check that every position and force is
+// finite (the particle named only when one is not).
 void Simulation::step() {
   ParticleState& s = world_.particles;
-  const double dt = world_.time_step;
-  const std::size_t n = s.size();
-  auto kick = [&](double h) {
-    for (std::size_t i = 0; i < n; ++i) {
-      const std::uint8_t c = s.constraint[i];
-      if (!(c & hold_x)) s.velocity[i].x += h * s.force[i].x / s.mass[i];
-      else s.velocity[i].x = 0;
-      if (!(c & hold_y)) s.velocity[i].y += h * s.force[i].y / s.mass[i];
-      else s.velocity[i].y = 0;
-      if (!(c & hold_rotation)) s.angular_velocity[i] += h * s.torque[i] / s.inertia[i];
-      else s.angular_velocity[i] = 0;
-    }
+  const double dt = world_.time_step, h = 0.5 * dt;
+  const long n = static_cast<long>(s.size());
+  const int threads = world_.threads;
+  Vec2* x = s.position.data();
+  Vec2* v = s.velocity.data();
+  Vec2* f = s.force.data();
+  double* angle = s.angle.data();
+  double* w = s.angular_velocity.data();
+  double* torque = s.torque.data();
+  if (inverse_mass_.size() != s.size()) take_inverse_masses();
+  const double* inverse_m = inverse_mass_.data();
+  const double* inverse_inertia = inverse_inertia_.data();
+  const std::uint8_t* constraint = s.constraint.data();
+  auto kick = [&](long i) {
+    const std::uint8_t c = constraint[i];
+    v[i].x = c & hold_x ? 0.0 : v[i].x + h * f[i].x * inverse_m[i];
+    v[i].y = c & hold_y ? 0.0 : v[i].y + h * f[i].y * inverse_m[i];
+    w[i] = c & hold_rotation ? 0.0 : w[i] + h * torque[i] * inverse_inertia[i];
   };
-  kick(0.5 * dt);
-  for (std::size_t i = 0; i < n; ++i) {
-    s.position[i] += dt * s.velocity[i];
-    s.angle[i] += dt * s.angular_velocity[i];
+#pragma omp parallel for schedule(static) num_threads(threads) if (threads > 1)
+  for (long i = 0; i < n; ++i) {
+    kick(i);
+    x[i] += dt * v[i];
+    angle[i] += dt * w[i];
+    f[i] = {};
+    torque[i] = 0;
   }
   world_.time += dt;
   world_.elapsed = dt;
   ++world_.step;
-  compute_forces();
-  kick(0.5 * dt);
-  check_health();
+  compute_forces(true);
+  bool finite = true;
+#pragma omp parallel for schedule(static) num_threads(threads) if (threads > 1) reduction(&& : finite)
+  for (long i = 0; i < n; ++i) {
+    kick(i);
+    finite = finite && std::isfinite(x[i].x + x[i].y + f[i].x + f[i].y);
+  }
+  check_health(finite);
   if (controls_.relaxation == Relaxation::fire) fire_mix();
 }
 

@@ -74,9 +74,9 @@ public:
   void add_model(std::unique_ptr<Model> model);
 
 private:
-  void compute_forces();
+  void compute_forces(bool zeroed);  // zeroed: the forces and torques are cleared already
   void measure_residual();
-  void check_health() const;
+  void check_health(bool finite) const;  // finite: every position and force was checked finite
   double current_critical_time_step() const;
   void fire_mix();
 
@@ -86,6 +86,10 @@ private:
   Residual residual_;
   FireState fire_;
   double initial_time_step_ = 0;
+  // 1/m and 1/I per body (the kicks multiply instead of dividing: six divisions a particle-step less).
+  // Taken once the bodies are all there; masses and inertias do not change during a run.
+  std::vector<double> inverse_mass_, inverse_inertia_;
+  void take_inverse_masses();
   double expected_critical_ = INFINITY;  // s, the Models' bound before the run
 };
 

@@ -4,26 +4,11 @@
 #include <cstddef>
 #include <cstdint>
 
+#include "dem/chain_bodies.hpp"
 #include "dem/contact_list.hpp"
 #include "dem/particle_state.hpp"
 
 namespace vac::dem {
-
-// Bodies a Model brought after the scene's particles: a bead chain's beads, [first, first + count), in
-// order along a closed chain. The contact Model gives their contacts the chain's own friction and skips
-// pairs of beads at most `joined_neighbours` apart along the chain (joined by the chain's springs, and
-// overlapping or touching at rest).
-struct ChainBodies {
-  std::size_t first = 0, count = 0;
-  std::size_t joined_neighbours = 1;
-  double friction = 0;  // mu of bead contacts
-  bool contains(std::size_t i) const { return i >= first && i < first + count; }
-  // i < j, both beads: joined when their distance along the closed chain is at most joined_neighbours.
-  bool joined(std::size_t i, std::size_t j) const {
-    const std::size_t d = j - i;
-    return d <= joined_neighbours || count - d <= joined_neighbours;
-  }
-};
 
 struct World {
   ParticleState particles;
@@ -37,6 +22,9 @@ struct World {
   double elapsed = 0;
   std::uint64_t step = 0;
   int threads = 1;
+
+  // The pairs in contact at the last force evaluation, with their forces (ContactList::pairs).
+  const std::vector<ContactPair>& contact_pairs() const { return contacts.pairs(particles); }
 };
 
 }  // namespace vac::dem

@@ -263,7 +263,7 @@ void BeadChainModel::report(ModelFigures& f, const World& w) const {
   // What the membrane puts on each particle: its beads' contact forces (the bead chain's counterpart of
   // the APM's prestress).
   std::vector<Vec2> on_particles(w.particles.size());
-  for (const ContactPair& c : w.contacts.pairs()) {
+  for (const ContactPair& c : w.contact_pairs()) {
     const bool bead_i = w.chain.contains(c.i), bead_j = w.chain.contains(c.j);
     if (bead_i == bead_j) continue;
     if (bead_j) on_particles[c.i] -= c.force_on_j;

@@ -1,7 +1,7 @@
 #pragma once
 // The contact Model: finds the overlapping pairs and adds their normal and friction forces (the kernel
-// is dem/contact_force.hpp). Pair forces are computed in parallel into the pair array, then summed per
-// particle over its pairs in ascending order, so the result is bit-identical for any number of threads.
+// is dem/contact_force.hpp). Each particle's sum runs in one order for any number of threads
+// (dem/contact_list.hpp: interior pairs by blocks, then cross pairs), so the result is bit-identical.
 //
 // A bead chain's contacts (dem/models/bead_chain_model.hpp) use the same law with the chain's friction
 // (skin_friction); beads joined by the chain's springs do not touch.
@@ -9,6 +9,8 @@
 // Scene entry: type = "contact", law = "hertz" | "linear", normal_stiffness_MPa (linear law); the rest
 // of the law comes from [material].
 #include <algorithm>
+#include <cstdint>
+#include <vector>
 
 #include "dem/contact_force.hpp"
 #include "dem/model.hpp"
@@ -49,11 +51,22 @@ public:
   const ContactLawParameters& parameters() const { return parameters_; }
 
 private:
+  void refresh_coefficients(const World& world);
+  template <bool Hertz, bool Damped, bool Friction>
+  void sum_pairs(World& world);
   double critical_for_stiffness(double k) const {
     return damping_factor_ * 2.0 / std::sqrt(2.0 * mode_factor_ * k / min_mass_);
   }
   ContactLawParameters parameters_;
-  ContactLawParameters chain_parameters_;  // a bead chain's contacts: the same law with the chain's friction
+  std::vector<double> inverse_radius_;  // 1/mm, per body (the deepest overlap without a division a pair)
+  std::vector<double> coefficient_;  // per candidate, the pair's Hertz K (analytic/contact_laws.hpp)
+  std::uint64_t generation_ = ~std::uint64_t{0};  // of the candidates coefficient_ was computed for
+  // One pair's effect on its two particles.
+  struct PairEffect {
+    Vec2 on_j;                  // N/mm; i gets the opposite
+    double torque_i, torque_j;  // N mm/mm
+  };
+  std::vector<PairEffect> cross_effects_;  // scratch: the cross pairs' effects of this evaluation
   double stiffest_ = 0;   // N/mm per mm, the largest normal tangent stiffness of the last evaluation
   double deepest_ = 0;    // the largest overlap over the smaller radius
   double min_mass_ = INFINITY;  // t per mm of depth, the lightest particle

@@ -160,12 +160,12 @@ TEST(DemUnderVacuum, TriangleMatchesTheNewtonSolveAndTendsToTable1) {
     const Relaxed r = relax(p, 50, law, 1);
     ASSERT_TRUE(r.report.converged) << E;
     const HertzSolution newton = solve_hertz_network(p, find_contacts(p), 50, 0.1, law.hertz);
-    ASSERT_EQ(r.world.contacts.pairs().size(), 3u);
-    for (const ContactPair& c : r.world.contacts.pairs())
+    ASSERT_EQ(r.world.contact_pairs().size(), 3u);
+    for (const ContactPair& c : r.world.contact_pairs())
       EXPECT_NEAR(c.normal_force, newton.network.contacts[0].normal_force, 1e-6 * newton.network.contacts[0].normal_force);
-    const double gap = std::fabs(r.world.contacts.pairs()[0].normal_force - table1);
+    const double gap = std::fabs(r.world.contact_pairs()[0].normal_force - table1);
     std::printf("E = %g MPa: DEM F_n = %.9f N/mm, Newton %.9f, closed form %.9f, steps %llu\n", E,
-                r.world.contacts.pairs()[0].normal_force, newton.network.contacts[0].normal_force, table1,
+                r.world.contact_pairs()[0].normal_force, newton.network.contacts[0].normal_force, table1,
                 static_cast<unsigned long long>(r.report.steps));
     EXPECT_LT(gap, previous);
     previous = gap;
@@ -178,9 +178,9 @@ TEST(DemUnderVacuum, HexagonAndBeamMatchTheHertzNetwork) {
     const Relaxed r = relax(p, 50, law, 2);
     ASSERT_TRUE(r.report.converged);
     const HertzSolution newton = solve_hertz_network(p, find_contacts(p), 50, 0.1, law.hertz);
-    ASSERT_EQ(r.world.contacts.pairs().size(), newton.network.contacts.size());
+    ASSERT_EQ(r.world.contact_pairs().size(), newton.network.contacts.size());
     for (std::size_t c = 0; c < newton.network.contacts.size(); ++c) {
-      const auto& d = r.world.contacts.pairs()[c];
+      const auto& d = r.world.contact_pairs()[c];
       const auto& e = newton.network.contacts[c];
       ASSERT_EQ(d.i, e.i);
       ASSERT_EQ(d.j, e.j);

@@ -74,7 +74,7 @@ TEST(Friction, AngularMomentumIsConservedThroughObliqueAndSpinningImpacts) {
     for (int k = 0; k < 200000; ++k) {
       sim.step();
       worst = std::max(worst, std::fabs(angular_momentum(s) - L0));
-      const auto& pairs = sim.world().contacts.pairs();
+      const auto& pairs = sim.world().contact_pairs();
       if (!pairs.empty()) {
         touched = true;
         const ContactPair& p = pairs[0];
@@ -236,7 +236,7 @@ TEST(Friction, ARelaxedFrictionalPackingBalancesEveryForceAndTorqueOfItsContacts
   std::vector<double> torque(s.size());
   for (const PointLoad& l : loads) force[l.particle] += l.force, torque[l.particle] += l.torque;
   bool frictional = false;
-  for (const ContactPair& c : sim.world().contacts.pairs()) {
+  for (const ContactPair& c : sim.world().contact_pairs()) {
     const Vec2 ft = c.force_on_j - dot(c.force_on_j, c.normal) * c.normal;
     frictional = frictional || norm(ft) > 1e-3 * c.normal_force;
     force[c.j] += c.force_on_j;
@@ -286,15 +286,15 @@ TEST(Friction, TheFirstEvaluationTakesTheSpringsAsGiven) {
   rc.max_steps = 1;
   rc.threads = 1;
   Simulation sim(std::move(w), std::move(models), rc);
-  ASSERT_EQ(sim.world().contacts.pairs().size(), 1u);
-  const ContactPair before = sim.world().contacts.pairs()[0];
+  ASSERT_EQ(sim.world().contact_pairs().size(), 1u);
+  const ContactPair before = sim.world().contact_pairs()[0];
   EXPECT_EQ(before.force_on_j.y, 0.0);  // normal along x: no tangential part
   EXPECT_EQ(before.torque_on_i, 0.0);
   sim.run();
-  const ContactPair after = sim.world().contacts.pairs()[0];
+  const ContactPair after = sim.world().contact_pairs()[0];
   // One step of v_t dt = 50 mm/s x 1e-6 s against the spring k_t, opposing the slip (on j: -y).
   EXPECT_LT(after.force_on_j.y, 0.0);
-  EXPECT_NEAR(norm(after.tangential_spring), 50 * 1e-6, 1e-3 * 50 * 1e-6);  // the rim speed is 0: only the translation
+  EXPECT_NEAR(std::fabs(after.tangential_spring), 50 * 1e-6, 1e-3 * 50 * 1e-6);  // the rim speed is 0: only the translation
 }
 
 }  // namespace

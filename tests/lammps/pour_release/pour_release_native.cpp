@@ -60,5 +60,5 @@ int main(int argc, char** argv) {
   for (std::size_t i = 0; i < s.size(); ++i)
     std::printf("%ld %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g\n", atoms[i].id, s.position[i].x, s.position[i].y, s.velocity[i].x,
                 s.velocity[i].y, s.angular_velocity[i], s.force[i].x, s.force[i].y, s.torque[i]);
-  std::fprintf(stderr, "contacts %zu\n", sim.world().contacts.pairs().size());
+  std::fprintf(stderr, "contacts %zu\n", sim.world().contact_pairs().size());
 }

@@ -1,0 +1,121 @@
+// The contact Model's pair loop over many blocks (dem/contact_list.hpp): the blocked sums, interior
+// pairs in place and cross pairs through their scratch records, equal a plain sum over every touching
+// pair; and runs on 1, 2 and 3 threads are bit-identical on a packing large enough to have several
+// blocks and cross pairs between them, while it expands and its candidates are searched again.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "dem/models/contact_model.hpp"
+#include "dem/simulation.hpp"
+#include "tests/support/random_packing.hpp"
+
+namespace vac::dem {
+namespace {
+
+constexpr double density = 1000e-12;  // t/mm^3
+
+// 3000 disks of radii 0.9-1.1 mm on a lattice pressed 0.5 % together, moving and spinning at random.
+World pressed_world(unsigned seed) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  World w;
+  for (const Disk& d : test::jittered_lattice(3000, 1.0, -0.005, 0.002, seed))
+    w.particles.add(d.centre, d.radius * (1 + 0.1 * u(rng)), density);
+  for (std::size_t i = 0; i < w.particles.size(); ++i) {
+    w.particles.velocity[i] = {50 * u(rng), 50 * u(rng)};  // mm/s
+    w.particles.angular_velocity[i] = 50 * u(rng);         // rad/s
+  }
+  return w;
+}
+
+ContactLawParameters frictional_law(NormalLaw normal) {
+  ContactLawParameters law;
+  law.law = normal;
+  law.linear_stiffness_MPa = 2000;
+  law.friction = 0.5;
+  law.damping_ratio = damping_ratio_from_restitution(0.5);
+  return law;
+}
+
+TEST(ContactModel, TheBlockedSumsEqualAPlainSumOverEveryTouchingPair) {
+  for (NormalLaw normal : {NormalLaw::hertz, NormalLaw::linear}) {
+    World w = pressed_world(11);
+    w.elapsed = 1e-7;  // s: the springs advance from zero by the slip of one step
+    const ContactLawParameters law = frictional_law(normal);
+    ContactModel model(law);
+    model.initialise(w);
+    model.add_forces(w);
+    ASSERT_GE(w.contacts.block_start().size(), 3u);  // 3000 disks in blocks of 1024: three blocks
+    ASSERT_GT(w.contacts.cross().size(), 100u);
+    // The plain sum: every pair in contact by a search over all pairs, in long double.
+    const ParticleState& s = w.particles;
+    const std::size_t n = s.size();
+    std::vector<long double> fx(n, 0), fy(n, 0), t(n, 0);
+    std::size_t touching = 0;
+    for (std::size_t i = 0; i < n; ++i)
+      for (std::size_t j = i + 1; j < n; ++j) {
+        const Vec2 d = s.position[j] - s.position[i];
+        const double distance = norm(d);
+        const double overlap = s.radius[i] + s.radius[j] - distance;
+        if (!(overlap > 0)) continue;
+        ++touching;
+        const Vec2 normal_ij = (1.0 / distance) * d;
+        const double K = hertz_coefficient(law.hertz, s.radius[i], s.radius[j]);
+        const PairInput in{normal_ij, overlap, s.radius[i], s.radius[j],
+                           s.mass[i] * s.mass[j] / (s.mass[i] + s.mass[j]), K, s.velocity[j] - s.velocity[i],
+                           s.angular_velocity[i], s.angular_velocity[j], w.elapsed};
+        double spring = 0;
+        const PairOutput out = normal == NormalLaw::hertz ? contact_force<true, true, true>(law, law.friction, in, spring)
+                                                          : contact_force<false, true, true>(law, law.friction, in, spring);
+        const Vec2 on_j = out.normal_force * normal_ij + out.tangential_force * Vec2{-normal_ij.y, normal_ij.x};
+        const PairTorques torques = pair_torques(s.radius[i], s.radius[j], overlap, out.tangential_force);
+        fx[j] += on_j.x, fy[j] += on_j.y, fx[i] -= on_j.x, fy[i] -= on_j.y;
+        t[i] += torques.on_i, t[j] += torques.on_j;
+      }
+    EXPECT_EQ(w.contact_pairs().size(), touching);
+    long double largest = 0;
+    for (std::size_t i = 0; i < n; ++i) largest = std::max(largest, std::hypot(fx[i], fy[i]));
+    ASSERT_GT(largest, 0);
+    // Each particle adds at most ~7 terms in another order: a few ulps of the largest force.
+    const double tolerance = 1e-13 * static_cast<double>(largest);
+    for (std::size_t i = 0; i < n; ++i) {
+      EXPECT_NEAR(s.force[i].x, static_cast<double>(fx[i]), tolerance) << "particle " << i;
+      EXPECT_NEAR(s.force[i].y, static_cast<double>(fy[i]), tolerance) << "particle " << i;
+      EXPECT_NEAR(s.torque[i], static_cast<double>(t[i]), tolerance * 1.1) << "particle " << i;  // arms of ~1 mm
+    }
+  }
+}
+
+TEST(ContactModel, RunsOnOneTwoAndThreeThreadsAreBitIdenticalAcrossBlocks) {
+  auto run = [](int threads) {
+    std::vector<std::unique_ptr<Model>> models;
+    models.push_back(std::make_unique<ContactModel>(frictional_law(NormalLaw::hertz)));
+    RunControls rc;
+    rc.relaxation = Relaxation::none;
+    rc.time_step_s = 2e-7;
+    rc.max_steps = 400;
+    rc.threads = threads;
+    Simulation sim(pressed_world(12), std::move(models), rc);
+    sim.run();
+    EXPECT_GE(sim.world().contacts.rebuild_stats().rebuilds, 2u);  // the packing springs apart
+    EXPECT_GT(sim.world().contacts.cross().size(), 100u);
+    return sim.world();
+  };
+  const World one = run(1);
+  for (int threads : {2, 3}) {
+    const World other = run(threads);
+    const ParticleState &a = one.particles, &b = other.particles;
+    std::size_t differing = 0;
+    for (std::size_t i = 0; i < a.size(); ++i)
+      differing += a.position[i].x != b.position[i].x || a.position[i].y != b.position[i].y ||
+                   a.velocity[i].x != b.velocity[i].x || a.velocity[i].y != b.velocity[i].y ||
+                   a.angular_velocity[i] != b.angular_velocity[i] || a.force[i].x != b.force[i].x ||
+                   a.force[i].y != b.force[i].y || a.torque[i] != b.torque[i];
+    EXPECT_EQ(differing, 0u) << threads << " threads";
+  }
+}
+
+}  // namespace
+}  // namespace vac::dem
