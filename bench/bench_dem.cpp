@@ -125,6 +125,43 @@ void BM_MovingPackingRebuilds(benchmark::State& state) {
 }
 BENCHMARK(BM_MovingPackingRebuilds)->Arg(10000)->Unit(benchmark::kMillisecond)->Iterations(1);
 
+// The skin update inside the DEM: a 1e4-disk beam (20 x 500, R_p = 50 mm) under the APM (R_s 40 mm,
+// fixed radius) recomputed every k steps (range(0)), Hertz with friction, Cundall damping. The share of
+// the step the skin takes is the difference against the same run with the skin computed once
+// (k = 1e9), over the step with it (the goal: <= 20 % at k = 1).
+double beam_step_seconds(int interval, int steps) {
+  vac::dem::ContactLawParameters law;
+  law.friction = 0.5;
+  std::vector<std::unique_ptr<vac::dem::Model>> models;
+  models.push_back(std::make_unique<vac::dem::ContactModel>(law));
+  vac::dem::SkinSpec skin;
+  skin.skin_radius_mm = 40;
+  skin.update_interval = interval;
+  models.push_back(std::make_unique<vac::dem::PressureModel>(skin, std::vector<std::size_t>{}, 0.0));
+  models.push_back(std::make_unique<vac::dem::DampingModel>(vac::dem::DampingKind::cundall, 0.7));
+  vac::dem::RunControls rc;
+  rc.relaxation = vac::dem::Relaxation::none;
+  rc.threads = 1;
+  rc.max_steps = static_cast<std::uint64_t>(steps);
+  vac::dem::World w;
+  for (const vac::Disk& d : vac::beam_packing(20, 500, 50)) w.particles.add(d.centre, d.radius, 1e-9);
+  vac::dem::Simulation sim(std::move(w), std::move(models), rc);
+  return sim.run().wall_seconds / steps;
+}
+
+void BM_BeamSkinShare(benchmark::State& state) {
+  const int interval = static_cast<int>(state.range(0));
+  double with = 0, without = 0;
+  for (auto _ : state) {
+    with = beam_step_seconds(interval, 200);
+    without = beam_step_seconds(1000000000, 200);
+  }
+  state.counters["step_ms"] = with * 1e3;
+  state.counters["step_ms_skin_once"] = without * 1e3;
+  state.counters["skin_share"] = (with - without) / with;
+}
+BENCHMARK(BM_BeamSkinShare)->Arg(1)->Arg(10)->Arg(100)->Unit(benchmark::kMillisecond)->Iterations(3);
+
 void BM_Relax(benchmark::State& state) {
   const bool beam = state.range(0) == 1;
   const bool fire = state.range(1) == 1;

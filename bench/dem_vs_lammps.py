@@ -1,4 +1,4 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 """The native DEM against LAMMPS on the same dense packing, side by side in one run (issue 16's workload).
 
 A hexagonal lattice of spacing 1.99 mm with diameters uniform in [1.95, 2.05] mm (about 4.9 contacts a
@@ -7,6 +7,9 @@ disk), Hertz with tangential history, friction 0.5, no pressure, no dashpot, the
 ours runs `vacuumatics simulate` on the same disks (a CSV) with depth_mm = 2 so that one k_n holds for both
 (docs/lammps.md: k_n = (4/3) E* / depth; k_t = 1.5 x 0.79 k_n). Wall times are each engine's own run loop:
 LAMMPS' "Loop time", our summary.json's wall_seconds.
+
+With --threads 2, ours runs on 2 OpenMP threads and LAMMPS on 2 MPI ranks (mpirun), each engine's own
+way of using two cores. Debian's /usr/bin/python3 has numpy (python3-numpy); a Python without it will not do.
 
 usage: bench/dem_vs_lammps.py [--disks 100000] [--steps 2000] [--threads 1]
 """
@@ -106,7 +109,10 @@ thermo 0
 run {o.steps}
 """)
         env = dict(os.environ, OMP_NUM_THREADS="1")
-        lmp = subprocess.run(["lmp", "-in", "in.lammps", "-log", "none", "-nocite"], cwd=tmp, capture_output=True, text=True, env=env)
+        command = ["lmp", "-in", "in.lammps", "-log", "none", "-nocite"]
+        if o.threads > 1:
+            command = ["mpirun", "--allow-run-as-root", "--oversubscribe", "-np", str(o.threads)] + command
+        lmp = subprocess.run(command, cwd=tmp, capture_output=True, text=True, env=env)
         if lmp.returncode != 0:
             sys.exit("lmp failed:\n" + lmp.stdout[-2000:] + lmp.stderr[-2000:])
         loop = float(re.search(r"Loop time of ([0-9.eE+-]+)", lmp.stdout).group(1))
@@ -119,8 +125,8 @@ run {o.steps}
         contacts = len(summary["contacts"])
     per = lambda s: s / o.steps / o.disks * 1e9
     print(f"{o.disks} disks, {contacts} contacts ({2 * contacts / o.disks:.2f} a disk), {o.steps} steps, dt {dt} s")
-    print(f"LAMMPS gran/hertz/history, 1 rank:  {loop:8.3f} s  {per(loop):7.1f} ns/particle-step")
-    print(f"vacuumatics native, {o.threads} thread(s):   {wall:8.3f} s  {per(wall):7.1f} ns/particle-step")
+    print(f"LAMMPS gran/hertz/history, {o.threads} rank(s): {loop:8.3f} s  {per(loop):7.1f} ns/particle-step")
+    print(f"vacuumatics native, {o.threads} thread(s):      {wall:8.3f} s  {per(wall):7.1f} ns/particle-step")
     print(f"ratio ours / LAMMPS: {wall / loop:.3f}  (goal: <= 0.25)")
 
 
