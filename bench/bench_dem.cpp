@@ -90,6 +90,9 @@ void BM_SideBySideWorkload(benchmark::State& state) {
   state.counters["rebuilds"] = static_cast<double>(stats.rebuilds - stats_before.rebuilds);
   state.counters["rebuild_share"] = (stats.seconds - stats_before.seconds) / wall;
   state.counters["bytes_per_particle"] = (heap_bytes() - before) / static_cast<double>(n);
+  const auto& list = sim.world().contacts;
+  state.counters["candidates_per_disk"] = static_cast<double>(list.candidate_count()) / static_cast<double>(n);
+  state.counters["cross_share"] = static_cast<double>(list.cross().size()) / static_cast<double>(list.candidate_count());
   state.counters["contacts_per_disk"] = 2.0 * static_cast<double>(sim.world().contact_pairs().size()) / static_cast<double>(n);
   state.counters["ns_per_particle_step"] = benchmark::Counter(
       static_cast<double>(n) * 1e-9, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
