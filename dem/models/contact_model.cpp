@@ -1,5 +1,7 @@
 #include "dem/models/contact_model.hpp"
 
+#include <immintrin.h>
+
 #include <algorithm>
 
 #include "dem/scene_spec.hpp"
@@ -105,6 +107,117 @@ struct PairKernel {
   }
 };
 
+
+// One block's interior pairs, four at a time in AVX2 (Hertz with friction, the law of every dense
+// packing that is slow to run). Every lane runs the scalar kernel's operations in its order, each
+// correctly rounded (no fused multiply-add: the build has -ffp-contract=off and this target no FMA),
+// so the results are bit-identical to the scalar loop's (tested). The additions stay in order.
+using v4d = double __attribute__((vector_size(32)));
+using v4l = long long __attribute__((vector_size(32)));
+
+template <bool Damped>
+__attribute__((target("avx2"))) void sum_block_avx2(const PairKernel<true, Damped, true>& k, std::size_t begin, std::size_t end,
+                                                    std::uint32_t last, Vec2* force, double* torque, double& stiffest,
+                                                    double& deepest) {
+  std::uint32_t current = k.first[begin];
+  Vec2 force_i = force[current];
+  double torque_i = torque[current];
+  auto add = [&](std::uint32_t i, std::uint32_t j, Vec2 on_j, double moment_i, double moment_j) {
+    if (i != current) {
+      force[current] = force_i;
+      torque[current] = torque_i;
+      current = i;
+      force_i = force[i];
+      torque_i = torque[i];
+    }
+    if (j >= last) return;  // a cross pair: the cross pass adds it
+    force_i -= on_j;
+    torque_i += moment_i;
+    force[j] += on_j;
+    torque[j] += moment_j;
+  };
+  const v4d zero{0, 0, 0, 0}, sign{-0.0, -0.0, -0.0, -0.0};
+  v4d stiffest4{stiffest, stiffest, stiffest, stiffest}, deepest4{deepest, deepest, deepest, deepest};
+  std::size_t c = begin;
+  for (; c + 4 <= end; c += 4) {
+    const std::uint32_t* I = k.first + c;
+    const std::uint32_t* J = k.second + c;
+#define gather(a, idx) (v4d{(a)[(idx)[0]], (a)[(idx)[1]], (a)[(idx)[2]], (a)[(idx)[3]]})
+#define gather_x(a, idx) (v4d{(a)[(idx)[0]].x, (a)[(idx)[1]].x, (a)[(idx)[2]].x, (a)[(idx)[3]].x})
+#define gather_y(a, idx) (v4d{(a)[(idx)[0]].y, (a)[(idx)[1]].y, (a)[(idx)[2]].y, (a)[(idx)[3]].y})
+#define load(a) (v4d{(a)[c], (a)[c + 1], (a)[c + 2], (a)[c + 3]})
+    const v4d dx = gather_x(k.position, J) - gather_x(k.position, I), dy = gather_y(k.position, J) - gather_y(k.position, I);
+    const v4d ri = gather(k.radius, I), rj = gather(k.radius, J);
+    const v4d distance = _mm256_sqrt_pd(dx * dx + dy * dy);
+    const v4d overlap = ri + rj - distance;
+    const v4d inverse = 1.0 / distance;
+    const v4d nx = inverse * dx, ny = inverse * dy;
+    const v4l touching = overlap > zero;
+    const v4d ov = touching ? overlap : zero;
+    const v4d K = load(k.coefficient);
+    const v4d root = _mm256_sqrt_pd(ov);
+    const v4d elastic = K * ov * root;
+    const v4d stiffness = 1.5 * K * root;
+    const v4d rvx = gather_x(k.velocity, J) - gather_x(k.velocity, I), rvy = gather_y(k.velocity, J) - gather_y(k.velocity, I);
+    v4d fn = elastic;
+    if constexpr (Damped) {
+      const v4d mi = gather(k.mass, I), mj = gather(k.mass, J);
+      const v4d reduced_mass = mi * mj / (mi + mj);
+      fn -= 2.0 * k.law.damping_ratio * _mm256_sqrt_pd(reduced_mass * stiffness) * (rvx * nx + rvy * ny);
+    }
+    fn = fn > zero ? fn : zero;
+    const v4d tx = -ny, ty = nx;
+    const v4d wi = gather(k.omega, I), wj = gather(k.omega, J);
+    const v4d v_t = (rvx * tx + rvy * ty) - (wi * ri + wj * rj);
+    const v4d old_spring = load(k.spring);
+    v4d spring = touching ? old_spring + v_t * k.elapsed : zero;
+    const v4d kt = k.law.tangential_stiffness_ratio * stiffness;
+    v4d ft = -kt * spring;
+    const v4d mu{J[0] >= k.first_bead ? k.bead_friction : k.friction, J[1] >= k.first_bead ? k.bead_friction : k.friction,
+                 J[2] >= k.first_bead ? k.bead_friction : k.friction, J[3] >= k.first_bead ? k.bead_friction : k.friction};
+    const v4d cap = mu * fn;
+    const v4l slides = _mm256_andnot_pd(sign, ft) > cap;
+    ft = slides ? (ft > zero ? cap : -cap) : ft;
+    const v4d slid = kt > zero ? -ft / kt : zero;
+    spring = slides ? slid : spring;
+    // Cross pairs keep their spring and forces for the cross pass.
+    const v4l cross{J[0] >= last ? -1LL : 0LL, J[1] >= last ? -1LL : 0LL, J[2] >= last ? -1LL : 0LL, J[3] >= last ? -1LL : 0LL};
+    const v4d old_fn = load(k.normal_force), old_ft = load(k.tangential_force);
+    const v4d new_spring = cross ? old_spring : spring, new_fn = cross ? old_fn : fn, new_ft = cross ? old_ft : ft;
+    for (int q = 0; q < 4; ++q) {
+      k.spring[c + q] = new_spring[q];
+      k.normal_force[c + q] = new_fn[q];
+      k.tangential_force[c + q] = new_ft[q];
+    }
+    const v4d on_x = fn * nx + ft * tx, on_y = fn * ny + ft * ty;
+    const v4d moment_i = -(ri - 0.5 * overlap) * ft, moment_j = -(rj - 0.5 * overlap) * ft;
+    stiffest4 = cross ? stiffest4 : (stiffest4 < stiffness ? stiffness : stiffest4);
+    const v4d inverse_i = gather(k.inverse_radius, I), inverse_j = gather(k.inverse_radius, J);
+    const v4d depth = overlap * (inverse_i < inverse_j ? inverse_j : inverse_i);
+    deepest4 = cross ? deepest4 : (deepest4 < depth ? depth : deepest4);
+    for (int q = 0; q < 4; ++q) add(I[q], J[q], {on_x[q], on_y[q]}, moment_i[q], moment_j[q]);
+#undef gather
+#undef gather_x
+#undef gather_y
+#undef load
+  }
+  for (int q = 0; q < 4; ++q) stiffest = std::max(stiffest, stiffest4[q]), deepest = std::max(deepest, deepest4[q]);
+  struct {
+    Vec2 on_j;
+    double torque_i, torque_j;
+  } e;
+  for (; c < end; ++c) {
+    if (k.second[c] >= last) {
+      add(k.first[c], k.second[c], {}, 0, 0);
+      continue;
+    }
+    k.evaluate(c, e, stiffest, deepest);
+    add(k.first[c], k.second[c], e.on_j, e.torque_i, e.torque_j);
+  }
+  force[current] = force_i;
+  torque[current] = torque_i;
+}
+
 }  // namespace
 
 template <bool Hertz, bool Damped, bool Friction>
@@ -127,12 +240,19 @@ void ContactModel::sum_pairs(World& w) {
   const std::size_t block = list.block_size();
   const long blocks = static_cast<long>(block_start.size()) - 1;
   double stiffest = 0, deepest = 0;
+  const bool avx2 = use_avx2_;
 #pragma omp parallel for schedule(static) num_threads(w.threads) if (w.threads > 1) reduction(max : stiffest, deepest)
   for (long b = 0; b < blocks; ++b) {
     const auto k = kernel;
     const std::size_t begin = block_start[static_cast<std::size_t>(b)], end = block_start[static_cast<std::size_t>(b) + 1];
     if (begin == end) continue;
     const std::uint32_t last = static_cast<std::uint32_t>((static_cast<std::size_t>(b) + 1) * block);
+    if constexpr (Hertz && Friction) {
+      if (avx2) {
+        sum_block_avx2<Damped>(k, begin, end, last, force, torque, stiffest, deepest);
+        continue;
+      }
+    }
     std::uint32_t current = first[begin];
     Vec2 force_i = force[current];
     double torque_i = torque[current];
