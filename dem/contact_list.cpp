@@ -11,7 +11,11 @@ std::size_t pairing_block_size(std::size_t n) { return std::max<std::size_t>(102
 
 void ContactList::update(const ParticleState& s, const ChainBodies& chain, int threads) {
   bool stale = force_rebuild_ || searched_at_.size() != s.size();
-  if (!stale) {
+  const int checked = checked_;
+  checked_ = 0;
+  if (!stale && checked != 0) {
+    stale = checked == 2;
+  } else if (!stale) {
     const double limit = 0.25 * skin_ * skin_;  // (skin/2)^2
     const long n = static_cast<long>(s.size());
     const Vec2* now = s.position.data();

@@ -52,6 +52,13 @@ public:
   void update(const ParticleState& state, const ChainBodies& chain, int threads);
   void update(const ParticleState& state, int threads) { update(state, ChainBodies{}, threads); }
 
+  // For an integrator that checks the displacements in its own pass over the particles (instead of
+  // update's): the positions of the last search (empty before the first) and (skin/2)^2. It reports
+  // what it found with displacements_checked; the next update alone trusts that report.
+  const std::vector<Vec2>& searched_at() const { return searched_at_; }
+  double half_skin_squared() const { return 0.25 * skin_ * skin_; }
+  void displacements_checked(bool some_moved_past_half_skin) { checked_ = some_moved_past_half_skin ? 2 : 1; }
+
   // The candidates, in (i, j) order, in contact or not.
   std::size_t candidate_count() const { return first_.size(); }
   const std::vector<std::uint32_t>& first() const { return first_; }    // i
@@ -100,6 +107,7 @@ private:
   std::vector<Vec2> searched_at_;
   double skin_ = 0;
   bool force_rebuild_ = true;
+  int checked_ = 0;  // 0: not checked since the last update; 1: checked, none moved past skin/2; 2: some did
   std::uint64_t generation_ = 0;
   CellGrid grid_;
   mutable std::vector<ContactPair> active_;

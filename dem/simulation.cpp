@@ -216,14 +216,25 @@ void Simulation::step() {
     v[i].y = c & hold_y ? 0.0 : v[i].y + h * f[i].y * inverse_m[i];
     w[i] = c & hold_rotation ? 0.0 : w[i] + h * torque[i] * inverse_inertia[i];
   };
-#pragma omp parallel for schedule(static) num_threads(threads) if (threads > 1)
+  // The contact list's displacement check rides in this pass too (dem/contact_list.hpp).
+  const std::vector<Vec2>& searched = world_.contacts.searched_at();
+  const bool check = searched.size() == s.size();
+  const Vec2* then = searched.data();
+  const double limit = world_.contacts.half_skin_squared();
+  bool moved = false;
+#pragma omp parallel for schedule(static) num_threads(threads) if (threads > 1) reduction(|| : moved)
   for (long i = 0; i < n; ++i) {
     kick(i);
     x[i] += dt * v[i];
     angle[i] += dt * w[i];
     f[i] = {};
     torque[i] = 0;
+    if (check) {
+      const Vec2 d = x[i] - then[i];
+      moved = moved || d.x * d.x + d.y * d.y > limit;
+    }
   }
+  if (check) world_.contacts.displacements_checked(moved);
   world_.time += dt;
   world_.elapsed = dt;
   ++world_.step;
