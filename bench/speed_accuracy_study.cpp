@@ -228,7 +228,7 @@ int main(int argc, char** argv) {
                   format(reference.ei, 8).c_str(), format(reference.first_opening).c_str(),
                   static_cast<unsigned long long>(reference.steps), format(reference.seconds).c_str());
       std::vector<Outcome> rows;
-      for (double tolerance : {1e-3, 1e-4, 1e-5, 1e-6, 1e-7})
+      for (double tolerance : {1e-3, 1e-4, 1e-5, 1e-6, 1e-7, 1e-8})
         for (int interval : {1, 10, 100})
           for (double safety : {0.1, 0.3, 0.6}) {
             const Setting s{3000, tolerance, safety, interval, 1};
@@ -263,7 +263,7 @@ int main(int argc, char** argv) {
                   reference.converged ? "relaxed" : "NOT relaxed");
       std::vector<Outcome> rows;
       for (double E : {3000.0, 30000.0})
-        for (double tolerance : {1e-3, 1e-4, 1e-6})
+        for (double tolerance : {1e-3, 1e-4, 1e-6, 1e-8})
           for (int interval : {1, 10})
             for (double safety : {0.1, 0.3}) {
               const Setting s{E, tolerance, safety, interval, 1};
