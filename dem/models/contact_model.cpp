@@ -108,6 +108,35 @@ struct PairKernel {
 };
 
 
+// A block's running sums: the pairs of one i are consecutive, so i's force and torque are carried in
+// registers from its first pair to its last (the same additions, in the same order, as through memory).
+struct BlockSums {
+  Vec2* force;
+  double* torque;
+  std::uint32_t current;
+  Vec2 force_i;
+  double torque_i;
+  BlockSums(Vec2* f, double* t, std::uint32_t first) : force(f), torque(t), current(first), force_i(f[first]), torque_i(t[first]) {}
+  void at(std::uint32_t i) {
+    if (i == current) return;
+    finish();
+    current = i;
+    force_i = force[i];
+    torque_i = torque[i];
+  }
+  // The pair (current, j): j gets on_j, current the opposite.
+  void add(std::uint32_t j, Vec2 on_j, double moment_i, double moment_j) {
+    force_i -= on_j;
+    torque_i += moment_i;
+    force[j] += on_j;
+    torque[j] += moment_j;
+  }
+  void finish() {
+    force[current] = force_i;
+    torque[current] = torque_i;
+  }
+};
+
 // One block's interior pairs, four at a time in AVX2 (Hertz with friction, the law of every dense
 // packing that is slow to run). Every lane runs the scalar kernel's operations in its order, each
 // correctly rounded (no fused multiply-add: the build has -ffp-contract=off and this target no FMA),
@@ -119,23 +148,7 @@ template <bool Damped>
 __attribute__((target("avx2"))) void sum_block_avx2(const PairKernel<true, Damped, true>& k, std::size_t begin, std::size_t end,
                                                     std::uint32_t last, Vec2* force, double* torque, double& stiffest,
                                                     double& deepest) {
-  std::uint32_t current = k.first[begin];
-  Vec2 force_i = force[current];
-  double torque_i = torque[current];
-  auto add = [&](std::uint32_t i, std::uint32_t j, Vec2 on_j, double moment_i, double moment_j) {
-    if (i != current) {
-      force[current] = force_i;
-      torque[current] = torque_i;
-      current = i;
-      force_i = force[i];
-      torque_i = torque[i];
-    }
-    if (j >= last) return;  // a cross pair: the cross pass adds it
-    force_i -= on_j;
-    torque_i += moment_i;
-    force[j] += on_j;
-    torque[j] += moment_j;
-  };
+  BlockSums sums(force, torque, k.first[begin]);
   const v4d zero{0, 0, 0, 0}, sign{-0.0, -0.0, -0.0, -0.0};
   v4d stiffest4{stiffest, stiffest, stiffest, stiffest}, deepest4{deepest, deepest, deepest, deepest};
   std::size_t c = begin;
@@ -195,7 +208,10 @@ __attribute__((target("avx2"))) void sum_block_avx2(const PairKernel<true, Dampe
     const v4d inverse_i = gather(k.inverse_radius, I), inverse_j = gather(k.inverse_radius, J);
     const v4d depth = overlap * (inverse_i < inverse_j ? inverse_j : inverse_i);
     deepest4 = cross ? deepest4 : (deepest4 < depth ? depth : deepest4);
-    for (int q = 0; q < 4; ++q) add(I[q], J[q], {on_x[q], on_y[q]}, moment_i[q], moment_j[q]);
+    for (int q = 0; q < 4; ++q) {
+      sums.at(I[q]);
+      if (J[q] < last) sums.add(J[q], {on_x[q], on_y[q]}, moment_i[q], moment_j[q]);  // a cross pair: the cross pass
+    }
 #undef gather
 #undef gather_x
 #undef gather_y
@@ -207,15 +223,12 @@ __attribute__((target("avx2"))) void sum_block_avx2(const PairKernel<true, Dampe
     double torque_i, torque_j;
   } e;
   for (; c < end; ++c) {
-    if (k.second[c] >= last) {
-      add(k.first[c], k.second[c], {}, 0, 0);
-      continue;
-    }
+    sums.at(k.first[c]);
+    if (k.second[c] >= last) continue;
     k.evaluate(c, e, stiffest, deepest);
-    add(k.first[c], k.second[c], e.on_j, e.torque_i, e.torque_j);
+    sums.add(k.second[c], e.on_j, e.torque_i, e.torque_j);
   }
-  force[current] = force_i;
-  torque[current] = torque_i;
+  sums.finish();
 }
 
 }  // namespace
@@ -253,28 +266,15 @@ void ContactModel::sum_pairs(World& w) {
         continue;
       }
     }
-    std::uint32_t current = first[begin];
-    Vec2 force_i = force[current];
-    double torque_i = torque[current];
+    BlockSums sums(force, torque, first[begin]);
     PairEffect e;
     for (std::size_t c = begin; c < end; ++c) {
-      const std::uint32_t i = first[c], j = second[c];
-      if (i != current) {
-        force[current] = force_i;
-        torque[current] = torque_i;
-        current = i;
-        force_i = force[i];
-        torque_i = torque[i];
-      }
-      if (j >= last) continue;  // a cross pair
+      sums.at(first[c]);
+      if (second[c] >= last) continue;  // a cross pair
       k.evaluate(c, e, stiffest, deepest);
-      force_i -= e.on_j;
-      torque_i += e.torque_i;
-      force[j] += e.on_j;
-      torque[j] += e.torque_j;
+      sums.add(second[c], e.on_j, e.torque_i, e.torque_j);
     }
-    force[current] = force_i;
-    torque[current] = torque_i;
+    sums.finish();
   }
   // Cross pairs: evaluated in parallel, then added to each particle in (i, j) order after its interior ones.
   const auto& cross = list.cross();

@@ -31,6 +31,17 @@ World pressed_world(unsigned seed) {
   return w;
 }
 
+// Bodies whose position, velocity, spin, force or torque differ in any bit.
+std::size_t differing_bodies(const ParticleState& a, const ParticleState& b) {
+  std::size_t differing = 0;
+  for (std::size_t i = 0; i < a.size(); ++i)
+    differing += a.position[i].x != b.position[i].x || a.position[i].y != b.position[i].y ||
+                 a.velocity[i].x != b.velocity[i].x || a.velocity[i].y != b.velocity[i].y ||
+                 a.angular_velocity[i] != b.angular_velocity[i] || a.force[i].x != b.force[i].x ||
+                 a.force[i].y != b.force[i].y || a.torque[i] != b.torque[i];
+  return differing;
+}
+
 ContactLawParameters frictional_law(NormalLaw normal) {
   ContactLawParameters law;
   law.law = normal;
@@ -107,14 +118,7 @@ TEST(ContactModel, RunsOnOneAndTwoThreadsAreBitIdenticalAcrossBlocks) {
   const World one = run(1);
   for (int threads : {2}) {
     const World other = run(threads);
-    const ParticleState &a = one.particles, &b = other.particles;
-    std::size_t differing = 0;
-    for (std::size_t i = 0; i < a.size(); ++i)
-      differing += a.position[i].x != b.position[i].x || a.position[i].y != b.position[i].y ||
-                   a.velocity[i].x != b.velocity[i].x || a.velocity[i].y != b.velocity[i].y ||
-                   a.angular_velocity[i] != b.angular_velocity[i] || a.force[i].x != b.force[i].x ||
-                   a.force[i].y != b.force[i].y || a.torque[i] != b.torque[i];
-    EXPECT_EQ(differing, 0u) << threads << " threads";
+    EXPECT_EQ(differing_bodies(one.particles, other.particles), 0u) << threads << " threads";
   }
 }
 
@@ -138,14 +142,7 @@ TEST(ContactModel, TheAvx2PathIsBitIdenticalToTheScalarOne) {
       return sim.world();
     };
     const World scalar = run(false), wide = run(true);
-    const ParticleState &a = scalar.particles, &b = wide.particles;
-    std::size_t differing = 0;
-    for (std::size_t i = 0; i < a.size(); ++i)
-      differing += a.position[i].x != b.position[i].x || a.position[i].y != b.position[i].y ||
-                   a.velocity[i].x != b.velocity[i].x || a.velocity[i].y != b.velocity[i].y ||
-                   a.angular_velocity[i] != b.angular_velocity[i] || a.force[i].x != b.force[i].x ||
-                   a.force[i].y != b.force[i].y || a.torque[i] != b.torque[i];
-    EXPECT_EQ(differing, 0u) << "restitution " << restitution;
+    EXPECT_EQ(differing_bodies(scalar.particles, wide.particles), 0u) << "restitution " << restitution;
     // And the pairs' records: springs and forces, every candidate.
     ASSERT_EQ(scalar.contacts.candidate_count(), wide.contacts.candidate_count());
     World& s = const_cast<World&>(scalar);
