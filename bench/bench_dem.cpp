@@ -41,7 +41,7 @@ void BM_ContactStep(benchmark::State& state) {
   state.counters["ns_per_particle_step"] = benchmark::Counter(
       static_cast<double>(n) * 1e-9, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
-BENCHMARK(BM_ContactStep)->ArgsProduct({{10000, 100000}, {1, 2}})->UseRealTime();
+BENCHMARK(BM_ContactStep)->ArgsProduct({{300, 1000, 3000, 10000, 100000}, {1, 2}})->UseRealTime();
 
 // Heap bytes in use (glibc's mallinfo2: small blocks plus mmapped ones). Unlike the resident size,
 // it does not count memory a previous benchmark freed and the allocator kept.
