@@ -254,7 +254,9 @@ void ContactModel::sum_pairs(World& w) {
   const long blocks = static_cast<long>(block_start.size()) - 1;
   double stiffest = 0, deepest = 0;
   const bool avx2 = use_avx2_;
-#pragma omp parallel for schedule(static) num_threads(w.threads) if (w.threads > 1) reduction(max : stiffest, deepest)
+  // Blocks go to whichever thread is free (a block's work varies with its contacts); the sums do not
+  // depend on which thread does a block.
+#pragma omp parallel for schedule(dynamic, 1) num_threads(w.threads) if (w.threads > 1) reduction(max : stiffest, deepest)
   for (long b = 0; b < blocks; ++b) {
     const auto k = kernel;
     const std::size_t begin = block_start[static_cast<std::size_t>(b)], end = block_start[static_cast<std::size_t>(b) + 1];
