@@ -48,7 +48,7 @@ inline double damping_ratio_from_restitution(double e) {
 
 struct PairInput {
   Vec2 normal;        // unit, i -> j
-  double overlap;     // mm, > 0
+  double overlap;     // mm; <= 0 for a candidate out of contact (zero forces)
   double radius_i, radius_j, reduced_mass;
   double hertz_coefficient;  // K of the pair (hertz_coefficient(law, r_i, r_j)), cached by the caller
   Vec2 relative_velocity;   // v_j - v_i at the centres, mm/s
