@@ -104,14 +104,25 @@ Packing lattice_patch(std::size_t n) {
   return p;
 }
 
+// A polydisperse packing: radii uniform in [0.99 R, 1.01 R] on a hexagonal lattice of spacing 2.02 R, so
+// no pair overlaps at the start and the APM must press the packing together before the pairs touch.
+Packing polydisperse_gas(std::size_t n) {
+  std::mt19937_64 rng(16);
+  std::uniform_real_distribution<double> u(0.99, 1.01);
+  Packing p = lattice_patch(n);
+  for (Disk& d : p) d.centre = 1.01 * d.centre, d.radius *= u(rng);
+  return p;
+}
+
 struct PackingFigures {
+  Packing final;  // the relaxed packing
   std::map<std::pair<std::size_t, std::size_t>, double> forces;  // N/mm by (i, j)
   double seconds = 0;
   std::uint64_t steps = 0;
   bool converged = false;
 };
 
-PackingFigures press(const Packing& packing, const Setting& s) {
+PackingFigures press(const Packing& packing, const Setting& s, double pressure_MPa = 0.1) {
   dem::SceneSpec scene;
   scene.name = "speed_accuracy_packing";
   scene.particles = packing;
@@ -119,7 +130,7 @@ PackingFigures press(const Packing& packing, const Setting& s) {
   scene.material.restitution = 1;
   scene.models.push_back(std::make_shared<dem::ContactModelSpec>());
   auto skin = std::make_shared<dem::PressureModelSpec>();
-  skin->skin.pressure_MPa = 0.1;
+  skin->skin.pressure_MPa = pressure_MPa;
   skin->skin.skin_radius_mm = 40;
   skin->skin.update_interval = s.update_interval;
   scene.models.push_back(skin);
@@ -130,7 +141,9 @@ PackingFigures press(const Packing& packing, const Setting& s) {
   auto engine = dem::make_engine(scene, "native");
   const dem::RunReport report = engine->run({});
   PackingFigures f;
-  for (const auto& c : engine->snapshot().contacts) f.forces[{c.i, c.j}] = c.normal_force;
+  const dem::Snapshot state = engine->snapshot();
+  for (const auto& c : state.contacts) f.forces[{c.i, c.j}] = c.normal_force;
+  for (std::size_t i = 0; i < state.size(); ++i) f.final.push_back({state.position[i], state.radius[i]});
   f.seconds = report.wall_seconds;
   f.steps = report.steps;
   f.converged = report.converged;
@@ -280,6 +293,42 @@ int main(int argc, char** argv) {
              "the largest |F_n - F_n,ref| over the contacts, over the largest reference force; the reference has the "
              "stiffer contact (E 3e4 MPa), so at E 3000 MPa the error holds the compliance error as well as the solver's",
              rows);
+      // A polydisperse packing, settled once under 0.1 MPa, then loaded to 0.12 MPa by every setting: the
+      // settings start from one state and end near one equilibrium (on a packing that had to rearrange
+      // to jam, their different paths would end in different jammed states).
+      const PackingFigures settled = press(polydisperse_gas(disks), {30000, 1e-8, 0.1, 10, 1});
+      if (!settled.converged) {
+        std::fprintf(stderr, "speed_accuracy_study: the polydisperse packing did not settle\n");
+        return 1;
+      }
+      // The APM every 10 steps even here: at 1e-9 the packing moves nothing in 10 steps, and every step
+      // would cost 4 times as much over the ~1e5 steps this tolerance takes.
+      const PackingFigures loaded = press(settled.final, {30000, 1e-9, 0.1, 10, 1}, 0.12);
+      std::printf("\nPolydisperse reference (%zu disks, radii 49.5-50.5 mm, settled under 0.1 MPa in %llu steps, %s s: %zu "
+                  "contacts; loaded to 0.12 MPa with E 3e4 MPa, tolerance 1e-9, APM every 10 steps: %zu contacts, %llu steps, %s s, %s)\n",
+                  disks, static_cast<unsigned long long>(settled.steps), format(settled.seconds).c_str(), settled.forces.size(),
+                  loaded.forces.size(), static_cast<unsigned long long>(loaded.steps), format(loaded.seconds).c_str(),
+                  loaded.converged ? "relaxed" : "NOT relaxed");
+      std::vector<Outcome> loading;
+      for (double tolerance : {1e-3, 1e-4, 1e-6, 1e-8})
+        for (int interval : {1, 10})
+          for (double safety : {0.1, 0.3}) {
+            // Tolerance 1e-8 takes ~1e5 steps: once, with the cheaper interval and safety.
+            if (tolerance < 1e-7 && (interval != 10 || safety != 0.3)) continue;
+            const Setting s{30000, tolerance, safety, interval, 1};
+            loading.push_back(measure(s, repeats, [&](Outcome& o) {
+              const PackingFigures f = press(settled.final, s, 0.12);
+              o.steps = f.steps;
+              o.particle_steps = static_cast<double>(f.steps) * static_cast<double>(disks);
+              o.error = f.converged ? force_error(f, loaded) : INFINITY;
+              o.figures = std::to_string(f.forces.size()) + " contacts" + (f.converged ? "" : ", not relaxed");
+              return f.seconds;
+            }));
+          }
+      report("A polydisperse packing loaded from 0.1 to 0.12 MPa (" + std::to_string(disks) + " disks, R_s 40 mm, E 3e4 MPa)",
+             "the largest |F_n - F_n,ref| over the contacts, over the largest reference force (the solver's error alone: "
+             "every setting has the reference's stiffness)",
+             loading);
       // Threads: the same result (bit-identical), another cost.
       std::printf("\n| threads | median wall (s), E 30000 MPa, tolerance 1e-4, APM every 10, dt safety 0.3 |\n|---|---|\n");
       for (int threads : {1, 2}) {
