@@ -206,6 +206,19 @@ Outcome measure(const Setting& s, int repeats, Run&& run) {
   return o;
 }
 
+// A packing pressed by one setting, `repeats` times, against the reference's forces.
+Outcome measure_pressing(const Packing& packing, const Setting& s, double pressure_MPa, const PackingFigures& reference,
+                         int repeats) {
+  return measure(s, repeats, [&](Outcome& o) {
+    const PackingFigures f = press(packing, s, pressure_MPa);
+    o.steps = f.steps;
+    o.particle_steps = static_cast<double>(f.steps) * static_cast<double>(packing.size());
+    o.error = f.converged ? force_error(f, reference) : INFINITY;
+    o.figures = std::to_string(f.forces.size()) + " contacts" + (f.converged ? "" : ", not relaxed");
+    return f.seconds;
+  });
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -280,14 +293,7 @@ int main(int argc, char** argv) {
           for (int interval : {1, 10})
             for (double safety : {0.1, 0.3}) {
               const Setting s{E, tolerance, safety, interval, 1};
-              rows.push_back(measure(s, repeats, [&](Outcome& o) {
-                const PackingFigures f = press(packing, s);
-                o.steps = f.steps;
-                o.particle_steps = static_cast<double>(f.steps) * static_cast<double>(disks);
-                o.error = f.converged ? force_error(f, reference) : INFINITY;
-                o.figures = std::to_string(f.forces.size()) + " contacts" + (f.converged ? "" : ", not relaxed");
-                return f.seconds;
-              }));
+              rows.push_back(measure_pressing(packing, s, 0.1, reference, repeats));
             }
       report("A hexagonal patch under the APM (" + std::to_string(disks) + " disks of 50 mm, R_s 40 mm)",
              "the largest |F_n - F_n,ref| over the contacts, over the largest reference force; the reference has the "
@@ -316,14 +322,7 @@ int main(int argc, char** argv) {
             // Tolerance 1e-8 takes ~1e5 steps: once, with the cheaper interval and safety.
             if (tolerance < 1e-7 && (interval != 10 || safety != 0.3)) continue;
             const Setting s{30000, tolerance, safety, interval, 1};
-            loading.push_back(measure(s, repeats, [&](Outcome& o) {
-              const PackingFigures f = press(settled.final, s, 0.12);
-              o.steps = f.steps;
-              o.particle_steps = static_cast<double>(f.steps) * static_cast<double>(disks);
-              o.error = f.converged ? force_error(f, loaded) : INFINITY;
-              o.figures = std::to_string(f.forces.size()) + " contacts" + (f.converged ? "" : ", not relaxed");
-              return f.seconds;
-            }));
+            loading.push_back(measure_pressing(settled.final, s, 0.12, loaded, repeats));
           }
       report("A polydisperse packing loaded from 0.1 to 0.12 MPa (" + std::to_string(disks) + " disks, R_s 40 mm, E 3e4 MPa)",
              "the largest |F_n - F_n,ref| over the contacts, over the largest reference force (the solver's error alone: "
