@@ -1,6 +1,8 @@
 #include "analytic/edge_particle.hpp"
 
 #include <algorithm>
+#include <bit>
+#include <cstdint>
 #include <cmath>
 #include <initializer_list>
 #include <numbers>
@@ -13,7 +15,33 @@
 #include "analytic/triangle_angle.hpp"
 
 namespace vac {
-AngleAndComplement skin_contact_angle(double R_i, double R_j, double d, double R_s, const char* pair, double unit) {
+namespace {
+
+[[noreturn, gnu::cold, gnu::noinline]] void throw_gap_wider_than_skin(double R_i, double R_j, double d, double R_s,
+                                                                     const char* pair, double unit) {
+  const std::string p(pair);
+  throw InputError("gap " + p + " = " + format_number((d - R_i - R_j) * unit) + " mm is wider than 2 R_s;" + p + " = " +
+                   format_number(2.0 * R_s * unit) + " mm: no skin arc of that radius touches both particles");
+}
+
+[[noreturn, gnu::cold, gnu::noinline]] void throw_one_inside_the_other(double R_i, double R_j, double d, const char* pair,
+                                                                      double unit) {
+  const std::string p(pair);
+  throw InputError("centre distance " + p + " = " + format_number(d * unit) + " mm is less than the difference of the radii (" +
+                   format_number(std::fabs(R_i - R_j) * unit) + " mm): one particle lies inside the other");
+}
+
+[[noreturn, gnu::cold, gnu::noinline]] void throw_skin_misses_particle(double uncovered) {
+  throw InputError("the skin does not reach particle i: gamma + beta_ij + beta_ik = " + format_number(uncovered) +
+                   " rad >= 2 pi");
+}
+
+[[noreturn, gnu::cold, gnu::noinline]] void throw_not_a_triangle(double d_ij, double d_ik, double d_jk, double unit) {
+  throw InputError("distances d_ij = " + format_number(d_ij * unit) + " mm, d_ik = " + format_number(d_ik * unit) +
+                   " mm, d_jk = " + format_number(d_jk * unit) + " mm violate the triangle inequality");
+}
+
+[[gnu::always_inline]] inline AngleAndComplement skin_contact_angle_inline(double R_i, double R_j, double d, double R_s, const char* pair, double unit) {
   // Triangle i, j, c: sides a = |ic| = R_i + R_s and b = |ij| = d enclose beta; c = |jc| = R_j + R_s.
   // The factors use the exact differences a - c = R_i - R_j and a + c - b = 2 R_s + (R_i + R_j - d).
   HalfAngleFactors f;
@@ -21,16 +49,8 @@ AngleAndComplement skin_contact_angle(double R_i, double R_j, double d, double R
   f.c_plus_a_minus_b = accurate_sum(2.0 * R_s, R_i, R_j, -d);
   f.a_plus_b_minus_c = accurate_sum(d, R_i, -R_j);
   f.a_plus_b_plus_c = d + R_i + R_j + 2.0 * R_s;
-  if (f.c_plus_a_minus_b < 0.0) {
-    const std::string p(pair);
-    throw InputError("gap " + p + " = " + format_number((d - R_i - R_j) * unit) + " mm is wider than 2 R_s;" + p + " = " +
-                     format_number(2.0 * R_s * unit) + " mm: no skin arc of that radius touches both particles");
-  }
-  if (f.c_minus_a_plus_b < 0.0 || f.a_plus_b_minus_c < 0.0) {
-    const std::string p(pair);
-    throw InputError("centre distance " + p + " = " + format_number(d * unit) + " mm is less than the difference of the radii (" +
-                     format_number(std::fabs(R_i - R_j) * unit) + " mm): one particle lies inside the other");
-  }
+  if (f.c_plus_a_minus_b < 0.0) throw_gap_wider_than_skin(R_i, R_j, d, R_s, pair, unit);
+  if (f.c_minus_a_plus_b < 0.0 || f.a_plus_b_minus_c < 0.0) throw_one_inside_the_other(R_i, R_j, d, pair, unit);
   const HalfAngleLegs legs = half_angle_legs(f);
   const double beta = angle_from_legs(legs);
   const double complement = complement_by_subtraction(beta);
@@ -45,22 +65,19 @@ AngleAndComplement skin_contact_angle(double R_i, double R_j, double d, double R
   return {beta, complement_from_legs(legs, 2.0 * cos_numerator)};
 }
 
-AngleAndComplement configuration_angle(double d_ij, double d_ik, double d_jk, double unit) {
+[[gnu::always_inline]] inline AngleAndComplement configuration_angle_inline(double d_ij, double d_ik, double d_jk, double unit) {
   HalfAngleFactors f;
   f.c_minus_a_plus_b = accurate_sum(d_jk, -d_ij, d_ik);
   f.c_plus_a_minus_b = accurate_sum(d_jk, d_ij, -d_ik);
   f.a_plus_b_minus_c = accurate_sum(d_ij, d_ik, -d_jk);
   f.a_plus_b_plus_c = d_ij + d_ik + d_jk;
-  if (!f.is_triangle()) {
-    throw InputError("distances d_ij = " + format_number(d_ij * unit) + " mm, d_ik = " + format_number(d_ik * unit) +
-                     " mm, d_jk = " + format_number(d_jk * unit) + " mm violate the triangle inequality");
-  }
+  if (!f.is_triangle()) throw_not_a_triangle(d_ij, d_ik, d_jk, unit);
   const HalfAngleLegs legs = half_angle_legs(f);
   const double gamma = angle_from_legs(legs);
   return {gamma, supplement_from_legs(legs, gamma)};
 }
 
-CoveredAngle covered_angle(const AngleAndComplement& gamma, const AngleAndComplement& beta_ij,
+[[gnu::always_inline]] inline CoveredAngle covered_angle_inline(const AngleAndComplement& gamma, const AngleAndComplement& beta_ij,
                            const AngleAndComplement& beta_ik) {
   CoveredAngle a;
   a.gamma = gamma.angle;
@@ -72,14 +89,11 @@ CoveredAngle covered_angle(const AngleAndComplement& gamma, const AngleAndComple
   a.pi_minus_alpha = gamma.angle <= 0.5 * std::numbers::pi
                          ? accurate_sum(gamma.angle, -beta_ij.complement, -beta_ik.complement)
                          : accurate_sum(std::numbers::pi, -gamma.complement, -beta_ij.complement, -beta_ik.complement) + pi_lo;
-  if (!(a.alpha > 0.0)) {
-    throw InputError("the skin does not reach particle i: gamma + beta_ij + beta_ik = " +
-                     format_number(gamma.angle + beta_ij.angle + beta_ik.angle) + " rad >= 2 pi");
-  }
+  if (!(a.alpha > 0.0)) throw_skin_misses_particle(gamma.angle + beta_ij.angle + beta_ik.angle);
   return a;
 }
 
-EdgeParticleForces forces_from_angles(const CoveredAngle& angles, double R_i, double Rs_ij, double Rs_ik,
+[[gnu::always_inline]] inline EdgeParticleForces forces_from_angles_inline(const CoveredAngle& angles, double R_i, double Rs_ij, double Rs_ik,
                                       double P_v) {
   EdgeParticleForces f;
   f.angles = angles;
@@ -95,27 +109,71 @@ EdgeParticleForces forces_from_angles(const CoveredAngle& angles, double R_i, do
   return f;
 }
 
+// Every step of an evaluation is inlined into evaluate_edge_particle (no struct passed through memory
+// between them: an evaluation is about 1400 instructions, and the glue was a fifth of them); the public
+// functions below are the same bodies one at a time.
+}  // namespace
+
+AngleAndComplement skin_contact_angle(double R_i, double R_j, double d, double R_s, const char* pair, double unit) {
+  return skin_contact_angle_inline(R_i, R_j, d, R_s, pair, unit);
+}
+
+AngleAndComplement configuration_angle(double d_ij, double d_ik, double d_jk, double unit) {
+  return configuration_angle_inline(d_ij, d_ik, d_jk, unit);
+}
+
+CoveredAngle covered_angle(const AngleAndComplement& gamma, const AngleAndComplement& beta_ij,
+                           const AngleAndComplement& beta_ik) {
+  return covered_angle_inline(gamma, beta_ij, beta_ik);
+}
+
+EdgeParticleForces forces_from_angles(const CoveredAngle& angles, double R_i, double Rs_ij, double Rs_ik,
+                                      double P_v) {
+  return forces_from_angles_inline(angles, R_i, Rs_ij, Rs_ik, P_v);
+}
+
 namespace {
 
 // The closed forms are homogeneous: angles depend on length ratios only, forces on lengths x P_v, the
 // torque on lengths^2 x P_v. So they are evaluated on lengths divided by 4^k, the even power of two at or
 // below the largest input length (exact in binary floating point: results are bit for bit the same
 // where nothing overflows), and multiplied back. 2 R_p of R_p = 3e307 mm then no longer overflows.
-double length_scale(std::initializer_list<double> lengths) {
-  double largest = 0;
-  for (double l : lengths) largest = std::max(largest, l);
-  // ilogb is floor(log2) exactly (log2 may round up just below a power of two; either is a power of 4).
-  const int exponent = std::ilogb(largest);
-  return std::ldexp(1.0, 2 * (exponent >= 0 ? exponent / 2 : -((1 - exponent) / 2)));
+//
+// An evaluation is bound by the latency of its chain of dependent operations, so the scale and its
+// inverse come from the exponent bits (no call to ilogb and ldexp, no division), and the largest length
+// from a tree of comparisons.
+struct LengthScale {
+  double scale = 1;    // 4^k [mm per input length]
+  double inverse = 0;  // 4^-k where that is normal (so the multiplication is exact), else 0: divide
+  double operator()(double length) const { return inverse != 0.0 ? length * inverse : length / scale; }
+};
+
+LengthScale length_scale(const double (&lengths)[8]) {
+  const double largest = std::max(std::max(std::max(lengths[0], lengths[1]), std::max(lengths[2], lengths[3])),
+                                  std::max(std::max(lengths[4], lengths[5]), std::max(lengths[6], lengths[7])));
+  const int biased = static_cast<int>(std::bit_cast<std::uint64_t>(largest) >> 52) & 0x7ff;
+  if (biased == 0) {
+    // Subnormal: ilogb is floor(log2) exactly (log2 may round up just below a power of two).
+    const int exponent = std::ilogb(largest);
+    return {std::ldexp(1.0, 2 * -((1 - exponent) / 2)), 0.0};
+  }
+  // floor(log2(largest)) rounded down to an even number, in [-1022, 1022], so 2^even and 2^-even are normal.
+  const int exponent = biased - 1023;
+  const int even = exponent >= 0 ? exponent / 2 * 2 : -((1 - exponent) / 2) * 2;
+  const auto power_of_two = [](int e) { return std::bit_cast<double>(static_cast<std::uint64_t>(e + 1023) << 52); };
+  return {power_of_two(even), power_of_two(-even)};
 }
 
 void scale_forces(EdgeParticleForces& f, double scale, double P_v) {
-  for (double* v : {&f.F_dir, &f.F_s_ij, &f.F_s_ik, &f.F_indir, &f.F_v, &f.F_bisector, &f.F_across}) *v *= scale;
+  f.F_dir *= scale, f.F_s_ij *= scale, f.F_s_ik *= scale, f.F_indir *= scale, f.F_v *= scale, f.F_bisector *= scale,
+      f.F_across *= scale;
   f.M = f.M * scale * scale;  // in that order: 0 x scale^2 would be 0 x inf for scale = 2^1020
-  for (double v : {f.F_dir, f.F_s_ij, f.F_s_ik, f.F_indir, f.F_v, f.F_across, f.M})
-    if (!std::isfinite(v))
-      throw InputError("P_v = " + format_number(P_v) + " MPa on lengths of up to " + format_number(scale * 4) +
-                       " mm gives forces or a torque beyond the range of a double (1.8e308)");
+  // One test of all seven (F_bisector is -F_v), without a branch for each.
+  const bool finite = std::isfinite(f.F_dir) & std::isfinite(f.F_s_ij) & std::isfinite(f.F_s_ik) & std::isfinite(f.F_indir) &
+                      std::isfinite(f.F_v) & std::isfinite(f.F_across) & std::isfinite(f.M);
+  if (!finite)
+    throw InputError("P_v = " + format_number(P_v) + " MPa on lengths of up to " + format_number(scale * 4) +
+                     " mm gives forces or a torque beyond the range of a double (1.8e308)");
 }
 
 }  // namespace
@@ -131,11 +189,13 @@ EdgeParticleForces evaluate_edge_particle(const EdgeParticleGeometry& geometry, 
   require_positive_finite("R_s;i-j", g.Rs_ij, "mm");
   require_positive_finite("R_s;i-k", g.Rs_ik, "mm");
   require_positive_finite("P_v", P_v, "MPa");
-  const double f = length_scale({g.R_i, g.R_j, g.R_k, g.d_ij, g.d_ik, g.d_jk, g.Rs_ij, g.Rs_ik});
-  const CoveredAngle a = covered_angle(configuration_angle(g.d_ij / f, g.d_ik / f, g.d_jk / f, f),
-                                       skin_contact_angle(g.R_i / f, g.R_j / f, g.d_ij / f, g.Rs_ij / f, "i-j", f),
-                                       skin_contact_angle(g.R_i / f, g.R_k / f, g.d_ik / f, g.Rs_ik / f, "i-k", f));
-  EdgeParticleForces forces = forces_from_angles(a, g.R_i / f, g.Rs_ij / f, g.Rs_ik / f, P_v);
+  const LengthScale s = length_scale({g.R_i, g.R_j, g.R_k, g.d_ij, g.d_ik, g.d_jk, g.Rs_ij, g.Rs_ik});
+  const double f = s.scale;
+  const double R_i = s(g.R_i), Rs_ij = s(g.Rs_ij), Rs_ik = s(g.Rs_ik), d_ij = s(g.d_ij), d_ik = s(g.d_ik);
+  const CoveredAngle a = covered_angle_inline(configuration_angle_inline(d_ij, d_ik, s(g.d_jk), f),
+                                              skin_contact_angle_inline(R_i, s(g.R_j), d_ij, Rs_ij, "i-j", f),
+                                              skin_contact_angle_inline(R_i, s(g.R_k), d_ik, Rs_ik, "i-k", f));
+  EdgeParticleForces forces = forces_from_angles_inline(a, R_i, Rs_ij, Rs_ik, P_v);
   scale_forces(forces, f, P_v);
   return forces;
 }
@@ -147,17 +207,18 @@ RegularEdgeForces evaluate_regular_edge_particle(double R_p, double gamma, doubl
   if (!std::isfinite(gamma) || !(gamma > 0.0) || !(gamma < 2.0 * std::numbers::pi)) {
     throw InputError("gamma = " + format_number(gamma) + " rad: must lie strictly between 0 and 2 pi");
   }
-  const double f = length_scale({R_p, R_s});
-  R_p /= f, R_s /= f;
+  const LengthScale s = length_scale({R_p, R_s, R_p, R_s, R_p, R_s, R_p, R_s});
+  const double f = s.scale;
+  R_p = s(R_p), R_s = s(R_s);
   // Touching equal disks, d = 2 R_p: tan(beta/2) = y/x = sqrt(R_s / (2 R_p + R_s)), so x^2 - y^2 = 2 R_p
   // exactly and neither beta nor pi/2 - beta suffers cancellation.
   const double y = std::sqrt(R_s), x = std::sqrt(2.0 * R_p + R_s);
   const AngleAndComplement beta{2.0 * fast_atan2(y, x), 2.0 * fast_atan2(2.0 * R_p, (x + y) * (x + y))};
   // pi - gamma from the unevaluated sum pi = pi_hi + pi_lo; pi_hi - gamma is exact for gamma near pi.
   const AngleAndComplement configuration{gamma, (std::numbers::pi - gamma) + pi_lo};
-  const CoveredAngle a = covered_angle(configuration, beta, beta);
+  const CoveredAngle a = covered_angle_inline(configuration, beta, beta);
   RegularEdgeForces r;
-  r.forces = forces_from_angles(a, R_p, R_s, R_s, P_v);
+  r.forces = forces_from_angles_inline(a, R_p, R_s, R_s, P_v);
   scale_forces(r.forces, f, P_v);
   r.F_n = r.forces.F_v / (2.0 * std::cos(0.5 * gamma));
   return r;

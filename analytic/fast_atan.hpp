@@ -5,14 +5,21 @@
 // 3/2 and infinity, whose arctangents are held as hi + lo pairs,
 //   atan t = atan c + atan((t - c) / (1 + c t)),
 // and atan t' = t' - t' z P(z), z = t'^2, with the minimax coefficients of that library for
-// |t'| < 7/16 (P of degree 10 in z, error below 2^-60 relative). The division and the reduction round
-// once each, so the result is within 1 ulp (tests/analytic/fast_atan_test.cpp compares it with the libm
+// |t'| < 7/16 (P of degree 10 in z, error below 2^-60 relative). The reduced ratio is formed with one
+// division (below), so the result is within 1 ulp (tests/analytic/fast_atan_test.cpp compares it with the libm
 // atan2 over 1e6 ratios from 1e-20 to 1e20).
 #include <cmath>
+#include <limits>
 
 namespace vac {
 
-inline double fast_atan_of_nonnegative(double t) {
+// atan(ay / x) for ay >= 0, x > 0, with the ratio never formed before its reduction: about breakpoint c,
+// (t - c) / (1 + c t) = (ay - c x) / (x + c ay), one division instead of fdlibm's two (t = ay/x, then the
+// reduced ratio). The numerators are exact by Sterbenz's lemma (2 ay - x, ay - x) or carry the one
+// rounding of 1.5 x, which fdlibm's t carries too, so the reduced ratio is at least as accurate. The
+// interval tests compare ay with x times the breakpoint; a product rounded by one ulp moves a ratio at
+// the very edge to the neighbouring interval, whose expansion still holds there.
+inline double fast_atan_of_ratio(double ay, double x) {
   // atan(1/2), atan(1), atan(3/2), atan(inf) as hi + lo.
   constexpr double atan_hi[] = {4.63647609000806093515e-01, 7.85398163397448278999e-01, 9.82793723247329054082e-01,
                                 1.57079632679489655800e+00};
@@ -22,31 +29,45 @@ inline double fast_atan_of_nonnegative(double t) {
                           -1.11111104054623557880e-01, 9.09088713343650656196e-02,  -7.69187620504482999495e-02,
                           6.66107313738753120669e-02,  -5.83357013379057348645e-02, 4.97687799461593236017e-02,
                           -3.65315727442169155270e-02, 1.62858201153657823623e-02};
-  if (!(t < 0x1p66)) return t != t ? t : atan_hi[3] + atan_lo[3];  // NaN stays NaN; beyond 2^66, pi/2
-  int id = -1;
-  if (t < 0.4375) {
-    if (t < 0x1p-27) return t;  // atan t = t (1 - t^2/3 ...) to the last bit
-  } else if (t < 0.6875) {
-    id = 0, t = (2.0 * t - 1.0) / (2.0 + t);
-  } else if (t < 1.1875) {
-    id = 1, t = (t - 1.0) / (t + 1.0);
-  } else if (t < 2.4375) {
-    id = 2, t = (t - 1.5) / (1.0 + 1.5 * t);
-  } else {
-    id = 3, t = -1.0 / t;
+  // Beyond 2^1000 the sums below (x + 1.5 ay) could overflow. Scaling both by 2^-200 is exact unless the
+  // smaller one becomes subnormal, and then the ratio is below 2^-1800 or above 2^1800: the result is 0
+  // or pi/2 either way.
+  if (x > 0x1p1000 || ay > 0x1p1000) x *= 0x1p-200, ay *= 0x1p-200;
+  if (!(ay < 0x1p66 * x)) {  // beyond 2^66, pi/2; NaN stays NaN, and so does inf / inf
+    if (ay != ay || x != x || (ay == INFINITY && x == INFINITY)) return std::numeric_limits<double>::quiet_NaN();
+    return atan_hi[3] + atan_lo[3];
   }
-  const double z = t * t, w = z * z;
-  // Even and odd coefficients evaluated apart (two short Horner chains instead of one long one).
-  const double s1 = z * (c[0] + w * (c[2] + w * (c[4] + w * (c[6] + w * (c[8] + w * c[10])))));
-  const double s2 = w * (c[1] + w * (c[3] + w * (c[5] + w * (c[7] + w * c[9]))));
-  if (id < 0) return t - t * (s1 + s2);
-  return atan_hi[id] - ((t * (s1 + s2) - atan_lo[id]) - t);
+  int id = -1;
+  double t;
+  if (ay < 0.4375 * x) {
+    t = ay / x;
+    if (t < 0x1p-27) return t;  // atan t = t (1 - t^2/3 ...) to the last bit
+  } else if (ay < 0.6875 * x) {
+    id = 0, t = (2.0 * ay - x) / (2.0 * x + ay);
+  } else if (ay < 1.1875 * x) {
+    id = 1, t = (ay - x) / (ay + x);
+  } else if (ay < 2.4375 * x) {
+    id = 2, t = (ay - 1.5 * x) / (x + 1.5 * ay);
+  } else {
+    id = 3, t = -x / ay;
+  }
+  // atan t = t - t z P(z), P of degree 10 in z = t^2, by Estrin's scheme: pairs, then pairs of pairs in
+  // z^2, z^4 and z^8, a dependency chain of four multiply-adds instead of Horner's ten. P's rounding
+  // enters the result through t z P <= 0.064 t, so it stays far below half an ulp either way.
+  const double z = t * t, z2 = z * z, z4 = z2 * z2, z8 = z4 * z4;
+  const double p01 = c[0] + c[1] * z, p23 = c[2] + c[3] * z, p45 = c[4] + c[5] * z, p67 = c[6] + c[7] * z,
+               p89 = c[8] + c[9] * z;
+  const double q03 = p01 + p23 * z2, q47 = p45 + p67 * z2, q8_10 = p89 + c[10] * z2;
+  const double polynomial = (q03 + q47 * z4) + q8_10 * z8;
+  const double correction = t * (z * polynomial);
+  if (id < 0) return t - correction;
+  return atan_hi[id] - ((correction - atan_lo[id]) - t);
 }
 
 // atan2(y, x) for x >= 0 (every caller's second argument is a length or a square): in [-pi/2, pi/2].
 inline double fast_atan2(double y, double x) {
   if (x == 0.0) return y == 0.0 ? y : std::copysign(1.57079632679489655800e+00, y);
-  return std::copysign(fast_atan_of_nonnegative(std::fabs(y) / x), y);
+  return std::copysign(fast_atan_of_ratio(std::fabs(y), x), y);
 }
 
 }  // namespace vac

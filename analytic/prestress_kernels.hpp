@@ -6,6 +6,7 @@
 // Units: radii in mm, P_v in MPa = N/mm^2, forces in N/mm of depth, torques in N mm/mm.
 #include <cmath>
 
+#include "analytic/fast_sin.hpp"
 #include "analytic/vec2.hpp"
 
 namespace vac {
@@ -22,9 +23,10 @@ struct HalfAngle {
   double cos = 0;
 };
 inline HalfAngle half_angle(double alpha_rad) { return {std::sin(0.5 * alpha_rad), std::cos(0.5 * alpha_rad)}; }
+// Every argument here is a half-angle in [-pi/2, pi/2], so fast_sin_of_half_angle serves.
 inline HalfAngle half_angle(double alpha_rad, double pi_minus_alpha_rad, double two_pi_minus_alpha_rad) {
-  const double s = alpha_rad <= two_pi_minus_alpha_rad ? std::sin(0.5 * alpha_rad) : std::sin(0.5 * two_pi_minus_alpha_rad);
-  return {s, std::sin(0.5 * pi_minus_alpha_rad)};
+  const double s = fast_sin_of_half_angle(0.5 * (alpha_rad <= two_pi_minus_alpha_rad ? alpha_rad : two_pi_minus_alpha_rad));
+  return {s, fast_sin_of_half_angle(0.5 * pi_minus_alpha_rad)};
 }
 
 // Eq. 2: resultant of P_v on a covered arc of angle alpha: the chord 2 R_p sin(alpha/2) times P_v.

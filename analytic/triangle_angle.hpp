@@ -25,14 +25,21 @@ struct HalfAngleFactors {
   }
 };
 
-// The two legs of the half-angle: tan(theta/2) = opposite / adjacent. The sqrt of each factor
-// separately keeps products of huge or tiny sides (1e12 mm, 1e-12 mm) in range. Precondition:
+// The two legs of the half-angle: tan(theta/2) = opposite / adjacent, each the square root of a product
+// of two factors. One sqrt of the rounded product is within 0.75 ulp (against 1.5 for the product of two
+// roots) and takes half the square-root unit, which the divisions share and which bounds an
+// evaluation; where the product would leave [2^-1000, 2^1000] (sides of 1e-160 mm or 1e160 mm relative to
+// the others), the roots are taken apart so the product cannot underflow or overflow. Precondition:
 // f.is_triangle().
 struct HalfAngleLegs {
   double opposite = 0, adjacent = 0;
 };
+inline double root_of_product(double p, double q) {
+  const double product = p * q;
+  return product >= 0x1p-1000 && product <= 0x1p1000 ? std::sqrt(product) : std::sqrt(p) * std::sqrt(q);
+}
 inline HalfAngleLegs half_angle_legs(const HalfAngleFactors& f) {
-  return {std::sqrt(f.c_minus_a_plus_b) * std::sqrt(f.c_plus_a_minus_b), std::sqrt(f.a_plus_b_minus_c) * std::sqrt(f.a_plus_b_plus_c)};
+  return {root_of_product(f.c_minus_a_plus_b, f.c_plus_a_minus_b), root_of_product(f.a_plus_b_minus_c, f.a_plus_b_plus_c)};
 }
 
 // Angle in [0, pi] rad.

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 
 #include "core/number_format.hpp"
 
@@ -16,10 +17,15 @@ public:
   using std::invalid_argument::invalid_argument;
 };
 
+[[noreturn, gnu::cold, gnu::noinline]] inline void throw_not_positive_finite(std::string_view name, double value,
+                                                                          const char* unit) {
+  throw InputError(std::string(name) + " = " + format_number(value) + " " + unit + ": must be positive and finite");
+}
+
 // Throws unless value is finite and > 0. `name` is the parameter as the user knows it ("R_p;i", "--rp").
-inline void require_positive_finite(const std::string& name, double value, const char* unit) {
-  if (!std::isfinite(value) || !(value > 0.0))
-    throw InputError(name + " = " + format_number(value) + " " + unit + ": must be positive and finite");
+// The message is built only on failure: the closed-form calculator checks nine inputs per evaluation.
+inline void require_positive_finite(std::string_view name, double value, const char* unit) {
+  if (!std::isfinite(value) || !(value > 0.0)) throw_not_positive_finite(name, value, unit);
 }
 
 }  // namespace vac

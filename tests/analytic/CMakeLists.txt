@@ -1,5 +1,5 @@
 vacuumatics_test(test_edge_particle
-  SOURCES edge_particle_test.cpp edge_particle_precision_test.cpp fast_atan_test.cpp
+  SOURCES edge_particle_test.cpp edge_particle_precision_test.cpp fast_atan_test.cpp fast_sin_test.cpp
   LIBS vacuumatics_analytic
   LABELS analytic)
 vacuumatics_test(test_skin

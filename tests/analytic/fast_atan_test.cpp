@@ -6,15 +6,12 @@
 #include <random>
 
 #include "analytic/fast_atan.hpp"
+#include "tests/support/ulps.hpp"
 
 namespace vac {
 namespace {
 
-double ulps_apart(double a, double b) {
-  if (a == b) return 0;
-  const double scale = std::nextafter(std::fabs(b), INFINITY) - std::fabs(b);
-  return std::fabs(a - b) / scale;
-}
+using testing::ulps_apart;
 
 TEST(FastAtan, WithinOneUlpOfLibmOverTwentyDecadesEitherWay) {
   std::mt19937_64 random(11);
@@ -37,6 +34,30 @@ TEST(FastAtan, TheReductionBreakpointsAndTheSpecialValues) {
   EXPECT_EQ(fast_atan2(1e300, 1e-300), std::atan2(1e300, 1e-300));
   EXPECT_EQ(fast_atan2(1e-300, 1e300), std::atan2(1e-300, 1e300));
   EXPECT_TRUE(std::isnan(fast_atan2(NAN, 1.0)));
+  EXPECT_TRUE(std::isnan(fast_atan2(1.0, NAN)));
+  EXPECT_TRUE(std::isnan(fast_atan2(INFINITY, INFINITY)));
+  EXPECT_EQ(fast_atan2(INFINITY, 1.0), std::atan2(INFINITY, 1.0));
+  EXPECT_EQ(fast_atan2(-1.0, INFINITY), std::atan2(-1.0, INFINITY));
+}
+
+// The reduced ratio is formed from y and x without their quotient, so sums such as x + 1.5 y must not
+// overflow near the top of the range, and the interval tests (y against x times a breakpoint) must pick
+// an interval that holds for any scale of x, not only x = 1.
+TEST(FastAtan, RatiosAtTheEdgesOfTheRangeAndAtEveryBreakpointForAnyScale) {
+  std::mt19937_64 random(12);
+  std::uniform_real_distribution<double> ratio(0.3, 3.0), mantissa(1.0, 1.79);
+  double worst = 0;
+  for (int k = 0; k < 100000; ++k) {
+    const double x = mantissa(random) * 1e308, y = std::min(ratio(random) * x, 1.79e308);
+    worst = std::max(worst, ulps_apart(fast_atan2(y, x), std::atan2(y, x)));
+    worst = std::max(worst, ulps_apart(fast_atan2(x, y), std::atan2(x, y)));
+    worst = std::max(worst, ulps_apart(fast_atan2(y * 1e-300, x * 1e-300), std::atan2(y * 1e-300, x * 1e-300)));
+  }
+  EXPECT_LE(worst, 1.0);
+  for (double x : {3.7, 1e-200, 7e250})
+    for (double t : {0.4375, 0.6875, 1.1875, 2.4375, 0x1p-27, 0x1p66})
+      for (double s : {std::nextafter(t * x, 0.0), t * x, std::nextafter(t * x, INFINITY)})
+        EXPECT_LE(ulps_apart(fast_atan2(s, x), std::atan2(s, x)), 1.0) << s << " / " << x;
 }
 
 }  // namespace
