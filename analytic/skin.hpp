@@ -14,6 +14,8 @@
 // a closed skin sum to zero, and so do their moments, to about 1e-15 of sum |F| (tests demand 1e-10).
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
+#include <utility>
 #include <vector>
 
 #include "analytic/disk.hpp"
@@ -63,10 +65,22 @@ struct Skin {
   double pressure = 0;   // MPa
 };
 
+// A proof, kept between traces of a packing that moves (the DEM's skin updates), that its inflated disks
+// are one cluster: the N - 1 edges of a spanning tree of "inflated disks i and j overlap". A trace given
+// one re-checks those edges at its own inflation, O(N) with no grid, and when all still overlap skips the
+// component search (a third of a trace); otherwise it searches and keeps the new tree. It decides only
+// whether the search runs, never what the walk does, so the topology (and every force) is the one a
+// trace without it finds. One thing it does not re-check: two disks at one centre that are not joined by
+// a tree edge (a fresh trace refuses them; in a DEM the contacts keep centres apart).
+struct ConnectivityCertificate {
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> edges;
+  std::size_t searches = 0, reuses = 0;  // how often the search ran and was spared
+};
+
 // Throws InputError for: no disks, a non-finite or non-positive value, two disks at the same centre,
 // a non-positive or non-finite R_s, and inflated disks that are not one connected cluster (naming the
 // narrowest gap that breaks it and the R_s that would close it).
-SkinTopology trace_skin(const Packing& disks, double skin_radius);
+SkinTopology trace_skin(const Packing& disks, double skin_radius, ConnectivityCertificate* certificate = nullptr);
 
 // gap_radius[k] is R_s of the gap after visit k (empty: uniform `skin_radius`). Throws InputError when a
 // gap is wider than twice its radius or a covered angle would not be positive.
@@ -74,7 +88,7 @@ Skin evaluate_skin(const Packing& disks, const SkinTopology& topology, double sk
                    const std::vector<double>& gap_radius = {});
 
 // trace_skin + evaluate_skin at a uniform radius.
-Skin compute_skin(const Packing& disks, double skin_radius, double pressure);
+Skin compute_skin(const Packing& disks, double skin_radius, double pressure, ConnectivityCertificate* certificate = nullptr);
 
 // The skin's outline as circular arcs, in order from the first covered arc: each covered arc
 // (counter-clockwise about its particle, positive sweep) followed by its skin arc (clockwise about the

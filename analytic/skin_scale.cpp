@@ -87,17 +87,17 @@ Packing scaled_packing(const Packing& disks, double factor) {
 
 }  // namespace detail
 
-SkinTopology trace_skin(const Packing& disks, double skin_radius) {
+SkinTopology trace_skin(const Packing& disks, double skin_radius, ConnectivityCertificate* certificate) {
   detail::validate_packing(disks, skin_radius);
   const Scaled s = scaled(disks);
-  return detail::trace_skin_unscaled(s.disks, checked_radius(s, skin_radius, "R_s"), s.factor);
+  return detail::trace_skin_unscaled(s.disks, checked_radius(s, skin_radius, "R_s"), s.factor, certificate);
 }
 
-Skin evaluate_skin(const Packing& disks, const SkinTopology& topology, double skin_radius, double pressure,
-                   const std::vector<double>& gap_radius) {
-  detail::validate_packing(disks, skin_radius);
-  require_positive_finite("P_v", pressure, "MPa");
-  const Scaled s = scaled(disks);
+namespace {
+
+// evaluate_skin on a packing already validated and scaled, P_v checked.
+Skin evaluate_scaled(const Scaled& s, const SkinTopology& topology, double skin_radius, double pressure,
+                     const std::vector<double>& gap_radius) {
   std::vector<double> gaps(gap_radius.size());
   for (std::size_t k = 0; k < gaps.size(); ++k) gaps[k] = checked_radius(s, gap_radius[k], "R_s of gap " + std::to_string(k));
   Skin skin = detail::evaluate_skin_unscaled(s.disks, topology, checked_radius(s, skin_radius, "R_s"), pressure, gaps, s.factor);
@@ -122,8 +122,22 @@ Skin evaluate_skin(const Packing& disks, const SkinTopology& topology, double sk
   return skin;
 }
 
-Skin compute_skin(const Packing& disks, double skin_radius, double pressure) {
-  return evaluate_skin(disks, trace_skin(disks, skin_radius), skin_radius, pressure);
+}  // namespace
+
+Skin evaluate_skin(const Packing& disks, const SkinTopology& topology, double skin_radius, double pressure,
+                   const std::vector<double>& gap_radius) {
+  detail::validate_packing(disks, skin_radius);
+  require_positive_finite("P_v", pressure, "MPa");
+  return evaluate_scaled(scaled(disks), topology, skin_radius, pressure, gap_radius);
+}
+
+// One validation and one scaled copy for both stages (the DEM's pressure Model calls this every update).
+Skin compute_skin(const Packing& disks, double skin_radius, double pressure, ConnectivityCertificate* certificate) {
+  detail::validate_packing(disks, skin_radius);
+  const Scaled s = scaled(disks);
+  const SkinTopology topology = detail::trace_skin_unscaled(s.disks, checked_radius(s, skin_radius, "R_s"), s.factor, certificate);
+  require_positive_finite("P_v", pressure, "MPa");
+  return evaluate_scaled(s, topology, skin_radius, pressure, {});
 }
 
 double skin_length(const Packing& disks, double skin_radius) {

@@ -36,8 +36,27 @@ struct UnionFind {
     while (parent[i] != i) i = parent[i] = parent[parent[i]];
     return i;
   }
-  void unite(std::size_t a, std::size_t b) { parent[find(a)] = find(b); }
+  // Whether a and b were in different components (then the pair is an edge of the spanning forest).
+  bool unite(std::size_t a, std::size_t b) {
+    const std::size_t ra = find(a), rb = find(b);
+    parent[ra] = rb;
+    return ra != rb;
+  }
 };
+
+using TreeEdges = std::vector<std::pair<std::uint32_t, std::uint32_t>>;
+
+// Every edge of `tree` still an overlap of inflated disks at s (and no two disks of it at one centre),
+// by the same test as components_at's, and N - 1 of them: then they span the packing, connected at s.
+bool tree_still_connects(const Packing& disks, const TreeEdges& tree, double s) {
+  if (tree.size() + 1 != disks.size()) return false;
+  for (const auto& [i, j] : tree) {
+    if (i >= disks.size() || j >= disks.size()) return false;
+    const Vec2 d = disks[j].centre - disks[i].centre;
+    if ((d.x == 0.0 && d.y == 0.0) || !(norm(d) <= disks[i].radius + disks[j].radius + 2.0 * s)) return false;
+  }
+  return true;
+}
 
 void validate(const Packing& disks, double skin_radius) {
   if (disks.empty()) throw InputError("the packing has no disks");
@@ -47,7 +66,8 @@ void validate(const Packing& disks, double skin_radius) {
     if (!std::isfinite(d.centre.x) || !std::isfinite(d.centre.y))
       throw InputError("disk " + std::to_string(i) + ": centre (" + format_number(d.centre.x) + ", " +
                        format_number(d.centre.y) + ") mm is not finite");
-    require_positive_finite("disk " + std::to_string(i) + " radius", d.radius, "mm");
+    if (!std::isfinite(d.radius) || !(d.radius > 0.0))  // the name built only on failure: N disks a trace
+      require_positive_finite("disk " + std::to_string(i) + " radius", d.radius, "mm");
   }
 }
 
@@ -64,7 +84,7 @@ void validate(const Packing& disks, double skin_radius) {
 // (closed cells that share a point) overlap when inflated, with no test. Disks further apart overlap only
 // within r_i + r_j + 2 s <= 3 s = 4.24 h, so cells up to 5 apart are tested, pair by pair, and only while
 // they are in different components: across the gaps of a packing that is not connected, nowhere else.
-UnionFind components_at_large_inflation(const Packing& disks, double s, double unit) {
+UnionFind components_at_large_inflation(const Packing& disks, double s, double unit, TreeEdges* tree) {
   const double h = s / std::numbers::sqrt2;
   Vec2 lo = disks[0].centre;
   for (const Disk& d : disks) lo = {std::min(lo.x, d.centre.x), std::min(lo.y, d.centre.y)};
@@ -103,8 +123,11 @@ UnionFind components_at_large_inflation(const Packing& disks, double s, double u
     return it != cells.end() && it->cx == cx && it->cy == cy ? &*it : nullptr;
   };
   UnionFind uf(disks.size());
+  auto unite = [&](std::size_t a, std::size_t b) {
+    if (uf.unite(a, b) && tree) tree->emplace_back(static_cast<std::uint32_t>(a), static_cast<std::uint32_t>(b));
+  };
   for (const Cell& c : cells)
-    for (std::size_t k = c.begin + 1; k < c.end; ++k) uf.unite(order[k].index, order[c.begin].index);
+    for (std::size_t k = c.begin + 1; k < c.end; ++k) unite(order[k].index, order[c.begin].index);
   constexpr long long reach = 5;
   for (int pass = 0; pass < 2; ++pass)  // the free 8-adjacent unions first, so that the tests see them
     for (const Cell& a : cells)
@@ -117,7 +140,7 @@ UnionFind components_at_large_inflation(const Packing& disks, double s, double u
           if (!b) continue;
           const std::size_t ia = order[a.begin].index, ib = order[b->begin].index;
           if (adjacent) {
-            uf.unite(ia, ib);
+            unite(ia, ib);
             continue;
           }
           if (uf.find(ia) == uf.find(ib)) continue;
@@ -126,19 +149,20 @@ UnionFind components_at_large_inflation(const Packing& disks, double s, double u
             for (std::size_t q = b->begin; q < b->end && !joined; ++q) {
               const Disk &di = disks[order[p].index], &dj = disks[order[q].index];
               joined = norm(dj.centre - di.centre) <= di.radius + dj.radius + 2.0 * s;
+              if (joined) unite(order[p].index, order[q].index);  // the overlapping pair: a tree edge
             }
-          if (joined) uf.unite(ia, ib);
         }
   return uf;
 }
 
 // Components of the graph "inflated disks i and j overlap" (d <= r_i + r_j + 2 s), at inflation s.
 // Also refuses two disks at the same centre. O(N) for s up to a few radii; beyond, the cells above.
-UnionFind components_at(const Packing& disks, double s, double r_max, double unit) {
+// `tree`, when given, receives the edges of a spanning forest (each an overlapping pair).
+UnionFind components_at(const Packing& disks, double s, double r_max, double unit, TreeEdges* tree = nullptr) {
   double extent = 0;
   for (const Disk& d : disks) extent = std::max({extent, std::fabs(d.centre.x - disks[0].centre.x), std::fabs(d.centre.y - disks[0].centre.y)});
   // (Cell numbers must fit a long long: a spread of more than 1e15 cells takes the pair search.)
-  if (s > 2.0 * r_max && extent / s < 1e15) return components_at_large_inflation(disks, s, unit);
+  if (s > 2.0 * r_max && extent / s < 1e15) return components_at_large_inflation(disks, s, unit, tree);
   UnionFind uf(disks.size());
   const CellGrid grid(centres_of(disks), 2.0 * (r_max + s));
   for (std::size_t i = 0; i < disks.size(); ++i) {
@@ -146,7 +170,8 @@ UnionFind components_at(const Packing& disks, double s, double r_max, double uni
       if (j <= i) return;
       const Vec2 d = disks[j].centre - disks[i].centre;
       if (d.x == 0.0 && d.y == 0.0) throw_same_centre(disks, i, j, unit);
-      if (norm(d) <= disks[i].radius + disks[j].radius + 2.0 * s) uf.unite(i, j);
+      if (norm(d) <= disks[i].radius + disks[j].radius + 2.0 * s && uf.unite(i, j) && tree)
+        tree->emplace_back(static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(j));
     });
   }
   return uf;
@@ -245,24 +270,13 @@ std::vector<std::size_t> exterior_candidates(const Packing& disks, double s, dou
   return candidates;
 }
 
-}  // namespace
-
-namespace detail {
-
-void validate_packing(const Packing& disks, double skin_radius) { validate(disks, skin_radius); }
-
-SkinTopology trace_skin_unscaled(const Packing& disks, double skin_radius, double unit) {
-  double r_min = INFINITY, r_max = 0;
-  for (const Disk& d : disks) r_min = std::min(r_min, d.radius), r_max = std::max(r_max, d.radius);
-
-  // The start: the disk reaching furthest in +x is on the outer boundary, at angle 0.
-  std::size_t start = 0;
-  for (std::size_t i = 1; i < disks.size(); ++i)
-    if (disks[i].centre.x + disks[i].radius > disks[start].centre.x + disks[start].radius) start = i;
-
+// Refuses a packing whose inflated disks are not one cluster at R_s, and sets `filter_inflation` for
+// the candidate filter. `tree` (if given) receives a spanning tree at s_check when the packing is
+// connected there, and is left empty when it takes a larger inflation to connect it.
+void trace_connectivity(const Packing& disks, double skin_radius, double r_max, double s_check, std::size_t start,
+                        double unit, double& filter_inflation, TreeEdges* tree) {
   // Connected at a smaller inflation implies connected at R_s, so test cheaply first.
-  const double s_check = std::min(skin_radius, r_max);
-  UnionFind uf = components_at(disks, s_check, r_max, unit);
+  UnionFind uf = components_at(disks, s_check, r_max, unit, tree);
   bool connected = true;
   for (std::size_t i = 0; i < disks.size() && connected; ++i) connected = uf.find(i) == uf.find(start);
   auto all_joined = [&](UnionFind& u) {
@@ -272,7 +286,8 @@ SkinTopology trace_skin_unscaled(const Packing& disks, double skin_radius, doubl
   };
   // The inflation at which the candidate filter below runs: the smallest found connected, because a
   // disconnected packing lets the exterior between all its disks and the filter would keep them all.
-  double filter_inflation = s_check;
+  filter_inflation = s_check;
+  if (!connected && tree) tree->clear();
   if (!connected && s_check < skin_radius) {
     uf = components_at(disks, skin_radius, r_max, unit);
     connected = all_joined(uf);
@@ -289,6 +304,33 @@ SkinTopology trace_skin_unscaled(const Packing& disks, double skin_radius, doubl
     filter_inflation = std::min(skin_radius, 4.0 * filter_inflation);
   }
   if (!connected) throw_not_connected(disks, uf, start, skin_radius, unit);
+}
+
+}  // namespace
+
+namespace detail {
+
+void validate_packing(const Packing& disks, double skin_radius) { validate(disks, skin_radius); }
+
+SkinTopology trace_skin_unscaled(const Packing& disks, double skin_radius, double unit, ConnectivityCertificate* certificate) {
+  double r_min = INFINITY, r_max = 0;
+  for (const Disk& d : disks) r_min = std::min(r_min, d.radius), r_max = std::max(r_max, d.radius);
+
+  // The start: the disk reaching furthest in +x is on the outer boundary, at angle 0.
+  std::size_t start = 0;
+  for (std::size_t i = 1; i < disks.size(); ++i)
+    if (disks[i].centre.x + disks[i].radius > disks[start].centre.x + disks[start].radius) start = i;
+
+  // Whether the inflated disks are one cluster, tested at s_check <= R_s first (connected there implies
+  // connected at R_s); a certificate from an earlier trace of this packing spares the search.
+  const double s_check = std::min(skin_radius, r_max);
+  double filter_inflation = s_check;
+  if (certificate && tree_still_connects(disks, certificate->edges, s_check)) {
+    ++certificate->reuses;
+  } else {
+    if (certificate) ++certificate->searches, certificate->edges.clear();
+    trace_connectivity(disks, skin_radius, r_max, s_check, start, unit, filter_inflation, certificate ? &certificate->edges : nullptr);
+  }
 
   SkinTopology topology;
   if (disks.size() == 1) {

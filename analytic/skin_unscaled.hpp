@@ -13,7 +13,8 @@ Packing scaled_packing(const Packing& disks, double factor);
 
 void validate_packing(const Packing& disks, double skin_radius);  // finite, positive, non-empty
 // `unit` (mm): what one length of `disks` stands for, for the numbers in error messages.
-SkinTopology trace_skin_unscaled(const Packing& disks, double skin_radius, double unit);
+SkinTopology trace_skin_unscaled(const Packing& disks, double skin_radius, double unit,
+                                 ConnectivityCertificate* certificate = nullptr);
 Skin evaluate_skin_unscaled(const Packing& disks, const SkinTopology& topology, double skin_radius, double pressure,
                             const std::vector<double>& gap_radius, double unit);
 

@@ -62,7 +62,7 @@ void PressureModel::update(World& w) {
     radius_ = skin_radius_for_elastic_skin_near(disks, skin_.axial_stiffness_N_per_mm, rest_length_, skin_.pressure_MPa, radius_)
                   .skin_radius;
   }
-  const Skin skin = compute_skin(disks, radius_, skin_.pressure_MPa);
+  const Skin skin = compute_skin(disks, radius_, skin_.pressure_MPa, &connectivity_);
   prestress_.assign(s.size(), {});
   torque_.assign(s.size(), 0.0);
   for (const ParticlePrestress& e : skin.edge_particles) {

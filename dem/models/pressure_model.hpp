@@ -7,6 +7,7 @@
 // length and radius at every update.
 #include <vector>
 
+#include "analytic/skin.hpp"
 #include "dem/model.hpp"
 #include "dem/skin_spec.hpp"
 #include "io/toml_reader.hpp"
@@ -44,6 +45,7 @@ private:
   std::vector<Vec2> prestress_;      // N/mm, on every particle
   std::vector<double> torque_;       // N mm/mm
   std::vector<double> lengths_, radii_;  // every update, when recorded
+  ConnectivityCertificate connectivity_;  // spares the skin trace's component search while it holds
 };
 
 }  // namespace vac::dem

@@ -347,5 +347,42 @@ TEST(Skin, ASparseLatticeAtAHugeRadiusKeepsEveryPerimeterDisk) {
   EXPECT_EQ(t.particle.size(), 76u);
 }
 
+// A certificate (a spanning tree of overlapping inflated disks) spares the component search while its
+// edges hold, and the topology is the fresh trace's at every step of a packing that moves; a move that
+// breaks a tree edge brings the search back, which refuses a packing that came apart.
+TEST(Skin, AConnectivityCertificateSparesTheSearchAndChangesNoVisit) {
+  Packing p = test::grown_cluster(400, 40, 60, 5);
+  ConnectivityCertificate certificate;
+  std::mt19937_64 random(21);
+  std::uniform_real_distribution<double> shake(-0.05, 0.05);  // mm, against gaps of R_s = 30 mm
+  for (int k = 0; k < 20; ++k) {
+    const SkinTopology fresh = trace_skin(p, 30);
+    EXPECT_EQ(trace_skin(p, 30, &certificate).particle, fresh.particle) << "trace " << k;
+    const Skin with = compute_skin(p, 30, 0.1, &certificate), without = compute_skin(p, 30, 0.1);
+    ASSERT_EQ(with.edge_particles.size(), without.edge_particles.size());
+    for (std::size_t e = 0; e < with.edge_particles.size(); ++e) {
+      EXPECT_EQ(with.edge_particles[e].total.x, without.edge_particles[e].total.x);
+      EXPECT_EQ(with.edge_particles[e].torque, without.edge_particles[e].torque);
+    }
+    for (Disk& d : p) d.centre = d.centre + Vec2{shake(random), shake(random)};
+  }
+  EXPECT_EQ(certificate.searches, 1u);
+  EXPECT_EQ(certificate.reuses, 39u);
+  EXPECT_EQ(certificate.edges.size(), p.size() - 1);
+  // Pull the disk furthest in +x far away: its tree edge breaks, the search runs and finds the gap.
+  const std::size_t outer = static_cast<std::size_t>(
+      std::max_element(p.begin(), p.end(), [](const Disk& a, const Disk& b) { return a.centre.x < b.centre.x; }) - p.begin());
+  p[outer].centre.x += 1000;
+  EXPECT_THROW(trace_skin(p, 30, &certificate), InputError);
+  EXPECT_EQ(certificate.searches, 2u);
+  // A packing of another size never takes the old tree.
+  ConnectivityCertificate fresh_one;
+  const SkinTopology first = trace_skin(test::grown_cluster(50, 40, 60, 6), 30, &fresh_one);
+  EXPECT_EQ(trace_skin(test::grown_cluster(60, 40, 60, 6), 30, &fresh_one).particle,
+            trace_skin(test::grown_cluster(60, 40, 60, 6), 30).particle);
+  EXPECT_EQ(fresh_one.searches, 2u);
+  EXPECT_FALSE(first.particle.empty());
+}
+
 }  // namespace
 }  // namespace vac

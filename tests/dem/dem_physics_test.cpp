@@ -10,6 +10,7 @@
 
 #include "analytic/edge_particle.hpp"
 #include "analytic/packing_generators.hpp"
+#include "analytic/skin.hpp"
 #include "analytic/truss_solve.hpp"
 #include "dem/models/contact_model.hpp"
 #include "dem/models/damping_model.hpp"
@@ -212,6 +213,42 @@ TEST(DemUnderVacuum, ResultsDoNotDependOnTheThreadCount) {
     EXPECT_EQ(one.particles.position[i].y, two.particles.position[i].y);
     EXPECT_EQ(one.particles.angular_velocity[i], two.particles.angular_velocity[i]);
   }
+}
+
+// Issue 16: the skin updated at every step, its component search spared by a connectivity certificate
+// while the tree holds, gives the forces of a fresh trace of the same positions, bit for bit, through a
+// long run in which the beam is pressed together by the vacuum (1e-12 is what the issue asks; equality
+// is what the certificate promises, since it never changes what the walk does).
+TEST(DemUnderVacuum, TheSkinUpdatedEveryStepIsAFreshTraceThroughoutALongRun) {
+  const Packing p = beam_packing(6, 30, 50);
+  ContactLawParameters law;
+  law.friction = 0.3;
+  std::vector<std::unique_ptr<Model>> models;
+  models.push_back(std::make_unique<ContactModel>(law));
+  models.push_back(fixed_skin(0.1, 40));
+  RunControls rc;
+  rc.relaxation = Relaxation::none;
+  rc.max_steps = 1;
+  rc.threads = 1;
+  Simulation sim(world_of(p), std::move(models), rc);
+  double moved = 0;
+  for (int step = 1; step <= 3000; ++step) {
+    sim.step();
+    if (step % 100 != 0) continue;
+    const ParticleState& s = sim.world().particles;
+    Packing now;
+    for (std::size_t i = 0; i < s.size(); ++i) now.push_back({s.position[i], s.radius[i]});
+    const Skin fresh = compute_skin(now, 40, 0.1);
+    std::vector<Vec2> expected(s.size());
+    for (const ParticlePrestress& e : fresh.edge_particles) expected[e.particle] = e.total;
+    const std::vector<Vec2> applied = prestress_of(sim);
+    for (std::size_t i = 0; i < s.size(); ++i) {
+      ASSERT_EQ(applied[i].x, expected[i].x) << "particle " << i << ", step " << step;
+      ASSERT_EQ(applied[i].y, expected[i].y) << "particle " << i << ", step " << step;
+    }
+    for (std::size_t i = 0; i < s.size(); ++i) moved = std::max(moved, norm(s.position[i] - p[i].centre));
+  }
+  EXPECT_GT(moved, 1e-3);  // mm: the packing moved, so the trace had something to follow
 }
 
 }  // namespace
