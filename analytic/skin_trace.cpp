@@ -11,6 +11,7 @@
 #include "core/input_error.hpp"
 #include "analytic/skin.hpp"
 #include "analytic/skin_unscaled.hpp"
+#include "analytic/skin_walk_screen.hpp"
 
 namespace vac {
 namespace {
@@ -367,11 +368,19 @@ SkinTopology trace_skin_unscaled(const Packing& disks, double skin_radius, doubl
   // 1e-12 rad (1e4 times the angles' rounding) count as ties; the sign of the cross product at a genuine
   // triple point is that of a finite angle between the two radii, far above rounding.
   constexpr double tie_tolerance = 1e-12;
+  struct Screened {
+    std::size_t disk;
+    double turn;  // pseudo-angle, skin_walk_screen.hpp
+  };
+  std::vector<Screened> screened;
   auto next_step = [&](std::size_t i, double theta) -> Step {
     Step best{i, 0};
     double best_turn = INFINITY;
     const Disk& di = disks[i];
     auto point_on_i = [&](double angle) { return di.centre + (di.radius + skin_radius) * unit_at_angle(angle); };
+    const Vec2 from = unit_at_angle(theta);
+    screened.clear();
+    double smallest = INFINITY;
     grid.for_each_near(di.centre, [&](std::size_t k) {
       const std::size_t j = candidates[k];
       if (j == i) return;
@@ -380,6 +389,16 @@ SkinTopology trace_skin_unscaled(const Packing& disks, double skin_radius, doubl
       const double d = norm(v);
       if (d >= di.radius + dj.radius + 2.0 * skin_radius) return;  // inflated disks apart (or just touching)
       if (d <= std::fabs(di.radius - dj.radius)) return;           // one inflated disk inside the other
+      const double turn = screened_turn(from, v, d, di.radius, dj.radius, skin_radius);
+      screened.push_back({j, turn});
+      smallest = std::min(smallest, turn);
+    });
+    for (const Screened& c : screened) {
+      if (c.turn > smallest + screen_window && c.turn < 4.0 - screen_window) continue;  // cannot be first
+      const std::size_t j = c.disk;
+      const Disk& dj = disks[j];
+      const Vec2 v = dj.centre - di.centre;
+      const double d = norm(v);
       const double entry = std::atan2(v.y, v.x) - skin_contact_angle(di.radius, dj.radius, d, skin_radius).angle;
       const double turn = wrap_positive(entry - theta);
       if (best.next != i && std::fabs(turn - best_turn) <= tie_tolerance) {
@@ -388,7 +407,7 @@ SkinTopology trace_skin_unscaled(const Packing& disks, double skin_radius, doubl
       } else if (turn < best_turn) {
         best_turn = turn, best = {j, entry};
       }
-    });
+    }
     return best;
   };
 

@@ -16,6 +16,7 @@
 #include "analytic/packing_generators.hpp"
 #include "analytic/skin.hpp"
 #include "analytic/skin_length_solve.hpp"
+#include "analytic/skin_walk_screen.hpp"
 #include "tests/support/random_packing.hpp"
 
 namespace vac {
@@ -382,6 +383,34 @@ TEST(Skin, AConnectivityCertificateSparesTheSearchAndChangesNoVisit) {
             trace_skin(test::grown_cluster(60, 40, 60, 6), 30).particle);
   EXPECT_EQ(fresh_one.searches, 2u);
   EXPECT_FALSE(first.particle.empty());
+}
+
+// The walk screens its neighbours by a pseudo-angle of the turn and evaluates exactly only those within
+// screen_window (1e-5) of the smallest; that keeps every choice of the exhaustive walk if the screened
+// turn is within E of the exact one's pseudo-angle with 2 E + 1e-12 <= 1e-5. Asked here: E <= 1e-6 (5 times
+// inside that), over radius ratios 1e-3..1e3, skin radii 1e-6..1e6 times the disks, and gaps from
+// overlapping to just short of 2 R_s and centre distances just above |R_i - R_j|.
+TEST(Skin, TheWalksScreenedTurnIsWithinAMillionthOfTheExactTurn) {
+  std::mt19937_64 random(31);
+  std::uniform_real_distribution<double> unit(0.0, 1.0), decade(-1.0, 1.0);
+  double worst = 0;
+  for (int k = 0; k < 200000; ++k) {
+    const double R_i = 1.0, R_j = std::pow(10.0, 3.0 * decade(random)), R_s = std::pow(10.0, 6.0 * decade(random));
+    const double lo = std::fabs(R_i - R_j), hi = R_i + R_j + 2.0 * R_s;
+    // Spread the distance over the open interval, with many near either end (edge cases of the law of cosines).
+    const double t = unit(random), shape = unit(random) < 0.3 ? std::pow(10.0, -12.0 * unit(random)) : t;
+    const double d = unit(random) < 0.5 ? lo + (hi - lo) * shape : hi - (hi - lo) * shape;
+    if (!(d > lo && d < hi)) continue;
+    const double phi = 2.0 * std::numbers::pi * unit(random), theta = 2.0 * std::numbers::pi * unit(random);
+    const Vec2 v{d * std::cos(phi), d * std::sin(phi)};
+    const double exact = std::atan2(v.y, v.x) - skin_contact_angle(R_i, R_j, norm(v), R_s).angle - theta;
+    const double expected = pseudo_angle(unit_at_angle(exact));
+    const double screened = screened_turn(unit_at_angle(theta), v, norm(v), R_i, R_j, R_s);
+    const double apart = std::fabs(screened - expected);
+    worst = std::max(worst, std::min(apart, 4.0 - apart));  // pseudo-angles 0 and 4 are one direction
+  }
+  EXPECT_LE(worst, 1e-6);
+  EXPECT_GT(worst, 0.0);  // the screen is an approximation: this test would not notice it being exact
 }
 
 }  // namespace
