@@ -54,8 +54,11 @@ double heap_bytes() {
 // spacing 1.99 mm, diameters uniform in [1.95, 2.05] mm (about 4.2 contacts a disk), Hertz with
 // tangential history (E 3000 MPa, nu 0.35, depth 2 mm), friction 0.5, no dashpot, dt 1e-7 s. The
 // memory per particle (the heap in use beside what it was before the world was built: the particles,
-// the contact list and the Models' buffers) is reported beside the time.
+// the contact list and the Models' buffers) is reported beside the time. The third argument: 0 steps
+// through Simulation::step() (every step whole), S > 0 through run() of S steps an iteration, as
+// `vacuumatics simulate` does (its second half kicks ride in the next step's first pass).
 void BM_SideBySideWorkload(benchmark::State& state) {
+  const long run_steps = state.range(2);
   const std::size_t n = static_cast<std::size_t>(state.range(0));
   const double before = heap_bytes();
   vac::dem::World w;
@@ -80,11 +83,15 @@ void BM_SideBySideWorkload(benchmark::State& state) {
   rc.relaxation = vac::dem::Relaxation::none;
   rc.threads = static_cast<int>(state.range(1));
   rc.time_step_s = 1e-7;
+  rc.max_steps = run_steps > 0 ? static_cast<std::uint64_t>(run_steps) : 1;
   vac::dem::Simulation sim(std::move(w), std::move(models), rc);
   for (int k = 0; k < 3; ++k) sim.step();
   const auto stats_before = sim.world().contacts.rebuild_stats();
   const auto start = std::chrono::steady_clock::now();
-  for (auto _ : state) sim.step();
+  for (auto _ : state) {
+    if (run_steps > 0) sim.run();
+    else sim.step();
+  }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   const auto& stats = sim.world().contacts.rebuild_stats();
   state.counters["rebuilds"] = static_cast<double>(stats.rebuilds - stats_before.rebuilds);
@@ -94,10 +101,10 @@ void BM_SideBySideWorkload(benchmark::State& state) {
   state.counters["candidates_per_disk"] = static_cast<double>(list.candidate_count()) / static_cast<double>(n);
   state.counters["cross_share"] = static_cast<double>(list.cross().size()) / static_cast<double>(list.candidate_count());
   state.counters["contacts_per_disk"] = 2.0 * static_cast<double>(sim.world().contact_pairs().size()) / static_cast<double>(n);
-  state.counters["ns_per_particle_step"] = benchmark::Counter(
-      static_cast<double>(n) * 1e-9, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+  state.counters["ns_per_particle_step"] = benchmark::Counter(static_cast<double>(n) * static_cast<double>(std::max(run_steps, 1L)) * 1e-9,
+                                                               benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
-BENCHMARK(BM_SideBySideWorkload)->ArgsProduct({{10000, 100000, 1000000}, {1, 2}})->UseRealTime()->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SideBySideWorkload)->ArgsProduct({{10000, 100000, 1000000}, {1, 2}, {0, 20}})->UseRealTime()->Unit(benchmark::kMillisecond);
 
 // A packing that moves: the dense lattice, pressed 0.5 % together, springs apart for 4000 steps at a
 // time step of 1e-6 s (its free edges expand at the packing's sound speed), so the Verlet list is

@@ -38,11 +38,15 @@ NativeEngine::NativeEngine(const SceneSpec& spec)
 
 RunReport NativeEngine::run(const RunObserver& o) {
   const std::uint64_t first = sim_.world().step;
-  return sim_.run([&](const Simulation& s) {
-    if (o.on_progress) o.on_progress({s.world().step, first, s.controls().max_steps, s.residual()});
-    if (o.on_frame && o.frame_interval > 0 && s.world().step % o.frame_interval == 0) o.on_frame(snapshot());
-    return !(o.stop_requested && o.stop_requested());
-  });
+  const auto frame_after = [&](std::uint64_t step) { return o.on_frame && o.frame_interval > 0 && step % o.frame_interval == 0; };
+  // Progress reads the step and the residual only, so only a frame needs the velocities in step.
+  return sim_.run(
+      [&](const Simulation& s) {
+        if (o.on_progress) o.on_progress({s.world().step, first, s.controls().max_steps, s.residual()});
+        if (frame_after(s.world().step)) o.on_frame(snapshot());
+        return !(o.stop_requested && o.stop_requested());
+      },
+      frame_after);
 }
 
 Snapshot NativeEngine::snapshot() const {

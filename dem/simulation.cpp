@@ -140,19 +140,93 @@ double Simulation::current_critical_time_step() const {
   return critical;
 }
 
-void Simulation::check_health(bool finite) const {
-  const std::string at = "step " + std::to_string(world_.step) + ": ";
-  const ParticleState& s = world_.particles;
-  if (!finite)
-    for (std::size_t i = 0; i < s.size(); ++i)
-      if (!std::isfinite(s.position[i].x) || !std::isfinite(s.position[i].y) || !std::isfinite(s.force[i].x) ||
-          !std::isfinite(s.force[i].y))
-        throw SimulationError(at + "particle " + std::to_string(i) + " has a non-finite position or force (NaN): the run blew up");
+namespace {
+
+// The sum first (one test a particle; any non-finite term makes it non-finite), the terms one by one
+// only where it is not (finite terms whose sum overflows are finite).
+bool finite_state(Vec2 x, Vec2 f) {
+  return std::isfinite(x.x + x.y + f.x + f.y) ||
+         (std::isfinite(x.x) && std::isfinite(x.y) && std::isfinite(f.x) && std::isfinite(f.y));
+}
+
+// v += dt/2 F/m and omega += dt/2 tau/I for body i, or zero where it is held.
+struct HalfKick {
+  Vec2* v;
+  double* w;
+  Vec2* f;  // read by the kick; the first pass clears it after
+  double* torque;
+  const double* inverse_m;
+  const double* inverse_inertia;
+  const std::uint8_t* constraint;
+  double h;
+  void operator()(long i) const {
+    const std::uint8_t c = constraint[i];
+    v[i].x = c & hold_x ? 0.0 : v[i].x + h * f[i].x * inverse_m[i];
+    v[i].y = c & hold_y ? 0.0 : v[i].y + h * f[i].y * inverse_m[i];
+    w[i] = c & hold_rotation ? 0.0 : w[i] + h * torque[i] * inverse_inertia[i];
+  }
+};
+
+struct FirstPassResult {
+  bool moved;             // a particle beyond half the Verlet skin from where the candidates were searched
+  long first_non_finite;  // the pending kick's state: the first particle not finite, or n
+};
+
+// The step's first pass: [the previous step's pending second half kick and its finite check,] the half
+// kick, the drift, the clearing of the forces and the Verlet displacement check. One loop for each case,
+// so the common one carries no test of the pending kick.
+struct FirstPass {
+  HalfKick kick;
+  Vec2* x;
+  double* angle;
+  const Vec2* then;  // positions at the last search; nullptr: no check
+  double limit, dt;
+  long n;
+  int threads;
+  template <bool Pending>
+  FirstPassResult run() const {
+    bool moved = false;
+    long first_non_finite = n;
+    // Locals, not members: the stores below could alias a member double, which would then be reloaded
+    // at every particle.
+    const HalfKick k = kick;
+    Vec2* const position = x;
+    double* const turned = angle;
+    const Vec2* const searched = then;
+    const double skin_limit = limit, step = dt;
+#pragma omp parallel for schedule(static) num_threads(threads) if (threads > 1) reduction(|| : moved) reduction(min : first_non_finite)
+    for (long i = 0; i < n; ++i) {
+      if constexpr (Pending) {
+        if (!finite_state(position[i], k.f[i])) first_non_finite = std::min(first_non_finite, i);
+        k(i);
+      }
+      k(i);
+      position[i] += step * k.v[i];
+      turned[i] += step * k.w[i];
+      k.f[i] = {};
+      k.torque[i] = 0;
+      if (searched) {
+        const Vec2 d = position[i] - searched[i];
+        moved = moved || d.x * d.x + d.y * d.y > skin_limit;
+      }
+    }
+    return {moved, first_non_finite};
+  }
+};
+
+}  // namespace
+
+void Simulation::throw_non_finite(long particle) const {
+  throw SimulationError("step " + std::to_string(world_.step) + ": particle " + std::to_string(particle) +
+                        " has a non-finite position or force (NaN): the run blew up");
+}
+
+void Simulation::check_models_health() const {
   for (const auto& m : models_) m->check_health(world_, controls_);
   const double critical = current_critical_time_step();
   if (!controls_.force_time_step && world_.time_step > critical)
-    throw SimulationError(at + "time step " + format_number(world_.time_step) + " s is too large for the contacts: the "
-                          "stiffest needs at most " + format_number(critical) + " s");
+    throw SimulationError("step " + std::to_string(world_.step) + ": time step " + format_number(world_.time_step) +
+                          " s is too large for the contacts: the stiffest needs at most " + format_number(critical) + " s");
 }
 
 void Simulation::fire_mix() {
@@ -194,67 +268,67 @@ void Simulation::fire_mix() {
 // Velocity Verlet in two fused passes over the particles, each in parallel (every particle on its own,
 // so the thread count changes nothing): the half kick, the drift and the clearing of the force the kick
 // used; then, after the forces, the second half kick with the check that every position and force is
-// finite (the particle named only when one is not).
+// finite (the particle named only when one is not). Inside run() the second pass may ride in the next
+// step's first (simulation.hpp, advance).
 void Simulation::step() {
+  advance();
+  finish_kick();
+}
+
+void Simulation::advance() {
   ParticleState& s = world_.particles;
-  const double dt = world_.time_step, h = 0.5 * dt;
+  const double dt = world_.time_step;
   const long n = static_cast<long>(s.size());
-  const int threads = world_.threads;
-  Vec2* x = s.position.data();
-  Vec2* v = s.velocity.data();
-  Vec2* f = s.force.data();
-  double* angle = s.angle.data();
-  double* w = s.angular_velocity.data();
-  double* torque = s.torque.data();
   if (inverse_mass_.size() != s.size()) take_inverse_masses();
-  const double* inverse_m = inverse_mass_.data();
-  const double* inverse_inertia = inverse_inertia_.data();
-  const std::uint8_t* constraint = s.constraint.data();
-  auto kick = [&](long i) {
-    const std::uint8_t c = constraint[i];
-    v[i].x = c & hold_x ? 0.0 : v[i].x + h * f[i].x * inverse_m[i];
-    v[i].y = c & hold_y ? 0.0 : v[i].y + h * f[i].y * inverse_m[i];
-    w[i] = c & hold_rotation ? 0.0 : w[i] + h * torque[i] * inverse_inertia[i];
-  };
+  const HalfKick kick{s.velocity.data(), s.angular_velocity.data(), s.force.data(), s.torque.data(), inverse_mass_.data(),
+                      inverse_inertia_.data(), s.constraint.data(), 0.5 * dt};
   // The contact list's displacement check rides in this pass too (dem/contact_list.hpp).
   const std::vector<Vec2>& searched = world_.contacts.searched_at();
-  const bool check = searched.size() == s.size();
-  const Vec2* then = searched.data();
-  const double limit = world_.contacts.half_skin_squared();
-  bool moved = false;
-#pragma omp parallel for schedule(static) num_threads(threads) if (threads > 1) reduction(|| : moved)
-  for (long i = 0; i < n; ++i) {
-    kick(i);
-    x[i] += dt * v[i];
-    angle[i] += dt * w[i];
-    f[i] = {};
-    torque[i] = 0;
-    if (check) {
-      const Vec2 d = x[i] - then[i];
-      moved = moved || d.x * d.x + d.y * d.y > limit;
-    }
-  }
-  if (check) world_.contacts.displacements_checked(moved);
+  const FirstPass pass{kick, s.position.data(), s.angle.data(), searched.size() == s.size() ? searched.data() : nullptr,
+                       world_.contacts.half_skin_squared(), dt, n, world_.threads};
+  const FirstPassResult result = kick_pending_ ? pass.run<true>() : pass.run<false>();
+  kick_pending_ = false;
+  if (result.first_non_finite < n) throw_non_finite(result.first_non_finite);  // the previous step's state
+  if (pass.then) world_.contacts.displacements_checked(result.moved);
   world_.time += dt;
   world_.elapsed = dt;
   ++world_.step;
   compute_forces(true);
-  bool finite = true;
-#pragma omp parallel for schedule(static) num_threads(threads) if (threads > 1) reduction(&& : finite)
+  kick_pending_ = true;
+  check_models_health();
+}
+
+void Simulation::finish_kick() {
+  if (!kick_pending_) return;
+  ParticleState& s = world_.particles;
+  const double h = 0.5 * world_.time_step;
+  const long n = static_cast<long>(s.size());
+  const Vec2* x = s.position.data();
+  const HalfKick kick{s.velocity.data(), s.angular_velocity.data(), s.force.data(), s.torque.data(), inverse_mass_.data(),
+                      inverse_inertia_.data(), s.constraint.data(), h};
+  long first_non_finite = n;
+#pragma omp parallel for schedule(static) num_threads(world_.threads) if (world_.threads > 1) reduction(min : first_non_finite)
   for (long i = 0; i < n; ++i) {
     kick(i);
-    finite = finite && std::isfinite(x[i].x + x[i].y + f[i].x + f[i].y);
+    if (!finite_state(x[i], kick.f[i])) first_non_finite = std::min(first_non_finite, i);
   }
-  check_health(finite);
+  kick_pending_ = false;
+  if (first_non_finite < n) throw_non_finite(first_non_finite);
   if (controls_.relaxation == Relaxation::fire) fire_mix();
 }
 
-RunReport Simulation::run(const std::function<bool(const Simulation&)>& on_step) {
+RunReport Simulation::run(const std::function<bool(const Simulation&)>& on_step,
+                          const std::function<bool(std::uint64_t)>& reads_state_after) {
   const auto start = std::chrono::steady_clock::now();
   RunReport report;
   const std::uint64_t first = world_.step;
+  // FIRE mixes the synchronous velocities every step; an observer may read them after any step unless
+  // it says after which.
+  const bool may_defer = controls_.relaxation == Relaxation::none;
   while (world_.step - first < controls_.max_steps) {
-    step();
+    advance();
+    const bool observed = on_step && (!reads_state_after || reads_state_after(world_.step));
+    if (!may_defer || observed) finish_kick();
     if (on_step && !on_step(*this)) {
       report.interrupted = true;
       break;
@@ -265,6 +339,7 @@ RunReport Simulation::run(const std::function<bool(const Simulation&)>& on_step)
       break;
     }
   }
+  finish_kick();
   report.steps = world_.step - first;
   report.residual = residual_;
   report.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

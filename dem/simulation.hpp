@@ -55,8 +55,13 @@ public:
   Simulation(World world, std::vector<std::unique_ptr<Model>> models, RunControls controls);
 
   // Runs until relaxed (or max_steps; with relaxation none, exactly max_steps). `on_step` is called
-  // after every step; it returns false to stop the run there (an interrupt).
-  RunReport run(const std::function<bool(const Simulation&)>& on_step = {});
+  // after every step; it returns false to stop the run there (an interrupt). `reads_state_after(step)`
+  // says whether on_step reads the velocities (or the forces) after that step; empty: after every
+  // step. Between such steps a run without relaxation leaves each step's second half kick to the next
+  // step's first pass (below); run() returns with every kick done.
+  RunReport run(const std::function<bool(const Simulation&)>& on_step = {},
+                const std::function<bool(std::uint64_t)>& reads_state_after = {});
+  // One whole step: the state is synchronous when it returns.
   void step();
 
   const World& world() const { return world_; }
@@ -75,9 +80,18 @@ public:
   void add_model(std::unique_ptr<Model> model);
 
 private:
+  // The step without its second half kick: the kick is left pending, and the next advance applies it
+  // in its first pass, with the same operations in the same order (so the results are bit for bit
+  // those of whole steps), checking there that the previous step's positions and forces are finite
+  // (the error names that step). That spares a pass over the particles per step (about a sixth of the
+  // bytes a step streams); it needs no observer of the velocities in between (FIRE is one).
+  void advance();
+  void finish_kick();  // the pending second half kick, the finite check, and FIRE's mixing
+  bool kick_pending_ = false;
   void compute_forces(bool zeroed);  // zeroed: the forces and torques are cleared already
   void measure_residual();
-  void check_health(bool finite) const;  // finite: every position and force was checked finite
+  [[noreturn]] void throw_non_finite(long particle) const;  // its position or force is not finite
+  void check_models_health() const;  // each Model's own checks, and the time step against the contacts
   double current_critical_time_step() const;
   void fire_mix();
 

@@ -251,5 +251,104 @@ TEST(DemUnderVacuum, TheSkinUpdatedEveryStepIsAFreshTraceThroughoutALongRun) {
   EXPECT_GT(moved, 1e-3);  // mm: the packing moved, so the trace had something to follow
 }
 
+// Inside run() without relaxation a step's second half kick rides in the next step's first pass; the
+// operations are the same, in the same order, so a run equals the same steps taken whole, bit for bit,
+// at its end and at every step an observer says it reads the state.
+TEST(Integrator, ARunWithItsKicksDeferredEqualsWholeStepsBitForBit) {
+  const Packing p = beam_packing(6, 30, 50);
+  auto simulation = [&](std::uint64_t steps) {
+    ContactLawParameters law;
+    law.friction = 0.3;
+    law.damping_ratio = damping_ratio_from_restitution(0.5);
+    std::vector<std::unique_ptr<Model>> models;
+    models.push_back(std::make_unique<ContactModel>(law));
+    models.push_back(fixed_skin(0.1, 50));
+    RunControls rc;
+    rc.relaxation = Relaxation::none;
+    rc.max_steps = steps;
+    rc.threads = 1;
+    return std::make_unique<Simulation>(world_of(p), std::move(models), rc);
+  };
+  auto expect_equal = [](const World& a, const World& b, std::uint64_t step) {
+    ASSERT_EQ(a.step, b.step);
+    for (std::size_t i = 0; i < a.particles.size(); ++i) {
+      ASSERT_EQ(a.particles.position[i].x, b.particles.position[i].x) << i << " at step " << step;
+      ASSERT_EQ(a.particles.velocity[i].x, b.particles.velocity[i].x) << i << " at step " << step;
+      ASSERT_EQ(a.particles.velocity[i].y, b.particles.velocity[i].y) << i << " at step " << step;
+      ASSERT_EQ(a.particles.angular_velocity[i], b.particles.angular_velocity[i]) << i << " at step " << step;
+      ASSERT_EQ(a.particles.force[i].x, b.particles.force[i].x) << i << " at step " << step;
+      ASSERT_EQ(a.particles.torque[i], b.particles.torque[i]) << i << " at step " << step;
+    }
+  };
+  auto whole = simulation(1);
+  std::vector<World> observed;
+  auto deferred = simulation(400);
+  deferred->run([&](const Simulation& s) {
+    if (s.world().step % 100 == 0) observed.push_back(s.world());
+    return true;
+  }, [](std::uint64_t step) { return step % 100 == 0; });
+  ASSERT_EQ(observed.size(), 4u);
+  for (std::uint64_t step = 1; step <= 400; ++step) {
+    whole->step();
+    if (step % 100 == 0) expect_equal(observed[step / 100 - 1], whole->world(), step);
+  }
+  expect_equal(deferred->world(), whole->world(), 400);
+  // Between the observed steps the velocities were a half kick behind: the deferral did happen.
+  auto peek = simulation(3);
+  World middle;
+  peek->run([&](const Simulation& s) {
+    if (s.world().step == 2) middle = s.world();
+    return true;
+  }, [](std::uint64_t) { return false; });
+  auto two = simulation(1);
+  two->step(), two->step();
+  EXPECT_NE(middle.particles.velocity[0].x, two->world().particles.velocity[0].x);
+}
+
+// A Model that puts a non-finite force on two particles from step `from` on (positions stay finite
+// until the next drift), as a Model whose law broke would.
+class BreakingModel : public Model {
+public:
+  explicit BreakingModel(std::uint64_t from) : from_(from) {}
+  const char* name() const override { return "breaking"; }
+  void add_forces(World& w) override {
+    if (w.step < from_) return;
+    w.particles.force[5].y += INFINITY;
+    w.particles.force[3].x += NAN;
+  }
+
+private:
+  std::uint64_t from_;
+};
+
+// A non-finite force stops the run naming the step and the first particle, whether the check rode in
+// the step's own second pass (whole steps) or in the next step's first (a run).
+TEST(Integrator, ABlowUpNamesTheSameStepAndParticleWithTheKickDeferredOrNot) {
+  const Packing p = beam_packing(2, 4, 50);
+  auto simulation = [&](std::uint64_t steps) {
+    std::vector<std::unique_ptr<Model>> models;
+    models.push_back(std::make_unique<ContactModel>(ContactLawParameters{}));
+    models.push_back(std::make_unique<BreakingModel>(4));
+    RunControls rc;
+    rc.relaxation = Relaxation::none;
+    rc.max_steps = steps;
+    rc.threads = 1;
+    return std::make_unique<Simulation>(world_of(p), std::move(models), rc);
+  };
+  auto message = [](auto&& run) -> std::string {
+    try {
+      run();
+    } catch (const SimulationError& e) {
+      return e.what();
+    }
+    return "(no error)";
+  };
+  const std::string expected = "step 4: particle 3 has a non-finite position or force (NaN): the run blew up";
+  auto deferred = simulation(10), whole = simulation(1), ending = simulation(4);
+  EXPECT_EQ(message([&] { deferred->run(); }), expected);
+  EXPECT_EQ(message([&] { for (int k = 0; k < 10; ++k) whole->step(); }), expected);
+  EXPECT_EQ(message([&] { ending->run(); }), expected);  // the last step's check, when run() ends
+}
+
 }  // namespace
 }  // namespace vac::dem
