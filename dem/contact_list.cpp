@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <stdexcept>
 
 #include "dem/contact_force.hpp"
 
@@ -117,7 +118,20 @@ void ContactList::rebuild_blocks(std::size_t n) {
   }
 }
 
+namespace {
+[[noreturn]] void throw_not_recorded() {
+  throw std::logic_error("the contact pairs' forces were not recorded at the last evaluation (World::record_pair_forces was "
+                         "false): the integrator must be told which steps are read");
+}
+}  // namespace
+
+const std::vector<double>& ContactList::normal_force() const {
+  if (!forces_recorded_) throw_not_recorded();
+  return normal_force_;
+}
+
 const std::vector<ContactPair>& ContactList::pairs(const ParticleState& s) const {
+  if (!forces_recorded_) throw_not_recorded();
   if (!active_valid_) {
     active_.clear();
     for (std::size_t c = 0; c < first_.size(); ++c) {
@@ -162,6 +176,7 @@ void ContactList::restore(const std::vector<ContactPair>& pairs) {
   force_rebuild_ = true;
   ++generation_;
   active_valid_ = false;
+  forces_recorded_ = true;
 }
 
 }  // namespace vac::dem

@@ -66,7 +66,7 @@ public:
   std::vector<double>& spring() { return spring_; }  // mm along t; 0 for a pair not in contact
   std::vector<double>& normal_force() { return normal_force_; }            // N/mm of the last evaluation
   std::vector<double>& tangential_force() { return tangential_force_; }    // N/mm along t
-  const std::vector<double>& normal_force() const { return normal_force_; }
+  const std::vector<double>& normal_force() const;  // throws as pairs() does when not recorded
 
   // The blocks (see above): the pairs whose i lies in block b are [block_start()[b], block_start()[b + 1]).
   std::size_t block_size() const { return block_size_; }
@@ -81,9 +81,12 @@ public:
   std::uint64_t generation() const { return generation_; }
 
   // The pairs in contact (overlap > 0 at the positions of the last evaluation), in (i, j) order;
-  // built on demand after the forces changed.
+  // built on demand after the forces changed. Throws std::logic_error when the last evaluation did
+  // not record the pairs' forces (World::record_pair_forces): a caller that reads them must ask first.
   const std::vector<ContactPair>& pairs(const ParticleState& state) const;
-  void forces_changed() { active_valid_ = false; }
+  // After an evaluation; `recorded`: it wrote every pair's normal and tangential force.
+  void forces_changed(bool recorded) { active_valid_ = false, forces_recorded_ = recorded; }
+  bool forces_recorded() const { return forces_recorded_; }
 
   // For restart: the pairs in contact with their springs and forces; the next update searches afresh.
   void restore(const std::vector<ContactPair>& pairs);
@@ -107,6 +110,7 @@ private:
   std::vector<Vec2> searched_at_;
   double skin_ = 0;
   bool force_rebuild_ = true;
+  bool forces_recorded_ = true;
   int checked_ = 0;  // 0: not checked since the last update; 1: checked, none moved past skin/2; 2: some did
   std::uint64_t generation_ = 0;
   CellGrid grid_;

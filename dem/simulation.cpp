@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cmath>
 #include <string>
+#include <utility>
 
 namespace vac::dem {
 namespace {
@@ -129,7 +130,7 @@ void Simulation::measure_residual() {
   const UnbalancedSums u = unbalanced_sums(world_.particles);
   double sum_contact = 0;
   std::size_t contacts = 0;
-  for (double f : world_.contacts.normal_force())
+  for (double f : std::as_const(world_.contacts).normal_force())  // throws if this step did not record them
     if (f > 0) sum_contact += f, ++contacts;
   residual_ = residual_of(u, contacts ? sum_contact / static_cast<double>(contacts) : 0.0);
 }
@@ -271,11 +272,11 @@ void Simulation::fire_mix() {
 // finite (the particle named only when one is not). Inside run() the second pass may ride in the next
 // step's first (simulation.hpp, advance).
 void Simulation::step() {
-  advance();
+  advance(true);
   finish_kick();
 }
 
-void Simulation::advance() {
+void Simulation::advance(bool record_pair_forces) {
   ParticleState& s = world_.particles;
   const double dt = world_.time_step;
   const long n = static_cast<long>(s.size());
@@ -293,7 +294,10 @@ void Simulation::advance() {
   world_.time += dt;
   world_.elapsed = dt;
   ++world_.step;
+  // The residual's mean contact force reads them on its steps.
+  world_.record_pair_forces = record_pair_forces || world_.step % controls_.residual_interval == 0;
   compute_forces(true);
+  world_.record_pair_forces = true;
   kick_pending_ = true;
   check_models_health();
 }
@@ -326,11 +330,15 @@ RunReport Simulation::run(const std::function<bool(const Simulation&)>& on_step,
   // it says after which.
   const bool may_defer = controls_.relaxation == Relaxation::none;
   while (world_.step - first < controls_.max_steps) {
-    advance();
-    const bool observed = on_step && (!reads_state_after || reads_state_after(world_.step));
+    const std::uint64_t next = world_.step + 1;
+    const bool observed = on_step && (!reads_state_after || reads_state_after(next));
+    advance(!may_defer || observed || next - first == controls_.max_steps);
     if (!may_defer || observed) finish_kick();
     if (on_step && !on_step(*this)) {
       report.interrupted = true;
+      // Stopped where the pair forces were not recorded: one whole step more, so that the state the run
+      // leaves has every figure of its last step.
+      if (!world_.contacts.forces_recorded()) step();
       break;
     }
     if (controls_.relaxation != Relaxation::none && world_.step % controls_.residual_interval == 0 &&

@@ -22,6 +22,10 @@ struct World {
   double elapsed = 0;
   std::uint64_t step = 0;
   int threads = 1;
+  // Whether this step's force evaluation writes every contact pair's normal and tangential force (16 B
+  // a pair written, of about 64 B a pair the step streams). Simulation::run clears it on steps after
+  // which no one reads them; every other step records.
+  bool record_pair_forces = true;
 
   // The pairs in contact at the last force evaluation, with their forces (ContactList::pairs).
   const std::vector<ContactPair>& contact_pairs() const { return contacts.pairs(particles); }

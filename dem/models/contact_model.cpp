@@ -54,7 +54,7 @@ void ContactModel::add_forces(World& w) {
     case 6: sum_pairs<true, true, false>(w); break;
     default: sum_pairs<true, true, true>(w); break;
   }
-  w.contacts.forces_changed();
+  w.contacts.forces_changed(w.record_pair_forces);
 }
 
 namespace {
@@ -79,6 +79,7 @@ struct PairKernel {
   double friction, bead_friction;  // mu of the scene's contacts and of a bead's
   std::size_t first_bead;          // SIZE_MAX without a bead chain
   double elapsed;                  // s, World::elapsed
+  bool record;                     // World::record_pair_forces
 
   // Evaluates pair c, advances its spring and records its forces; a candidate not in contact gets zero
   // forces, and adding them leaves every sum as it was (the sums start at +0, so x + 0 = x exactly).
@@ -96,8 +97,7 @@ struct PairKernel {
     // A bead's contact takes the chain's friction (the beads are the last bodies, so j is the bead).
     const double mu = j >= first_bead ? bead_friction : friction;
     const PairOutput out = contact_force<Hertz, Damped, Friction>(law, mu, in, spring[c]);
-    normal_force[c] = out.normal_force;
-    tangential_force[c] = out.tangential_force;
+    if (record) normal_force[c] = out.normal_force, tangential_force[c] = out.tangential_force;
     e.on_j = out.normal_force * n + out.tangential_force * Vec2{-n.y, n.x};
     const PairTorques t = pair_torques(radius[i], radius[j], overlap, out.tangential_force);
     e.torque_i = t.on_i;
@@ -195,12 +195,12 @@ __attribute__((target("avx2"))) void sum_block_avx2(const PairKernel<true, Dampe
     spring = slides ? slid : spring;
     // Cross pairs keep their spring and forces for the cross pass.
     const v4l cross{J[0] >= last ? -1LL : 0LL, J[1] >= last ? -1LL : 0LL, J[2] >= last ? -1LL : 0LL, J[3] >= last ? -1LL : 0LL};
-    const v4d old_fn = load(k.normal_force), old_ft = load(k.tangential_force);
-    const v4d new_spring = cross ? old_spring : spring, new_fn = cross ? old_fn : fn, new_ft = cross ? old_ft : ft;
-    for (int q = 0; q < 4; ++q) {
-      k.spring[c + q] = new_spring[q];
-      k.normal_force[c + q] = new_fn[q];
-      k.tangential_force[c + q] = new_ft[q];
+    const v4d new_spring = cross ? old_spring : spring;
+    for (int q = 0; q < 4; ++q) k.spring[c + q] = new_spring[q];
+    if (k.record) {
+      const v4d old_fn = load(k.normal_force), old_ft = load(k.tangential_force);
+      const v4d new_fn = cross ? old_fn : fn, new_ft = cross ? old_ft : ft;
+      for (int q = 0; q < 4; ++q) k.normal_force[c + q] = new_fn[q], k.tangential_force[c + q] = new_ft[q];
     }
     const v4d on_x = fn * nx + ft * tx, on_y = fn * ny + ft * ty;
     const v4d moment_i = -(ri - 0.5 * overlap) * ft, moment_j = -(rj - 0.5 * overlap) * ft;
@@ -240,7 +240,7 @@ void ContactModel::sum_pairs(World& w) {
   const PairKernel<Hertz, Damped, Friction> kernel{list.first().data(), list.second().data(), list.spring().data(),
       list.normal_force().data(), list.tangential_force().data(), coefficient_.data(), inverse_radius_.data(),
       s.position.data(), s.velocity.data(), s.angular_velocity.data(), s.radius.data(), s.mass.data(), parameters_,
-      parameters_.friction, w.chain.friction, w.chain.count > 0 ? w.chain.first : SIZE_MAX, w.elapsed};
+      parameters_.friction, w.chain.friction, w.chain.count > 0 ? w.chain.first : SIZE_MAX, w.elapsed, w.record_pair_forces};
   const std::uint32_t* first = kernel.first;
   const std::uint32_t* second = kernel.second;
   Vec2* force = s.force.data();

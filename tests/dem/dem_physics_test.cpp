@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <stdexcept>
 
 #include "analytic/edge_particle.hpp"
 #include "analytic/packing_generators.hpp"
@@ -279,18 +280,25 @@ TEST(Integrator, ARunWithItsKicksDeferredEqualsWholeStepsBitForBit) {
       ASSERT_EQ(a.particles.force[i].x, b.particles.force[i].x) << i << " at step " << step;
       ASSERT_EQ(a.particles.torque[i], b.particles.torque[i]) << i << " at step " << step;
     }
+    const auto &pa = a.contact_pairs(), &pb = b.contact_pairs();
+    ASSERT_EQ(pa.size(), pb.size()) << "at step " << step;
+    for (std::size_t c = 0; c < pa.size(); ++c) {
+      ASSERT_EQ(pa[c].normal_force, pb[c].normal_force) << "pair " << c << " at step " << step;
+      ASSERT_EQ(pa[c].tangential_force, pb[c].tangential_force) << "pair " << c << " at step " << step;
+    }
   };
   auto whole = simulation(1);
   std::vector<World> observed;
   auto deferred = simulation(400);
+  // Every 55th step: not a residual step (every 10th), whose pair forces are recorded anyway.
   deferred->run([&](const Simulation& s) {
-    if (s.world().step % 100 == 0) observed.push_back(s.world());
+    if (s.world().step % 55 == 0) observed.push_back(s.world());
     return true;
-  }, [](std::uint64_t step) { return step % 100 == 0; });
-  ASSERT_EQ(observed.size(), 4u);
+  }, [](std::uint64_t step) { return step % 55 == 0; });
+  ASSERT_EQ(observed.size(), 7u);
   for (std::uint64_t step = 1; step <= 400; ++step) {
     whole->step();
-    if (step % 100 == 0) expect_equal(observed[step / 100 - 1], whole->world(), step);
+    if (step % 55 == 0) expect_equal(observed[step / 55 - 1], whole->world(), step);
   }
   expect_equal(deferred->world(), whole->world(), 400);
   // Between the observed steps the velocities were a half kick behind: the deferral did happen.
@@ -303,6 +311,18 @@ TEST(Integrator, ARunWithItsKicksDeferredEqualsWholeStepsBitForBit) {
   auto two = simulation(1);
   two->step(), two->step();
   EXPECT_NE(middle.particles.velocity[0].x, two->world().particles.velocity[0].x);
+  // ... and its pair forces were not recorded, which a reader is told rather than handed stale ones.
+  EXPECT_FALSE(middle.contacts.forces_recorded());
+  EXPECT_THROW(middle.contact_pairs(), std::logic_error);
+  // Interrupted after a step that recorded nothing, the run takes one whole step more, so what it
+  // leaves is whole: 7 steps, equal to 7 whole steps.
+  auto interrupted = simulation(400);
+  const RunReport r = interrupted->run([](const Simulation& s) { return s.world().step < 6; }, [](std::uint64_t) { return false; });
+  EXPECT_TRUE(r.interrupted);
+  EXPECT_EQ(r.steps, 7u);
+  auto seven = simulation(1);
+  for (int k = 0; k < 7; ++k) seven->step();
+  expect_equal(interrupted->world(), seven->world(), 7);
 }
 
 // A Model that puts a non-finite force on two particles from step `from` on (positions stay finite
