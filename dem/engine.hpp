@@ -25,7 +25,9 @@ struct RunObserver {
   std::uint64_t frame_interval = 0;  // steps between on_frame calls; 0: none during the run
   std::function<void(const Snapshot&)> on_frame;
   std::function<void(const RunProgress&)> on_progress;  // after every step
-  std::function<bool()> stop_requested;                 // true: stop at the end of this step
+  // true: stop at the end of this step (the native engine takes one whole step more where this one left
+  // the pair forces unrecorded, dem/simulation.hpp)
+  std::function<bool()> stop_requested;
 };
 
 class Engine {
