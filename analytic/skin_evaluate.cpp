@@ -2,7 +2,7 @@
 // prestress forces, skin length and enclosed area.
 #include <algorithm>
 #include <cmath>
-#include <map>
+#include <numeric>
 #include <numbers>
 #include <string>
 
@@ -131,17 +131,24 @@ Skin evaluate_skin_unscaled(const Packing& disks, const SkinTopology& topology, 
   skin.perimeter = perimeter;
   skin.area = area;
 
-  std::map<std::size_t, ParticlePrestress> per_particle;
-  for (const CoveredArc& arc : skin.covered) {
-    ParticlePrestress& p = per_particle[arc.particle];
-    p.particle = arc.particle;
+  // Per particle, its arcs' forces summed in the skin's order (a stable sort by particle keeps it).
+  std::vector<std::size_t> order(skin.covered.size());
+  std::iota(order.begin(), order.end(), std::size_t{0});
+  std::stable_sort(order.begin(), order.end(),
+                   [&](std::size_t a, std::size_t b) { return skin.covered[a].particle < skin.covered[b].particle; });
+  for (std::size_t k : order) {
+    const CoveredArc& arc = skin.covered[k];
+    if (skin.edge_particles.empty() || skin.edge_particles.back().particle != arc.particle) {
+      skin.edge_particles.emplace_back();
+      skin.edge_particles.back().particle = arc.particle;
+    }
+    ParticlePrestress& p = skin.edge_particles.back();
     p.alpha += arc.alpha;
     p.direct += arc.prestress.direct;
     p.skin += arc.prestress.skin_start + arc.prestress.skin_end;
     p.total += arc.prestress.total;
     p.torque += arc.prestress.torque;
   }
-  for (auto& [i, p] : per_particle) skin.edge_particles.push_back(p);
   return skin;
 }
 

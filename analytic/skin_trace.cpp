@@ -54,7 +54,9 @@ bool tree_still_connects(const Packing& disks, const TreeEdges& tree, double s) 
   for (const auto& [i, j] : tree) {
     if (i >= disks.size() || j >= disks.size()) return false;
     const Vec2 d = disks[j].centre - disks[i].centre;
-    if ((d.x == 0.0 && d.y == 0.0) || !(norm(d) <= disks[i].radius + disks[j].radius + 2.0 * s)) return false;
+    const double reach = disks[i].radius + disks[j].radius + 2.0 * s, squared = d.x * d.x + d.y * d.y;
+    if (squared < reach * reach * (1.0 - 1e-12) && squared > 0.0) continue;  // clearly overlapping, no root
+    if ((d.x == 0.0 && d.y == 0.0) || !(norm(d) <= reach)) return false;
   }
   return true;
 }
@@ -386,9 +388,13 @@ SkinTopology trace_skin_unscaled(const Packing& disks, double skin_radius, doubl
       if (j == i) return;
       const Disk& dj = disks[j];
       const Vec2 v = dj.centre - di.centre;
+      // Clearly apart without the square root (a relative margin of 1e-12, far above the squares'
+      // rounding, leaves every near case to the exact test below).
+      const double reach = di.radius + dj.radius + 2.0 * skin_radius;
+      if (v.x * v.x + v.y * v.y > reach * reach * (1.0 + 1e-12)) return;
       const double d = norm(v);
-      if (d >= di.radius + dj.radius + 2.0 * skin_radius) return;  // inflated disks apart (or just touching)
-      if (d <= std::fabs(di.radius - dj.radius)) return;           // one inflated disk inside the other
+      if (d >= reach) return;                                     // inflated disks apart (or just touching)
+      if (d <= std::fabs(di.radius - dj.radius)) return;          // one inflated disk inside the other
       const double turn = screened_turn(from, v, d, di.radius, dj.radius, skin_radius);
       screened.push_back({j, turn});
       smallest = std::min(smallest, turn);
