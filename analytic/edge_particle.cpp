@@ -4,7 +4,6 @@
 #include <bit>
 #include <cstdint>
 #include <cmath>
-#include <initializer_list>
 #include <numbers>
 #include <string>
 

@@ -36,6 +36,19 @@ std::unique_ptr<Model> fixed_skin(double pressure_MPa, double skin_radius_mm) {
   return std::make_unique<PressureModel>(skin, std::vector<std::size_t>{}, 0.0);
 }
 
+// A beam of `p` under the contact law and a fixed skin (0.1 MPa, R_s mm), dynamics without relaxation.
+std::unique_ptr<Simulation> beam_under_vacuum(const Packing& p, const ContactLawParameters& law, double skin_radius_mm,
+                                              std::uint64_t max_steps, int threads) {
+  std::vector<std::unique_ptr<Model>> models;
+  models.push_back(std::make_unique<ContactModel>(law));
+  models.push_back(fixed_skin(0.1, skin_radius_mm));
+  RunControls rc;
+  rc.relaxation = Relaxation::none;
+  rc.max_steps = max_steps;
+  rc.threads = threads;
+  return std::make_unique<Simulation>(world_of(p), std::move(models), rc);
+}
+
 // The prestress the pressure Model reports (it is the second Model of these runs).
 std::vector<Vec2> prestress_of(const Simulation& sim) {
   ModelFigures f;
@@ -197,16 +210,9 @@ TEST(DemUnderVacuum, ResultsDoNotDependOnTheThreadCount) {
   law.friction = 0.3;
   law.damping_ratio = damping_ratio_from_restitution(0.5);
   auto run = [&](int threads) {
-    std::vector<std::unique_ptr<Model>> models;
-    models.push_back(std::make_unique<ContactModel>(law));
-    models.push_back(fixed_skin(0.1, 50));
-    RunControls rc;
-    rc.relaxation = Relaxation::none;
-    rc.max_steps = 300;
-    rc.threads = threads;
-    Simulation sim(world_of(p), std::move(models), rc);
-    sim.run();
-    return sim.world();
+    const auto sim = beam_under_vacuum(p, law, 50, 300, threads);
+    sim->run();
+    return sim->world();
   };
   const World one = run(1), two = run(2);
   for (std::size_t i = 0; i < p.size(); ++i) {
@@ -224,14 +230,8 @@ TEST(DemUnderVacuum, TheSkinUpdatedEveryStepIsAFreshTraceThroughoutALongRun) {
   const Packing p = beam_packing(6, 30, 50);
   ContactLawParameters law;
   law.friction = 0.3;
-  std::vector<std::unique_ptr<Model>> models;
-  models.push_back(std::make_unique<ContactModel>(law));
-  models.push_back(fixed_skin(0.1, 40));
-  RunControls rc;
-  rc.relaxation = Relaxation::none;
-  rc.max_steps = 1;
-  rc.threads = 1;
-  Simulation sim(world_of(p), std::move(models), rc);
+  const auto simulation = beam_under_vacuum(p, law, 40, 1, 1);
+  Simulation& sim = *simulation;
   double moved = 0;
   for (int step = 1; step <= 3000; ++step) {
     sim.step();
@@ -257,19 +257,10 @@ TEST(DemUnderVacuum, TheSkinUpdatedEveryStepIsAFreshTraceThroughoutALongRun) {
 // at its end and at every step an observer says it reads the state.
 TEST(Integrator, ARunWithItsKicksDeferredEqualsWholeStepsBitForBit) {
   const Packing p = beam_packing(6, 30, 50);
-  auto simulation = [&](std::uint64_t steps) {
-    ContactLawParameters law;
-    law.friction = 0.3;
-    law.damping_ratio = damping_ratio_from_restitution(0.5);
-    std::vector<std::unique_ptr<Model>> models;
-    models.push_back(std::make_unique<ContactModel>(law));
-    models.push_back(fixed_skin(0.1, 50));
-    RunControls rc;
-    rc.relaxation = Relaxation::none;
-    rc.max_steps = steps;
-    rc.threads = 1;
-    return std::make_unique<Simulation>(world_of(p), std::move(models), rc);
-  };
+  ContactLawParameters law;
+  law.friction = 0.3;
+  law.damping_ratio = damping_ratio_from_restitution(0.5);
+  auto simulation = [&](std::uint64_t steps) { return beam_under_vacuum(p, law, 50, steps, 1); };
   auto expect_equal = [](const World& a, const World& b, std::uint64_t step) {
     ASSERT_EQ(a.step, b.step);
     for (std::size_t i = 0; i < a.particles.size(); ++i) {
