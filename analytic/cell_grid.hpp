@@ -67,8 +67,12 @@ public:
   }
 
 private:
-  long cx(double x) const { return std::clamp(static_cast<long>(std::floor((x - origin_.x) / cell_)), 0L, nx_ - 1); }
-  long cy(double y) const { return std::clamp(static_cast<long>(std::floor((y - origin_.y) / cell_)), 0L, ny_ - 1); }
+  // Clamped in floating point, then truncated: the same cell as floor-then-clamp (below 0 both give 0),
+  // without a call to floor (no rounding instruction in the x86-64 baseline), and no cast of a value out
+  // of a long's range.
+  static long clamped_cell(double t, long n) { return static_cast<long>(std::clamp(t, 0.0, static_cast<double>(n - 1))); }
+  long cx(double x) const { return clamped_cell((x - origin_.x) / cell_, nx_); }
+  long cy(double y) const { return clamped_cell((y - origin_.y) / cell_, ny_); }
   std::size_t index(long x, long y) const { return static_cast<std::size_t>(y * nx_ + x); }
 
   double cell_ = 1;

@@ -78,9 +78,18 @@ Skin evaluate_skin_unscaled(const Packing& disks, const SkinTopology& topology, 
     const Vec2 v = b.centre - a.centre;
     const double d = norm(v);
     const double rs = radius_of_gap(k);
-    const std::string pair = std::to_string(topology.particle[k]) + "-" + std::to_string(topology.particle[(k + 1) % n]);
-    gaps[k] = {std::atan2(v.y, v.x), std::atan2(-v.y, -v.x), skin_contact_angle(a.radius, b.radius, d, rs, pair.c_str(), unit),
-               skin_contact_angle(b.radius, a.radius, d, rs, pair.c_str(), unit)};
+    GapAngles& g = gaps[k];
+    g.phi_from = std::atan2(v.y, v.x), g.phi_to = std::atan2(-v.y, -v.x);
+    try {
+      g.beta_from = skin_contact_angle(a.radius, b.radius, d, rs, "", unit);
+      g.beta_to = skin_contact_angle(b.radius, a.radius, d, rs, "", unit);
+    } catch (const InputError&) {
+      // The gap's name is built for the message only, not for every gap of every evaluation.
+      const std::string pair = std::to_string(topology.particle[k]) + "-" + std::to_string(topology.particle[(k + 1) % n]);
+      skin_contact_angle(a.radius, b.radius, d, rs, pair.c_str(), unit);
+      skin_contact_angle(b.radius, a.radius, d, rs, pair.c_str(), unit);
+      throw;
+    }
   }
 
   double perimeter = 0, area = 0;

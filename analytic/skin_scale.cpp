@@ -28,17 +28,19 @@ struct Scaled {
   double r_min = 0, r_max = 0, extent = 0;  // of the scaled packing: radii, and max |centre| + r_max
 };
 
+// The scaled copy and its extremes in one pass (the DEM's pressure Model scales its packing every update).
 Scaled scaled(const Packing& disks) {
   Scaled s;
   s.factor = detail::scale_factor(disks);
   s.disks = detail::scaled_packing(disks, s.factor);
-  s.r_min = INFINITY;
-  for (std::size_t i = 0; i < disks.size(); ++i) {
-    s.r_min = std::min(s.r_min, s.disks[i].radius);
-    s.r_max = std::max(s.r_max, s.disks[i].radius);
-    s.extent = std::max({s.extent, std::fabs(s.disks[i].centre.x), std::fabs(s.disks[i].centre.y)});
+  double r_min = INFINITY, r_max = 0, extent = 0;
+  for (const Disk& d : s.disks) {
+    r_min = d.radius < r_min ? d.radius : r_min;
+    r_max = d.radius > r_max ? d.radius : r_max;
+    const double reach = std::max(std::fabs(d.centre.x), std::fabs(d.centre.y));
+    extent = reach > extent ? reach : extent;
   }
-  s.extent += s.r_max;
+  s.r_min = r_min, s.r_max = r_max, s.extent = extent + r_max;
   return s;
 }
 
@@ -62,9 +64,8 @@ double checked_radius(const Scaled& s, double skin_radius, const std::string& na
   return r;
 }
 
-void require_finite_result(double v, double pressure, const Scaled& s) {
-  if (!std::isfinite(v))
-    throw InputError("P_v = " + format_number(pressure) + " MPa on particles of up to " + format_number(s.r_max * s.factor) +
+[[noreturn]] void throw_result_beyond_range(double pressure, const Scaled& s) {
+  throw InputError("P_v = " + format_number(pressure) + " MPa on particles of up to " + format_number(s.r_max * s.factor) +
                      " mm gives prestress forces or lengths beyond the range of a double (1.8e308)");
 }
 
@@ -80,6 +81,14 @@ double scale_factor(const Packing& disks) {
 
 Packing scaled_packing(const Packing& disks, double factor) {
   Packing p(disks.size());
+  // x / 4^k and x * 4^-k round the same exact quotient, so they agree bit for bit wherever 4^-k is a
+  // double (factor >= 2^-1022); the multiplication is several times cheaper.
+  if (factor >= 0x1p-1022) {
+    const double inverse = 1.0 / factor;
+    for (std::size_t i = 0; i < disks.size(); ++i)
+      p[i] = {{disks[i].centre.x * inverse, disks[i].centre.y * inverse}, disks[i].radius * inverse};
+    return p;
+  }
   for (std::size_t i = 0; i < disks.size(); ++i)
     p[i] = {{disks[i].centre.x / factor, disks[i].centre.y / factor}, disks[i].radius / factor};
   return p;
@@ -102,7 +111,9 @@ Skin evaluate_scaled(const Scaled& s, const SkinTopology& topology, double skin_
   for (std::size_t k = 0; k < gaps.size(); ++k) gaps[k] = checked_radius(s, gap_radius[k], "R_s of gap " + std::to_string(k));
   Skin skin = detail::evaluate_skin_unscaled(s.disks, topology, checked_radius(s, skin_radius, "R_s"), pressure, gaps, s.factor);
   const double f = s.factor;
-  auto length = [&](double& v) { v *= f, require_finite_result(v, pressure, s); };
+  // Every scaled value is tested, once at the end: which one overflowed does not change the message.
+  bool finite = true;
+  auto length = [&](double& v) { v *= f, finite &= std::isfinite(v); };
   auto point = [&](Vec2& v) { length(v.x), length(v.y); };
   for (CoveredArc& a : skin.covered) {
     point(a.start_point), point(a.end_point);
@@ -115,6 +126,7 @@ Skin evaluate_scaled(const Scaled& s, const SkinTopology& topology, double skin_
     length(p.torque), length(p.torque);
   }
   length(skin.perimeter);
+  if (!finite) throw_result_beyond_range(pressure, s);
   skin.area *= f * f;
   if (!std::isfinite(skin.area))
     throw InputError("the area the skin encloses, of the order of r^2 for particles of up to " +

@@ -64,6 +64,11 @@ bool tree_still_connects(const Packing& disks, const TreeEdges& tree, double s) 
 void validate(const Packing& disks, double skin_radius) {
   if (disks.empty()) throw InputError("the packing has no disks");
   require_positive_finite("R_s", skin_radius, "mm");
+  // One test of all disks without a branch each; the loop below names the first bad one.
+  bool valid = true;
+  for (const Disk& d : disks)
+    valid &= std::isfinite(d.centre.x) & std::isfinite(d.centre.y) & std::isfinite(d.radius) & (d.radius > 0.0);
+  if (valid) return;
   for (std::size_t i = 0; i < disks.size(); ++i) {
     const Disk& d = disks[i];
     if (!std::isfinite(d.centre.x) || !std::isfinite(d.centre.y))
@@ -316,13 +321,16 @@ namespace detail {
 void validate_packing(const Packing& disks, double skin_radius) { validate(disks, skin_radius); }
 
 SkinTopology trace_skin_unscaled(const Packing& disks, double skin_radius, double unit, ConnectivityCertificate* certificate) {
-  double r_min = INFINITY, r_max = 0;
-  for (const Disk& d : disks) r_min = std::min(r_min, d.radius), r_max = std::max(r_max, d.radius);
-
-  // The start: the disk reaching furthest in +x is on the outer boundary, at angle 0.
+  // The radii's extremes, and the start: the disk reaching furthest in +x is on the outer boundary, at
+  // angle 0 (the first of equals).
+  double r_min = INFINITY, r_max = 0, furthest = disks[0].centre.x + disks[0].radius;
   std::size_t start = 0;
-  for (std::size_t i = 1; i < disks.size(); ++i)
-    if (disks[i].centre.x + disks[i].radius > disks[start].centre.x + disks[start].radius) start = i;
+  for (std::size_t i = 0; i < disks.size(); ++i) {
+    const double r = disks[i].radius, reach = disks[i].centre.x + r;
+    r_min = r < r_min ? r : r_min;
+    r_max = r > r_max ? r : r_max;
+    if (reach > furthest) furthest = reach, start = i;
+  }
 
   // Whether the inflated disks are one cluster, tested at s_check <= R_s first (connected there implies
   // connected at R_s); a certificate from an earlier trace of this packing spares the search.

@@ -32,13 +32,16 @@ inline double pseudo_angle(Vec2 w) {
 
 // The screened turn from the direction `from` (unit) on the inflated circle of disk i (radius R_i) to
 // where it enters the inflated disk j (R_j) at centre offset v = c_j - c_i, |v| = d, skin radius R_s.
-// Precondition (the walk's own filters): |R_i - R_j| < d < R_i + R_j + 2 R_s.
+// The pseudo-angle needs the entry direction only up to a positive factor, so it is taken as
+// v N + perp(v) S with cos beta = N / D, sin beta = S / D (D = 2 d (R_i + R_s)), i.e. the unit entry
+// direction times d D: no division but the pseudo-angle's own. S = sqrt((D - N)(D + N)) carries the same
+// rounding as sqrt(1 - cos^2 beta) above. Precondition (the walk's own filters): |R_i - R_j| < d <
+// R_i + R_j + 2 R_s.
 inline double screened_turn(Vec2 from, Vec2 v, double d, double R_i, double R_j, double R_s) {
-  const double a = R_i + R_s;
-  const double cos_beta = std::clamp((d * d + (R_i - R_j) * (R_i + R_j + 2.0 * R_s)) / (2.0 * d * a), -1.0, 1.0);
-  const double sin_beta = std::sqrt(1.0 - cos_beta * cos_beta);
-  const Vec2 u{v.x / d, v.y / d};
-  const Vec2 entry{u.x * cos_beta + u.y * sin_beta, u.y * cos_beta - u.x * sin_beta};  // u turned by -beta
+  const double D = 2.0 * d * (R_i + R_s);
+  const double N = std::clamp(d * d + (R_i - R_j) * (R_i + R_j + 2.0 * R_s), -D, D);
+  const double S = std::sqrt((D - N) * (D + N));
+  const Vec2 entry{v.x * N + v.y * S, v.y * N - v.x * S};  // v turned by -beta, times D
   return pseudo_angle({dot(from, entry), cross(from, entry)});
 }
 

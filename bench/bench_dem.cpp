@@ -137,9 +137,14 @@ BENCHMARK(BM_MovingPackingRebuilds)->Arg(10000)->Unit(benchmark::kMillisecond)->
 
 // The skin update inside the DEM: a 1e4-disk beam (20 x 500, R_p = 50 mm) under the APM (R_s 40 mm,
 // fixed radius) recomputed every k steps (range(0)), Hertz with friction, Cundall damping. The share of
-// the step the skin takes is the difference against the same run with the skin computed once
-// (k = 1e9), over the step with it (the goal: <= 20 % at k = 1).
-double beam_step_seconds(int interval, int steps) {
+// the step the skin takes (the goal: <= 20 % at k = 1), two ways: the pressure Model's own update time
+// over the run's wall time (one run, so the machine's drift cannot enter: `skin_share`), and the
+// difference against the same run with the skin computed once (k = 1e9), over the step with it
+// (`skin_share_by_difference`, which counts the prestress added every step too).
+struct BeamRun {
+  double step_seconds = 0, update_seconds = 0;
+};
+BeamRun beam_run(int interval, int steps) {
   vac::dem::ContactLawParameters law;
   law.friction = 0.5;
   std::vector<std::unique_ptr<vac::dem::Model>> models;
@@ -147,7 +152,9 @@ double beam_step_seconds(int interval, int steps) {
   vac::dem::SkinSpec skin;
   skin.skin_radius_mm = 40;
   skin.update_interval = interval;
-  models.push_back(std::make_unique<vac::dem::PressureModel>(skin, std::vector<std::size_t>{}, 0.0));
+  auto pressure = std::make_unique<vac::dem::PressureModel>(skin, std::vector<std::size_t>{}, 0.0);
+  const vac::dem::PressureModel& apm = *pressure;  // owned by the simulation below
+  models.push_back(std::move(pressure));
   models.push_back(std::make_unique<vac::dem::DampingModel>(vac::dem::DampingKind::cundall, 0.7));
   vac::dem::RunControls rc;
   rc.relaxation = vac::dem::Relaxation::none;
@@ -156,19 +163,22 @@ double beam_step_seconds(int interval, int steps) {
   vac::dem::World w;
   for (const vac::Disk& d : vac::beam_packing(20, 500, 50)) w.particles.add(d.centre, d.radius, 1e-9);
   vac::dem::Simulation sim(std::move(w), std::move(models), rc);
-  return sim.run().wall_seconds / steps;
+  const double wall = sim.run().wall_seconds;
+  return {wall / steps, apm.update_stats().seconds / steps};
 }
 
 void BM_BeamSkinShare(benchmark::State& state) {
   const int interval = static_cast<int>(state.range(0));
-  double with = 0, without = 0;
+  BeamRun with, without;
   for (auto _ : state) {
-    with = beam_step_seconds(interval, 200);
-    without = beam_step_seconds(1000000000, 200);
+    with = beam_run(interval, 200);
+    without = beam_run(1000000000, 200);
   }
-  state.counters["step_ms"] = with * 1e3;
-  state.counters["step_ms_skin_once"] = without * 1e3;
-  state.counters["skin_share"] = (with - without) / with;
+  state.counters["step_ms"] = with.step_seconds * 1e3;
+  state.counters["skin_ms_per_step"] = with.update_seconds * 1e3;
+  state.counters["skin_share"] = with.update_seconds / with.step_seconds;
+  state.counters["step_ms_skin_once"] = without.step_seconds * 1e3;
+  state.counters["skin_share_by_difference"] = (with.step_seconds - without.step_seconds) / with.step_seconds;
 }
 BENCHMARK(BM_BeamSkinShare)->Arg(1)->Arg(10)->Arg(100)->Unit(benchmark::kMillisecond)->Iterations(3);
 

@@ -1,5 +1,7 @@
 #include "dem/models/pressure_model.hpp"
 
+#include <chrono>
+
 #include "analytic/skin.hpp"
 #include "analytic/skin_length_solve.hpp"
 #include "dem/scene_spec.hpp"
@@ -45,13 +47,15 @@ double PressureModel::force_scale(const World& w) const {
 }
 
 void PressureModel::update(World& w) {
+  const auto started = std::chrono::steady_clock::now();
   const ParticleState& s = w.particles;
-  Packing disks;
+  Packing& disks = disks_;
   if (members_.empty()) {
     disks.resize(s.size());
     for (std::size_t i = 0; i < s.size(); ++i) disks[i] = {s.position[i], s.radius[i] + skin_.inflation_mm};
   } else {
-    for (std::size_t i : members_) disks.push_back({s.position[i], s.radius[i] + skin_.inflation_mm});
+    disks.resize(members_.size());
+    for (std::size_t k = 0; k < members_.size(); ++k) disks[k] = {s.position[members_[k]], s.radius[members_[k]] + skin_.inflation_mm};
   }
   auto particle_of = [&](std::size_t k) { return members_.empty() ? k : members_[k]; };
   if (radius_ == 0) radius_ = skin_.skin_radius_mm;
@@ -63,11 +67,17 @@ void PressureModel::update(World& w) {
                   .skin_radius;
   }
   const Skin skin = compute_skin(disks, radius_, skin_.pressure_MPa, &connectivity_);
-  prestress_.assign(s.size(), {});
-  torque_.assign(s.size(), 0.0);
+  if (prestress_.size() != s.size() || torque_.size() != s.size()) {
+    prestress_.assign(s.size(), {});
+    torque_.assign(s.size(), 0.0);
+  }
+  for (std::size_t i : loaded_) prestress_[i] = {}, torque_[i] = 0.0;
+  loaded_.clear();
   for (const ParticlePrestress& e : skin.edge_particles) {
-    prestress_[particle_of(e.particle)] = e.total;
-    torque_[particle_of(e.particle)] = e.torque;
+    const std::size_t i = particle_of(e.particle);
+    prestress_[i] = e.total;
+    torque_[i] = e.torque;
+    loaded_.push_back(i);
   }
   length_ = skin.perimeter;
   updated_ = true;
@@ -75,11 +85,13 @@ void PressureModel::update(World& w) {
     lengths_.push_back(skin.perimeter);
     radii_.push_back(radius_);
   }
+  ++update_stats_.updates;
+  update_stats_.seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
 }
 
 void PressureModel::add_forces(World& w) {
   if (!updated_ || w.step % static_cast<std::uint64_t>(skin_.update_interval) == 0) update(w);
-  for (std::size_t i = 0; i < w.particles.size(); ++i) {
+  for (std::size_t i : loaded_) {
     w.particles.force[i] += prestress_[i];
     w.particles.torque[i] += torque_[i];
   }
@@ -144,6 +156,9 @@ void PressureModel::restore(StateReader& in, const World& w) {
   if (prestress_.size() != w.particles.size() || torque_.size() != w.particles.size())
     in.fail("the prestress is given for " + std::to_string(prestress_.size()) + " particles, the scene has " +
             std::to_string(w.particles.size()));
+  loaded_.clear();
+  for (std::size_t i = 0; i < prestress_.size(); ++i)
+    if (prestress_[i].x != 0.0 || prestress_[i].y != 0.0 || torque_[i] != 0.0) loaded_.push_back(i);
   if (skin_.record_history) {
     lengths_ = in.reals("skin_length_history");
     radii_ = in.reals("skin_radius_history");

@@ -35,8 +35,17 @@ public:
   void save(StateWriter& out) const override;
   void restore(StateReader& in, const World& world) override;
 
+  // How often the skin was recomputed and the wall time that took (s): what the APM costs a run, for
+  // choosing its update interval (bench_dem's BeamSkinShare).
+  struct UpdateStats {
+    std::size_t updates = 0;
+    double seconds = 0;
+  };
+  const UpdateStats& update_stats() const { return update_stats_; }
+
 private:
   void update(World& world);
+  UpdateStats update_stats_;
   SkinSpec skin_;
   std::vector<std::size_t> members_;
   double rest_length_ = 0;
@@ -44,6 +53,10 @@ private:
   bool updated_ = false;
   std::vector<Vec2> prestress_;      // N/mm, on every particle
   std::vector<double> torque_;       // N mm/mm
+  // The particles the last update loaded (the edge particles), so that a step adds and an update clears
+  // those only: the rest of the packing carries none (a tenth of the particles on a 1e4-disk beam).
+  std::vector<std::size_t> loaded_;
+  Packing disks_;  // the enclosed disks, inflated: a buffer kept between updates
   std::vector<double> lengths_, radii_;  // every update, when recorded
   ConnectivityCertificate connectivity_;  // spares the skin trace's component search while it holds
 };
