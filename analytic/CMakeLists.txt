@@ -4,6 +4,8 @@ add_library(vacuumatics_analytic
   skin_trace.cpp
   skin_evaluate.cpp
   skin_scale.cpp
+  skin_carried.cpp
+  skin_walk_certificate.cpp
   skin_sampling.cpp
   skin_length_solve.cpp
   packing_generators.cpp

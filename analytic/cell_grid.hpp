@@ -66,6 +66,34 @@ public:
       }
   }
 
+  // Calls f(j) for every item in the cells at Chebyshev distance `ring` from p's cell (ring 1 and the
+  // cell itself are for_each_near's block).
+  template <class F>
+  void for_each_on_ring(Vec2 p, long ring, F&& f) const {
+    if (items_.empty()) return;
+    const long x0 = cx(p.x), y0 = cy(p.y);
+    for (long y = std::max(0L, y0 - ring); y <= std::min(ny_ - 1, y0 + ring); ++y)
+      for (long x = std::max(0L, x0 - ring); x <= std::min(nx_ - 1, x0 + ring); ++x) {
+        if (std::max(std::labs(x - x0), std::labs(y - y0)) != ring) continue;
+        const std::size_t c = index(x, y);
+        for (std::size_t k = start_[c]; k < start_[c + 1]; ++k) f(items_[k]);
+      }
+  }
+
+  // How far p is from every item outside the block of cells within Chebyshev distance `ring` of its
+  // cell (ring 1: what for_each_near(p) does not visit): the distance to the block's edge, on the sides
+  // where the grid has cells beyond it (INFINITY on the others). Shortened by 1e-9 of a cell for the
+  // rounding of the cell indices.
+  double unvisited_clearance(Vec2 p, long ring = 1) const {
+    const long x0 = cx(p.x), y0 = cy(p.y);
+    double clearance = INFINITY;
+    if (x0 - ring > 0) clearance = std::min(clearance, p.x - (origin_.x + static_cast<double>(x0 - ring) * cell_));
+    if (x0 + ring + 1 < nx_) clearance = std::min(clearance, origin_.x + static_cast<double>(x0 + ring + 1) * cell_ - p.x);
+    if (y0 - ring > 0) clearance = std::min(clearance, p.y - (origin_.y + static_cast<double>(y0 - ring) * cell_));
+    if (y0 + ring + 1 < ny_) clearance = std::min(clearance, origin_.y + static_cast<double>(y0 + ring + 1) * cell_ - p.y);
+    return clearance - 1e-9 * cell_;
+  }
+
 private:
   // Clamped in floating point, then truncated: the same cell as floor-then-clamp (below 0 both give 0),
   // without a call to floor (no rounding instruction in the x86-64 baseline), and no cast of a value out

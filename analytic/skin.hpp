@@ -77,6 +77,21 @@ struct ConnectivityCertificate {
   std::size_t searches = 0, reuses = 0;  // how often the search ran and was spared
 };
 
+// What a DEM carries between skin updates of one packing that moves (dem/models/pressure_model.cpp): the
+// connectivity certificate, and the last fresh walk with a displacement under which a bound proves that
+// every one of its choices would be made again (analytic/skin_walk_certificate.hpp). While no disk is
+// further than that from where that walk saw it, and the radii, R_s and the scale are the same, the
+// topology is carried over, turned to begin where a fresh walk begins, and only evaluated: the skin of a
+// fresh trace, to the last bit, without the walk.
+struct CarriedSkin {
+  ConnectivityCertificate connectivity;
+  Packing seen;                        // the scaled disks of the last fresh walk (empty: nothing to carry)
+  double factor = 0, skin_radius = 0;  // its scale (mm per length) and R_s in those lengths
+  double holds_within = 0;             // the displacement, in those lengths
+  SkinTopology topology;
+  std::size_t fresh_walks = 0, carried_walks = 0;
+};
+
 // Throws InputError for: no disks, a non-finite or non-positive value, two disks at the same centre,
 // a non-positive or non-finite R_s, and inflated disks that are not one connected cluster (naming the
 // narrowest gap that breaks it and the R_s that would close it).
@@ -89,6 +104,8 @@ Skin evaluate_skin(const Packing& disks, const SkinTopology& topology, double sk
 
 // trace_skin + evaluate_skin at a uniform radius.
 Skin compute_skin(const Packing& disks, double skin_radius, double pressure, ConnectivityCertificate* certificate = nullptr);
+// The same skin, bit for bit, with the walk carried over from the last call while it provably holds.
+Skin compute_skin(const Packing& disks, double skin_radius, double pressure, CarriedSkin& carried);
 
 // The skin's outline as circular arcs, in order from the first covered arc: each covered arc
 // (counter-clockwise about its particle, positive sweep) followed by its skin arc (clockwise about the

@@ -152,6 +152,27 @@ Skin compute_skin(const Packing& disks, double skin_radius, double pressure, Con
   return evaluate_scaled(s, topology, skin_radius, pressure, {});
 }
 
+Skin compute_skin(const Packing& disks, double skin_radius, double pressure, CarriedSkin& carried) {
+  detail::validate_packing(disks, skin_radius);
+  const Scaled s = scaled(disks);
+  const double radius = checked_radius(s, skin_radius, "R_s");
+  SkinTopology topology;
+  if (!detail::carry_walk(s.disks, s.factor, radius, s.r_max, carried, topology)) {
+    WalkRecord record;
+    carried.seen.clear();
+    topology = detail::trace_skin_unscaled(s.disks, radius, s.factor, &carried.connectivity, &record);
+    ++carried.fresh_walks;
+    carried.holds_within = certified_displacement(record, s.r_min);
+    if (carried.holds_within > 0) {
+      carried.seen = s.disks;
+      carried.factor = s.factor, carried.skin_radius = radius;
+      carried.topology = topology;
+    }
+  }
+  require_positive_finite("P_v", pressure, "MPa");
+  return evaluate_scaled(s, topology, skin_radius, pressure, {});
+}
+
 double skin_length(const Packing& disks, double skin_radius) {
   return evaluate_skin(disks, trace_skin(disks, skin_radius), skin_radius, 1.0).perimeter;
 }

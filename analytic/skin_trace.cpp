@@ -11,6 +11,7 @@
 #include "core/input_error.hpp"
 #include "analytic/skin.hpp"
 #include "analytic/skin_unscaled.hpp"
+#include "analytic/skin_walk_certificate.hpp"
 #include "analytic/skin_walk_screen.hpp"
 
 namespace vac {
@@ -320,7 +321,13 @@ namespace detail {
 
 void validate_packing(const Packing& disks, double skin_radius) { validate(disks, skin_radius); }
 
-SkinTopology trace_skin_unscaled(const Packing& disks, double skin_radius, double unit, ConnectivityCertificate* certificate) {
+bool connectivity_holds(const Packing& disks, const ConnectivityCertificate& certificate, double inflation) {
+  return tree_still_connects(disks, certificate.edges, inflation);
+}
+
+SkinTopology trace_skin_unscaled(const Packing& disks, double skin_radius, double unit, ConnectivityCertificate* certificate,
+                                 WalkRecord* record) {
+  if (record) *record = {};
   // The radii's extremes, and the start: the disk reaching furthest in +x is on the outer boundary, at
   // angle 0 (the first of equals).
   double r_min = INFINITY, r_max = 0, furthest = disks[0].centre.x + disks[0].radius;
@@ -354,6 +361,7 @@ SkinTopology trace_skin_unscaled(const Packing& disks, double skin_radius, doubl
   std::vector<std::size_t> candidates;
   if (skin_radius > 2.0 * r_max && disks.size() > 256) {
     candidates = exterior_candidates(disks, std::max(r_max, filter_inflation), r_min);
+    if (record) record->certifiable = false;  // a disk left out now may join the outline later
   } else {
     candidates.resize(disks.size());
     std::iota(candidates.begin(), candidates.end(), 0);
@@ -380,9 +388,15 @@ SkinTopology trace_skin_unscaled(const Packing& disks, double skin_radius, doubl
   constexpr double tie_tolerance = 1e-12;
   struct Screened {
     std::size_t disk;
-    double turn;  // pseudo-angle, skin_walk_screen.hpp
+    double turn;            // pseudo-angle, skin_walk_screen.hpp
+    double exact = NAN;     // rad, where evaluated
+    double d = 0;
   };
   std::vector<Screened> screened;
+  // With a record: the bounds of the last call's choice (skin_walk_certificate.hpp), for the loop to keep
+  // with its visit. The screen's error taken for the margins (rad), and the turns' own rounding.
+  constexpr double screen_error = 1e-6, turn_rounding = 1e-13;
+  WalkVisitBound pending;
   auto next_step = [&](std::size_t i, double theta) -> Step {
     Step best{i, 0};
     double best_turn = INFINITY;
@@ -391,6 +405,7 @@ SkinTopology trace_skin_unscaled(const Packing& disks, double skin_radius, doubl
     const Vec2 from = unit_at_angle(theta);
     screened.clear();
     double smallest = INFINITY;
+    double far_slack = INFINITY;  // recorded only
     grid.for_each_near(di.centre, [&](std::size_t k) {
       const std::size_t j = candidates[k];
       if (j == i) return;
@@ -399,15 +414,24 @@ SkinTopology trace_skin_unscaled(const Packing& disks, double skin_radius, doubl
       // Clearly apart without the square root (a relative margin of 1e-12, far above the squares'
       // rounding, leaves every near case to the exact test below).
       const double reach = di.radius + dj.radius + 2.0 * skin_radius;
-      if (v.x * v.x + v.y * v.y > reach * reach * (1.0 + 1e-12)) return;
+      if (v.x * v.x + v.y * v.y > reach * reach * (1.0 + 1e-12)) {
+        if (record) far_slack = std::min(far_slack, norm(v) - reach);
+        return;
+      }
       const double d = norm(v);
-      if (d >= reach) return;                                     // inflated disks apart (or just touching)
-      if (d <= std::fabs(di.radius - dj.radius)) return;          // one inflated disk inside the other
+      if (d >= reach) {  // inflated disks apart (or just touching)
+        if (record) far_slack = std::min(far_slack, d - reach);
+        return;
+      }
+      if (d <= std::fabs(di.radius - dj.radius)) {  // one inflated disk inside the other
+        if (record) far_slack = std::min(far_slack, std::fabs(di.radius - dj.radius) - d);
+        return;
+      }
       const double turn = screened_turn(from, v, d, di.radius, dj.radius, skin_radius);
-      screened.push_back({j, turn});
+      screened.push_back({j, turn, NAN, d});
       smallest = std::min(smallest, turn);
     });
-    for (const Screened& c : screened) {
+    for (Screened& c : screened) {
       if (c.turn > smallest + screen_window && c.turn < 4.0 - screen_window) continue;  // cannot be first
       const std::size_t j = c.disk;
       const Disk& dj = disks[j];
@@ -415,6 +439,7 @@ SkinTopology trace_skin_unscaled(const Packing& disks, double skin_radius, doubl
       const double d = norm(v);
       const double entry = std::atan2(v.y, v.x) - skin_contact_angle(di.radius, dj.radius, d, skin_radius).angle;
       const double turn = wrap_positive(entry - theta);
+      c.exact = turn;
       if (best.next != i && std::fabs(turn - best_turn) <= tie_tolerance) {
         const Vec2 p = point_on_i(best.exit_angle);
         if (cross(p - dj.centre, p - disks[best.next].centre) > 0) best_turn = turn, best = {j, entry};
@@ -422,12 +447,45 @@ SkinTopology trace_skin_unscaled(const Packing& disks, double skin_radius, doubl
         best_turn = turn, best = {j, entry};
       }
     }
+    if (record && best.next != i) {
+      const double a = di.radius + skin_radius;
+      pending = {};
+      // Disks beyond the 3 x 3 block are at least its clearance away, which may be a hair over reach
+      // (the cells are reach wide): then the next ring of cells is measured too.
+      const double reach_max = di.radius + r_max + 2.0 * skin_radius;
+      double clearance = grid.unvisited_clearance(di.centre) - reach_max;
+      if (clearance < 0.25 * grid.cell_size()) {
+        grid.for_each_on_ring(di.centre, 2, [&](std::size_t k) {
+          const Disk& dj = disks[candidates[k]];
+          far_slack = std::min(far_slack, norm(dj.centre - di.centre) - (di.radius + dj.radius + 2.0 * skin_radius));
+        });
+        clearance = grid.unvisited_clearance(di.centre, 2) - reach_max;
+      }
+      pending.far_slack = std::min(far_slack, clearance);
+      pending.covered_low = best_turn - 1e-13 - turn_rounding;  // the loop's empty-arc threshold, 1e-13 rad
+      pending.covered_high = two_pi - best_turn - 1e-13 - turn_rounding;
+      double winner_pseudo = 0;
+      for (const Screened& c : screened)
+        if (c.disk == best.next) winner_pseudo = c.turn, pending.winner = {c.d, a, disks[c.disk].radius + skin_radius};
+      pending.competitors_begin = static_cast<std::uint32_t>(record->competitors.size());
+      for (const Screened& c : screened) {
+        if (c.disk == best.next) continue;
+        WalkCompetitor w;
+        w.triangle = {c.d, a, disks[c.disk].radius + skin_radius};
+        const bool exact = !std::isnan(c.exact);
+        w.order_margin = (exact ? c.exact - best_turn : c.turn - winner_pseudo - 2.0 * screen_error) - tie_tolerance - turn_rounding;
+        w.wrap_margin = exact ? two_pi - c.exact - turn_rounding : 4.0 - c.turn - screen_error;
+        record->competitors.push_back(w);
+      }
+      pending.competitors_end = static_cast<std::uint32_t>(record->competitors.size());
+    }
     return best;
   };
 
   const Step first = next_step(start, 0.0);
   if (first.next == start) throw InputError("disk " + std::to_string(start) + " touches no other inflated disk");
   topology.particle.push_back(start);
+  if (record) record->visits.emplace_back();  // the start's bounds: its choice from where the walk closes
   std::size_t current = first.next;
   std::size_t previous = start;
   const std::size_t step_limit = 4 * disks.size() + 16;
@@ -438,17 +496,23 @@ SkinTopology trace_skin_unscaled(const Packing& disks, double skin_radius, doubl
     const double enter = std::atan2(back.y, back.x) +
                          skin_contact_angle(dc.radius, disks[previous].radius, norm(back), skin_radius).angle;
     const Step s = next_step(current, enter);
-    if (current == start && s.next == first.next) break;  // the first transition again: closed
+    pending.entered_from = {norm(back), dc.radius + skin_radius, disks[previous].radius + skin_radius};
+    if (current == start && s.next == first.next) {  // the first transition again: closed
+      if (record) record->visits.front() = pending;
+      break;
+    }
     // A probe that touches three disks at once (exact lattices at special R_s) may hand us a disk whose
     // covered arc is empty, or a rounding error below zero. Such a disk carries no skin: go on from the
     // disk before it. 1e-13 rad is ~100x the angles' rounding, and a genuine arc that small carries at
     // most 1e-13 (R_p + R_s) P_v.
     const double covered = wrap_positive(s.exit_angle - enter);
     if ((covered < 1e-13 || covered > two_pi - 1e-13) && current != start && s.next != previous) {
+      if (record) record->certifiable = false;
       current = s.next;
       continue;
     }
     topology.particle.push_back(current);
+    if (record) record->visits.push_back(pending);
     if (topology.particle.size() > step_limit)
       throw InputError("the skin walk did not close after " + std::to_string(step_limit) +
                        " visits (degenerate packing: several disks touch the probe at once?)");

@@ -143,6 +143,7 @@ BENCHMARK(BM_MovingPackingRebuilds)->Arg(10000)->Unit(benchmark::kMillisecond)->
 // (`skin_share_by_difference`, which counts the prestress added every step too).
 struct BeamRun {
   double step_seconds = 0, update_seconds = 0;
+  std::size_t fresh_walks = 0, carried_walks = 0;
 };
 BeamRun beam_run(int interval, int steps) {
   vac::dem::ContactLawParameters law;
@@ -164,7 +165,8 @@ BeamRun beam_run(int interval, int steps) {
   for (const vac::Disk& d : vac::beam_packing(20, 500, 50)) w.particles.add(d.centre, d.radius, 1e-9);
   vac::dem::Simulation sim(std::move(w), std::move(models), rc);
   const double wall = sim.run().wall_seconds;
-  return {wall / steps, apm.update_stats().seconds / steps};
+  const auto& stats = apm.update_stats();
+  return {wall / steps, stats.seconds / steps, stats.fresh_walks, stats.carried_walks};
 }
 
 void BM_BeamSkinShare(benchmark::State& state) {
@@ -178,6 +180,8 @@ void BM_BeamSkinShare(benchmark::State& state) {
   state.counters["skin_ms_per_step"] = with.update_seconds * 1e3;
   state.counters["skin_share"] = with.update_seconds / with.step_seconds;
   state.counters["step_ms_skin_once"] = without.step_seconds * 1e3;
+  state.counters["fresh_walks"] = static_cast<double>(with.fresh_walks);
+  state.counters["carried_walks"] = static_cast<double>(with.carried_walks);
   state.counters["skin_share_by_difference"] = (with.step_seconds - without.step_seconds) / with.step_seconds;
 }
 BENCHMARK(BM_BeamSkinShare)->Arg(1)->Arg(10)->Arg(100)->Unit(benchmark::kMillisecond)->Iterations(3);

@@ -66,7 +66,7 @@ void PressureModel::update(World& w) {
     radius_ = skin_radius_for_elastic_skin_near(disks, skin_.axial_stiffness_N_per_mm, rest_length_, skin_.pressure_MPa, radius_)
                   .skin_radius;
   }
-  const Skin skin = compute_skin(disks, radius_, skin_.pressure_MPa, &connectivity_);
+  const Skin skin = compute_skin(disks, radius_, skin_.pressure_MPa, carried_);
   if (prestress_.size() != s.size() || torque_.size() != s.size()) {
     prestress_.assign(s.size(), {});
     torque_.assign(s.size(), 0.0);
@@ -86,6 +86,7 @@ void PressureModel::update(World& w) {
     radii_.push_back(radius_);
   }
   ++update_stats_.updates;
+  update_stats_.fresh_walks = carried_.fresh_walks, update_stats_.carried_walks = carried_.carried_walks;
   update_stats_.seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
 }
 

@@ -40,6 +40,7 @@ public:
   struct UpdateStats {
     std::size_t updates = 0;
     double seconds = 0;
+    std::size_t fresh_walks = 0, carried_walks = 0;  // of the updates at a fixed skin radius
   };
   const UpdateStats& update_stats() const { return update_stats_; }
 
@@ -58,7 +59,7 @@ private:
   std::vector<std::size_t> loaded_;
   Packing disks_;  // the enclosed disks, inflated: a buffer kept between updates
   std::vector<double> lengths_, radii_;  // every update, when recorded
-  ConnectivityCertificate connectivity_;  // spares the skin trace's component search while it holds
+  CarriedSkin carried_;  // spares the walk (and the component search) while its certificate holds
 };
 
 }  // namespace vac::dem

@@ -222,10 +222,11 @@ TEST(DemUnderVacuum, ResultsDoNotDependOnTheThreadCount) {
   }
 }
 
-// Issue 16: the skin updated at every step, its component search spared by a connectivity certificate
-// while the tree holds, gives the forces of a fresh trace of the same positions, bit for bit, through a
-// long run in which the beam is pressed together by the vacuum (1e-12 is what the issue asks; equality
-// is what the certificate promises, since it never changes what the walk does).
+// Issue 16: the skin updated at every step, its walk carried over while its certificate holds (and its
+// component search spared by the connectivity certificate), gives the forces of a fresh trace of the
+// same positions, bit for bit, through a long run in which the beam is pressed together by the vacuum
+// (1e-12 is what the issue asks; equality is what the certificates promise: the topology is the one a
+// fresh walk finds, evaluated by the same code).
 TEST(DemUnderVacuum, TheSkinUpdatedEveryStepIsAFreshTraceThroughoutALongRun) {
   const Packing p = beam_packing(6, 30, 50);
   ContactLawParameters law;
@@ -250,6 +251,11 @@ TEST(DemUnderVacuum, TheSkinUpdatedEveryStepIsAFreshTraceThroughoutALongRun) {
     for (std::size_t i = 0; i < s.size(); ++i) moved = std::max(moved, norm(s.position[i] - p[i].centre));
   }
   EXPECT_GT(moved, 1e-3);  // mm: the packing moved, so the trace had something to follow
+  // Most updates carried the walk over (analytic/skin_walk_certificate.hpp), and some walked afresh.
+  const auto& stats = dynamic_cast<const PressureModel&>(*sim.models()[1]).update_stats();
+  EXPECT_GT(stats.carried_walks, stats.updates / 2);
+  EXPECT_GE(stats.fresh_walks, 1u);
+  EXPECT_EQ(stats.carried_walks + stats.fresh_walks, stats.updates);
 }
 
 // Inside run() without relaxation a step's second half kick rides in the next step's first pass; the

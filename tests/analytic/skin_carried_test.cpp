@@ -1,0 +1,223 @@
+// The skin walk carried between updates (analytic/skin_walk_certificate.hpp, skin.hpp's CarriedSkin):
+// its bound against a long-double evaluation, and the carried skin against a fresh trace, bit for bit,
+// through packings that move by amounts from far inside the bound to far beyond it.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+#include <random>
+
+#include "analytic/packing_generators.hpp"
+#include "analytic/skin.hpp"
+#include "analytic/skin_walk_certificate.hpp"
+#include "core/input_error.hpp"
+#include "tests/support/random_packing.hpp"
+
+namespace vac {
+namespace {
+
+// phi -+ beta of the triangle with the visited disk's centre at the origin, the other at v, sides a (at
+// the origin) and c, in long double: beta by the half-angle formula, accurate to about 1e-19 over the
+// whole range (acos would lose half the digits near 0 and pi).
+long double entry_angle(long double vx, long double vy, long double a, long double c, int sign) {
+  const long double d = std::sqrt(vx * vx + vy * vy);
+  const long double opposite = (c - a + d) * (c + a - d), adjacent = (a + d - c) * (a + d + c);
+  const long double beta = 2 * std::atan2(std::sqrt(opposite), std::sqrt(adjacent));
+  return std::atan2(vy, vx) + sign * beta;
+}
+
+// Every move of both centres by at most eps / 2 turns phi - beta and phi + beta by at most the bound,
+// over radius ratios 1e-2..1e2, distances from just above |a - c| to just below a + c (where the bound
+// grows without limit), and eps from 1e-8 of the distance to the singularity up to a third of it. The
+// moves that hit the bound hardest (perpendicular and along the line of centres, at full length) are
+// among those tried, so the bound is also asked to be no more than 3 times what they reach.
+TEST(SkinWalkCertificate, TheEntryAngleBoundHoldsAgainstALongDoubleEvaluation) {
+  std::mt19937_64 random(41);
+  std::uniform_real_distribution<double> unit(0.0, 1.0), decade(-1.0, 1.0);
+  double worst_ratio = 0;
+  int bounded = 0;
+  for (int k = 0; k < 20000; ++k) {
+    const double a = 1.0, c = std::pow(10.0, 2.0 * decade(random));
+    const double lo = std::fabs(a - c), hi = a + c;
+    const double shape = unit(random) < 0.3 ? std::pow(10.0, -6.0 * unit(random)) : unit(random);
+    const double d = unit(random) < 0.5 ? lo + (hi - lo) * shape : hi - (hi - lo) * shape;
+    if (!(d > lo && d < hi)) continue;
+    const double room = std::min({d - lo, hi - d, d});
+    const double eps = room * std::pow(10.0, -8.0 + 7.5 * unit(random));
+    const double bound = entry_angle_bound({d, a, c}, eps);
+    ASSERT_TRUE(std::isfinite(bound)) << "d " << d << " a " << a << " c " << c << " eps " << eps;
+    ++bounded;
+    for (int sign : {-1, 1}) {
+      const long double before = entry_angle(d, 0, a, c, sign);
+      for (int move = 0; move < 8; ++move) {
+        // Relative moves of length eps: along the line (either way), across it (either way), and random.
+        const double angle = move < 4 ? 0.5 * std::numbers::pi * move : 2.0 * std::numbers::pi * unit(random);
+        const double length = move < 4 ? eps : eps * unit(random);
+        const long double vx = d + static_cast<long double>(length) * std::cos(static_cast<long double>(angle));
+        const long double vy = static_cast<long double>(length) * std::sin(static_cast<long double>(angle));
+        if (!(std::sqrt(vx * vx + vy * vy) > lo && std::sqrt(vx * vx + vy * vy) < hi)) continue;
+        const double moved = static_cast<double>(std::fabs(entry_angle(vx, vy, a, c, sign) - before));
+        EXPECT_LE(moved, bound) << "d " << d << " a " << a << " c " << c << " eps " << eps << " move " << move;
+        worst_ratio = std::max(worst_ratio, moved / bound);
+      }
+    }
+  }
+  EXPECT_GT(bounded, 15000);
+  EXPECT_GT(worst_ratio, 1.0 / 3.0);
+  // Where the interval reaches a singularity there is no bound.
+  EXPECT_EQ(entry_angle_bound({1.5, 1.0, 1.0}, 0.6), INFINITY);   // d + eps beyond a + c
+  EXPECT_EQ(entry_angle_bound({0.6, 1.0, 0.5}, 0.2), INFINITY);   // d - eps below |a - c|
+  EXPECT_EQ(entry_angle_bound({1.0, 1.0, 1.0}, 1.0), INFINITY);   // eps as far as the centre
+}
+
+// Each margin of a visit limits the certified displacement on its own: a record of one visit whose
+// margins are all wide (1 rad, 1 length) except one, of 1e-4, certifies about 1e-4 / (2 (sum of the two
+// bounds' slopes)) or, for the slack, 1e-4 / 2, and never a displacement the exact test refuses.
+TEST(SkinWalkCertificate, EveryMarginLimitsTheDisplacement) {
+  const WalkTriangle triangle{1.0, 1.0, 1.0};  // touching unit disks at R_s = 0: slope 1 + 1 / sqrt(3)
+  auto record_with = [&](int narrow) {
+    WalkRecord r;
+    WalkVisitBound v;
+    v.winner = v.entered_from = triangle;
+    v.covered_low = narrow == 0 ? 1e-4 : 1.0;
+    v.covered_high = narrow == 1 ? 1e-4 : 1.0;
+    v.far_slack = narrow == 2 ? 1e-4 : 1.0;
+    v.competitors_begin = 0, v.competitors_end = 1;
+    r.visits.push_back(v);
+    r.competitors.push_back({triangle, narrow == 3 ? 1e-4 : 1.0, narrow == 4 ? 1e-4 : 1.0});
+    return r;
+  };
+  const double wide = certified_displacement(record_with(-1), 1.0);
+  EXPECT_GT(wide, 1e-2);
+  for (int narrow = 0; narrow < 5; ++narrow) {
+    const WalkRecord r = record_with(narrow);
+    const double delta = certified_displacement(r, 1.0);
+    EXPECT_GT(delta, narrow == 2 ? 1e-5 : 1e-6) << "margin " << narrow;
+    EXPECT_LT(delta, narrow == 2 ? 5e-5 : 2e-5) << "margin " << narrow;
+    EXPECT_TRUE(walk_holds_within(r, delta)) << "margin " << narrow;
+    EXPECT_FALSE(walk_holds_within(r, 1e-4)) << "margin " << narrow;
+  }
+  WalkRecord refused = record_with(-1);
+  refused.certifiable = false;
+  EXPECT_EQ(certified_displacement(refused, 1.0), 0.0);
+}
+
+void expect_same_skin(const Skin& carried, const Skin& fresh, int step) {
+  ASSERT_EQ(carried.topology.particle, fresh.topology.particle) << "step " << step;
+  ASSERT_EQ(carried.edge_particles.size(), fresh.edge_particles.size()) << "step " << step;
+  for (std::size_t e = 0; e < fresh.edge_particles.size(); ++e) {
+    const ParticlePrestress &c = carried.edge_particles[e], &f = fresh.edge_particles[e];
+    ASSERT_EQ(c.particle, f.particle) << "step " << step;
+    ASSERT_EQ(c.total.x, f.total.x) << "particle " << f.particle << ", step " << step;
+    ASSERT_EQ(c.total.y, f.total.y) << "particle " << f.particle << ", step " << step;
+    ASSERT_EQ(c.torque, f.torque) << "particle " << f.particle << ", step " << step;
+  }
+  ASSERT_EQ(carried.perimeter, fresh.perimeter) << "step " << step;
+  ASSERT_EQ(carried.area, fresh.area) << "step " << step;
+}
+
+struct CarriedRun {
+  std::size_t carried = 0, fresh = 0, topology_changes = 0;
+};
+
+// 300 updates of a packing whose every disk moves each time by a random step of up to
+// r_mean 10^u, u uniform in [-7, -1]: many steps stay inside the certificate, some leave it, and the
+// larger ones change the outline. Each update's carried skin must be the fresh one, or both must fail.
+CarriedRun run_moving(Packing p, double skin_radius, std::uint64_t seed) {
+  std::mt19937_64 random(seed);
+  std::uniform_real_distribution<double> unit(0.0, 1.0), side(-1.0, 1.0);
+  double r_mean = 0;
+  for (const Disk& d : p) r_mean += d.radius / static_cast<double>(p.size());
+  CarriedSkin carried;
+  CarriedRun run;
+  std::vector<std::size_t> last;
+  for (int step = 0; step < 300; ++step) {
+    bool fresh_failed = false;
+    Skin fresh;
+    try {
+      fresh = compute_skin(p, skin_radius, 0.1);
+    } catch (const InputError&) {
+      fresh_failed = true;
+    }
+    if (fresh_failed) {
+      EXPECT_THROW(compute_skin(p, skin_radius, 0.1, carried), InputError) << "step " << step;
+    } else {
+      const Skin with = compute_skin(p, skin_radius, 0.1, carried);
+      expect_same_skin(with, fresh, step);
+      if (!last.empty() && fresh.topology.particle != last) ++run.topology_changes;
+      last = fresh.topology.particle;
+    }
+    const double size = r_mean * std::pow(10.0, -7.0 + 6.0 * unit(random));
+    for (Disk& d : p) d.centre = d.centre + size * Vec2{side(random), side(random)};
+  }
+  run.carried = carried.carried_walks;
+  run.fresh = carried.fresh_walks;
+  return run;
+}
+
+TEST(CarriedSkin, EqualsAFreshTraceBitForBitWhileThePackingMoves) {
+  struct Case {
+    const char* name;
+    Packing packing;
+    double skin_radius;
+  };
+  const Case cases[] = {
+      {"jittered lattice, R_s = 0.3 r", test::jittered_lattice(300, 1.0, 0.02, 0.02, 1), 0.3},
+      {"jittered lattice, R_s = r", test::jittered_lattice(300, 1.0, 0.02, 0.02, 2), 1.0},
+      {"jittered lattice, R_s = 1.9 r", test::jittered_lattice(300, 1.0, 0.02, 0.02, 3), 1.9},
+      {"grown cluster of radii 0.5..1.5, R_s = 0.5", test::grown_cluster(300, 0.5, 1.5, 4), 0.5},
+      {"grown cluster of radii 0.5..1.5, R_s = 2.5", test::grown_cluster(300, 0.5, 1.5, 5), 2.5},
+      {"exact 4 x 40 beam (triple points) at R_s = r", beam_packing(4, 40, 1.0), 1.0},
+  };
+  std::uint64_t seed = 100;
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.name);
+    const CarriedRun run = run_moving(c.packing, c.skin_radius, ++seed);
+    EXPECT_GT(run.carried, 60u);
+    EXPECT_GT(run.fresh, 5u);
+    EXPECT_GT(run.topology_changes, 3u);
+  }
+}
+
+// A disk that comes within reach of an edge disk from outside closes the notch between them and changes
+// the outline: the certificate's slack for disks outside the competition must end the carried walk
+// before that. Disks of radius 1 at R_s = 0.5 (reach 3): a row A, B1, B2 and a disk C hanging off B1,
+// moved towards A by 1e-3 a step; A and C come within reach at x = 1.658 (C leaves B1 only at 0.842).
+TEST(CarriedSkin, ADiskThatComesWithinReachEndsTheCarriedWalk) {
+  Packing p = {{{0, 0}, 1}, {{2.5, 0}, 1}, {{5, 0}, 1}, {{2.5, 2.5}, 1}};
+  CarriedSkin carried;
+  std::size_t changes = 0;
+  std::vector<std::size_t> last;
+  for (int step = 0; step < 1300; ++step) {
+    const Skin fresh = compute_skin(p, 0.5, 0.1);
+    expect_same_skin(compute_skin(p, 0.5, 0.1, carried), fresh, step);
+    if (!last.empty() && fresh.topology.particle != last) ++changes;
+    last = fresh.topology.particle;
+    p[3].centre.x -= 1e-3;
+  }
+  EXPECT_EQ(changes, 1u);
+  EXPECT_GT(carried.carried_walks, 1000u);
+}
+
+// Another skin radius, another radius of any disk, or another number of disks: the walk runs afresh
+// (its certificate is for the radii it saw), and gives the fresh trace's skin.
+TEST(CarriedSkin, AnotherRadiusOrSkinRadiusOrPackingWalksAfresh) {
+  Packing p = test::jittered_lattice(200, 1.0, 0.02, 0.02, 7);
+  CarriedSkin carried;
+  compute_skin(p, 1.0, 0.1, carried);
+  compute_skin(p, 1.0, 0.1, carried);
+  EXPECT_EQ(carried.fresh_walks, 1u);
+  EXPECT_EQ(carried.carried_walks, 1u);
+  expect_same_skin(compute_skin(p, 1.1, 0.1, carried), compute_skin(p, 1.1, 0.1), 0);
+  EXPECT_EQ(carried.fresh_walks, 2u);
+  p[17].radius *= 1.0 + 1e-15;
+  expect_same_skin(compute_skin(p, 1.1, 0.1, carried), compute_skin(p, 1.1, 0.1), 1);
+  EXPECT_EQ(carried.fresh_walks, 3u);
+  p.pop_back();
+  expect_same_skin(compute_skin(p, 1.1, 0.1, carried), compute_skin(p, 1.1, 0.1), 2);
+  EXPECT_EQ(carried.fresh_walks, 4u);
+  EXPECT_EQ(carried.carried_walks, 1u);
+}
+
+}  // namespace
+}  // namespace vac
