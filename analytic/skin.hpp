@@ -90,6 +90,7 @@ struct CarriedSkin {
   double holds_within = 0;             // the displacement, in those lengths
   SkinTopology topology;
   std::size_t fresh_walks = 0, carried_walks = 0;
+  Packing scratch;  // the scaled copy's storage, kept between updates
 };
 
 // Throws InputError for: no disks, a non-finite or non-positive value, two disks at the same centre,

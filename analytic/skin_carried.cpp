@@ -24,26 +24,12 @@ constexpr double start_margin = 1e-9;
 
 }  // namespace
 
-bool carry_walk(const Packing& disks, double factor, double skin_radius, double r_max, CarriedSkin& carried,
+bool carry_walk(const Packing& disks, double factor, double skin_radius, const CarriedMotion& motion, CarriedSkin& carried,
                 SkinTopology& topology) {
-  const Packing& seen = carried.seen;
-  if (seen.empty() || seen.size() != disks.size() || factor != carried.factor || skin_radius != carried.skin_radius)
-    return false;
-  // One pass: how far the furthest disk moved, whether every radius is the one the walk saw, and the
-  // start a fresh walk would take (the first of equals, as trace_skin_unscaled).
-  double moved_squared = 0, furthest = disks[0].centre.x + disks[0].radius;
-  bool same_radii = true;
-  std::size_t start = 0;
-  for (std::size_t i = 0; i < disks.size(); ++i) {
-    const double dx = disks[i].centre.x - seen[i].centre.x, dy = disks[i].centre.y - seen[i].centre.y;
-    const double m = dx * dx + dy * dy;
-    moved_squared = m > moved_squared ? m : moved_squared;
-    same_radii &= disks[i].radius == seen[i].radius;
-    const double reach = disks[i].centre.x + disks[i].radius;
-    if (reach > furthest) furthest = reach, start = i;
-  }
-  if (!same_radii || !(std::sqrt(moved_squared) < carried.holds_within)) return false;
-  if (!connectivity_holds(disks, carried.connectivity, std::min(skin_radius, r_max))) return false;
+  if (carried.seen.size() != disks.size() || factor != carried.factor || skin_radius != carried.skin_radius) return false;
+  // (holds_within is also below half the connectivity certificate's slack: its tree still joins them.)
+  if (!motion.same_radii || !(motion.moved < carried.holds_within)) return false;
+  const std::size_t start = motion.start;
 
   const std::vector<std::size_t>& cycle = carried.topology.particle;
   const std::size_t n = cycle.size();

@@ -28,18 +28,41 @@ struct Scaled {
   double r_min = 0, r_max = 0, extent = 0;  // of the scaled packing: radii, and max |centre| + r_max
 };
 
-// The scaled copy and its extremes in one pass (the DEM's pressure Model scales its packing every update).
-Scaled scaled(const Packing& disks) {
+// The scaled copy and its extremes in one pass, into `storage` (whose capacity a caller that scales every
+// update keeps: CarriedSkin::scratch); with `seen` (of the same size), in the same pass how far the disks
+// moved from it (a pass fewer over a packing that no longer sits in the cache after a DEM step).
+Scaled scaled(const Packing& disks, double largest_radius, Packing storage = {}, const Packing* seen = nullptr,
+              detail::CarriedMotion* motion = nullptr) {
   Scaled s;
-  s.factor = detail::scale_factor(disks);
-  s.disks = detail::scaled_packing(disks, s.factor);
+  s.factor = detail::scale_factor_for(largest_radius);
+  storage.resize(disks.size());
+  detail::scale_into(disks, s.factor, storage);
   double r_min = INFINITY, r_max = 0, extent = 0;
-  for (const Disk& d : s.disks) {
-    r_min = d.radius < r_min ? d.radius : r_min;
-    r_max = d.radius > r_max ? d.radius : r_max;
-    const double reach = std::max(std::fabs(d.centre.x), std::fabs(d.centre.y));
-    extent = reach > extent ? reach : extent;
+  if (seen && motion && seen->size() == disks.size()) {
+    double moved_squared = 0, furthest = storage[0].centre.x + storage[0].radius;
+    bool same_radii = true;
+    std::size_t start = 0;
+    for (std::size_t i = 0; i < storage.size(); ++i) {
+      const Disk &d = storage[i], &e = (*seen)[i];
+      r_min = d.radius < r_min ? d.radius : r_min;
+      r_max = d.radius > r_max ? d.radius : r_max;
+      const double reach = std::max(std::fabs(d.centre.x), std::fabs(d.centre.y));
+      extent = reach > extent ? reach : extent;
+      const double dx = d.centre.x - e.centre.x, dy = d.centre.y - e.centre.y, m = dx * dx + dy * dy;
+      moved_squared = m > moved_squared ? m : moved_squared;
+      same_radii &= d.radius == e.radius;
+      if (d.centre.x + d.radius > furthest) furthest = d.centre.x + d.radius, start = i;  // as trace_skin_unscaled
+    }
+    *motion = {std::sqrt(moved_squared), same_radii, start};
+  } else {
+    for (const Disk& d : storage) {
+      r_min = d.radius < r_min ? d.radius : r_min;
+      r_max = d.radius > r_max ? d.radius : r_max;
+      const double reach = std::max(std::fabs(d.centre.x), std::fabs(d.centre.y));
+      extent = reach > extent ? reach : extent;
+    }
   }
+  s.disks = std::move(storage);
   s.r_min = r_min, s.r_max = r_max, s.extent = extent + r_max;
   return s;
 }
@@ -73,32 +96,39 @@ double checked_radius(const Scaled& s, double skin_radius, const std::string& na
 
 namespace detail {
 
-double scale_factor(const Packing& disks) {
-  double r_max = 0;
-  for (const Disk& d : disks) r_max = std::max(r_max, d.radius);
-  return std::ldexp(1.0, 2 * static_cast<int>(std::floor(std::log2(r_max) / 2)));  // floor: 4^k never overflows
+double scale_factor_for(double largest_radius) {
+  return std::ldexp(1.0, 2 * static_cast<int>(std::floor(std::log2(largest_radius) / 2)));  // floor: 4^k never overflows
 }
 
-Packing scaled_packing(const Packing& disks, double factor) {
-  Packing p(disks.size());
+double scale_factor(const Packing& disks) {
+  double r_max = 0;
+  for (const Disk& d : disks) r_max = d.radius > r_max ? d.radius : r_max;
+  return scale_factor_for(r_max);
+}
+
+void scale_into(const Packing& disks, double factor, Packing& out) {
   // x / 4^k and x * 4^-k round the same exact quotient, so they agree bit for bit wherever 4^-k is a
   // double (factor >= 2^-1022); the multiplication is several times cheaper.
   if (factor >= 0x1p-1022) {
     const double inverse = 1.0 / factor;
     for (std::size_t i = 0; i < disks.size(); ++i)
-      p[i] = {{disks[i].centre.x * inverse, disks[i].centre.y * inverse}, disks[i].radius * inverse};
-    return p;
+      out[i] = {{disks[i].centre.x * inverse, disks[i].centre.y * inverse}, disks[i].radius * inverse};
+    return;
   }
   for (std::size_t i = 0; i < disks.size(); ++i)
-    p[i] = {{disks[i].centre.x / factor, disks[i].centre.y / factor}, disks[i].radius / factor};
+    out[i] = {{disks[i].centre.x / factor, disks[i].centre.y / factor}, disks[i].radius / factor};
+}
+
+Packing scaled_packing(const Packing& disks, double factor) {
+  Packing p(disks.size());
+  scale_into(disks, factor, p);
   return p;
 }
 
 }  // namespace detail
 
 SkinTopology trace_skin(const Packing& disks, double skin_radius, ConnectivityCertificate* certificate) {
-  detail::validate_packing(disks, skin_radius);
-  const Scaled s = scaled(disks);
+  const Scaled s = scaled(disks, detail::validate_packing(disks, skin_radius));
   return detail::trace_skin_unscaled(s.disks, checked_radius(s, skin_radius, "R_s"), s.factor, certificate);
 }
 
@@ -138,31 +168,32 @@ Skin evaluate_scaled(const Scaled& s, const SkinTopology& topology, double skin_
 
 Skin evaluate_skin(const Packing& disks, const SkinTopology& topology, double skin_radius, double pressure,
                    const std::vector<double>& gap_radius) {
-  detail::validate_packing(disks, skin_radius);
+  const double largest = detail::validate_packing(disks, skin_radius);
   require_positive_finite("P_v", pressure, "MPa");
-  return evaluate_scaled(scaled(disks), topology, skin_radius, pressure, gap_radius);
+  return evaluate_scaled(scaled(disks, largest), topology, skin_radius, pressure, gap_radius);
 }
 
 // One validation and one scaled copy for both stages (the DEM's pressure Model calls this every update).
 Skin compute_skin(const Packing& disks, double skin_radius, double pressure, ConnectivityCertificate* certificate) {
-  detail::validate_packing(disks, skin_radius);
-  const Scaled s = scaled(disks);
+  const Scaled s = scaled(disks, detail::validate_packing(disks, skin_radius));
   const SkinTopology topology = detail::trace_skin_unscaled(s.disks, checked_radius(s, skin_radius, "R_s"), s.factor, certificate);
   require_positive_finite("P_v", pressure, "MPa");
   return evaluate_scaled(s, topology, skin_radius, pressure, {});
 }
 
 Skin compute_skin(const Packing& disks, double skin_radius, double pressure, CarriedSkin& carried) {
-  detail::validate_packing(disks, skin_radius);
-  const Scaled s = scaled(disks);
+  detail::CarriedMotion motion;
+  Scaled s = scaled(disks, detail::validate_packing(disks, skin_radius), std::move(carried.scratch), &carried.seen, &motion);
   const double radius = checked_radius(s, skin_radius, "R_s");
   SkinTopology topology;
-  if (!detail::carry_walk(s.disks, s.factor, radius, s.r_max, carried, topology)) {
+  if (!detail::carry_walk(s.disks, s.factor, radius, motion, carried, topology)) {
     WalkRecord record;
     carried.seen.clear();
     topology = detail::trace_skin_unscaled(s.disks, radius, s.factor, &carried.connectivity, &record);
     ++carried.fresh_walks;
-    carried.holds_within = certified_displacement(record, s.r_min);
+    // Below half the tree's slack as well, so that a carried update needs no connectivity test.
+    carried.holds_within = std::min(certified_displacement(record, s.r_min),
+                                    0.499 * detail::connectivity_slack(s.disks, carried.connectivity, std::min(radius, s.r_max)));
     if (carried.holds_within > 0) {
       carried.seen = s.disks;
       carried.factor = s.factor, carried.skin_radius = radius;
@@ -170,7 +201,9 @@ Skin compute_skin(const Packing& disks, double skin_radius, double pressure, Car
     }
   }
   require_positive_finite("P_v", pressure, "MPa");
-  return evaluate_scaled(s, topology, skin_radius, pressure, {});
+  Skin skin = evaluate_scaled(s, topology, skin_radius, pressure, {});
+  carried.scratch = std::move(s.disks);
+  return skin;
 }
 
 double skin_length(const Packing& disks, double skin_radius) {

@@ -62,14 +62,18 @@ bool tree_still_connects(const Packing& disks, const TreeEdges& tree, double s) 
   return true;
 }
 
-void validate(const Packing& disks, double skin_radius) {
+// Returns the largest radius (the scale needs it: one pass for both).
+double validate(const Packing& disks, double skin_radius) {
   if (disks.empty()) throw InputError("the packing has no disks");
   require_positive_finite("R_s", skin_radius, "mm");
   // One test of all disks without a branch each; the loop below names the first bad one.
   bool valid = true;
-  for (const Disk& d : disks)
+  double r_max = 0;
+  for (const Disk& d : disks) {
     valid &= std::isfinite(d.centre.x) & std::isfinite(d.centre.y) & std::isfinite(d.radius) & (d.radius > 0.0);
-  if (valid) return;
+    r_max = d.radius > r_max ? d.radius : r_max;
+  }
+  if (valid) return r_max;
   for (std::size_t i = 0; i < disks.size(); ++i) {
     const Disk& d = disks[i];
     if (!std::isfinite(d.centre.x) || !std::isfinite(d.centre.y))
@@ -78,6 +82,7 @@ void validate(const Packing& disks, double skin_radius) {
     if (!std::isfinite(d.radius) || !(d.radius > 0.0))  // the name built only on failure: N disks a trace
       require_positive_finite("disk " + std::to_string(i) + " radius", d.radius, "mm");
   }
+  return r_max;  // (not reached: the loop above throws)
 }
 
 [[noreturn]] void throw_same_centre(const Packing& disks, std::size_t i, std::size_t j, double unit) {
@@ -319,10 +324,17 @@ void trace_connectivity(const Packing& disks, double skin_radius, double r_max, 
 
 namespace detail {
 
-void validate_packing(const Packing& disks, double skin_radius) { validate(disks, skin_radius); }
+double validate_packing(const Packing& disks, double skin_radius) { return validate(disks, skin_radius); }
 
-bool connectivity_holds(const Packing& disks, const ConnectivityCertificate& certificate, double inflation) {
-  return tree_still_connects(disks, certificate.edges, inflation);
+double connectivity_slack(const Packing& disks, const ConnectivityCertificate& certificate, double inflation) {
+  if (certificate.edges.size() + 1 != disks.size()) return 0.0;
+  double slack = INFINITY;
+  for (const auto& [i, j] : certificate.edges) {
+    if (i >= disks.size() || j >= disks.size()) return 0.0;
+    const double d = norm(disks[j].centre - disks[i].centre);
+    slack = std::min({slack, disks[i].radius + disks[j].radius + 2.0 * inflation - d, d});
+  }
+  return std::max(slack, 0.0);
 }
 
 SkinTopology trace_skin_unscaled(const Packing& disks, double skin_radius, double unit, ConnectivityCertificate* certificate,

@@ -10,18 +10,29 @@ namespace vac::detail {
 
 // 4^k, the even power of two at or below the largest radius, and the packing divided by it.
 double scale_factor(const Packing& disks);
+double scale_factor_for(double largest_radius);
 Packing scaled_packing(const Packing& disks, double factor);
+void scale_into(const Packing& disks, double factor, Packing& out);  // out: disks.size() already
 
-void validate_packing(const Packing& disks, double skin_radius);  // finite, positive, non-empty
+// Finite, positive, non-empty; returns the largest radius.
+double validate_packing(const Packing& disks, double skin_radius);
 // `unit` (mm): what one length of `disks` stands for, for the numbers in error messages.
 // `record`, when given, receives the bounds of the walk's choices (skin_walk_certificate.hpp).
 SkinTopology trace_skin_unscaled(const Packing& disks, double skin_radius, double unit,
                                  ConnectivityCertificate* certificate = nullptr, WalkRecord* record = nullptr);
-// Whether the certificate's tree still joins every disk at `inflation` (then they are one cluster there).
-bool connectivity_holds(const Packing& disks, const ConnectivityCertificate& certificate, double inflation);
+// How far the certificate's tree is from breaking at `inflation`: the least, over its edges, of the
+// overlap of the inflated disks and of the distance of their centres (0 for a tree of another packing).
+// While no two centres move apart or together by more than that, the tree holds and refuses no disk.
+double connectivity_slack(const Packing& disks, const ConnectivityCertificate& certificate, double inflation);
+// How a packing moved from the one a carried walk saw (measured in skin_scale.cpp's scaling pass).
+struct CarriedMotion {
+  double moved = INFINITY;  // the largest displacement of a centre, in scaled lengths
+  bool same_radii = false;
+  std::size_t start = 0;    // the disk reaching furthest in +x (the first of equals): a fresh walk's start
+};
 // The topology of a fresh trace_skin_unscaled(disks, skin_radius), from `carried` without a walk, when its
 // bound holds (skin.hpp's CarriedSkin); false when a fresh walk is needed.
-bool carry_walk(const Packing& disks, double factor, double skin_radius, double r_max, CarriedSkin& carried,
+bool carry_walk(const Packing& disks, double factor, double skin_radius, const CarriedMotion& motion, CarriedSkin& carried,
                 SkinTopology& topology);
 Skin evaluate_skin_unscaled(const Packing& disks, const SkinTopology& topology, double skin_radius, double pressure,
                             const std::vector<double>& gap_radius, double unit);
