@@ -97,9 +97,17 @@ void Simulation::compute_forces(bool zeroed) {
   run_stage(ModelStage::damping);
 }
 
-UnbalancedSums unbalanced_sums(const ParticleState& s) {
+namespace {
+
+// The residual's sums over fixed chunks: independent of the thread count, so a run's residual (and the
+// step at which it relaxes) is too, while its particles and contacts are measured in parallel.
+constexpr std::size_t residual_chunk = 4096;
+
+std::size_t chunk_count(std::size_t n) { return (n + residual_chunk - 1) / residual_chunk; }
+
+UnbalancedSums unbalanced_chunk(const ParticleState& s, std::size_t begin, std::size_t end) {
   UnbalancedSums u;
-  for (std::size_t i = 0; i < s.size(); ++i) {
+  for (std::size_t i = begin; i < end; ++i) {
     if (!(s.constraint[i] & hold_rotation)) {
       const double t = std::fabs(s.torque[i]) / s.radius[i];
       u.max_torque = std::max(u.max_torque, t);
@@ -111,6 +119,25 @@ UnbalancedSums unbalanced_sums(const ParticleState& s) {
     u.max_force = std::max(u.max_force, f);
     u.sum_force += f;
     ++u.free;
+  }
+  return u;
+}
+
+}  // namespace
+
+UnbalancedSums unbalanced_sums(const ParticleState& s, int threads) {
+  const std::size_t chunks = chunk_count(s.size());
+  std::vector<UnbalancedSums> part(chunks);
+#pragma omp parallel for schedule(static) num_threads(threads) if (threads > 1 && chunks > 1)
+  for (long c = 0; c < static_cast<long>(chunks); ++c) {
+    const std::size_t begin = static_cast<std::size_t>(c) * residual_chunk;
+    part[static_cast<std::size_t>(c)] = unbalanced_chunk(s, begin, std::min(s.size(), begin + residual_chunk));
+  }
+  UnbalancedSums u;
+  for (const UnbalancedSums& p : part) {
+    u.max_force = std::max(u.max_force, p.max_force), u.max_torque = std::max(u.max_torque, p.max_torque);
+    u.sum_force += p.sum_force, u.sum_torque += p.sum_torque;
+    u.free += p.free, u.turning += p.turning;
   }
   return u;
 }
@@ -127,11 +154,23 @@ Residual residual_of(const UnbalancedSums& u, double mean_contact_force) {
 }
 
 void Simulation::measure_residual() {
-  const UnbalancedSums u = unbalanced_sums(world_.particles);
+  const UnbalancedSums u = unbalanced_sums(world_.particles, world_.threads);
+  const std::vector<double>& normal = std::as_const(world_.contacts).normal_force();  // throws if not recorded
+  const std::size_t chunks = chunk_count(normal.size());
+  std::vector<double> sum(chunks, 0.0);
+  std::vector<std::size_t> count(chunks, 0);
+#pragma omp parallel for schedule(static) num_threads(world_.threads) if (world_.threads > 1 && chunks > 1)
+  for (long c = 0; c < static_cast<long>(chunks); ++c) {
+    const std::size_t begin = static_cast<std::size_t>(c) * residual_chunk, end = std::min(normal.size(), begin + residual_chunk);
+    double s = 0;
+    std::size_t n = 0;
+    for (std::size_t k = begin; k < end; ++k)
+      if (normal[k] > 0) s += normal[k], ++n;
+    sum[static_cast<std::size_t>(c)] = s, count[static_cast<std::size_t>(c)] = n;
+  }
   double sum_contact = 0;
   std::size_t contacts = 0;
-  for (double f : std::as_const(world_.contacts).normal_force())  // throws if this step did not record them
-    if (f > 0) sum_contact += f, ++contacts;
+  for (std::size_t c = 0; c < chunks; ++c) sum_contact += sum[c], contacts += count[c];
   residual_ = residual_of(u, contacts ? sum_contact / static_cast<double>(contacts) : 0.0);
 }
 

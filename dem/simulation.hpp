@@ -40,7 +40,9 @@ struct UnbalancedSums {
   double max_force = 0, sum_force = 0, max_torque = 0, sum_torque = 0;  // |F| N/mm, |tau|/r N/mm
   std::size_t free = 0, turning = 0;  // particles not held in x and y; not held in rotation
 };
-UnbalancedSums unbalanced_sums(const ParticleState& particles);
+// Summed over fixed chunks of particles, the chunks' sums added in order: the same figures on any
+// number of `threads` (up to 4096 particles, the plain sum in index order).
+UnbalancedSums unbalanced_sums(const ParticleState& particles, int threads = 1);
 Residual residual_of(const UnbalancedSums& sums, double mean_contact_force);
 
 // FIRE, with the defaults of Bitzek et al. (2006): N_min 5, f_inc 1.1, f_dec 0.5, alpha_start 0.1,

@@ -222,6 +222,36 @@ TEST(DemUnderVacuum, ResultsDoNotDependOnTheThreadCount) {
   }
 }
 
+// The residual of a packing of more than one chunk (4096 particles, and as many contacts) is summed over
+// fixed chunks, measured in parallel: a 6000-disk beam relaxing under vacuum reports the same residual,
+// bit for bit, and stops at the same step on one thread and on two. (A tolerance of 0.3 is where this
+// beam's residual is after about 1000 steps: the residual is measured a hundred times before it stops.)
+TEST(DemUnderVacuum, TheResidualOfManyChunksDoesNotDependOnTheThreadCount) {
+  const Packing p = beam_packing(20, 300, 50);
+  auto run = [&](int threads) {
+    std::vector<std::unique_ptr<Model>> models;
+    models.push_back(std::make_unique<ContactModel>(ContactLawParameters{}));
+    models.push_back(fixed_skin(0.1, 40));
+    models.push_back(std::make_unique<DampingModel>(DampingKind::cundall, 0.7));
+    RunControls rc;
+    rc.relaxation = Relaxation::damped;
+    rc.tolerance = 0.3;
+    rc.max_steps = 3000;
+    rc.threads = threads;
+    Simulation sim(world_of(p), std::move(models), rc);
+    return sim.run();
+  };
+  const RunReport one = run(1), two = run(2);
+  EXPECT_TRUE(one.converged);
+  EXPECT_GT(one.steps, 20u);  // the residual decided the stop more than once
+  EXPECT_EQ(one.steps, two.steps);
+  EXPECT_EQ(one.residual.max_relative, two.residual.max_relative);
+  EXPECT_EQ(one.residual.mean_relative, two.residual.mean_relative);
+  EXPECT_EQ(one.residual.mean_torque_relative, two.residual.mean_torque_relative);
+  EXPECT_EQ(one.residual.mean_contact_force, two.residual.mean_contact_force);
+  EXPECT_GT(one.residual.mean_contact_force, 0.0);
+}
+
 // Issue 16: the skin updated at every step, its walk carried over while its certificate holds (and its
 // component search spared by the connectivity certificate), gives the forces of a fresh trace of the
 // same positions, bit for bit, through a long run in which the beam is pressed together by the vacuum
