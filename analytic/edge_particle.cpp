@@ -40,9 +40,10 @@ namespace {
                    " mm, d_jk = " + format_number(d_jk * unit) + " mm violate the triangle inequality");
 }
 
-[[gnu::always_inline]] inline AngleAndComplement skin_contact_angle_inline(double R_i, double R_j, double d, double R_s, const char* pair, double unit) {
-  // Triangle i, j, c: sides a = |ic| = R_i + R_s and b = |ij| = d enclose beta; c = |jc| = R_j + R_s.
-  // The factors use the exact differences a - c = R_i - R_j and a + c - b = 2 R_s + (R_i + R_j - d).
+// Triangle i, j, c: sides a = |ic| = R_i + R_s and b = |ij| = d enclose beta; c = |jc| = R_j + R_s.
+// The factors use the exact differences a - c = R_i - R_j and a + c - b = 2 R_s + (R_i + R_j - d).
+[[gnu::always_inline]] inline HalfAngleFactors skin_contact_factors(double R_i, double R_j, double d, double R_s, const char* pair,
+                                                                  double unit) {
   HalfAngleFactors f;
   f.c_minus_a_plus_b = accurate_sum(d, -R_i, R_j);
   f.c_plus_a_minus_b = accurate_sum(2.0 * R_s, R_i, R_j, -d);
@@ -50,7 +51,12 @@ namespace {
   f.a_plus_b_plus_c = d + R_i + R_j + 2.0 * R_s;
   if (f.c_plus_a_minus_b < 0.0) throw_gap_wider_than_skin(R_i, R_j, d, R_s, pair, unit);
   if (f.c_minus_a_plus_b < 0.0 || f.a_plus_b_minus_c < 0.0) throw_one_inside_the_other(R_i, R_j, d, pair, unit);
-  const HalfAngleLegs legs = half_angle_legs(f);
+  return f;
+}
+
+// beta at i from its legs, and pi/2 - beta.
+[[gnu::always_inline]] inline AngleAndComplement skin_contact_angle_from_legs(const HalfAngleLegs& legs, double R_i, double R_j,
+                                                                            double d, double R_s) {
   const double beta = angle_from_legs(legs);
   const double complement = complement_by_subtraction(beta);
   if (std::fabs(complement) >= subtract_above_rad) return {beta, complement};
@@ -62,6 +68,10 @@ namespace {
   const SumWithError ds = two_product(delta.sum, sigma);
   const double cos_numerator = accurate_sum(dd.sum, ds.sum, dd.error + ds.error + delta.error * sigma);
   return {beta, complement_from_legs(legs, 2.0 * cos_numerator)};
+}
+
+[[gnu::always_inline]] inline AngleAndComplement skin_contact_angle_inline(double R_i, double R_j, double d, double R_s, const char* pair, double unit) {
+  return skin_contact_angle_from_legs(half_angle_legs(skin_contact_factors(R_i, R_j, d, R_s, pair, unit)), R_i, R_j, d, R_s);
 }
 
 [[gnu::always_inline]] inline AngleAndComplement configuration_angle_inline(double d_ij, double d_ik, double d_jk, double unit) {
@@ -115,6 +125,15 @@ namespace {
 
 AngleAndComplement skin_contact_angle(double R_i, double R_j, double d, double R_s, const char* pair, double unit) {
   return skin_contact_angle_inline(R_i, R_j, d, R_s, pair, unit);
+}
+
+GapContactAngles skin_contact_angles(double R_i, double R_j, double d, double R_s, const char* pair, double unit) {
+  const HalfAngleFactors at_i = skin_contact_factors(R_i, R_j, d, R_s, pair, unit);
+  // Seen from j, d - R_j + R_i and d + R_j - R_i trade places; the other two are symmetric in i and j.
+  HalfAngleFactors at_j = at_i;
+  at_j.c_minus_a_plus_b = at_i.a_plus_b_minus_c, at_j.a_plus_b_minus_c = at_i.c_minus_a_plus_b;
+  return {skin_contact_angle_from_legs(half_angle_legs(at_i), R_i, R_j, d, R_s),
+          skin_contact_angle_from_legs(half_angle_legs(at_j), R_j, R_i, d, R_s)};
 }
 
 AngleAndComplement configuration_angle(double d_ij, double d_ik, double d_jk, double unit) {

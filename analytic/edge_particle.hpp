@@ -57,6 +57,16 @@ struct AngleAndComplement {
 AngleAndComplement skin_contact_angle(double R_i, double R_j, double d, double R_s, const char* pair = "i-j",
                                       double unit = 1.0);
 
+// Both ends of one skin gap at once: beta at i (towards j) and at j (towards i). The triangle i, j, c is
+// the same, so its four half-angle factors are too, in another order: they are formed once (the
+// compensated sums are most of an evaluation). Each end is as accurate as skin_contact_angle's, which is
+// `at_i` to the bit.
+struct GapContactAngles {
+  AngleAndComplement at_i, at_j;
+};
+GapContactAngles skin_contact_angles(double R_i, double R_j, double d, double R_s, const char* pair = "i-j",
+                                     double unit = 1.0);
+
 // gamma: the angle at i of the triangle of centres. Throws InputError on the triangle inequality.
 AngleAndComplement configuration_angle(double d_ij, double d_ik, double d_jk, double unit = 1.0);
 

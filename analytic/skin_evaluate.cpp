@@ -80,20 +80,21 @@ Skin evaluate_skin_unscaled(const Packing& disks, const SkinTopology& topology, 
     const double rs = radius_of_gap(k);
     GapAngles& g = gaps[k];
     g.phi_from = std::atan2(v.y, v.x), g.phi_to = std::atan2(-v.y, -v.x);
+    GapContactAngles both;
     try {
-      g.beta_from = skin_contact_angle(a.radius, b.radius, d, rs, "", unit);
-      g.beta_to = skin_contact_angle(b.radius, a.radius, d, rs, "", unit);
+      both = skin_contact_angles(a.radius, b.radius, d, rs, "", unit);
     } catch (const InputError&) {
       // The gap's name is built for the message only, not for every gap of every evaluation.
       const std::string pair = std::to_string(topology.particle[k]) + "-" + std::to_string(topology.particle[(k + 1) % n]);
-      skin_contact_angle(a.radius, b.radius, d, rs, pair.c_str(), unit);
-      skin_contact_angle(b.radius, a.radius, d, rs, pair.c_str(), unit);
+      skin_contact_angles(a.radius, b.radius, d, rs, pair.c_str(), unit);
       throw;
     }
+    g.beta_from = both.at_i, g.beta_to = both.at_j;
   }
 
   double perimeter = 0, area = 0;
   skin.covered.resize(n);
+  std::vector<Vec2> end_direction(n);  // of each covered arc's end, where its skin arc's probe centre lies too
   for (std::size_t k = 0; k < n; ++k) {
     const std::size_t i = topology.particle[k];
     const Disk& d = disks[i];
@@ -111,7 +112,8 @@ Skin evaluate_skin_unscaled(const Packing& disks, const SkinTopology& topology, 
     arc.theta_start = theta_start;
     arc.alpha = alpha;
     arc.start_point = d.centre + d.radius * unit_at_angle(theta_start);
-    arc.end_point = d.centre + d.radius * unit_at_angle(theta_start + alpha);
+    end_direction[k] = unit_at_angle(theta_start + alpha);
+    arc.end_point = d.centre + d.radius * end_direction[k];
     arc.prestress = covered_arc_prestress(d.radius, theta_start, alpha, radius_of_gap((k + n - 1) % n),
                                           radius_of_gap(k), pressure);
     perimeter += d.radius * alpha;
@@ -130,7 +132,7 @@ Skin evaluate_skin_unscaled(const Packing& disks, const SkinTopology& topology, 
     // small and accurate under a huge R_s.
     s.angle = g.beta_from.complement + g.beta_to.complement;
     const Disk& a = disks[s.from];
-    s.centre = a.centre + (a.radius + s.radius) * unit_at_angle(skin.covered[k].theta_start + skin.covered[k].alpha);
+    s.centre = a.centre + (a.radius + s.radius) * end_direction[k];
     s.tension = skin_force(s.radius, pressure);
     perimeter += s.radius * s.angle;
     const Vec2 p = skin.covered[k].end_point, q = skin.covered[(k + 1) % n].start_point;
