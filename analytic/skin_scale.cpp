@@ -67,6 +67,52 @@ Scaled scaled(const Packing& disks, double largest_radius, Packing storage = {},
   return s;
 }
 
+// A carried update's one pass over the packing (after a DEM step it is no longer in the cache, and each
+// pass over it cost as much as a tenth of the update): whether every disk is valid, the largest radius,
+// the copy scaled at the carried walk's scale, its extremes, and the motion from the carried walk's
+// packing, all at once. False, with nothing decided, where the packing is not the carried one's size or
+// another scale is due (then the caller takes the passes one by one); a disk that is not valid is named
+// by the validation's own error.
+bool scaled_as_carried(const Packing& disks, double skin_radius, CarriedSkin& carried, Scaled& s, detail::CarriedMotion& motion) {
+  const Packing& seen = carried.seen;
+  if (disks.empty() || seen.size() != disks.size() || !(carried.factor >= 0x1p-1022) || !std::isfinite(skin_radius) ||
+      !(skin_radius > 0.0))
+    return false;
+  Packing storage = std::move(carried.scratch);
+  storage.resize(disks.size());
+  const double inverse = 1.0 / carried.factor;  // exact, as in scale_into
+  bool valid = true;
+  double largest = 0, r_min = INFINITY, r_max = 0, extent = 0, moved_squared = 0, furthest = -INFINITY;
+  bool same_radii = true;
+  std::size_t start = 0;
+  for (std::size_t i = 0; i < disks.size(); ++i) {
+    const Disk& in = disks[i];
+    valid &= std::isfinite(in.centre.x) & std::isfinite(in.centre.y) & std::isfinite(in.radius) & (in.radius > 0.0);
+    largest = in.radius > largest ? in.radius : largest;
+    const Disk d{{in.centre.x * inverse, in.centre.y * inverse}, in.radius * inverse};
+    storage[i] = d;
+    r_min = d.radius < r_min ? d.radius : r_min;
+    r_max = d.radius > r_max ? d.radius : r_max;
+    const double reach = std::max(std::fabs(d.centre.x), std::fabs(d.centre.y));
+    extent = reach > extent ? reach : extent;
+    const Disk& e = seen[i];
+    const double dx = d.centre.x - e.centre.x, dy = d.centre.y - e.centre.y, m = dx * dx + dy * dy;
+    moved_squared = m > moved_squared ? m : moved_squared;
+    same_radii &= d.radius == e.radius;
+    if (d.centre.x + d.radius > furthest) furthest = d.centre.x + d.radius, start = i;  // as trace_skin_unscaled
+  }
+  if (!valid) detail::validate_packing(disks, skin_radius);  // throws, naming the first bad disk
+  if (detail::scale_factor_for(largest) != carried.factor) {
+    carried.scratch = std::move(storage);
+    return false;
+  }
+  s.factor = carried.factor;
+  s.disks = std::move(storage);
+  s.r_min = r_min, s.r_max = r_max, s.extent = extent + r_max;
+  motion = {std::sqrt(moved_squared), same_radii, start};
+  return true;
+}
+
 // Below this the overlap 2 R_s of two touching inflated disks is within 2^10 ulps of the coordinates'
 // rounding, and which disks the probe touches is decided by noise.
 double smallest_resolved_radius(const Scaled& s) { return std::max(1e-12 * s.r_min, 1024 * epsilon * s.extent); }
@@ -183,7 +229,9 @@ Skin compute_skin(const Packing& disks, double skin_radius, double pressure, Con
 
 Skin compute_skin(const Packing& disks, double skin_radius, double pressure, CarriedSkin& carried) {
   detail::CarriedMotion motion;
-  Scaled s = scaled(disks, detail::validate_packing(disks, skin_radius), std::move(carried.scratch), &carried.seen, &motion);
+  Scaled s;
+  if (!scaled_as_carried(disks, skin_radius, carried, s, motion))
+    s = scaled(disks, detail::validate_packing(disks, skin_radius), std::move(carried.scratch), &carried.seen, &motion);
   const double radius = checked_radius(s, skin_radius, "R_s");
   SkinTopology topology;
   if (!detail::carry_walk(s.disks, s.factor, radius, motion, carried, topology)) {
