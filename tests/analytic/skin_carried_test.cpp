@@ -6,6 +6,7 @@
 #include <cmath>
 #include <numbers>
 #include <random>
+#include <string>
 
 #include "analytic/packing_generators.hpp"
 #include "analytic/skin.hpp"
@@ -217,6 +218,31 @@ TEST(CarriedSkin, AnotherRadiusOrSkinRadiusOrPackingWalksAfresh) {
   expect_same_skin(compute_skin(p, 1.1, 0.1, carried), compute_skin(p, 1.1, 0.1), 2);
   EXPECT_EQ(carried.fresh_walks, 4u);
   EXPECT_EQ(carried.carried_walks, 1u);
+}
+
+// A carried update validates as a fresh one does: a bad disk is named, and the next good packing is
+// the fresh trace's skin again.
+TEST(CarriedSkin, ABadDiskIsNamedAsAFreshTraceNamesIt) {
+  Packing p = test::jittered_lattice(200, 1.0, 0.02, 0.02, 8);
+  CarriedSkin carried;
+  compute_skin(p, 1.0, 0.1, carried);
+  ASSERT_EQ(carried.seen.size(), p.size());  // a walk to carry, so the updates below take the carried pass
+  auto message = [&](const Packing& q) {
+    try {
+      compute_skin(q, 1.0, 0.1, carried);
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  Packing bad = p;
+  bad[5].centre.x = NAN;
+  EXPECT_NE(message(bad).find("disk 5: centre"), std::string::npos) << message(bad);
+  bad = p;
+  bad[7].radius = -1.0;
+  EXPECT_NE(message(bad).find("disk 7 radius"), std::string::npos) << message(bad);
+  EXPECT_NE(message(Packing{}).find("no disks"), std::string::npos);
+  expect_same_skin(compute_skin(p, 1.0, 0.1, carried), compute_skin(p, 1.0, 0.1), 0);
 }
 
 }  // namespace
