@@ -90,6 +90,11 @@ struct CarriedSkin {
   double holds_within = 0;             // the displacement, in those lengths
   SkinTopology topology;
   std::size_t fresh_walks = 0, carried_walks = 0;
+  // A fresh walk that records its bounds costs about a quarter more. Where a recorded walk was never
+  // carried (no bound, or the packing moves further than it between updates), the next 1, 2, 4 .. 32
+  // fresh walks record none; one carried update ends that.
+  std::size_t recorded_walks = 0, carried_since_record = 0, records_to_skip = 0, record_backoff = 0;
+  bool last_walk_recorded = false;
   Packing scratch;  // the scaled copy's storage, kept between updates
 };
 

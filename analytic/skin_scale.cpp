@@ -234,18 +234,34 @@ Skin compute_skin(const Packing& disks, double skin_radius, double pressure, Car
     s = scaled(disks, detail::validate_packing(disks, skin_radius), std::move(carried.scratch), &carried.seen, &motion);
   const double radius = checked_radius(s, skin_radius, "R_s");
   SkinTopology topology;
-  if (!detail::carry_walk(s.disks, s.factor, radius, motion, carried, topology)) {
-    WalkRecord record;
+  if (detail::carry_walk(s.disks, s.factor, radius, motion, carried, topology)) {
+    ++carried.carried_since_record;
+    carried.record_backoff = 0;
+  } else {
+    if (carried.last_walk_recorded && carried.carried_since_record == 0) {  // the last record was never used
+      carried.record_backoff = std::min<std::size_t>(carried.record_backoff ? 2 * carried.record_backoff : 1, 32);
+      carried.records_to_skip = carried.record_backoff;
+    }
     carried.seen.clear();
-    topology = detail::trace_skin_unscaled(s.disks, radius, s.factor, &carried.connectivity, &record);
     ++carried.fresh_walks;
-    // Below half the tree's slack as well, so that a carried update needs no connectivity test.
-    carried.holds_within = std::min(certified_displacement(record, s.r_min),
-                                    0.499 * detail::connectivity_slack(s.disks, carried.connectivity, std::min(radius, s.r_max)));
-    if (carried.holds_within > 0) {
-      carried.seen = s.disks;
-      carried.factor = s.factor, carried.skin_radius = radius;
-      carried.topology = topology;
+    if (carried.records_to_skip > 0) {
+      --carried.records_to_skip;
+      carried.last_walk_recorded = false;
+      topology = detail::trace_skin_unscaled(s.disks, radius, s.factor, &carried.connectivity);
+    } else {
+      WalkRecord record;
+      topology = detail::trace_skin_unscaled(s.disks, radius, s.factor, &carried.connectivity, &record);
+      ++carried.recorded_walks;
+      carried.carried_since_record = 0;
+      carried.last_walk_recorded = true;
+      // Below half the tree's slack as well, so that a carried update needs no connectivity test.
+      carried.holds_within = std::min(certified_displacement(record, s.r_min),
+                                      0.499 * detail::connectivity_slack(s.disks, carried.connectivity, std::min(radius, s.r_max)));
+      if (carried.holds_within > 0) {
+        carried.seen = s.disks;
+        carried.factor = s.factor, carried.skin_radius = radius;
+        carried.topology = topology;
+      }
     }
   }
   require_positive_finite("P_v", pressure, "MPa");

@@ -426,8 +426,10 @@ SkinTopology trace_skin_unscaled(const Packing& disks, double skin_radius, doubl
       // Clearly apart without the square root (a relative margin of 1e-12, far above the squares'
       // rounding, leaves every near case to the exact test below).
       const double reach = di.radius + dj.radius + 2.0 * skin_radius;
-      if (v.x * v.x + v.y * v.y > reach * reach * (1.0 + 1e-12)) {
-        if (record) far_slack = std::min(far_slack, norm(v) - reach);
+      const double squared = v.x * v.x + v.y * v.y;
+      if (squared > reach * reach * (1.0 + 1e-12)) {
+        // (A disk further than reach + the slack so far cannot lower it: no square root for it.)
+        if (record && squared < (reach + far_slack) * (reach + far_slack)) far_slack = std::min(far_slack, std::sqrt(squared) - reach);
         return;
       }
       const double d = norm(v);
@@ -469,7 +471,9 @@ SkinTopology trace_skin_unscaled(const Packing& disks, double skin_radius, doubl
       if (clearance < 0.25 * grid.cell_size()) {
         grid.for_each_on_ring(di.centre, 2, [&](std::size_t k) {
           const Disk& dj = disks[candidates[k]];
-          far_slack = std::min(far_slack, norm(dj.centre - di.centre) - (di.radius + dj.radius + 2.0 * skin_radius));
+          const Vec2 v = dj.centre - di.centre;
+          const double reach = di.radius + dj.radius + 2.0 * skin_radius, squared = v.x * v.x + v.y * v.y;
+          if (squared < (reach + far_slack) * (reach + far_slack)) far_slack = std::min(far_slack, std::sqrt(squared) - reach);
         });
         clearance = grid.unvisited_clearance(di.centre, 2) - reach_max;
       }

@@ -174,7 +174,7 @@ TEST(CarriedSkin, EqualsAFreshTraceBitForBitWhileThePackingMoves) {
   for (const Case& c : cases) {
     SCOPED_TRACE(c.name);
     const CarriedRun run = run_moving(c.packing, c.skin_radius, ++seed);
-    EXPECT_GT(run.carried, 60u);
+    EXPECT_GT(run.carried, 40u);  // (57-256 of 300 here: the large steps waste records, and those back off)
     EXPECT_GT(run.fresh, 5u);
     EXPECT_GT(run.topology_changes, 3u);
   }
@@ -218,6 +218,28 @@ TEST(CarriedSkin, AnotherRadiusOrSkinRadiusOrPackingWalksAfresh) {
   expect_same_skin(compute_skin(p, 1.1, 0.1, carried), compute_skin(p, 1.1, 0.1), 2);
   EXPECT_EQ(carried.fresh_walks, 4u);
   EXPECT_EQ(carried.carried_walks, 1u);
+}
+
+// A packing that moves further than any bound between updates (every disk by up to 0.1 r), or an exact
+// lattice whose ties leave no bound: the walks that record their bounds back off (1, 2, 4 .. 32 fresh
+// walks without a record after each one never carried), and every skin is still the fresh one.
+TEST(CarriedSkin, RecordsBackOffWhereTheyAreNeverCarried) {
+  for (const bool exact : {false, true}) {
+    SCOPED_TRACE(exact ? "an exact lattice" : "a jittered lattice moving far");
+    Packing p = exact ? beam_packing(4, 40, 1.0) : test::jittered_lattice(200, 1.0, 0.02, 0.02, 9);
+    std::mt19937_64 random(10);
+    std::uniform_real_distribution<double> side(-1.0, 1.0);
+    CarriedSkin carried;
+    for (int step = 0; step < 100; ++step) {
+      expect_same_skin(compute_skin(p, 1.0, 0.1, carried), compute_skin(p, 1.0, 0.1), step);
+      if (!exact)
+        for (Disk& d : p) d.centre = d.centre + 0.1 * Vec2{side(random), side(random)};
+    }
+    EXPECT_EQ(carried.carried_walks, 0u);
+    EXPECT_EQ(carried.fresh_walks, 100u);
+    EXPECT_LE(carried.recorded_walks, 7u);  // 1 + 1 + 2 + 4 + 8 + 16 + 32 > 63 walks, then every 33rd
+    EXPECT_GE(carried.recorded_walks, 4u);
+  }
 }
 
 // A carried update validates as a fresh one does: a bad disk is named, and the next good packing is
