@@ -28,39 +28,19 @@ struct Scaled {
   double r_min = 0, r_max = 0, extent = 0;  // of the scaled packing: radii, and max |centre| + r_max
 };
 
-// The scaled copy and its extremes in one pass, into `storage` (whose capacity a caller that scales every
-// update keeps: CarriedSkin::scratch); with `seen` (of the same size), in the same pass how far the disks
-// moved from it (a pass fewer over a packing that no longer sits in the cache after a DEM step).
-Scaled scaled(const Packing& disks, double largest_radius, Packing storage = {}, const Packing* seen = nullptr,
-              detail::CarriedMotion* motion = nullptr) {
+// The scaled copy and its extremes, into `storage` (whose capacity a caller that scales every update
+// keeps: CarriedSkin::scratch).
+Scaled scaled(const Packing& disks, double largest_radius, Packing storage = {}) {
   Scaled s;
   s.factor = detail::scale_factor_for(largest_radius);
   storage.resize(disks.size());
   detail::scale_into(disks, s.factor, storage);
   double r_min = INFINITY, r_max = 0, extent = 0;
-  if (seen && motion && seen->size() == disks.size()) {
-    double moved_squared = 0, furthest = storage[0].centre.x + storage[0].radius;
-    bool same_radii = true;
-    std::size_t start = 0;
-    for (std::size_t i = 0; i < storage.size(); ++i) {
-      const Disk &d = storage[i], &e = (*seen)[i];
-      r_min = d.radius < r_min ? d.radius : r_min;
-      r_max = d.radius > r_max ? d.radius : r_max;
-      const double reach = std::max(std::fabs(d.centre.x), std::fabs(d.centre.y));
-      extent = reach > extent ? reach : extent;
-      const double dx = d.centre.x - e.centre.x, dy = d.centre.y - e.centre.y, m = dx * dx + dy * dy;
-      moved_squared = m > moved_squared ? m : moved_squared;
-      same_radii &= d.radius == e.radius;
-      if (d.centre.x + d.radius > furthest) furthest = d.centre.x + d.radius, start = i;  // as trace_skin_unscaled
-    }
-    *motion = {std::sqrt(moved_squared), same_radii, start};
-  } else {
-    for (const Disk& d : storage) {
-      r_min = d.radius < r_min ? d.radius : r_min;
-      r_max = d.radius > r_max ? d.radius : r_max;
-      const double reach = std::max(std::fabs(d.centre.x), std::fabs(d.centre.y));
-      extent = reach > extent ? reach : extent;
-    }
+  for (const Disk& d : storage) {
+    r_min = d.radius < r_min ? d.radius : r_min;
+    r_max = d.radius > r_max ? d.radius : r_max;
+    const double reach = std::max(std::fabs(d.centre.x), std::fabs(d.centre.y));
+    extent = reach > extent ? reach : extent;
   }
   s.disks = std::move(storage);
   s.r_min = r_min, s.r_max = r_max, s.extent = extent + r_max;
@@ -231,7 +211,7 @@ Skin compute_skin(const Packing& disks, double skin_radius, double pressure, Car
   detail::CarriedMotion motion;
   Scaled s;
   if (!scaled_as_carried(disks, skin_radius, carried, s, motion))
-    s = scaled(disks, detail::validate_packing(disks, skin_radius), std::move(carried.scratch), &carried.seen, &motion);
+    s = scaled(disks, detail::validate_packing(disks, skin_radius), std::move(carried.scratch));  // nothing to carry
   const double radius = checked_radius(s, skin_radius, "R_s");
   SkinTopology topology;
   if (detail::carry_walk(s.disks, s.factor, radius, motion, carried, topology)) {
