@@ -113,6 +113,14 @@ Skin compute_skin(const Packing& disks, double skin_radius, double pressure, Con
 // The same skin, bit for bit, with the walk carried over from the last call while it provably holds.
 Skin compute_skin(const Packing& disks, double skin_radius, double pressure, CarriedSkin& carried);
 
+// What a DEM applies: the prestress on each edge particle and the skin's length, the same bits as
+// compute_skin's, without the outline's points, skin arcs and area (their sines and their stores).
+struct SkinPrestress {
+  std::vector<ParticlePrestress> edge_particles;  // sorted by particle index
+  double perimeter = 0;                           // mm
+};
+SkinPrestress compute_skin_prestress(const Packing& disks, double skin_radius, double pressure, CarriedSkin& carried);
+
 // The skin's outline as circular arcs, in order from the first covered arc: each covered arc
 // (counter-clockwise about its particle, positive sweep) followed by its skin arc (clockwise about the
 // probe centre, negative sweep).

@@ -35,7 +35,7 @@ double segment_area(double r, double w) {
 namespace detail {
 
 Skin evaluate_skin_unscaled(const Packing& disks, const SkinTopology& topology, double skin_radius, double pressure,
-                            const std::vector<double>& gap_radius, double unit) {
+                            const std::vector<double>& gap_radius, double unit, bool outline) {
   require_positive_finite("P_v", pressure, "MPa");
   require_positive_finite("R_s", skin_radius, "mm");
   const std::size_t n = topology.particle.size();
@@ -111,18 +111,22 @@ Skin evaluate_skin_unscaled(const Packing& disks, const SkinTopology& topology, 
     arc.particle = i;
     arc.theta_start = theta_start;
     arc.alpha = alpha;
-    arc.start_point = d.centre + d.radius * unit_at_angle(theta_start);
-    end_direction[k] = unit_at_angle(theta_start + alpha);
-    arc.end_point = d.centre + d.radius * end_direction[k];
     arc.prestress = covered_arc_prestress(d.radius, theta_start, alpha, radius_of_gap((k + n - 1) % n),
                                           radius_of_gap(k), pressure);
     perimeter += d.radius * alpha;
+    if (!outline) continue;
+    arc.start_point = d.centre + d.radius * unit_at_angle(theta_start);
+    end_direction[k] = unit_at_angle(theta_start + alpha);
+    arc.end_point = d.centre + d.radius * end_direction[k];
     // Green's theorem, arc by arc: the chord's triangle with the origin, plus the circular segment
     // between chord and arc (outward bulge of the particle: added).
     area += 0.5 * cross(arc.start_point - origin, arc.end_point - origin) + segment_area(d.radius, alpha);
   }
-  skin.arcs.resize(n);
-  for (std::size_t k = 0; k < n; ++k) {
+  // Without the outline, the skin arcs' lengths only (the same products, added in the same order).
+  if (!outline)
+    for (std::size_t k = 0; k < n; ++k) perimeter += radius_of_gap(k) * (gaps[k].beta_from.complement + gaps[k].beta_to.complement);
+  if (outline) skin.arcs.resize(n);
+  for (std::size_t k = 0; k < n && outline; ++k) {
     const GapAngles& g = gaps[k];
     SkinArc& s = skin.arcs[k];
     s.from = topology.particle[k];

@@ -161,11 +161,13 @@ SkinTopology trace_skin(const Packing& disks, double skin_radius, ConnectivityCe
 namespace {
 
 // evaluate_skin on a packing already validated and scaled, P_v checked.
+// `outline` false: the prestress and the perimeter only (evaluate_skin_unscaled's), for the DEM.
 Skin evaluate_scaled(const Scaled& s, const SkinTopology& topology, double skin_radius, double pressure,
-                     const std::vector<double>& gap_radius) {
+                     const std::vector<double>& gap_radius, bool outline = true) {
   std::vector<double> gaps(gap_radius.size());
   for (std::size_t k = 0; k < gaps.size(); ++k) gaps[k] = checked_radius(s, gap_radius[k], "R_s of gap " + std::to_string(k));
-  Skin skin = detail::evaluate_skin_unscaled(s.disks, topology, checked_radius(s, skin_radius, "R_s"), pressure, gaps, s.factor);
+  Skin skin = detail::evaluate_skin_unscaled(s.disks, topology, checked_radius(s, skin_radius, "R_s"), pressure, gaps, s.factor,
+                                             outline);
   const double f = s.factor;
   // Every scaled value is tested, once at the end: which one overflowed does not change the message.
   bool finite = true;
@@ -183,6 +185,7 @@ Skin evaluate_scaled(const Scaled& s, const SkinTopology& topology, double skin_
   }
   length(skin.perimeter);
   if (!finite) throw_result_beyond_range(pressure, s);
+  if (!outline) return skin;
   skin.area *= f * f;
   if (!std::isfinite(skin.area))
     throw InputError("the area the skin encloses, of the order of r^2 for particles of up to " +
@@ -207,7 +210,9 @@ Skin compute_skin(const Packing& disks, double skin_radius, double pressure, Con
   return evaluate_scaled(s, topology, skin_radius, pressure, {});
 }
 
-Skin compute_skin(const Packing& disks, double skin_radius, double pressure, CarriedSkin& carried) {
+namespace {
+
+Skin compute_carried(const Packing& disks, double skin_radius, double pressure, CarriedSkin& carried, bool outline) {
   detail::CarriedMotion motion;
   Scaled s;
   if (!scaled_as_carried(disks, skin_radius, carried, s, motion))
@@ -245,9 +250,20 @@ Skin compute_skin(const Packing& disks, double skin_radius, double pressure, Car
     }
   }
   require_positive_finite("P_v", pressure, "MPa");
-  Skin skin = evaluate_scaled(s, topology, skin_radius, pressure, {});
+  Skin skin = evaluate_scaled(s, topology, skin_radius, pressure, {}, outline);
   carried.scratch = std::move(s.disks);
   return skin;
+}
+
+}  // namespace
+
+Skin compute_skin(const Packing& disks, double skin_radius, double pressure, CarriedSkin& carried) {
+  return compute_carried(disks, skin_radius, pressure, carried, true);
+}
+
+SkinPrestress compute_skin_prestress(const Packing& disks, double skin_radius, double pressure, CarriedSkin& carried) {
+  Skin skin = compute_carried(disks, skin_radius, pressure, carried, false);
+  return {std::move(skin.edge_particles), skin.perimeter};
 }
 
 double skin_length(const Packing& disks, double skin_radius) {

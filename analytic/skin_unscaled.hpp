@@ -34,7 +34,8 @@ struct CarriedMotion {
 // bound holds (skin.hpp's CarriedSkin); false when a fresh walk is needed.
 bool carry_walk(const Packing& disks, double factor, double skin_radius, const CarriedMotion& motion, CarriedSkin& carried,
                 SkinTopology& topology);
+// `outline` false: the prestress and the perimeter only (the same bits), no points, skin arcs or area.
 Skin evaluate_skin_unscaled(const Packing& disks, const SkinTopology& topology, double skin_radius, double pressure,
-                            const std::vector<double>& gap_radius, double unit);
+                            const std::vector<double>& gap_radius, double unit, bool outline = true);
 
 }  // namespace vac::detail

@@ -66,7 +66,7 @@ void PressureModel::update(World& w) {
     radius_ = skin_radius_for_elastic_skin_near(disks, skin_.axial_stiffness_N_per_mm, rest_length_, skin_.pressure_MPa, radius_)
                   .skin_radius;
   }
-  const Skin skin = compute_skin(disks, radius_, skin_.pressure_MPa, carried_);
+  const SkinPrestress skin = compute_skin_prestress(disks, radius_, skin_.pressure_MPa, carried_);
   if (prestress_.size() != s.size() || torque_.size() != s.size()) {
     prestress_.assign(s.size(), {});
     torque_.assign(s.size(), 0.0);

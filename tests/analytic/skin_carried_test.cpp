@@ -117,19 +117,35 @@ void expect_same_skin(const Skin& carried, const Skin& fresh, int step) {
   ASSERT_EQ(carried.area, fresh.area) << "step " << step;
 }
 
+void expect_same_prestress(const SkinPrestress& applied, const Skin& fresh, int step) {
+  ASSERT_EQ(applied.perimeter, fresh.perimeter) << "step " << step;
+  ASSERT_EQ(applied.edge_particles.size(), fresh.edge_particles.size()) << "step " << step;
+  for (std::size_t e = 0; e < fresh.edge_particles.size(); ++e) {
+    const ParticlePrestress &a = applied.edge_particles[e], &f = fresh.edge_particles[e];
+    ASSERT_EQ(a.particle, f.particle) << "step " << step;
+    ASSERT_EQ(a.total.x, f.total.x) << "particle " << f.particle << ", step " << step;
+    ASSERT_EQ(a.total.y, f.total.y) << "particle " << f.particle << ", step " << step;
+    ASSERT_EQ(a.torque, f.torque) << "particle " << f.particle << ", step " << step;
+    ASSERT_EQ(a.direct.x, f.direct.x) << "particle " << f.particle << ", step " << step;
+    ASSERT_EQ(a.skin.y, f.skin.y) << "particle " << f.particle << ", step " << step;
+    ASSERT_EQ(a.alpha, f.alpha) << "particle " << f.particle << ", step " << step;
+  }
+}
+
 struct CarriedRun {
   std::size_t carried = 0, fresh = 0, topology_changes = 0;
 };
 
 // 300 updates of a packing whose every disk moves each time by a random step of up to
 // r_mean 10^u, u uniform in [-7, -1]: many steps stay inside the certificate, some leave it, and the
-// larger ones change the outline. Each update's carried skin must be the fresh one, or both must fail.
+// larger ones change the outline. Each update's carried skin, and its prestress alone, must be the fresh
+// one's, or all must fail.
 CarriedRun run_moving(Packing p, double skin_radius, std::uint64_t seed) {
   std::mt19937_64 random(seed);
   std::uniform_real_distribution<double> unit(0.0, 1.0), side(-1.0, 1.0);
   double r_mean = 0;
   for (const Disk& d : p) r_mean += d.radius / static_cast<double>(p.size());
-  CarriedSkin carried;
+  CarriedSkin carried, prestress_only;
   CarriedRun run;
   std::vector<std::size_t> last;
   for (int step = 0; step < 300; ++step) {
@@ -142,9 +158,12 @@ CarriedRun run_moving(Packing p, double skin_radius, std::uint64_t seed) {
     }
     if (fresh_failed) {
       EXPECT_THROW(compute_skin(p, skin_radius, 0.1, carried), InputError) << "step " << step;
+      EXPECT_THROW(compute_skin_prestress(p, skin_radius, 0.1, prestress_only), InputError) << "step " << step;
     } else {
       const Skin with = compute_skin(p, skin_radius, 0.1, carried);
       expect_same_skin(with, fresh, step);
+      // What the DEM applies, without the outline: the same bits.
+      expect_same_prestress(compute_skin_prestress(p, skin_radius, 0.1, prestress_only), fresh, step);
       if (!last.empty() && fresh.topology.particle != last) ++run.topology_changes;
       last = fresh.topology.particle;
     }
