@@ -1,6 +1,5 @@
 // carry_walk: the topology of the last fresh walk, used again while the walk's certificate holds.
 #include <cmath>
-#include <numbers>
 
 #include "analytic/edge_particle.hpp"
 #include "analytic/skin.hpp"
@@ -8,13 +7,6 @@
 
 namespace vac::detail {
 namespace {
-
-constexpr double two_pi = 2.0 * std::numbers::pi;
-
-double wrapped(double angle) {  // into [0, 2 pi)
-  double a = std::fmod(angle, two_pi);
-  return a < 0 ? a + two_pi : a;
-}
 
 // A fresh walk starts at the disk reaching furthest in +x, from its angle 0, which lies inside that
 // visit's covered arc (no other inflated disk reaches the point). Carried over, the cycle is turned to
@@ -46,7 +38,7 @@ bool carry_walk(const Packing& disks, double factor, double skin_radius, const C
   const Vec2 back = before.centre - d.centre, ahead = after.centre - d.centre;
   const double enter = std::atan2(back.y, back.x) + skin_contact_angle(d.radius, before.radius, norm(back), skin_radius).angle;
   const double exit = std::atan2(ahead.y, ahead.x) - skin_contact_angle(d.radius, after.radius, norm(ahead), skin_radius).angle;
-  const double to_zero = wrapped(-enter), covered = wrapped(exit - enter);
+  const double to_zero = wrap_positive(-enter), covered = wrap_positive(exit - enter);
   if (!(to_zero > start_margin && covered - to_zero > start_margin)) return false;
 
   topology.particle.resize(n);

@@ -28,6 +28,18 @@ struct Scaled {
   double r_min = 0, r_max = 0, extent = 0;  // of the scaled packing: radii, and max |centre| + r_max
 };
 
+// Scaled's extremes, disk by disk.
+struct Extremes {
+  double r_min = INFINITY, r_max = 0, reach = 0;
+  void add(const Disk& d) {
+    r_min = d.radius < r_min ? d.radius : r_min;
+    r_max = d.radius > r_max ? d.radius : r_max;
+    const double far = std::max(std::fabs(d.centre.x), std::fabs(d.centre.y));
+    reach = far > reach ? far : reach;
+  }
+  void into(Scaled& s) const { s.r_min = r_min, s.r_max = r_max, s.extent = reach + r_max; }
+};
+
 // The scaled copy and its extremes, into `storage` (whose capacity a caller that scales every update
 // keeps: CarriedSkin::scratch).
 Scaled scaled(const Packing& disks, double largest_radius, Packing storage = {}) {
@@ -35,15 +47,10 @@ Scaled scaled(const Packing& disks, double largest_radius, Packing storage = {})
   s.factor = detail::scale_factor_for(largest_radius);
   storage.resize(disks.size());
   detail::scale_into(disks, s.factor, storage);
-  double r_min = INFINITY, r_max = 0, extent = 0;
-  for (const Disk& d : storage) {
-    r_min = d.radius < r_min ? d.radius : r_min;
-    r_max = d.radius > r_max ? d.radius : r_max;
-    const double reach = std::max(std::fabs(d.centre.x), std::fabs(d.centre.y));
-    extent = reach > extent ? reach : extent;
-  }
+  Extremes e;
+  for (const Disk& d : storage) e.add(d);
+  e.into(s);
   s.disks = std::move(storage);
-  s.r_min = r_min, s.r_max = r_max, s.extent = extent + r_max;
   return s;
 }
 
@@ -62,7 +69,8 @@ bool scaled_as_carried(const Packing& disks, double skin_radius, CarriedSkin& ca
   storage.resize(disks.size());
   const double inverse = 1.0 / carried.factor;  // exact, as in scale_into
   bool valid = true;
-  double largest = 0, r_min = INFINITY, r_max = 0, extent = 0, moved_squared = 0, furthest = -INFINITY;
+  Extremes extremes;
+  double largest = 0, moved_squared = 0, furthest = -INFINITY;
   bool same_radii = true;
   std::size_t start = 0;
   for (std::size_t i = 0; i < disks.size(); ++i) {
@@ -71,10 +79,7 @@ bool scaled_as_carried(const Packing& disks, double skin_radius, CarriedSkin& ca
     largest = in.radius > largest ? in.radius : largest;
     const Disk d{{in.centre.x * inverse, in.centre.y * inverse}, in.radius * inverse};
     storage[i] = d;
-    r_min = d.radius < r_min ? d.radius : r_min;
-    r_max = d.radius > r_max ? d.radius : r_max;
-    const double reach = std::max(std::fabs(d.centre.x), std::fabs(d.centre.y));
-    extent = reach > extent ? reach : extent;
+    extremes.add(d);
     const Disk& e = seen[i];
     const double dx = d.centre.x - e.centre.x, dy = d.centre.y - e.centre.y, m = dx * dx + dy * dy;
     moved_squared = m > moved_squared ? m : moved_squared;
@@ -88,7 +93,7 @@ bool scaled_as_carried(const Packing& disks, double skin_radius, CarriedSkin& ca
   }
   s.factor = carried.factor;
   s.disks = std::move(storage);
-  s.r_min = r_min, s.r_max = r_max, s.extent = extent + r_max;
+  extremes.into(s);
   motion = {std::sqrt(moved_squared), same_radii, start};
   return true;
 }

@@ -19,11 +19,6 @@ namespace {
 
 constexpr double two_pi = 2.0 * std::numbers::pi;
 
-double wrap_positive(double angle) {  // into [0, 2 pi)
-  double a = std::fmod(angle, two_pi);
-  if (a < 0) a += two_pi;
-  return a >= two_pi ? 0.0 : a;
-}
 
 std::vector<Vec2> centres_of(const Packing& disks) {
   std::vector<Vec2> c(disks.size());
@@ -452,7 +447,7 @@ SkinTopology trace_skin_unscaled(const Packing& disks, double skin_radius, doubl
       const Vec2 v = dj.centre - di.centre;
       const double d = norm(v);
       const double entry = std::atan2(v.y, v.x) - skin_contact_angle(di.radius, dj.radius, d, skin_radius).angle;
-      const double turn = wrap_positive(entry - theta);
+      const double turn = detail::wrap_positive(entry - theta);
       c.exact = turn;
       if (best.next != i && std::fabs(turn - best_turn) <= tie_tolerance) {
         const Vec2 p = point_on_i(best.exit_angle);
@@ -521,7 +516,7 @@ SkinTopology trace_skin_unscaled(const Packing& disks, double skin_radius, doubl
     // covered arc is empty, or a rounding error below zero. Such a disk carries no skin: go on from the
     // disk before it. 1e-13 rad is ~100x the angles' rounding, and a genuine arc that small carries at
     // most 1e-13 (R_p + R_s) P_v.
-    const double covered = wrap_positive(s.exit_angle - enter);
+    const double covered = detail::wrap_positive(s.exit_angle - enter);
     if ((covered < 1e-13 || covered > two_pi - 1e-13) && current != start && s.next != previous) {
       if (record) record->certifiable = false;
       current = s.next;

@@ -1,12 +1,21 @@
 #pragma once
 // The skin's computation on a packing already brought to unit scale (analytic/skin_scale.cpp does that);
 // skin.hpp's functions are the public entry points.
+#include <cmath>
 #include <vector>
 
 #include "analytic/skin.hpp"
 #include "analytic/skin_walk_certificate.hpp"
 
 namespace vac::detail {
+
+// An angle (rad) into [0, 2 pi): the walk's turns and the covered arcs it tests.
+inline double wrap_positive(double angle) {
+  constexpr double two_pi = 2.0 * 3.14159265358979323846;
+  double a = std::fmod(angle, two_pi);
+  if (a < 0) a += two_pi;
+  return a >= two_pi ? 0.0 : a;
+}
 
 // 4^k, the even power of two at or below the largest radius, and the packing divided by it.
 double scale_factor(const Packing& disks);

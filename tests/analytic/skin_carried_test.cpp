@@ -103,25 +103,11 @@ TEST(SkinWalkCertificate, EveryMarginLimitsTheDisplacement) {
   EXPECT_EQ(certified_displacement(refused, 1.0), 0.0);
 }
 
-void expect_same_skin(const Skin& carried, const Skin& fresh, int step) {
-  ASSERT_EQ(carried.topology.particle, fresh.topology.particle) << "step " << step;
-  ASSERT_EQ(carried.edge_particles.size(), fresh.edge_particles.size()) << "step " << step;
-  for (std::size_t e = 0; e < fresh.edge_particles.size(); ++e) {
-    const ParticlePrestress &c = carried.edge_particles[e], &f = fresh.edge_particles[e];
-    ASSERT_EQ(c.particle, f.particle) << "step " << step;
-    ASSERT_EQ(c.total.x, f.total.x) << "particle " << f.particle << ", step " << step;
-    ASSERT_EQ(c.total.y, f.total.y) << "particle " << f.particle << ", step " << step;
-    ASSERT_EQ(c.torque, f.torque) << "particle " << f.particle << ", step " << step;
-  }
-  ASSERT_EQ(carried.perimeter, fresh.perimeter) << "step " << step;
-  ASSERT_EQ(carried.area, fresh.area) << "step " << step;
-}
-
-void expect_same_prestress(const SkinPrestress& applied, const Skin& fresh, int step) {
-  ASSERT_EQ(applied.perimeter, fresh.perimeter) << "step " << step;
-  ASSERT_EQ(applied.edge_particles.size(), fresh.edge_particles.size()) << "step " << step;
-  for (std::size_t e = 0; e < fresh.edge_particles.size(); ++e) {
-    const ParticlePrestress &a = applied.edge_particles[e], &f = fresh.edge_particles[e];
+void expect_same_edge_particles(const std::vector<ParticlePrestress>& got, const std::vector<ParticlePrestress>& fresh,
+                                int step) {
+  ASSERT_EQ(got.size(), fresh.size()) << "step " << step;
+  for (std::size_t e = 0; e < fresh.size(); ++e) {
+    const ParticlePrestress &a = got[e], &f = fresh[e];
     ASSERT_EQ(a.particle, f.particle) << "step " << step;
     ASSERT_EQ(a.total.x, f.total.x) << "particle " << f.particle << ", step " << step;
     ASSERT_EQ(a.total.y, f.total.y) << "particle " << f.particle << ", step " << step;
@@ -130,6 +116,18 @@ void expect_same_prestress(const SkinPrestress& applied, const Skin& fresh, int 
     ASSERT_EQ(a.skin.y, f.skin.y) << "particle " << f.particle << ", step " << step;
     ASSERT_EQ(a.alpha, f.alpha) << "particle " << f.particle << ", step " << step;
   }
+}
+
+void expect_same_skin(const Skin& carried, const Skin& fresh, int step) {
+  ASSERT_EQ(carried.topology.particle, fresh.topology.particle) << "step " << step;
+  expect_same_edge_particles(carried.edge_particles, fresh.edge_particles, step);
+  ASSERT_EQ(carried.perimeter, fresh.perimeter) << "step " << step;
+  ASSERT_EQ(carried.area, fresh.area) << "step " << step;
+}
+
+void expect_same_prestress(const SkinPrestress& applied, const Skin& fresh, int step) {
+  ASSERT_EQ(applied.perimeter, fresh.perimeter) << "step " << step;
+  expect_same_edge_particles(applied.edge_particles, fresh.edge_particles, step);
 }
 
 struct CarriedRun {
