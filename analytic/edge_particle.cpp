@@ -127,13 +127,29 @@ AngleAndComplement skin_contact_angle(double R_i, double R_j, double d, double R
   return skin_contact_angle_inline(R_i, R_j, d, R_s, pair, unit);
 }
 
+namespace {
+
+// (cos beta, sin beta) from tan(beta/2) = o/a: with t the smaller leg over the larger, cos beta =
+// +-(1 - t)(1 + t)/(1 + t^2) and sin beta = 2t/(1 + t^2). The ratio keeps every intermediate near 1 for
+// legs of any size, and (1 - t)(1 + t) is 1 - t^2 without its cancellation near beta = pi/2.
+Vec2 turn_from_legs(const HalfAngleLegs& legs) {
+  const bool obtuse = legs.opposite > legs.adjacent;
+  const double t = obtuse ? legs.adjacent / legs.opposite : legs.opposite / legs.adjacent;
+  const double q = 1.0 / (1.0 + t * t);
+  const double c = (1.0 - t) * (1.0 + t) * q;
+  return {obtuse ? -c : c, 2.0 * t * q};
+}
+
+}  // namespace
+
 GapContactAngles skin_contact_angles(double R_i, double R_j, double d, double R_s, const char* pair, double unit) {
   const HalfAngleFactors at_i = skin_contact_factors(R_i, R_j, d, R_s, pair, unit);
   // Seen from j, d - R_j + R_i and d + R_j - R_i trade places; the other two are symmetric in i and j.
   HalfAngleFactors at_j = at_i;
   at_j.c_minus_a_plus_b = at_i.a_plus_b_minus_c, at_j.a_plus_b_minus_c = at_i.c_minus_a_plus_b;
-  return {skin_contact_angle_from_legs(half_angle_legs(at_i), R_i, R_j, d, R_s),
-          skin_contact_angle_from_legs(half_angle_legs(at_j), R_j, R_i, d, R_s)};
+  const HalfAngleLegs legs_i = half_angle_legs(at_i), legs_j = half_angle_legs(at_j);
+  return {skin_contact_angle_from_legs(legs_i, R_i, R_j, d, R_s), skin_contact_angle_from_legs(legs_j, R_j, R_i, d, R_s),
+          turn_from_legs(legs_i), turn_from_legs(legs_j)};
 }
 
 AngleAndComplement configuration_angle(double d_ij, double d_ik, double d_jk, double unit) {

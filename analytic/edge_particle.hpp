@@ -13,6 +13,8 @@
 
 #include <string_view>
 
+#include "analytic/vec2.hpp"
+
 namespace vac {
 
 struct EdgeParticleGeometry {
@@ -61,8 +63,12 @@ AngleAndComplement skin_contact_angle(double R_i, double R_j, double d, double R
 // the same, so its four half-angle factors are too, in another order: they are formed once (the
 // compensated sums are most of an evaluation). Each end is as accurate as skin_contact_angle's, which is
 // `at_i` to the bit.
+// `turn_at_i` and `turn_at_j` are (cos beta, sin beta) of each end from the same half-angle legs, with
+// no angle in between (a skin evaluation rotates directions by them instead of calling sincos): each
+// component within a few ulps of 1, absolute.
 struct GapContactAngles {
   AngleAndComplement at_i, at_j;
+  Vec2 turn_at_i, turn_at_j;
 };
 GapContactAngles skin_contact_angles(double R_i, double R_j, double d, double R_s, const char* pair = "i-j",
                                      double unit = 1.0);

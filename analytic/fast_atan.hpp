@@ -70,4 +70,13 @@ inline double fast_atan2(double y, double x) {
   return std::copysign(fast_atan_of_ratio(std::fabs(y), x), y);
 }
 
+// The counter-clockwise turn in [0, 2 pi) whose cosine and sine are proportional to x and y (x = dot,
+// y = cross of two directions), within 1 ulp of pi absolute: where x < 0, atan2(y, x) = +-pi - atan(y/|x|),
+// which fast_atan2 takes with a positive second argument.
+inline double fast_turn_angle(double y, double x) {
+  constexpr double pi = 3.14159265358979311600e+00;
+  const double angle = x >= 0.0 ? fast_atan2(y, x) : std::copysign(pi, y) - fast_atan2(y, -x);
+  return angle < 0.0 ? angle + 2.0 * pi : angle;
+}
+
 }  // namespace vac

@@ -79,4 +79,20 @@ inline ArcPrestress covered_arc_prestress(double particle_radius_mm, double thet
   return p;
 }
 
+// The same, from the unit directions of the arc's two ends (the skin evaluation has them from rotations,
+// not angles). 2 sin(alpha/2) times the bisector is the chord e - s turned clockwise, so the direct force
+// needs neither alpha nor the bisector's angle.
+inline ArcPrestress covered_arc_prestress(double particle_radius_mm, Vec2 start_direction, Vec2 end_direction,
+                                          double skin_radius_start_mm, double skin_radius_end_mm, double pressure_MPa) {
+  const Vec2 s = start_direction, e = end_direction;
+  const double chord_pressure = particle_radius_mm * pressure_MPa;
+  ArcPrestress p;
+  p.direct = chord_pressure * Vec2{s.y - e.y, e.x - s.x};
+  p.skin_start = skin_force(skin_radius_start_mm, pressure_MPa) * Vec2{s.y, -s.x};
+  p.skin_end = skin_force(skin_radius_end_mm, pressure_MPa) * Vec2{-e.y, e.x};
+  p.total = p.direct + p.skin_start + p.skin_end;
+  p.torque = skin_torque(particle_radius_mm, skin_radius_start_mm, skin_radius_end_mm, pressure_MPa);
+  return p;
+}
+
 }  // namespace vac

@@ -5,9 +5,13 @@
 #include <numeric>
 #include <numbers>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "analytic/compensated.hpp"
 #include "analytic/edge_particle.hpp"
+#include "analytic/fast_atan.hpp"
+#include "analytic/prestress_kernels.hpp"
 #include "core/input_error.hpp"
 #include "analytic/skin.hpp"
 #include "analytic/skin_unscaled.hpp"
@@ -30,6 +34,33 @@ double segment_area(double r, double w) {
   return 0.5 * r * r * w_minus_sin;
 }
 
+// Both ends of every gap: beta on the "from" side and on the "to" side, as angles (their complements
+// give the skin arcs' lengths) and as turns, which rotate the gap's direction to the arcs' ends.
+struct GapEnds {
+  Vec2 along;  // unit direction from -> to
+  AngleAndComplement beta_from, beta_to;
+  Vec2 turn_from, turn_to;  // (cos beta, sin beta)
+};
+
+// One visit's share of its particle's sums, in the skin's order.
+struct VisitPrestress {
+  std::size_t particle;
+  double alpha;
+  Vec2 direct, skin, total;
+  double torque;
+};
+
+// Buffers an evaluation fills and drops, kept per thread: a DEM evaluates every step, and the covered
+// arcs of a 1e4-disk beam alone were above malloc's mmap threshold, a fresh mapping and its page faults
+// every update.
+struct EvaluationScratch {
+  std::vector<GapEnds> gaps;
+  std::vector<VisitPrestress> visits;
+  std::vector<Vec2> end_direction;
+  std::vector<std::pair<std::size_t, std::size_t>> order;
+};
+thread_local EvaluationScratch evaluation_scratch;
+
 }  // namespace
 
 namespace detail {
@@ -48,7 +79,7 @@ Skin evaluate_skin_unscaled(const Packing& disks, const SkinTopology& topology, 
   auto radius_of_gap = [&](std::size_t k) { return gap_radius.empty() ? skin_radius : gap_radius[k]; };
 
   Skin skin;
-  skin.topology = topology;
+  if (outline) skin.topology = topology;  // (the prestress alone returns no topology)
   skin.pressure = pressure;
   // Reference point for the area, near the packing, so Green's sums do not grow with |x|.
   const Vec2 origin = disks[topology.particle[0]].centre;
@@ -66,58 +97,64 @@ Skin evaluate_skin_unscaled(const Packing& disks, const SkinTopology& topology, 
     return skin;
   }
 
-  // Angles at both ends of every gap: beta on the "from" side and on the "to" side.
-  struct GapAngles {
-    double phi_from, phi_to;  // direction from -> to, and to -> from
-    AngleAndComplement beta_from, beta_to;
-  };
-  std::vector<GapAngles> gaps(n);
+  EvaluationScratch& scratch = evaluation_scratch;
+  std::vector<GapEnds>& gaps = scratch.gaps;
+  gaps.resize(n);
   for (std::size_t k = 0; k < n; ++k) {
     const Disk& a = disks[topology.particle[k]];
-    const Disk& b = disks[topology.particle[(k + 1) % n]];
+    const std::size_t next = k + 1 == n ? 0 : k + 1;  // (an integer division cost as much as a tenth of a gap)
+    const Disk& b = disks[topology.particle[next]];
     const Vec2 v = b.centre - a.centre;
     const double d = norm(v);
     const double rs = radius_of_gap(k);
-    GapAngles& g = gaps[k];
-    g.phi_from = std::atan2(v.y, v.x), g.phi_to = std::atan2(-v.y, -v.x);
+    GapEnds& g = gaps[k];
+    g.along = {v.x / d, v.y / d};
     GapContactAngles both;
     try {
       both = skin_contact_angles(a.radius, b.radius, d, rs, "", unit);
     } catch (const InputError&) {
       // The gap's name is built for the message only, not for every gap of every evaluation.
-      const std::string pair = std::to_string(topology.particle[k]) + "-" + std::to_string(topology.particle[(k + 1) % n]);
+      const std::string pair = std::to_string(topology.particle[k]) + "-" + std::to_string(topology.particle[next]);
       skin_contact_angles(a.radius, b.radius, d, rs, pair.c_str(), unit);
       throw;
     }
     g.beta_from = both.at_i, g.beta_to = both.at_j;
+    g.turn_from = both.turn_at_i, g.turn_to = both.turn_at_j;
   }
 
   double perimeter = 0, area = 0;
-  skin.covered.resize(n);
-  std::vector<Vec2> end_direction(n);  // of each covered arc's end, where its skin arc's probe centre lies too
+  if (outline) skin.covered.resize(n);
+  std::vector<VisitPrestress>& visits = scratch.visits;
+  visits.resize(n);
+  std::vector<Vec2>& end_direction = scratch.end_direction;  // of each covered arc's end, where its skin arc's probe centre lies too
+  end_direction.resize(outline ? n : 0);
   for (std::size_t k = 0; k < n; ++k) {
     const std::size_t i = topology.particle[k];
     const Disk& d = disks[i];
-    const GapAngles& before = gaps[(k + n - 1) % n];  // gap into visit k (visit k is its "to" side)
-    const GapAngles& after = gaps[k];                 // gap out of visit k (its "from" side)
-    const double theta_start = before.phi_to + before.beta_to.angle;
-    const double theta_end = after.phi_from - after.beta_from.angle;
-    double alpha = std::fmod(theta_end - theta_start, two_pi);
-    if (alpha < 0) alpha += two_pi;
+    const std::size_t previous = k == 0 ? n - 1 : k - 1;
+    const GapEnds& before = gaps[previous];  // gap into visit k (visit k is its "to" side)
+    const GapEnds& after = gaps[k];                 // gap out of visit k (its "from" side)
+    // The arc starts at the direction to the previous disk turned counter-clockwise by beta_to, and ends
+    // at the direction to the next one turned clockwise by beta_from.
+    const Vec2 back = -before.along, c = before.turn_to, e_turn = after.turn_from, ahead = after.along;
+    const Vec2 start{back.x * c.x - back.y * c.y, back.x * c.y + back.y * c.x};
+    const Vec2 end{ahead.x * e_turn.x + ahead.y * e_turn.y, ahead.y * e_turn.x - ahead.x * e_turn.y};
+    const double alpha = fast_turn_angle(cross(start, end), dot(start, end));
     if (!(alpha > 0))
       throw InputError("particle " + std::to_string(i) + ": its covered angle is not positive at these skin radii "
                        "(the skin does not reach it)");
-    CoveredArc& arc = skin.covered[k];
-    arc.particle = i;
-    arc.theta_start = theta_start;
-    arc.alpha = alpha;
-    arc.prestress = covered_arc_prestress(d.radius, theta_start, alpha, radius_of_gap((k + n - 1) % n),
-                                          radius_of_gap(k), pressure);
+    const ArcPrestress prestress = covered_arc_prestress(d.radius, start, end, radius_of_gap(previous), radius_of_gap(k), pressure);
+    visits[k] = {i, alpha, prestress.direct, prestress.skin_start + prestress.skin_end, prestress.total, prestress.torque};
     perimeter += d.radius * alpha;
     if (!outline) continue;
-    arc.start_point = d.centre + d.radius * unit_at_angle(theta_start);
-    end_direction[k] = unit_at_angle(theta_start + alpha);
-    arc.end_point = d.centre + d.radius * end_direction[k];
+    CoveredArc& arc = skin.covered[k];
+    arc.particle = i;
+    arc.alpha = alpha;
+    arc.prestress = prestress;
+    arc.theta_start = std::atan2(start.y, start.x);
+    arc.start_point = d.centre + d.radius * start;
+    end_direction[k] = end;
+    arc.end_point = d.centre + d.radius * end;
     // Green's theorem, arc by arc: the chord's triangle with the origin, plus the circular segment
     // between chord and arc (outward bulge of the particle: added).
     area += 0.5 * cross(arc.start_point - origin, arc.end_point - origin) + segment_area(d.radius, alpha);
@@ -127,7 +164,7 @@ Skin evaluate_skin_unscaled(const Packing& disks, const SkinTopology& topology, 
     for (std::size_t k = 0; k < n; ++k) perimeter += radius_of_gap(k) * (gaps[k].beta_from.complement + gaps[k].beta_to.complement);
   if (outline) skin.arcs.resize(n);
   for (std::size_t k = 0; k < n && outline; ++k) {
-    const GapAngles& g = gaps[k];
+    const GapEnds& g = gaps[k];
     SkinArc& s = skin.arcs[k];
     s.from = topology.particle[k];
     s.to = topology.particle[(k + 1) % n];
@@ -146,23 +183,24 @@ Skin evaluate_skin_unscaled(const Packing& disks, const SkinTopology& topology, 
   skin.perimeter = perimeter;
   skin.area = area;
 
-  // Per particle, its arcs' forces summed in the skin's order (a stable sort by particle keeps it).
-  std::vector<std::size_t> order(skin.covered.size());
-  std::iota(order.begin(), order.end(), std::size_t{0});
-  std::stable_sort(order.begin(), order.end(),
-                   [&](std::size_t a, std::size_t b) { return skin.covered[a].particle < skin.covered[b].particle; });
-  for (std::size_t k : order) {
-    const CoveredArc& arc = skin.covered[k];
-    if (skin.edge_particles.empty() || skin.edge_particles.back().particle != arc.particle) {
+  // Per particle, its arcs' forces summed in the skin's order: sorted by particle, then visit.
+  std::vector<std::pair<std::size_t, std::size_t>>& order = scratch.order;
+  order.resize(n);
+  for (std::size_t k = 0; k < n; ++k) order[k] = {visits[k].particle, k};
+  std::sort(order.begin(), order.end());
+  skin.edge_particles.reserve(n);
+  for (const auto& [particle, k] : order) {
+    const VisitPrestress& visit = visits[k];
+    if (skin.edge_particles.empty() || skin.edge_particles.back().particle != particle) {
       skin.edge_particles.emplace_back();
-      skin.edge_particles.back().particle = arc.particle;
+      skin.edge_particles.back().particle = particle;
     }
     ParticlePrestress& p = skin.edge_particles.back();
-    p.alpha += arc.alpha;
-    p.direct += arc.prestress.direct;
-    p.skin += arc.prestress.skin_start + arc.prestress.skin_end;
-    p.total += arc.prestress.total;
-    p.torque += arc.prestress.torque;
+    p.alpha += visit.alpha;
+    p.direct += visit.direct;
+    p.skin += visit.skin;
+    p.total += visit.total;
+    p.torque += visit.torque;
   }
   return skin;
 }

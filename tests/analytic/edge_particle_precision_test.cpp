@@ -174,5 +174,33 @@ TEST(EdgeParticlePrecision, BothEndsOfAGapAgainstFiftyDigits) {
   std::printf("%d gaps; worst error at j's end %.3g rad\n", cases, worst);
 }
 
+// The turns (cos beta, sin beta) the skin's evaluation rotates by, against the cosine and sine of the
+// 50-digit beta at both ends, over the same gaps. Within 2e-15 absolute: the legs carry about an ulp each
+// and the ratio t, 1 + t^2, its reciprocal and the products another half ulp each, with |d(cos, sin)/dt|
+// <= 2, so about 10 ulps of 1.
+TEST(EdgeParticlePrecision, TheTurnsOfBothEndsAgainstFiftyDigits) {
+  int cases = 0;
+  double worst = 0;
+  for (int e = -12; e <= 12; e += 2)
+    for (double rj_ratio : {1e-2, 0.3, 1.0, 7.0, 1e2})
+      for (double place : {-0.01, 0.0, 0.01, 0.5, 0.999999}) {
+        const double R_i = 50.0, R_j = R_i * rj_ratio, R_s = R_i * std::pow(10.0, e);
+        const double d = place < 0.5 ? (R_i + R_j) * (1 + place) : R_i + R_j + 2.0 * R_s * place;
+        if (!(d < R_i + R_j + 2.0 * R_s)) continue;
+        const GapContactAngles both = skin_contact_angles(R_i, R_j, d, R_s);
+        const Real beta_i = beta_reference(R_i, R_j, d, R_s), beta_j = beta_reference(R_j, R_i, d, R_s);
+        const double errors[] = {std::fabs(both.turn_at_i.x - static_cast<double>(cos(beta_i))),
+                                 std::fabs(both.turn_at_i.y - static_cast<double>(sin(beta_i))),
+                                 std::fabs(both.turn_at_j.x - static_cast<double>(cos(beta_j))),
+                                 std::fabs(both.turn_at_j.y - static_cast<double>(sin(beta_j)))};
+        for (double error : errors) {
+          EXPECT_LE(error, 2e-15) << "R_j " << R_j << " d " << d << " R_s " << R_s;
+          worst = std::max(worst, error);
+        }
+        ++cases;
+      }
+  std::printf("%d gaps; worst turn error %.3g\n", cases, worst);
+}
+
 }  // namespace
 }  // namespace vac

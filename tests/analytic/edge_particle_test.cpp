@@ -2,7 +2,9 @@
 // kernel, and the refusal of bad input.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 #include <string>
 
@@ -141,6 +143,39 @@ TEST(EdgeParticle, UnequalSkinRadiiGiveTorqueAndAcrossForce) {
   const double moment = cross(Vec2{50 * std::cos(-a), 50 * std::sin(-a)}, v.skin_start) +
                         cross(Vec2{50 * std::cos(a), 50 * std::sin(a)}, v.skin_end);
   EXPECT_NEAR(moment, f.M, 1e-12 * std::fabs(f.M));
+}
+
+// The kernel the skin's evaluation calls, from the arc ends' directions, against the angle form evaluated
+// in long double, over covered angles from 1e-9 rad to 2 pi - 1e-9 and start angles round the circle.
+// Within 4 ulps of R_p P_v (direct) and of T (each skin force), absolute: the two directions are the
+// long double ones rounded (half an ulp each component), the chord e - s and the products add one each.
+TEST(EdgeParticle, TheArcKernelFromDirectionsAgreesWithTheAngleForm) {
+  const double R = 50, Rs_start = 20, Rs_end = 80;
+  const long double pi_l = 3.141592653589793238462643383279502884L;
+  int cases = 0;
+  double worst = 0;
+  for (long double alpha : {1e-9L, 1e-3L, 1.0L, pi_l - 1e-9L, pi_l, pi_l + 1e-6L, 2 * pi_l - 1e-6L, 2 * pi_l - 1e-9L})
+    for (long double theta : {-3.0L, -1.0L, 0.0L, 0.7L, 2.5L, 3.1L}) {
+      const long double end = theta + alpha, middle = theta + alpha / 2;
+      const Vec2 s{static_cast<double>(std::cos(theta)), static_cast<double>(std::sin(theta))};
+      const Vec2 e{static_cast<double>(std::cos(end)), static_cast<double>(std::sin(end))};
+      const ArcPrestress p = covered_arc_prestress(R, s, e, Rs_start, Rs_end, P_v);
+      const long double direct = 2 * R * P_v * std::sin(alpha / 2);
+      const double want[] = {static_cast<double>(-direct * std::cos(middle)), static_cast<double>(-direct * std::sin(middle)),
+                             static_cast<double>(Rs_start * P_v * std::sin(theta)), static_cast<double>(-Rs_start * P_v * std::cos(theta)),
+                             static_cast<double>(-Rs_end * P_v * std::sin(end)), static_cast<double>(Rs_end * P_v * std::cos(end))};
+      const double got[] = {p.direct.x, p.direct.y, p.skin_start.x, p.skin_start.y, p.skin_end.x, p.skin_end.y};
+      const double scale[] = {R * P_v, R * P_v, Rs_start * P_v, Rs_start * P_v, Rs_end * P_v, Rs_end * P_v};
+      for (int c = 0; c < 6; ++c) {
+        const double error = std::fabs(got[c] - want[c]) / scale[c];
+        EXPECT_LE(error, 4 * 2.2204460492503131e-16) << "alpha " << static_cast<double>(alpha) << " theta "
+                                                     << static_cast<double>(theta) << " component " << c;
+        worst = std::max(worst, error);
+      }
+      EXPECT_DOUBLE_EQ(p.torque, (Rs_end - Rs_start) * P_v * R);
+      ++cases;
+    }
+  std::printf("%d arcs; worst error %.3g of the force scale\n", cases, worst);
 }
 
 template <class F>
