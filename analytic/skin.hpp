@@ -121,6 +121,24 @@ struct SkinPrestress {
 };
 SkinPrestress compute_skin_prestress(const Packing& disks, double skin_radius, double pressure, CarriedSkin& carried);
 
+// A DEM's particles as the skin's disks, read where they are: disk k is centre[i] with radius radius[i] +
+// inflation, i = members[k] (or k where members is null). A carried update then passes over the
+// particles once, with no copy of them first; the result is the Packing overload's on the same disks.
+struct DiskView {
+  const Vec2* centre = nullptr;          // mm
+  const double* radius = nullptr;        // mm
+  double inflation = 0;                  // mm, added to every radius
+  const std::size_t* members = nullptr;  // disk k's index into centre and radius; null: k itself
+  std::size_t count = 0;
+  std::size_t size() const { return count; }
+  Disk operator[](std::size_t k) const {
+    const std::size_t i = members ? members[k] : k;
+    return {centre[i], radius[i] + inflation};
+  }
+  Packing packing() const;  // every disk, copied
+};
+SkinPrestress compute_skin_prestress(const DiskView& disks, double skin_radius, double pressure, CarriedSkin& carried);
+
 // The skin's outline as circular arcs, in order from the first covered arc: each covered arc
 // (counter-clockwise about its particle, positive sweep) followed by its skin arc (clockwise about the
 // probe centre, negative sweep).

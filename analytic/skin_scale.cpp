@@ -54,48 +54,88 @@ Scaled scaled(const Packing& disks, double largest_radius, Packing storage = {})
   return s;
 }
 
-// A carried update's one pass over the packing (after a DEM step it is no longer in the cache, and each
-// pass over it cost as much as a tenth of the update): whether every disk is valid, the largest radius,
-// the copy scaled at the carried walk's scale, its extremes, and the motion from the carried walk's
-// packing, all at once. False, with nothing decided, where the packing is not the carried one's size or
-// another scale is due (then the caller takes the passes one by one); a disk that is not valid is named
-// by the validation's own error.
-bool scaled_as_carried(const Packing& disks, double skin_radius, CarriedSkin& carried, Scaled& s, detail::CarriedMotion& motion) {
-  const Packing& seen = carried.seen;
-  if (disks.empty() || seen.size() != disks.size() || !(carried.factor >= 0x1p-1022) || !std::isfinite(skin_radius) ||
-      !(skin_radius > 0.0))
-    return false;
-  Packing storage = std::move(carried.scratch);
-  storage.resize(disks.size());
-  const double inverse = 1.0 / carried.factor;  // exact, as in scale_into
-  bool valid = true;
-  Extremes extremes;
-  double largest = 0, moved_squared = 0, furthest = -INFINITY;
-  bool same_radii = true;
+// The packing a fresh walk needs: the Packing itself, or the view's disks copied into `storage`.
+const Packing& as_packing(const Packing& disks, Packing&) { return disks; }
+const Packing& as_packing(const DiskView& disks, Packing& storage) { return storage = disks.packing(); }
+
+// What scaled_as_carried's pass finds: validity, the largest radius, the scaled smallest radius and
+// reach, the motion from `seen` and the fresh walk's start disk.
+struct CarriedPass {
+  bool valid = true, same_radii = true;
+  double largest = 0, smallest = INFINITY, reach = 0, moved_squared = 0;
   std::size_t start = 0;
-  for (std::size_t i = 0; i < disks.size(); ++i) {
-    const Disk& in = disks[i];
+};
+
+// A function of its own with its sums in locals: inlined into its caller, GCC kept them in memory, a
+// store and a load in each chain of maxima for every disk.
+template <class Disks>
+[[gnu::noinline]] CarriedPass pass_over(const Disks& disks, const Disk* seen, double inverse) {
+  bool valid = true, same_radii = true;
+  double largest = 0, smallest = INFINITY, reach = 0, moved_squared = 0, furthest = -INFINITY;
+  std::size_t start = 0;
+  const std::size_t n = disks.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    const Disk in = disks[i];
     valid &= std::isfinite(in.centre.x) & std::isfinite(in.centre.y) & std::isfinite(in.radius) & (in.radius > 0.0);
     largest = in.radius > largest ? in.radius : largest;
     const Disk d{{in.centre.x * inverse, in.centre.y * inverse}, in.radius * inverse};
-    storage[i] = d;
-    extremes.add(d);
+    smallest = d.radius < smallest ? d.radius : smallest;
+    const double far = std::max(std::fabs(d.centre.x), std::fabs(d.centre.y));
+    reach = far > reach ? far : reach;
     const Disk& e = seen[i];
     const double dx = d.centre.x - e.centre.x, dy = d.centre.y - e.centre.y, m = dx * dx + dy * dy;
     moved_squared = m > moved_squared ? m : moved_squared;
     same_radii &= d.radius == e.radius;
     if (d.centre.x + d.radius > furthest) furthest = d.centre.x + d.radius, start = i;  // as trace_skin_unscaled
   }
-  if (!valid) detail::validate_packing(disks, skin_radius);  // throws, naming the first bad disk
-  if (detail::scale_factor_for(largest) != carried.factor) {
-    carried.scratch = std::move(storage);
+  return {valid, same_radii, largest, smallest, reach, moved_squared, start};
+}
+
+// A carried update's one pass over the packing (after a DEM step it is no longer in the cache, and each
+// pass over it cost as much as a tenth of the update): whether every disk is valid, the largest radius,
+// the scaled packing's extremes and its motion from the carried walk's packing, all at once, with
+// nothing stored. The scaled copy is written for the carried cycle's disks only, the ones its evaluation
+// reads (`complete_scaled_copy` writes the rest where the walk is not carried after all). False, with
+// nothing decided, where the packing is not the carried one's size or another scale is due (then the
+// caller takes the passes one by one); a disk that is not valid is named by the validation's own error.
+template <class Disks>
+bool scaled_as_carried(const Disks& disks, double skin_radius, CarriedSkin& carried, Scaled& s, detail::CarriedMotion& motion) {
+  const Packing& seen = carried.seen;
+  if (disks.size() == 0 || seen.size() != disks.size() || !(carried.factor >= 0x1p-1022) || !std::isfinite(skin_radius) ||
+      !(skin_radius > 0.0))
     return false;
+  const double inverse = 1.0 / carried.factor;  // exact, as in scale_into
+  const CarriedPass pass = pass_over(disks, seen.data(), inverse);
+  const bool valid = pass.valid;
+  const double largest = pass.largest;
+  // The scaled radii's largest is the largest radius scaled: a power of two scales without rounding.
+  Extremes extremes;
+  extremes.r_min = pass.smallest, extremes.r_max = largest * inverse, extremes.reach = pass.reach;
+  if (!valid) {
+    Packing copy;
+    detail::validate_packing(as_packing(disks, copy), skin_radius);  // throws, naming the first bad disk
+  }
+  if (detail::scale_factor_for(largest) != carried.factor) return false;
+  Packing storage = std::move(carried.scratch);
+  storage.resize(disks.size());
+  for (std::size_t i : carried.topology.particle) {
+    const Disk in = disks[i];
+    storage[i] = {{in.centre.x * inverse, in.centre.y * inverse}, in.radius * inverse};
   }
   s.factor = carried.factor;
   s.disks = std::move(storage);
   extremes.into(s);
-  motion = {std::sqrt(moved_squared), same_radii, start};
+  motion = {std::sqrt(pass.moved_squared), pass.same_radii, pass.start};
   return true;
+}
+
+template <class Disks>
+void complete_scaled_copy(const Disks& disks, Scaled& s) {
+  const double inverse = 1.0 / s.factor;  // s.factor >= 2^-1022 where scaled_as_carried succeeded
+  for (std::size_t i = 0; i < disks.size(); ++i) {
+    const Disk in = disks[i];
+    s.disks[i] = {{in.centre.x * inverse, in.centre.y * inverse}, in.radius * inverse};
+  }
 }
 
 // Below this the overlap 2 R_s of two touching inflated disks is within 2^10 ulps of the coordinates'
@@ -174,11 +214,14 @@ Skin evaluate_scaled(const Scaled& s, const SkinTopology& topology, double skin_
   Skin skin = detail::evaluate_skin_unscaled(s.disks, topology, checked_radius(s, skin_radius, "R_s"), pressure, gaps, s.factor,
                                              outline);
   const double f = s.factor;
+  std::vector<CoveredArc> no_arcs;
   // Every scaled value is tested, once at the end: which one overflowed does not change the message.
   bool finite = true;
   auto length = [&](double& v) { v *= f, finite &= std::isfinite(v); };
   auto point = [&](Vec2& v) { length(v.x), length(v.y); };
-  for (CoveredArc& a : skin.covered) {
+  // Without the outline only the edge particles and the perimeter are answers (a non-finite arc leaves
+  // its particle's sums non-finite too).
+  for (CoveredArc& a : outline ? skin.covered : no_arcs) {
     point(a.start_point), point(a.end_point);
     point(a.prestress.direct), point(a.prestress.skin_start), point(a.prestress.skin_end), point(a.prestress.total);
     length(a.prestress.torque), length(a.prestress.torque);  // N mm/mm: force x length
@@ -217,17 +260,23 @@ Skin compute_skin(const Packing& disks, double skin_radius, double pressure, Con
 
 namespace {
 
-Skin compute_carried(const Packing& disks, double skin_radius, double pressure, CarriedSkin& carried, bool outline) {
+template <class Disks>
+Skin compute_carried(const Disks& disks, double skin_radius, double pressure, CarriedSkin& carried, bool outline) {
   detail::CarriedMotion motion;
   Scaled s;
-  if (!scaled_as_carried(disks, skin_radius, carried, s, motion))
-    s = scaled(disks, detail::validate_packing(disks, skin_radius), std::move(carried.scratch));  // nothing to carry
+  const bool partial = scaled_as_carried(disks, skin_radius, carried, s, motion);
+  if (!partial) {  // nothing to carry
+    Packing copy;
+    const Packing& all = as_packing(disks, copy);
+    s = scaled(all, detail::validate_packing(all, skin_radius), std::move(carried.scratch));
+  }
   const double radius = checked_radius(s, skin_radius, "R_s");
   SkinTopology topology;
-  if (detail::carry_walk(s.disks, s.factor, radius, motion, carried, topology)) {
+  if (partial && detail::carry_walk(s.disks, s.factor, radius, motion, carried, topology)) {
     ++carried.carried_since_record;
     carried.record_backoff = 0;
   } else {
+    if (partial) complete_scaled_copy(disks, s);
     if (carried.last_walk_recorded && carried.carried_since_record == 0) {  // the last record was never used
       carried.record_backoff = std::min<std::size_t>(carried.record_backoff ? 2 * carried.record_backoff : 1, 32);
       carried.records_to_skip = carried.record_backoff;
@@ -269,6 +318,17 @@ Skin compute_skin(const Packing& disks, double skin_radius, double pressure, Car
 SkinPrestress compute_skin_prestress(const Packing& disks, double skin_radius, double pressure, CarriedSkin& carried) {
   Skin skin = compute_carried(disks, skin_radius, pressure, carried, false);
   return {std::move(skin.edge_particles), skin.perimeter};
+}
+
+SkinPrestress compute_skin_prestress(const DiskView& disks, double skin_radius, double pressure, CarriedSkin& carried) {
+  Skin skin = compute_carried(disks, skin_radius, pressure, carried, false);
+  return {std::move(skin.edge_particles), skin.perimeter};
+}
+
+Packing DiskView::packing() const {
+  Packing p(count);
+  for (std::size_t k = 0; k < count; ++k) p[k] = (*this)[k];
+  return p;
 }
 
 double skin_length(const Packing& disks, double skin_radius) {

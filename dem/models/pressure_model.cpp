@@ -49,24 +49,24 @@ double PressureModel::force_scale(const World& w) const {
 void PressureModel::update(World& w) {
   const auto started = std::chrono::steady_clock::now();
   const ParticleState& s = w.particles;
-  Packing& disks = disks_;
-  if (members_.empty()) {
-    disks.resize(s.size());
-    for (std::size_t i = 0; i < s.size(); ++i) disks[i] = {s.position[i], s.radius[i] + skin_.inflation_mm};
-  } else {
-    disks.resize(members_.size());
-    for (std::size_t k = 0; k < members_.size(); ++k) disks[k] = {s.position[members_[k]], s.radius[members_[k]] + skin_.inflation_mm};
-  }
+  const DiskView view{s.position.data(), s.radius.data(), skin_.inflation_mm, members_.empty() ? nullptr : members_.data(),
+                      members_.empty() ? s.size() : members_.size()};
   auto particle_of = [&](std::size_t k) { return members_.empty() ? k : members_[k]; };
   if (radius_ == 0) radius_ = skin_.skin_radius_mm;
+  // A fixed skin reads the particles in place; the other modes' root finds trace a copy many times.
+  if (skin_.mode != SkinMode::fixed_radius) {
+    disks_.resize(view.size());
+    for (std::size_t k = 0; k < view.size(); ++k) disks_[k] = view[k];
+  }
   if (skin_.mode == SkinMode::constant_length) {
-    if (target_length_ == 0) target_length_ = skin_length(disks, radius_);  // the initial length is kept
-    radius_ = skin_radius_for_length_near(disks, target_length_, radius_).skin_radius;
+    if (target_length_ == 0) target_length_ = skin_length(disks_, radius_);  // the initial length is kept
+    radius_ = skin_radius_for_length_near(disks_, target_length_, radius_).skin_radius;
   } else if (skin_.mode == SkinMode::elastic) {
-    radius_ = skin_radius_for_elastic_skin_near(disks, skin_.axial_stiffness_N_per_mm, rest_length_, skin_.pressure_MPa, radius_)
+    radius_ = skin_radius_for_elastic_skin_near(disks_, skin_.axial_stiffness_N_per_mm, rest_length_, skin_.pressure_MPa, radius_)
                   .skin_radius;
   }
-  const SkinPrestress skin = compute_skin_prestress(disks, radius_, skin_.pressure_MPa, carried_);
+  const SkinPrestress skin = skin_.mode == SkinMode::fixed_radius ? compute_skin_prestress(view, radius_, skin_.pressure_MPa, carried_)
+                                                           : compute_skin_prestress(disks_, radius_, skin_.pressure_MPa, carried_);
   if (prestress_.size() != s.size() || torque_.size() != s.size()) {
     prestress_.assign(s.size(), {});
     torque_.assign(s.size(), 0.0);

@@ -284,5 +284,41 @@ TEST(CarriedSkin, ABadDiskIsNamedAsAFreshTraceNamesIt) {
   expect_same_skin(compute_skin(p, 1.0, 0.1, carried), compute_skin(p, 1.0, 0.1), 0);
 }
 
+// The DEM's particles read in place (DiskView: every other particle a member, the others NaN, which the
+// view must never read; radii inflated by 0.05): each update's prestress is the fresh skin's of the same
+// disks copied, bit for bit, through 300 updates of a moving packing, and a bad member is named by its
+// disk number as the Packing overload names it.
+TEST(CarriedSkin, TheParticlesReadInPlaceGiveTheCopiedPackingsSkin) {
+  const Packing start = test::jittered_lattice(300, 1.0, 0.02, 0.02, 11);
+  const std::size_t n = start.size();
+  std::vector<Vec2> centre(2 * n, Vec2{NAN, NAN});
+  std::vector<double> radius(2 * n, NAN);
+  std::vector<std::size_t> members(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    members[k] = 2 * k + 1;
+    centre[members[k]] = start[k].centre;
+    radius[members[k]] = start[k].radius - 0.05;
+  }
+  const DiskView view{centre.data(), radius.data(), 0.05, members.data(), n};
+  std::mt19937_64 random(12);
+  std::uniform_real_distribution<double> unit(0.0, 1.0), side(-1.0, 1.0);
+  CarriedSkin carried;
+  for (int step = 0; step < 300; ++step) {
+    const Packing copy = view.packing();
+    expect_same_prestress(compute_skin_prestress(view, 0.8, 0.1, carried), compute_skin(copy, 0.8, 0.1), step);
+    const double size = std::pow(10.0, -7.0 + 5.0 * unit(random));  // up to 1e-2 r: most updates carry
+    for (std::size_t i : members) centre[i] = centre[i] + size * Vec2{side(random), side(random)};
+  }
+  EXPECT_GT(carried.carried_walks, 100u);  // coverage of both paths, not a tolerance
+  EXPECT_GT(carried.fresh_walks, 5u);
+  radius[members[7]] = -1.0;
+  try {
+    compute_skin_prestress(view, 0.8, 0.1, carried);
+    ADD_FAILURE() << "a negative radius was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("disk 7 radius"), std::string::npos) << e.what();
+  }
+}
+
 }  // namespace
 }  // namespace vac
