@@ -144,6 +144,24 @@ struct BlockSums {
 using v4d = double __attribute__((vector_size(32)));
 using v4l = long long __attribute__((vector_size(32)));
 
+// x and y of four Vec2s: each is one 16-byte load, two halves joined by vinsertf128 (a load and an
+// arithmetic-port uop) and two unpacks (x0 x1 | x2 x3 from x0 y0 | x2 y2 and x1 y1 | x3 y3). Four
+// scalars inserted one by one took three shuffles on port 5 a vector, which the pair loop was bound by.
+__attribute__((target("avx2"), always_inline)) inline void gather_xy(const Vec2* a, const std::uint32_t* index, v4d& x, v4d& y) {
+  const __m256d even = _mm256_insertf128_pd(_mm256_castpd128_pd256(_mm_loadu_pd(&a[index[0]].x)), _mm_loadu_pd(&a[index[2]].x), 1);
+  const __m256d odd = _mm256_insertf128_pd(_mm256_castpd128_pd256(_mm_loadu_pd(&a[index[1]].x)), _mm_loadu_pd(&a[index[3]].x), 1);
+  x = _mm256_unpacklo_pd(even, odd);
+  y = _mm256_unpackhi_pd(even, odd);
+}
+
+// Lanes whose index is at least `bound`, as 64-bit masks, from one load of the four 32-bit indices
+// (unsigned: a >= b where max(a, b) == a).
+__attribute__((target("avx2"), always_inline)) inline v4l at_least(const std::uint32_t* index, std::uint32_t bound) {
+  const __m128i i4 = _mm_loadu_si128(reinterpret_cast<const __m128i*>(index));
+  const __m128i at_least = _mm_cmpeq_epi32(_mm_max_epu32(i4, _mm_set1_epi32(static_cast<int>(bound))), i4);
+  return reinterpret_cast<v4l>(_mm256_cvtepi32_epi64(at_least));
+}
+
 template <bool Damped>
 __attribute__((target("avx2"))) void sum_block_avx2(const PairKernel<true, Damped, true>& k, std::size_t begin, std::size_t end,
                                                     std::uint32_t last, Vec2* force, double* torque, double& stiffest,
@@ -151,15 +169,21 @@ __attribute__((target("avx2"))) void sum_block_avx2(const PairKernel<true, Dampe
   BlockSums sums(force, torque, k.first[begin]);
   const v4d zero{0, 0, 0, 0}, sign{-0.0, -0.0, -0.0, -0.0};
   v4d stiffest4{stiffest, stiffest, stiffest, stiffest}, deepest4{deepest, deepest, deepest, deepest};
+  const v4d friction4{k.friction, k.friction, k.friction, k.friction};
+  const v4d bead_friction4{k.bead_friction, k.bead_friction, k.bead_friction, k.bead_friction};
+  // Bead indices fit 32 bits, as every body's does; without a chain no lane is a bead's.
+  const bool has_beads = k.first_bead <= UINT32_MAX;
+  const std::uint32_t first_bead = has_beads ? static_cast<std::uint32_t>(k.first_bead) : 0;
   std::size_t c = begin;
   for (; c + 4 <= end; c += 4) {
     const std::uint32_t* I = k.first + c;
     const std::uint32_t* J = k.second + c;
 #define gather(a, idx) (v4d{(a)[(idx)[0]], (a)[(idx)[1]], (a)[(idx)[2]], (a)[(idx)[3]]})
-#define gather_x(a, idx) (v4d{(a)[(idx)[0]].x, (a)[(idx)[1]].x, (a)[(idx)[2]].x, (a)[(idx)[3]].x})
-#define gather_y(a, idx) (v4d{(a)[(idx)[0]].y, (a)[(idx)[1]].y, (a)[(idx)[2]].y, (a)[(idx)[3]].y})
 #define load(a) (v4d{(a)[c], (a)[c + 1], (a)[c + 2], (a)[c + 3]})
-    const v4d dx = gather_x(k.position, J) - gather_x(k.position, I), dy = gather_y(k.position, J) - gather_y(k.position, I);
+    v4d xi, yi, xj, yj;
+    gather_xy(k.position, I, xi, yi);
+    gather_xy(k.position, J, xj, yj);
+    const v4d dx = xj - xi, dy = yj - yi;
     const v4d ri = gather(k.radius, I), rj = gather(k.radius, J);
     const v4d distance = _mm256_sqrt_pd(dx * dx + dy * dy);
     const v4d overlap = ri + rj - distance;
@@ -171,7 +195,10 @@ __attribute__((target("avx2"))) void sum_block_avx2(const PairKernel<true, Dampe
     const v4d root = _mm256_sqrt_pd(ov);
     const v4d elastic = K * ov * root;
     const v4d stiffness = 1.5 * K * root;
-    const v4d rvx = gather_x(k.velocity, J) - gather_x(k.velocity, I), rvy = gather_y(k.velocity, J) - gather_y(k.velocity, I);
+    v4d vxi, vyi, vxj, vyj;
+    gather_xy(k.velocity, I, vxi, vyi);
+    gather_xy(k.velocity, J, vxj, vyj);
+    const v4d rvx = vxj - vxi, rvy = vyj - vyi;
     v4d fn = elastic;
     if constexpr (Damped) {
       const v4d mi = gather(k.mass, I), mj = gather(k.mass, J);
@@ -186,15 +213,15 @@ __attribute__((target("avx2"))) void sum_block_avx2(const PairKernel<true, Dampe
     v4d spring = touching ? old_spring + v_t * k.elapsed : zero;
     const v4d kt = k.law.tangential_stiffness_ratio * stiffness;
     v4d ft = -kt * spring;
-    const v4d mu{J[0] >= k.first_bead ? k.bead_friction : k.friction, J[1] >= k.first_bead ? k.bead_friction : k.friction,
-                 J[2] >= k.first_bead ? k.bead_friction : k.friction, J[3] >= k.first_bead ? k.bead_friction : k.friction};
+    const v4l bead = has_beads ? at_least(J, first_bead) : v4l{0, 0, 0, 0};
+    const v4d mu = bead ? bead_friction4 : friction4;
     const v4d cap = mu * fn;
     const v4l slides = _mm256_andnot_pd(sign, ft) > cap;
     ft = slides ? (ft > zero ? cap : -cap) : ft;
     const v4d slid = kt > zero ? -ft / kt : zero;
     spring = slides ? slid : spring;
     // Cross pairs keep their spring and forces for the cross pass.
-    const v4l cross{J[0] >= last ? -1LL : 0LL, J[1] >= last ? -1LL : 0LL, J[2] >= last ? -1LL : 0LL, J[3] >= last ? -1LL : 0LL};
+    const v4l cross = at_least(J, last);
     const v4d new_spring = cross ? old_spring : spring;
     for (int q = 0; q < 4; ++q) k.spring[c + q] = new_spring[q];
     if (k.record) {
@@ -205,16 +232,16 @@ __attribute__((target("avx2"))) void sum_block_avx2(const PairKernel<true, Dampe
     const v4d on_x = fn * nx + ft * tx, on_y = fn * ny + ft * ty;
     const v4d moment_i = -(ri - 0.5 * overlap) * ft, moment_j = -(rj - 0.5 * overlap) * ft;
     stiffest4 = cross ? stiffest4 : (stiffest4 < stiffness ? stiffness : stiffest4);
-    const v4d inverse_i = gather(k.inverse_radius, I), inverse_j = gather(k.inverse_radius, J);
-    const v4d depth = overlap * (inverse_i < inverse_j ? inverse_j : inverse_i);
+    // max(1/r_i, 1/r_j) is 1/min(r_i, r_j) to the bit (rounding is monotone): one division for four
+    // pairs instead of two gathers of the inverse radii (measured faster: the shuffles that build
+    // gathered vectors, not the divider, bound this loop).
+    const v4d depth = overlap * (1.0 / (ri < rj ? ri : rj));
     deepest4 = cross ? deepest4 : (deepest4 < depth ? depth : deepest4);
     for (int q = 0; q < 4; ++q) {
       sums.at(I[q]);
       if (J[q] < last) sums.add(J[q], {on_x[q], on_y[q]}, moment_i[q], moment_j[q]);  // a cross pair: the cross pass
     }
 #undef gather
-#undef gather_x
-#undef gather_y
 #undef load
   }
   for (int q = 0; q < 4; ++q) stiffest = std::max(stiffest, stiffest4[q]), deepest = std::max(deepest, deepest4[q]);

@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <random>
+#include <utility>
 
 #include "dem/models/contact_model.hpp"
 #include "dem/simulation.hpp"
@@ -124,7 +125,9 @@ TEST(ContactModel, RunsOnOneAndTwoThreadsAreBitIdenticalAcrossBlocks) {
 
 TEST(ContactModel, TheAvx2PathIsBitIdenticalToTheScalarOne) {
   if (!__builtin_cpu_supports("avx2")) GTEST_SKIP() << "this processor has no AVX2: only the scalar path runs here";
-  for (double restitution : {1.0, 0.5}) {  // without and with the dashpot: the two variants with a four-wide path
+  // Without and with the dashpot (the two variants with a four-wide path), and with the last 1000 bodies
+  // taken as a chain's beads, whose contacts have their own friction (selected lane by lane).
+  for (const auto& [restitution, beads] : {std::pair{1.0, false}, std::pair{0.5, false}, std::pair{1.0, true}}) {
     auto run = [&](bool avx2) {
       ContactLawParameters law = frictional_law(NormalLaw::hertz);
       law.damping_ratio = damping_ratio_from_restitution(restitution);
@@ -137,12 +140,14 @@ TEST(ContactModel, TheAvx2PathIsBitIdenticalToTheScalarOne) {
       rc.time_step_s = 2e-7;
       rc.max_steps = 200;
       rc.threads = 1;
-      Simulation sim(pressed_world(13), std::move(models), rc);
+      World w = pressed_world(13);
+      if (beads) w.chain = {w.particles.size() - 1000, 1000, 0, 0.1};
+      Simulation sim(std::move(w), std::move(models), rc);
       sim.run();
       return sim.world();
     };
     const World scalar = run(false), wide = run(true);
-    EXPECT_EQ(differing_bodies(scalar.particles, wide.particles), 0u) << "restitution " << restitution;
+    EXPECT_EQ(differing_bodies(scalar.particles, wide.particles), 0u) << "restitution " << restitution << (beads ? ", beads" : "");
     // And the pairs' records: springs and forces, every candidate.
     ASSERT_EQ(scalar.contacts.candidate_count(), wide.contacts.candidate_count());
     World& s = const_cast<World&>(scalar);
