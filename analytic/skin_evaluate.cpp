@@ -58,6 +58,7 @@ struct EvaluationScratch {
   std::vector<VisitPrestress> visits;
   std::vector<Vec2> end_direction;
   std::vector<std::pair<std::size_t, std::size_t>> order;
+  std::vector<std::size_t> ordered_cycle;  // the visits `order` sorts: a DEM's next update has the same
 };
 thread_local EvaluationScratch evaluation_scratch;
 
@@ -185,9 +186,12 @@ Skin evaluate_skin_unscaled(const Packing& disks, const SkinTopology& topology, 
 
   // Per particle, its arcs' forces summed in the skin's order: sorted by particle, then visit.
   std::vector<std::pair<std::size_t, std::size_t>>& order = scratch.order;
-  order.resize(n);
-  for (std::size_t k = 0; k < n; ++k) order[k] = {visits[k].particle, k};
-  std::sort(order.begin(), order.end());
+  if (scratch.ordered_cycle != topology.particle) {
+    order.resize(n);
+    for (std::size_t k = 0; k < n; ++k) order[k] = {visits[k].particle, k};
+    std::sort(order.begin(), order.end());
+    scratch.ordered_cycle = topology.particle;
+  }
   skin.edge_particles.reserve(n);
   for (const auto& [particle, k] : order) {
     const VisitPrestress& visit = visits[k];
