@@ -3,6 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <algorithm>
+#include <cstdio>
+#include <numbers>
 #include <random>
 
 #include "analytic/fast_atan.hpp"
@@ -58,6 +61,34 @@ TEST(FastAtan, RatiosAtTheEdgesOfTheRangeAndAtEveryBreakpointForAnyScale) {
     for (double t : {0.4375, 0.6875, 1.1875, 2.4375, 0x1p-27, 0x1p66})
       for (double s : {std::nextafter(t * x, 0.0), t * x, std::nextafter(t * x, INFINITY)})
         EXPECT_LE(ulps_apart(fast_atan2(s, x), std::atan2(s, x)), 1.0) << s << " / " << x;
+}
+
+// fast_turn_angle, the skin's covered angle from the dot and cross of its two ends' directions: within
+// 2 ulps of 2 pi (absolute) of libm's atan2 wrapped to [0, 2 pi) in every quadrant, on the axes (both
+// signs of zero) and within one ulp of either side of them; 0 only for a zero turn.
+TEST(FastAtan, TheTurnAngleCoversTheCircle) {
+  const double two_pi = 2 * std::numbers::pi, ulp = std::nextafter(two_pi, 8.0) - two_pi;
+  auto libm_turn = [&](double y, double x) {
+    const double a = std::atan2(y, x);
+    return a < 0 ? a + two_pi : a;
+  };
+  std::mt19937_64 random(13);
+  std::uniform_real_distribution<double> angle(-4.0, 4.0);
+  double worst = 0;
+  for (int k = 0; k < 200000; ++k) {
+    const double a = angle(random), x = std::cos(a), y = std::sin(a);
+    worst = std::max(worst, std::fabs(fast_turn_angle(y, x) - libm_turn(y, x)) / ulp);
+  }
+  for (double x : {1.0, -1.0, 1e-300, -1e-300, 0.0, -0.0})
+    for (double y : {0.0, -0.0, 1e-300, -1e-300, 1.0, -1.0, std::nextafter(0.0, 1.0), -std::nextafter(0.0, 1.0)}) {
+      if (x == 0 && y == 0) continue;
+      worst = std::max(worst, std::fabs(fast_turn_angle(y, x) - libm_turn(y, x)) / ulp);
+    }
+  EXPECT_LE(worst, 2.0);
+  EXPECT_EQ(fast_turn_angle(0.0, 1.0), 0.0);
+  EXPECT_GT(fast_turn_angle(-1e-300, 1.0), 6.28);  // just short of a full turn
+  EXPECT_DOUBLE_EQ(fast_turn_angle(-0.0, -1.0), std::numbers::pi);
+  std::printf("worst turn %.2f ulps of 2 pi\n", worst);
 }
 
 }  // namespace
