@@ -144,14 +144,11 @@ TEST(EdgeParticlePrecision, SweepAgainstFiftyDigits) {
   EXPECT_GT(stats.cases - stats.invalid_agreed, 1000);
 }
 
-// Both ends of a gap from one set of factors (what the skin's evaluation uses): i's end is
-// skin_contact_angle's to the bit, and j's end, angle and complement, is within 1e-14 rad of the 50-digit
-// law of cosines, over skin radii 1e-12..1e12 times R_i, radius ratios 1e-2..1e2, and centre distances
-// from overlapping to a gap of nearly 2 R_s.
-TEST(EdgeParticlePrecision, BothEndsOfAGapAgainstFiftyDigits) {
-  const Real half_pi = boost::math::constants::half_pi<Real>();
+// The gaps both tests below sweep: skin radii 1e-12..1e12 times R_i, radius ratios 1e-2..1e2, and centre
+// distances from overlapping to a gap of nearly 2 R_s. `test(R_i, R_j, d, R_s)` for each.
+template <class Test>
+int for_each_gap(Test&& test) {
   int cases = 0;
-  double worst = 0;
   for (int e = -12; e <= 12; e += 2)
     for (double rj_ratio : {1e-2, 0.3, 1.0, 7.0, 1e2})
       for (double place : {-0.01, 0.0, 0.01, 0.5, 0.999999}) {
@@ -159,18 +156,30 @@ TEST(EdgeParticlePrecision, BothEndsOfAGapAgainstFiftyDigits) {
         // place < 0.5: overlap (< 0), touching (0) or a gap of place (R_i + R_j); else that fraction of 2 R_s.
         const double d = place < 0.5 ? (R_i + R_j) * (1 + place) : R_i + R_j + 2.0 * R_s * place;
         if (!(d < R_i + R_j + 2.0 * R_s)) continue;  // a 1 % gap that a small R_s does not span
-        const GapContactAngles both = skin_contact_angles(R_i, R_j, d, R_s);
-        const AngleAndComplement single = skin_contact_angle(R_i, R_j, d, R_s);
-        EXPECT_EQ(both.at_i.angle, single.angle);
-        EXPECT_EQ(both.at_i.complement, single.complement);
-        const Real beta_j = beta_reference(R_j, R_i, d, R_s);
-        const double angle_error = std::fabs(both.at_j.angle - static_cast<double>(beta_j));
-        const double complement_error = std::fabs(both.at_j.complement - static_cast<double>(half_pi - beta_j));
-        EXPECT_LE(angle_error, 1e-14) << "R_j " << R_j << " d " << d << " R_s " << R_s;
-        EXPECT_LE(complement_error, 1e-14) << "R_j " << R_j << " d " << d << " R_s " << R_s;
-        worst = std::max({worst, angle_error, complement_error});
+        test(R_i, R_j, d, R_s);
         ++cases;
       }
+  return cases;
+}
+
+// Both ends of a gap from one set of factors (what the skin's evaluation uses): i's end is
+// skin_contact_angle's to the bit, and j's end, angle and complement, is within 1e-14 rad of the 50-digit
+// law of cosines.
+TEST(EdgeParticlePrecision, BothEndsOfAGapAgainstFiftyDigits) {
+  const Real half_pi = boost::math::constants::half_pi<Real>();
+  double worst = 0;
+  const int cases = for_each_gap([&](double R_i, double R_j, double d, double R_s) {
+    const GapContactAngles both = skin_contact_angles(R_i, R_j, d, R_s);
+    const AngleAndComplement single = skin_contact_angle(R_i, R_j, d, R_s);
+    EXPECT_EQ(both.at_i.angle, single.angle);
+    EXPECT_EQ(both.at_i.complement, single.complement);
+    const Real beta_j = beta_reference(R_j, R_i, d, R_s);
+    const double angle_error = std::fabs(both.at_j.angle - static_cast<double>(beta_j));
+    const double complement_error = std::fabs(both.at_j.complement - static_cast<double>(half_pi - beta_j));
+    EXPECT_LE(angle_error, 1e-14) << "R_j " << R_j << " d " << d << " R_s " << R_s;
+    EXPECT_LE(complement_error, 1e-14) << "R_j " << R_j << " d " << d << " R_s " << R_s;
+    worst = std::max({worst, angle_error, complement_error});
+  });
   std::printf("%d gaps; worst error at j's end %.3g rad\n", cases, worst);
 }
 
@@ -179,26 +188,19 @@ TEST(EdgeParticlePrecision, BothEndsOfAGapAgainstFiftyDigits) {
 // and the ratio t, 1 + t^2, its reciprocal and the products another half ulp each, with |d(cos, sin)/dt|
 // <= 2, so about 10 ulps of 1.
 TEST(EdgeParticlePrecision, TheTurnsOfBothEndsAgainstFiftyDigits) {
-  int cases = 0;
   double worst = 0;
-  for (int e = -12; e <= 12; e += 2)
-    for (double rj_ratio : {1e-2, 0.3, 1.0, 7.0, 1e2})
-      for (double place : {-0.01, 0.0, 0.01, 0.5, 0.999999}) {
-        const double R_i = 50.0, R_j = R_i * rj_ratio, R_s = R_i * std::pow(10.0, e);
-        const double d = place < 0.5 ? (R_i + R_j) * (1 + place) : R_i + R_j + 2.0 * R_s * place;
-        if (!(d < R_i + R_j + 2.0 * R_s)) continue;
-        const GapContactAngles both = skin_contact_angles(R_i, R_j, d, R_s);
-        const Real beta_i = beta_reference(R_i, R_j, d, R_s), beta_j = beta_reference(R_j, R_i, d, R_s);
-        const double errors[] = {std::fabs(both.turn_at_i.x - static_cast<double>(cos(beta_i))),
-                                 std::fabs(both.turn_at_i.y - static_cast<double>(sin(beta_i))),
-                                 std::fabs(both.turn_at_j.x - static_cast<double>(cos(beta_j))),
-                                 std::fabs(both.turn_at_j.y - static_cast<double>(sin(beta_j)))};
-        for (double error : errors) {
-          EXPECT_LE(error, 2e-15) << "R_j " << R_j << " d " << d << " R_s " << R_s;
-          worst = std::max(worst, error);
-        }
-        ++cases;
-      }
+  const int cases = for_each_gap([&](double R_i, double R_j, double d, double R_s) {
+    const GapContactAngles both = skin_contact_angles(R_i, R_j, d, R_s);
+    const Real beta_i = beta_reference(R_i, R_j, d, R_s), beta_j = beta_reference(R_j, R_i, d, R_s);
+    const double errors[] = {std::fabs(both.turn_at_i.x - static_cast<double>(cos(beta_i))),
+                             std::fabs(both.turn_at_i.y - static_cast<double>(sin(beta_i))),
+                             std::fabs(both.turn_at_j.x - static_cast<double>(cos(beta_j))),
+                             std::fabs(both.turn_at_j.y - static_cast<double>(sin(beta_j)))};
+    for (double error : errors) {
+      EXPECT_LE(error, 2e-15) << "R_j " << R_j << " d " << d << " R_s " << R_s;
+      worst = std::max(worst, error);
+    }
+  });
   std::printf("%d gaps; worst turn error %.3g\n", cases, worst);
 }
 
