@@ -234,20 +234,44 @@ struct FirstPass {
     double* const turned = angle;
     const Vec2* const searched = then;
     const double skin_limit = limit, step = dt;
+    Vec2* const velocity = k.v;
+    double* const spin = k.w;
+    Vec2* const force = k.f;
+    double* const torque = k.torque;
+    const double* const inverse_m = k.inverse_m;
+    const double* const inverse_inertia = k.inverse_inertia;
+    const std::uint8_t* const constraint = k.constraint;
+    const double h = k.h;
 #pragma omp parallel for schedule(static) num_threads(threads) if (threads > 1) reduction(|| : moved) reduction(min : first_non_finite)
     for (long i = 0; i < n; ++i) {
+      // HalfKick's operations on locals: through the struct, every store to a velocity made the compiler
+      // reload the kick's members, and the two kicks went through memory in between.
+      const std::uint8_t c = constraint[i];
+      const Vec2 f = force[i];
+      const double t = torque[i], to_v = inverse_m[i], to_w = inverse_inertia[i];
+      Vec2 v = velocity[i];
+      double w = spin[i];
+      auto half_kick = [&] {
+        v.x = c & hold_x ? 0.0 : v.x + h * f.x * to_v;
+        v.y = c & hold_y ? 0.0 : v.y + h * f.y * to_v;
+        w = c & hold_rotation ? 0.0 : w + h * t * to_w;
+      };
+      Vec2 at = position[i];
       if constexpr (Pending) {
-        if (!finite_state(position[i], k.f[i])) first_non_finite = std::min(first_non_finite, i);
-        k(i);
+        first_non_finite = finite_state(at, f) ? first_non_finite : std::min(first_non_finite, i);
+        half_kick();
       }
-      k(i);
-      position[i] += step * k.v[i];
-      turned[i] += step * k.w[i];
-      k.f[i] = {};
-      k.torque[i] = 0;
+      half_kick();
+      velocity[i] = v;
+      spin[i] = w;
+      at += step * v;
+      position[i] = at;
+      turned[i] += step * w;
+      force[i] = {};
+      torque[i] = 0;
       if (searched) {
-        const Vec2 d = position[i] - searched[i];
-        moved = moved || d.x * d.x + d.y * d.y > skin_limit;
+        const Vec2 d = at - searched[i];
+        moved |= d.x * d.x + d.y * d.y > skin_limit;
       }
     }
     return {moved, first_non_finite};
