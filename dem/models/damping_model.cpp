@@ -1,8 +1,45 @@
 #include "dem/models/damping_model.hpp"
 
+#include <cmath>
+
 namespace vac::dem {
 
 std::unique_ptr<Model> DampingModelSpec::create(const SceneSpec&) const { return std::make_unique<DampingModel>(kind, coefficient); }
+
+namespace {
+
+// +1, -1 or 0 (and 0 for NaN) without a branch: a relaxing packing's velocities change sign at random, and
+// the branches were mispredicted about once a particle.
+double sign(double v) { return static_cast<double>(v > 0) - static_cast<double>(v < 0); }
+
+}  // namespace
+
+void DampingModel::add_forces(World& w) {
+  ParticleState& s = w.particles;
+  Vec2* const force = s.force.data();
+  double* const torque = s.torque.data();
+  const Vec2* const velocity = s.velocity.data();
+  const double* const spin = s.angular_velocity.data();
+  const double* const mass = s.mass.data();
+  const double* const inertia = s.inertia.data();
+  const double c = c_;  // a local: through `this` it was reloaded after every store to a force
+  const long n = static_cast<long>(s.size());
+  // Each particle on its own, so the thread count changes nothing.
+  if (kind_ == DampingKind::viscous) {
+#pragma omp parallel for schedule(static) num_threads(w.threads) if (w.threads > 1)
+    for (long i = 0; i < n; ++i) {
+      force[i] -= c * mass[i] * velocity[i];
+      torque[i] -= c * inertia[i] * spin[i];
+    }
+    return;
+  }
+#pragma omp parallel for schedule(static) num_threads(w.threads) if (w.threads > 1)
+  for (long i = 0; i < n; ++i) {
+    force[i].x -= c * std::fabs(force[i].x) * sign(velocity[i].x);
+    force[i].y -= c * std::fabs(force[i].y) * sign(velocity[i].y);
+    torque[i] -= c * std::fabs(torque[i]) * sign(spin[i]);
+  }
+}
 
 std::shared_ptr<const ModelSpec> read_damping_model(const io::TomlTable& t, const SceneSpec&) {
   t.only_keys({"type", "kind", "coefficient"});

@@ -31,22 +31,9 @@ public:
   DampingModel(DampingKind kind, double coefficient) : kind_(kind), c_(coefficient) {}
   const char* name() const override { return "damping"; }
   ModelStage stage() const override { return ModelStage::damping; }
-  void add_forces(World& w) override {
-    ParticleState& s = w.particles;
-    for (std::size_t i = 0; i < s.size(); ++i) {
-      if (kind_ == DampingKind::viscous) {
-        s.force[i] -= c_ * s.mass[i] * s.velocity[i];
-        s.torque[i] -= c_ * s.inertia[i] * s.angular_velocity[i];
-      } else {
-        s.force[i].x -= c_ * std::fabs(s.force[i].x) * sign(s.velocity[i].x);
-        s.force[i].y -= c_ * std::fabs(s.force[i].y) * sign(s.velocity[i].y);
-        s.torque[i] -= c_ * std::fabs(s.torque[i]) * sign(s.angular_velocity[i]);
-      }
-    }
-  }
+  void add_forces(World& w) override;
 
 private:
-  static double sign(double v) { return v > 0 ? 1.0 : v < 0 ? -1.0 : 0.0; }
   DampingKind kind_;
   double c_;
 };
