@@ -171,6 +171,9 @@ __attribute__((target("avx2"))) void sum_block_avx2(const PairKernel<true, Dampe
   v4d stiffest4{stiffest, stiffest, stiffest, stiffest}, deepest4{deepest, deepest, deepest, deepest};
   const v4d friction4{k.friction, k.friction, k.friction, k.friction};
   const v4d bead_friction4{k.bead_friction, k.bead_friction, k.bead_friction, k.bead_friction};
+  // The law's numbers on locals: members of k are doubles a store to a spring or a force may alias, so
+  // read through k they were loaded again after every store.
+  const double elapsed = k.elapsed, tangential_ratio = k.law.tangential_stiffness_ratio, damping_ratio = k.law.damping_ratio;
   // Bead indices fit 32 bits, as every body's does; without a chain no lane is a bead's.
   const bool has_beads = k.first_bead <= UINT32_MAX;
   const std::uint32_t first_bead = has_beads ? static_cast<std::uint32_t>(k.first_bead) : 0;
@@ -203,15 +206,15 @@ __attribute__((target("avx2"))) void sum_block_avx2(const PairKernel<true, Dampe
     if constexpr (Damped) {
       const v4d mi = gather(k.mass, I), mj = gather(k.mass, J);
       const v4d reduced_mass = mi * mj / (mi + mj);
-      fn -= 2.0 * k.law.damping_ratio * _mm256_sqrt_pd(reduced_mass * stiffness) * (rvx * nx + rvy * ny);
+      fn -= 2.0 * damping_ratio * _mm256_sqrt_pd(reduced_mass * stiffness) * (rvx * nx + rvy * ny);
     }
     fn = fn > zero ? fn : zero;
     const v4d tx = -ny, ty = nx;
     const v4d wi = gather(k.omega, I), wj = gather(k.omega, J);
     const v4d v_t = (rvx * tx + rvy * ty) - (wi * ri + wj * rj);
     const v4d old_spring = load(k.spring);
-    v4d spring = touching ? old_spring + v_t * k.elapsed : zero;
-    const v4d kt = k.law.tangential_stiffness_ratio * stiffness;
+    v4d spring = touching ? old_spring + v_t * elapsed : zero;
+    const v4d kt = tangential_ratio * stiffness;
     v4d ft = -kt * spring;
     const v4l bead = has_beads ? at_least(J, first_bead) : v4l{0, 0, 0, 0};
     const v4d mu = bead ? bead_friction4 : friction4;
