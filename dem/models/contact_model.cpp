@@ -162,10 +162,12 @@ __attribute__((target("avx2"), always_inline)) inline v4l at_least(const std::ui
   return reinterpret_cast<v4l>(_mm256_cvtepi32_epi64(at_least));
 }
 
-template <bool Damped>
+// `cross_effects`: where this block's cross pairs' effects go, in the order of their pair index (the
+// cross pass adds them to both particles later); the lanes compute them anyway.
+template <bool Damped, class Effect>
 __attribute__((target("avx2"))) void sum_block_avx2(const PairKernel<true, Damped, true>& k, std::size_t begin, std::size_t end,
-                                                    std::uint32_t last, Vec2* force, double* torque, double& stiffest,
-                                                    double& deepest) {
+                                                    std::uint32_t last, Vec2* force, double* torque, Effect* cross_effects,
+                                                    double& stiffest, double& deepest) {
   BlockSums sums(force, torque, k.first[begin]);
   const v4d zero{0, 0, 0, 0}, sign{-0.0, -0.0, -0.0, -0.0};
   v4d stiffest4{stiffest, stiffest, stiffest, stiffest}, deepest4{deepest, deepest, deepest, deepest};
@@ -223,38 +225,35 @@ __attribute__((target("avx2"))) void sum_block_avx2(const PairKernel<true, Dampe
     ft = slides ? (ft > zero ? cap : -cap) : ft;
     const v4d slid = kt > zero ? -ft / kt : zero;
     spring = slides ? slid : spring;
-    // Cross pairs keep their spring and forces for the cross pass.
-    const v4l cross = at_least(J, last);
-    const v4d new_spring = cross ? old_spring : spring;
-    for (int q = 0; q < 4; ++q) k.spring[c + q] = new_spring[q];
-    if (k.record) {
-      const v4d old_fn = load(k.normal_force), old_ft = load(k.tangential_force);
-      const v4d new_fn = cross ? old_fn : fn, new_ft = cross ? old_ft : ft;
-      for (int q = 0; q < 4; ++q) k.normal_force[c + q] = new_fn[q], k.tangential_force[c + q] = new_ft[q];
-    }
+    for (int q = 0; q < 4; ++q) k.spring[c + q] = spring[q];
+    if (k.record)
+      for (int q = 0; q < 4; ++q) k.normal_force[c + q] = fn[q], k.tangential_force[c + q] = ft[q];
     const v4d on_x = fn * nx + ft * tx, on_y = fn * ny + ft * ty;
     const v4d moment_i = -(ri - 0.5 * overlap) * ft, moment_j = -(rj - 0.5 * overlap) * ft;
-    stiffest4 = cross ? stiffest4 : (stiffest4 < stiffness ? stiffness : stiffest4);
+    stiffest4 = stiffest4 < stiffness ? stiffness : stiffest4;
     // max(1/r_i, 1/r_j) is 1/min(r_i, r_j) to the bit (rounding is monotone): one division for four
     // pairs instead of two gathers of the inverse radii (measured faster: the shuffles that build
     // gathered vectors, not the divider, bound this loop).
     const v4d depth = overlap * (1.0 / (ri < rj ? ri : rj));
-    deepest4 = cross ? deepest4 : (deepest4 < depth ? depth : deepest4);
+    deepest4 = deepest4 < depth ? depth : deepest4;
     for (int q = 0; q < 4; ++q) {
       sums.at(I[q]);
-      if (J[q] < last) sums.add(J[q], {on_x[q], on_y[q]}, moment_i[q], moment_j[q]);  // a cross pair: the cross pass
+      if (J[q] < last)
+        sums.add(J[q], {on_x[q], on_y[q]}, moment_i[q], moment_j[q]);
+      else  // a cross pair: its effect for the cross pass
+        *cross_effects++ = {{on_x[q], on_y[q]}, moment_i[q], moment_j[q]};
     }
 #undef gather
 #undef load
   }
   for (int q = 0; q < 4; ++q) stiffest = std::max(stiffest, stiffest4[q]), deepest = std::max(deepest, deepest4[q]);
-  struct {
-    Vec2 on_j;
-    double torque_i, torque_j;
-  } e;
+  Effect e;
   for (; c < end; ++c) {
     sums.at(k.first[c]);
-    if (k.second[c] >= last) continue;
+    if (k.second[c] >= last) {
+      k.evaluate(c, *cross_effects++, stiffest, deepest);
+      continue;
+    }
     k.evaluate(c, e, stiffest, deepest);
     sums.add(k.second[c], e.on_j, e.torque_i, e.torque_j);
   }
@@ -284,6 +283,13 @@ void ContactModel::sum_pairs(World& w) {
   const long blocks = static_cast<long>(block_start.size()) - 1;
   double stiffest = 0, deepest = 0;
   const bool avx2 = use_avx2_;
+  // The cross pairs (between blocks) are evaluated with their block's, where the four-wide lanes compute
+  // them anyway, into effects indexed as in cross() (ascending pair index, so a block's are consecutive);
+  // they are added to each particle after its interior ones, below. An evaluation reads nothing the
+  // force pass writes, so where a pair is evaluated does not change its result.
+  const auto& cross = list.cross();
+  cross_effects_.resize(cross.size());
+  PairEffect* effects = cross_effects_.data();
   // Blocks go to whichever thread is free (a block's work varies with its contacts); the sums do not
   // depend on which thread does a block.
 #pragma omp parallel for schedule(dynamic, 1) num_threads(w.threads) if (w.threads > 1) reduction(max : stiffest, deepest)
@@ -292,9 +298,10 @@ void ContactModel::sum_pairs(World& w) {
     const std::size_t begin = block_start[static_cast<std::size_t>(b)], end = block_start[static_cast<std::size_t>(b) + 1];
     if (begin == end) continue;
     const std::uint32_t last = static_cast<std::uint32_t>((static_cast<std::size_t>(b) + 1) * block);
+    PairEffect* block_cross = effects + (std::lower_bound(cross.begin(), cross.end(), static_cast<std::uint32_t>(begin)) - cross.begin());
     if constexpr (Hertz && Friction) {
       if (avx2) {
-        sum_block_avx2<Damped>(k, begin, end, last, force, torque, stiffest, deepest);
+        sum_block_avx2<Damped>(k, begin, end, last, force, torque, block_cross, stiffest, deepest);
         continue;
       }
     }
@@ -302,21 +309,14 @@ void ContactModel::sum_pairs(World& w) {
     PairEffect e;
     for (std::size_t c = begin; c < end; ++c) {
       sums.at(first[c]);
-      if (second[c] >= last) continue;  // a cross pair
+      if (second[c] >= last) {  // a cross pair
+        k.evaluate(c, *block_cross++, stiffest, deepest);
+        continue;
+      }
       k.evaluate(c, e, stiffest, deepest);
       sums.add(second[c], e.on_j, e.torque_i, e.torque_j);
     }
     sums.finish();
-  }
-  // Cross pairs: evaluated in parallel, then added to each particle in (i, j) order after its interior ones.
-  const auto& cross = list.cross();
-  cross_effects_.resize(cross.size());
-  PairEffect* effects = cross_effects_.data();
-  const long cross_count = static_cast<long>(cross.size());
-#pragma omp parallel for schedule(static) num_threads(w.threads) if (w.threads > 1) reduction(max : stiffest, deepest)
-  for (long q = 0; q < cross_count; ++q) {
-    const auto k = kernel;
-    k.evaluate(cross[static_cast<std::size_t>(q)], effects[q], stiffest, deepest);
   }
   const auto& owners = list.cross_particles();
   const auto& start = list.cross_incident_start();
