@@ -94,11 +94,16 @@ void ContactList::rebuild_blocks(std::size_t n) {
   const std::size_t blocks = (n + block_size_ - 1) / block_size_;
   block_start_.assign(blocks + 1, 0);
   cross_.clear();
+  // The pairs are sorted by i, so i's block only grows along them, and j > i is in a later block exactly
+  // when it is at least the end of i's: no division a pair (three integer divisions a pair were a fifth
+  // of a rebuild).
+  std::size_t block = 0, block_end = block_size_;
   for (std::uint32_t c = 0; c < first_.size(); ++c) {
-    ++block_start_[first_[c] / block_size_ + 1];
-    if (first_[c] / block_size_ != second_[c] / block_size_) cross_.push_back(c);
+    while (first_[c] >= block_end) block_start_[++block] = c, block_end += block_size_;
+    if (second_[c] >= block_end) cross_.push_back(c);
   }
-  for (std::size_t b = 1; b <= blocks; ++b) block_start_[b] += block_start_[b - 1];
+  // The blocks after the last pair's start (empty) at the end, as does the end itself.
+  for (std::size_t b = block + 1; b <= blocks; ++b) block_start_[b] = static_cast<std::uint32_t>(first_.size());
   // Per particle, its positions in cross_ (ascending k, so ascending pair index); only particles with any.
   std::vector<std::uint32_t> count(n + 1, 0);
   for (std::uint32_t c : cross_) ++count[first_[c] + 1], ++count[second_[c] + 1];
