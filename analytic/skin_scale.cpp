@@ -214,14 +214,11 @@ Skin evaluate_scaled(const Scaled& s, const SkinTopology& topology, double skin_
   Skin skin = detail::evaluate_skin_unscaled(s.disks, topology, checked_radius(s, skin_radius, "R_s"), pressure, gaps, s.factor,
                                              outline);
   const double f = s.factor;
-  std::vector<CoveredArc> no_arcs;
   // Every scaled value is tested, once at the end: which one overflowed does not change the message.
   bool finite = true;
   auto length = [&](double& v) { v *= f, finite &= std::isfinite(v); };
   auto point = [&](Vec2& v) { length(v.x), length(v.y); };
-  // Without the outline only the edge particles and the perimeter are answers (a non-finite arc leaves
-  // its particle's sums non-finite too).
-  for (CoveredArc& a : outline ? skin.covered : no_arcs) {
+  for (CoveredArc& a : skin.covered) {  // (none stored without the outline)
     point(a.start_point), point(a.end_point);
     point(a.prestress.direct), point(a.prestress.skin_start), point(a.prestress.skin_end), point(a.prestress.total);
     length(a.prestress.torque), length(a.prestress.torque);  // N mm/mm: force x length
