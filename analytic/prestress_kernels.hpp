@@ -22,7 +22,6 @@ struct HalfAngle {
   double sin = 0;
   double cos = 0;
 };
-inline HalfAngle half_angle(double alpha_rad) { return {std::sin(0.5 * alpha_rad), std::cos(0.5 * alpha_rad)}; }
 // Every argument here is a half-angle in [-pi/2, pi/2], so fast_sin_of_half_angle serves.
 inline HalfAngle half_angle(double alpha_rad, double pi_minus_alpha_rad, double two_pi_minus_alpha_rad) {
   const double s = fast_sin_of_half_angle(0.5 * (alpha_rad <= two_pi_minus_alpha_rad ? alpha_rad : two_pi_minus_alpha_rad));
@@ -54,8 +53,8 @@ constexpr double skin_torque(double particle_radius_mm, double skin_radius_start
   return (skin_radius_end_mm - skin_radius_start_mm) * pressure_MPa * particle_radius_mm;
 }
 
-// The same forces as vectors, for a covered arc that runs counter-clockwise from angle theta_start
-// through alpha. The skin leaving the start point runs clockwise, along -(tangent); the one leaving the
+// The same forces as vectors, for a covered arc that runs counter-clockwise from its start through
+// alpha to its end. The skin leaving the start point runs clockwise, along -(tangent); the one leaving the
 // end point runs counter-clockwise, along +(tangent).
 struct ArcPrestress {
   Vec2 direct;        // N/mm, through the centre, along the inward bisector
@@ -65,22 +64,8 @@ struct ArcPrestress {
   double torque = 0;  // N mm/mm about the particle centre, counter-clockwise positive
 };
 
-inline ArcPrestress covered_arc_prestress(double particle_radius_mm, double theta_start_rad, double alpha_rad,
-                                          double skin_radius_start_mm, double skin_radius_end_mm,
-                                          double pressure_MPa) {
-  const double theta_end = theta_start_rad + alpha_rad;
-  const Vec2 bisector = unit_at_angle(theta_start_rad + 0.5 * alpha_rad);
-  ArcPrestress p;
-  p.direct = -direct_force(particle_radius_mm, half_angle(alpha_rad), pressure_MPa) * bisector;
-  p.skin_start = skin_force(skin_radius_start_mm, pressure_MPa) * Vec2{std::sin(theta_start_rad), -std::cos(theta_start_rad)};
-  p.skin_end = skin_force(skin_radius_end_mm, pressure_MPa) * Vec2{-std::sin(theta_end), std::cos(theta_end)};
-  p.total = p.direct + p.skin_start + p.skin_end;
-  p.torque = skin_torque(particle_radius_mm, skin_radius_start_mm, skin_radius_end_mm, pressure_MPa);
-  return p;
-}
-
-// The same, from the unit directions of the arc's two ends (the skin evaluation has them from rotations,
-// not angles). 2 sin(alpha/2) times the bisector is the chord e - s turned clockwise, so the direct force
+// From the unit directions of the arc's two ends (the skin's evaluation has them from rotations, not
+// angles). 2 sin(alpha/2) times the bisector is the chord e - s turned clockwise, so the direct force
 // needs neither alpha nor the bisector's angle.
 inline ArcPrestress covered_arc_prestress(double particle_radius_mm, Vec2 start_direction, Vec2 end_direction,
                                           double skin_radius_start_mm, double skin_radius_end_mm, double pressure_MPa) {

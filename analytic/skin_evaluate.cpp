@@ -2,7 +2,6 @@
 // prestress forces, skin length and enclosed area.
 #include <algorithm>
 #include <cmath>
-#include <numeric>
 #include <numbers>
 #include <string>
 #include <utility>

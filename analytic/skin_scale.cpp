@@ -28,6 +28,11 @@ struct Scaled {
   double r_min = 0, r_max = 0, extent = 0;  // of the scaled packing: radii, and max |centre| + r_max
 };
 
+// A disk's lengths times 4^-k (exact where 4^-k is a double: detail::scale_into).
+inline Disk scaled_disk(const Disk& d, double inverse) {
+  return {{d.centre.x * inverse, d.centre.y * inverse}, d.radius * inverse};
+}
+
 // Scaled's extremes, disk by disk.
 struct Extremes {
   double r_min = INFINITY, r_max = 0, reach = 0;
@@ -78,7 +83,7 @@ template <class Disks>
     const Disk in = disks[i];
     valid &= std::isfinite(in.centre.x) & std::isfinite(in.centre.y) & std::isfinite(in.radius) & (in.radius > 0.0);
     largest = in.radius > largest ? in.radius : largest;
-    const Disk d{{in.centre.x * inverse, in.centre.y * inverse}, in.radius * inverse};
+    const Disk d = scaled_disk(in, inverse);
     smallest = d.radius < smallest ? d.radius : smallest;
     const double far = std::max(std::fabs(d.centre.x), std::fabs(d.centre.y));
     reach = far > reach ? far : reach;
@@ -118,10 +123,7 @@ bool scaled_as_carried(const Disks& disks, double skin_radius, CarriedSkin& carr
   if (detail::scale_factor_for(largest) != carried.factor) return false;
   Packing storage = std::move(carried.scratch);
   storage.resize(disks.size());
-  for (std::size_t i : carried.topology.particle) {
-    const Disk in = disks[i];
-    storage[i] = {{in.centre.x * inverse, in.centre.y * inverse}, in.radius * inverse};
-  }
+  for (std::size_t i : carried.topology.particle) storage[i] = scaled_disk(disks[i], inverse);
   s.factor = carried.factor;
   s.disks = std::move(storage);
   extremes.into(s);
@@ -132,10 +134,7 @@ bool scaled_as_carried(const Disks& disks, double skin_radius, CarriedSkin& carr
 template <class Disks>
 void complete_scaled_copy(const Disks& disks, Scaled& s) {
   const double inverse = 1.0 / s.factor;  // s.factor >= 2^-1022 where scaled_as_carried succeeded
-  for (std::size_t i = 0; i < disks.size(); ++i) {
-    const Disk in = disks[i];
-    s.disks[i] = {{in.centre.x * inverse, in.centre.y * inverse}, in.radius * inverse};
-  }
+  for (std::size_t i = 0; i < disks.size(); ++i) s.disks[i] = scaled_disk(disks[i], inverse);
 }
 
 // Below this the overlap 2 R_s of two touching inflated disks is within 2^10 ulps of the coordinates'
@@ -182,8 +181,7 @@ void scale_into(const Packing& disks, double factor, Packing& out) {
   // double (factor >= 2^-1022); the multiplication is several times cheaper.
   if (factor >= 0x1p-1022) {
     const double inverse = 1.0 / factor;
-    for (std::size_t i = 0; i < disks.size(); ++i)
-      out[i] = {{disks[i].centre.x * inverse, disks[i].centre.y * inverse}, disks[i].radius * inverse};
+    for (std::size_t i = 0; i < disks.size(); ++i) out[i] = scaled_disk(disks[i], inverse);
     return;
   }
   for (std::size_t i = 0; i < disks.size(); ++i)

@@ -134,7 +134,9 @@ TEST(EdgeParticle, UnequalSkinRadiiGiveTorqueAndAcrossForce) {
   EXPECT_NEAR(f.F_across, (80 - 20) * P_v * std::cos(f.angles.alpha / 2), 1e-14);
   EXPECT_NEAR(f.F_indir, (20 + 80) * P_v * std::sin(f.angles.alpha / 2), 1e-14);  // eq. 5
   // The vector kernel in the bisector frame gives the same components.
-  const ArcPrestress v = covered_arc_prestress(50, -f.angles.alpha / 2, f.angles.alpha, 20, 80, P_v);
+  const double half = f.angles.alpha / 2;
+  const ArcPrestress v = covered_arc_prestress(50, Vec2{std::cos(-half), std::sin(-half)}, Vec2{std::cos(half), std::sin(half)},
+                                               20, 80, P_v);
   EXPECT_NEAR(v.total.x, f.F_bisector, 1e-13);
   EXPECT_NEAR(v.total.y, f.F_across, 1e-13);
   EXPECT_DOUBLE_EQ(v.torque, f.M);
