@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <bit>
 #include <cstdint>
+#include <cfloat>
 #include <cmath>
 #include <numbers>
 #include <string>
@@ -54,36 +55,80 @@ namespace {
   return f;
 }
 
-// beta at i from its legs, and pi/2 - beta.
-[[gnu::always_inline]] inline AngleAndComplement skin_contact_angle_from_legs(const HalfAngleLegs& legs, double R_i, double R_j,
-                                                                            double d, double R_s) {
-  const double beta = angle_from_legs(legs);
-  const double complement = complement_by_subtraction(beta);
-  if (std::fabs(complement) >= subtract_above_rad) return {beta, complement};
-  // Near a right angle: x^2 - y^2 = 2 (a^2 + b^2 - c^2) = 2 (d^2 + (R_i - R_j)(R_i + R_j + 2 R_s)), from
-  // exact products.
+// A triangle's angles depend on the ratios of its sides alone. One whose size is below 2^-400 (sides that
+// far below the largest length of an evaluation, or subnormal ones) is evaluated on its sides times the
+// power of two that brings its size into [1, 2): its legs would be subnormal and round, and the exact
+// products below would underflow. Above 2^-400 neither happens while the sides' ratios stay within 2^300.
+[[gnu::always_inline]] inline double tiny_triangle_up(double size) {
+  if (!(size < 0x1p-400)) return 1.0;
+  return std::ldexp(1.0, std::min(-std::ilogb(size), 1000));
+}
+
+// The legs of the triangle of one skin contact, and what beta's complement and the covered angle's turns
+// need besides: adjacent - opposite (cos(beta/2) - sin(beta/2) times their hypotenuse), relatively
+// accurate near a right angle too. Near a right angle is where |pi/2 - beta| < subtract_above_rad, told
+// from the legs (tan((pi/2 - beta)/2) = (x - y)/(x + y)) so nothing waits for beta's atan2. There
+// x^2 - y^2 = 2 (a^2 + b^2 - c^2) = 2 (d^2 + (R_i - R_j)(R_i + R_j + 2 R_s)) comes from exact products.
+struct SkinContactLegs {
+  HalfAngleLegs legs;
+  double legs_difference = 0;  // adjacent - opposite
+  double x2_minus_y2 = 0;      // adjacent^2 - opposite^2, where near_right
+  bool near_right = false;
+};
+inline constexpr double tan_half_subtract_above = 0.25534192122103627;  // tan(subtract_above_rad / 2)
+
+// R_i, R_j, d and R_s in the units of the legs.
+[[gnu::always_inline]] inline SkinContactLegs skin_contact_legs(const HalfAngleLegs& legs, double R_i, double R_j, double d,
+                                                                double R_s) {
+  SkinContactLegs t{legs, legs.adjacent - legs.opposite, 0.0, false};
+  const double sum = legs.adjacent + legs.opposite;
+  if (std::fabs(t.legs_difference) >= tan_half_subtract_above * sum) return t;
   const SumWithError delta = two_sum(R_i, -R_j);
   const double sigma = R_i + R_j + 2.0 * R_s;
   const SumWithError dd = two_product(d, d);
   const SumWithError ds = two_product(delta.sum, sigma);
-  const double cos_numerator = accurate_sum(dd.sum, ds.sum, dd.error + ds.error + delta.error * sigma);
-  return {beta, complement_from_legs(legs, 2.0 * cos_numerator)};
+  t.x2_minus_y2 = 2.0 * accurate_sum(dd.sum, ds.sum, dd.error + ds.error + delta.error * sigma);
+  t.legs_difference = t.x2_minus_y2 / sum;
+  t.near_right = true;
+  return t;
+}
+
+// beta at i, and pi/2 - beta.
+[[gnu::always_inline]] inline AngleAndComplement skin_contact_angle_of(const SkinContactLegs& t) {
+  const double beta = angle_from_legs(t.legs);
+  return {beta, t.near_right ? complement_from_legs(t.legs, t.x2_minus_y2) : complement_by_subtraction(beta)};
+}
+
+[[gnu::always_inline]] inline SkinContactLegs skin_contact_legs_inline(double R_i, double R_j, double d, double R_s, const char* pair,
+                                                                       double unit) {
+  const double up = tiny_triangle_up(R_i + R_j + 2.0 * R_s);  // at least d, or the gap is wider than the skin
+  if (up != 1.0) R_i *= up, R_j *= up, d *= up, R_s *= up, unit /= up;
+  return skin_contact_legs(half_angle_legs(skin_contact_factors(R_i, R_j, d, R_s, pair, unit)), R_i, R_j, d, R_s);
 }
 
 [[gnu::always_inline]] inline AngleAndComplement skin_contact_angle_inline(double R_i, double R_j, double d, double R_s, const char* pair, double unit) {
-  return skin_contact_angle_from_legs(half_angle_legs(skin_contact_factors(R_i, R_j, d, R_s, pair, unit)), R_i, R_j, d, R_s);
+  return skin_contact_angle_of(skin_contact_legs_inline(R_i, R_j, d, R_s, pair, unit));
 }
 
-[[gnu::always_inline]] inline AngleAndComplement configuration_angle_inline(double d_ij, double d_ik, double d_jk, double unit) {
+[[gnu::always_inline]] inline HalfAngleLegs configuration_legs_inline(double d_ij, double d_ik, double d_jk, double unit) {
+  const double up = tiny_triangle_up(d_ij + d_ik + d_jk);
+  if (up != 1.0) d_ij *= up, d_ik *= up, d_jk *= up, unit /= up;
   HalfAngleFactors f;
   f.c_minus_a_plus_b = accurate_sum(d_jk, -d_ij, d_ik);
   f.c_plus_a_minus_b = accurate_sum(d_jk, d_ij, -d_ik);
   f.a_plus_b_minus_c = accurate_sum(d_ij, d_ik, -d_jk);
   f.a_plus_b_plus_c = d_ij + d_ik + d_jk;
   if (!f.is_triangle()) throw_not_a_triangle(d_ij, d_ik, d_jk, unit);
-  const HalfAngleLegs legs = half_angle_legs(f);
+  return half_angle_legs(f);
+}
+
+[[gnu::always_inline]] inline AngleAndComplement configuration_angle_from_legs(const HalfAngleLegs& legs) {
   const double gamma = angle_from_legs(legs);
   return {gamma, supplement_from_legs(legs, gamma)};
+}
+
+[[gnu::always_inline]] inline AngleAndComplement configuration_angle_inline(double d_ij, double d_ik, double d_jk, double unit) {
+  return configuration_angle_from_legs(configuration_legs_inline(d_ij, d_ik, d_jk, unit));
 }
 
 [[gnu::always_inline]] inline CoveredAngle covered_angle_inline(const AngleAndComplement& gamma, const AngleAndComplement& beta_ij,
@@ -102,11 +147,10 @@ namespace {
   return a;
 }
 
-[[gnu::always_inline]] inline EdgeParticleForces forces_from_angles_inline(const CoveredAngle& angles, double R_i, double Rs_ij, double Rs_ik,
-                                      double P_v) {
+[[gnu::always_inline]] inline EdgeParticleForces forces_from_half_angle(const CoveredAngle& angles, HalfAngle half, double R_i,
+                                                                         double Rs_ij, double Rs_ik, double P_v) {
   EdgeParticleForces f;
   f.angles = angles;
-  const HalfAngle half = half_angle(angles.alpha, angles.pi_minus_alpha, angles.uncovered);
   f.F_dir = direct_force(R_i, half, P_v);
   f.F_s_ij = skin_force(Rs_ij, P_v);
   f.F_s_ik = skin_force(Rs_ik, P_v);
@@ -118,8 +162,57 @@ namespace {
   return f;
 }
 
+[[gnu::always_inline]] inline EdgeParticleForces forces_from_angles_inline(const CoveredAngle& angles, double R_i, double Rs_ij, double Rs_ik,
+                                      double P_v) {
+  return forces_from_half_angle(angles, half_angle(angles.alpha, angles.pi_minus_alpha, angles.uncovered), R_i, Rs_ij, Rs_ik, P_v);
+}
+
+// (cos, sin) of theta/2 from tan(theta/2) = opposite / adjacent: the legs over their hypotenuse.
+// `per_leg_length` turns another length measured like the legs into the same units (the legs are scaled
+// up by 2^600 first where their squares would underflow).
+struct HalfTurn {
+  Vec2 turn;
+  double per_leg_length;
+};
+[[gnu::always_inline]] inline HalfTurn half_turn(const HalfAngleLegs& l) {
+  double x = l.adjacent, y = l.opposite, up = 1.0;
+  if (!(std::max(x, y) >= 0x1p-500)) up = 0x1p600, x *= up, y *= up;
+  const double inverse = 1.0 / std::sqrt(x * x + y * y);
+  return {{x * inverse, y * inverse}, up * inverse};
+}
+
+// The turn by the sum of two angles, from the turns by each; and the sine alone.
+[[gnu::always_inline]] inline Vec2 compose(Vec2 a, Vec2 b) { return {a.x * b.x - a.y * b.y, a.y * b.x + a.x * b.y}; }
+[[gnu::always_inline]] inline double sine_of_sum(Vec2 a, Vec2 b) { return a.y * b.x + a.x * b.y; }
+[[gnu::always_inline]] inline Vec2 reverse(Vec2 turn) { return {turn.x, -turn.y}; }
+
+// sin and cos of alpha/2 without alpha, by rotations: each term below is a turn whose cosine and sine are
+// ratios of its triangle's legs, each relatively accurate. With A = (pi - gamma)/2 and B, C = pi/4 - beta/2
+// for i-j and i-k,
+//   alpha/2 = A + B + C,    pi - alpha/2 = gamma/2 + beta_ij/2 + beta_ik/2,
+//   (pi - alpha)/2 = beta_ij/2 + beta_ik/2 - A = gamma/2 - B - C.
+// Each sine is taken from the sum whose terms are small where the sine is (the forms the covered angle's
+// alpha, uncovered and pi_minus_alpha use): pi - alpha/2 beyond alpha = pi, where all three terms are
+// positive; (pi - alpha)/2 from beta/2 - A for gamma > pi/2 and from gamma/2 - B - C below.
+[[gnu::always_inline]] inline HalfAngle covered_half_angle(const HalfAngleLegs& gamma_legs, const SkinContactLegs& ij_contact,
+                                                           const SkinContactLegs& ik_contact) {
+  constexpr double sqrt_half = 0.70710678118654752440;
+  const HalfTurn g = half_turn(gamma_legs), ij = half_turn(ij_contact.legs), ik = half_turn(ik_contact.legs);
+  // cos and sin of pi/4 - beta/2: (cos(beta/2) + sin(beta/2), cos(beta/2) - sin(beta/2)) / sqrt 2, the
+  // difference from the legs' difference (exact products near a right angle).
+  const auto quarter_minus = [](const HalfTurn& half, double difference) {
+    return Vec2{sqrt_half * (half.turn.x + half.turn.y), sqrt_half * (difference * half.per_leg_length)};
+  };
+  const Vec2 A{g.turn.y, g.turn.x}, B = quarter_minus(ij, ij_contact.legs_difference),
+             C = quarter_minus(ik, ik_contact.legs_difference);
+  const double cos_half = g.turn.x < g.turn.y ? sine_of_sum(compose(reverse(A), ij.turn), ik.turn)
+                                              : sine_of_sum(compose(g.turn, reverse(B)), reverse(C));
+  const double sin_half = cos_half >= 0.0 ? sine_of_sum(compose(A, B), C) : sine_of_sum(compose(g.turn, ij.turn), ik.turn);
+  return {sin_half, cos_half};
+}
+
 // Every step of an evaluation is inlined into evaluate_edge_particle (no struct passed through memory
-// between them: an evaluation is about 1400 instructions, and the glue was a fifth of them); the public
+// between them: an evaluation is about 1300 instructions, and the glue was a fifth of them); the public
 // functions below are the same bodies one at a time.
 }  // namespace
 
@@ -143,13 +236,15 @@ Vec2 turn_from_legs(const HalfAngleLegs& legs) {
 }  // namespace
 
 GapContactAngles skin_contact_angles(double R_i, double R_j, double d, double R_s, const char* pair, double unit) {
+  const double up = tiny_triangle_up(R_i + R_j + 2.0 * R_s);
+  if (up != 1.0) R_i *= up, R_j *= up, d *= up, R_s *= up, unit /= up;
   const HalfAngleFactors at_i = skin_contact_factors(R_i, R_j, d, R_s, pair, unit);
   // Seen from j, d - R_j + R_i and d + R_j - R_i trade places; the other two are symmetric in i and j.
   HalfAngleFactors at_j = at_i;
   at_j.c_minus_a_plus_b = at_i.a_plus_b_minus_c, at_j.a_plus_b_minus_c = at_i.c_minus_a_plus_b;
   const HalfAngleLegs legs_i = half_angle_legs(at_i), legs_j = half_angle_legs(at_j);
-  return {skin_contact_angle_from_legs(legs_i, R_i, R_j, d, R_s), skin_contact_angle_from_legs(legs_j, R_j, R_i, d, R_s),
-          turn_from_legs(legs_i), turn_from_legs(legs_j)};
+  return {skin_contact_angle_of(skin_contact_legs(legs_i, R_i, R_j, d, R_s)),
+          skin_contact_angle_of(skin_contact_legs(legs_j, R_j, R_i, d, R_s)), turn_from_legs(legs_i), turn_from_legs(legs_j)};
 }
 
 AngleAndComplement configuration_angle(double d_ij, double d_ik, double d_jk, double unit) {
@@ -169,9 +264,11 @@ EdgeParticleForces forces_from_angles(const CoveredAngle& angles, double R_i, do
 namespace {
 
 // The closed forms are homogeneous: angles depend on length ratios only, forces on lengths x P_v, the
-// torque on lengths^2 x P_v. So they are evaluated on lengths divided by 4^k, the even power of two at or
-// below the largest input length (exact in binary floating point: results are bit for bit the same
-// where nothing overflows), and multiplied back. 2 R_p of R_p = 3e307 mm then no longer overflows.
+// torque on lengths^2 x P_v. So where the largest input length is outside [2^-400, 2^400] mm they are
+// evaluated on lengths divided by 4^k, the even power of two at or below it (exact in binary floating
+// point: results are bit for bit those of an unscaled evaluation where that does not overflow), and
+// multiplied back. 2 R_p of R_p = 3e307 mm then no longer overflows. Inside that window nothing is
+// scaled, so lengths far below the largest (subnormal ones too) are not rounded by a division.
 //
 // An evaluation is bound by the latency of its chain of dependent operations, so the scale and its
 // inverse come from the exponent bits (no call to ilogb and ldexp, no division), and the largest length
@@ -179,6 +276,7 @@ namespace {
 struct LengthScale {
   double scale = 1;    // 4^k [mm per input length]
   double inverse = 0;  // 4^-k where that is normal (so the multiplication is exact), else 0: divide
+  double largest = 0;  // the largest input length [mm]
   double operator()(double length) const { return inverse != 0.0 ? length * inverse : length / scale; }
 };
 
@@ -186,27 +284,33 @@ LengthScale length_scale(const double (&lengths)[8]) {
   const double largest = std::max(std::max(std::max(lengths[0], lengths[1]), std::max(lengths[2], lengths[3])),
                                   std::max(std::max(lengths[4], lengths[5]), std::max(lengths[6], lengths[7])));
   const int biased = static_cast<int>(std::bit_cast<std::uint64_t>(largest) >> 52) & 0x7ff;
+  if (biased >= 1023 - 400 && biased <= 1023 + 400) return {1.0, 1.0, largest};
   if (biased == 0) {
     // Subnormal: ilogb is floor(log2) exactly (log2 may round up just below a power of two).
     const int exponent = std::ilogb(largest);
-    return {std::ldexp(1.0, 2 * -((1 - exponent) / 2)), 0.0};
+    return {std::ldexp(1.0, 2 * -((1 - exponent) / 2)), 0.0, largest};
   }
   // floor(log2(largest)) rounded down to an even number, in [-1022, 1022], so 2^even and 2^-even are normal.
   const int exponent = biased - 1023;
   const int even = exponent >= 0 ? exponent / 2 * 2 : -((1 - exponent) / 2) * 2;
   const auto power_of_two = [](int e) { return std::bit_cast<double>(static_cast<std::uint64_t>(e + 1023) << 52); };
-  return {power_of_two(even), power_of_two(-even)};
+  return {power_of_two(even), power_of_two(-even), largest};
 }
 
-void scale_forces(EdgeParticleForces& f, double scale, double P_v) {
+void scale_forces(EdgeParticleForces& f, const LengthScale& s, double P_v) {
+  const double scale = s.scale;
   f.F_dir *= scale, f.F_s_ij *= scale, f.F_s_ik *= scale, f.F_indir *= scale, f.F_v *= scale, f.F_bisector *= scale,
       f.F_across *= scale;
   f.M = f.M * scale * scale;  // in that order: 0 x scale^2 would be 0 x inf for scale = 2^1020
-  // One test of all seven (F_bisector is -F_v), without a branch for each.
+  // Every length evaluated is below m = max(4, largest) in its units, so every force, scaled or not, is
+  // below 4 m P_v and the torque below m^2 P_v: below this bound nothing can have overflowed (an
+  // overflowing bound is inf and fails the test).
+  const double m = std::max(4.0, s.largest);
+  if (16.0 * P_v * m * m < DBL_MAX) return;
   const bool finite = std::isfinite(f.F_dir) & std::isfinite(f.F_s_ij) & std::isfinite(f.F_s_ik) & std::isfinite(f.F_indir) &
                       std::isfinite(f.F_v) & std::isfinite(f.F_across) & std::isfinite(f.M);
   if (!finite)
-    throw InputError("P_v = " + format_number(P_v) + " MPa on lengths of up to " + format_number(scale * 4) +
+    throw InputError("P_v = " + format_number(P_v) + " MPa on lengths of up to " + format_number(s.largest) +
                      " mm gives forces or a torque beyond the range of a double (1.8e308)");
 }
 
@@ -225,12 +329,16 @@ EdgeParticleForces evaluate_edge_particle(const EdgeParticleGeometry& geometry, 
   require_positive_finite("P_v", P_v, "MPa");
   const LengthScale s = length_scale({g.R_i, g.R_j, g.R_k, g.d_ij, g.d_ik, g.d_jk, g.Rs_ij, g.Rs_ik});
   const double f = s.scale;
-  const double R_i = s(g.R_i), Rs_ij = s(g.Rs_ij), Rs_ik = s(g.Rs_ik), d_ij = s(g.d_ij), d_ik = s(g.d_ik);
-  const CoveredAngle a = covered_angle_inline(configuration_angle_inline(d_ij, d_ik, s(g.d_jk), f),
-                                              skin_contact_angle_inline(R_i, s(g.R_j), d_ij, Rs_ij, "i-j", f),
-                                              skin_contact_angle_inline(R_i, s(g.R_k), d_ik, Rs_ik, "i-k", f));
-  EdgeParticleForces forces = forces_from_angles_inline(a, R_i, Rs_ij, Rs_ik, P_v);
-  scale_forces(forces, f, P_v);
+  const double R_i = s(g.R_i), R_j = s(g.R_j), R_k = s(g.R_k), Rs_ij = s(g.Rs_ij), Rs_ik = s(g.Rs_ik), d_ij = s(g.d_ij),
+               d_ik = s(g.d_ik), d_jk = s(g.d_jk);
+  const HalfAngleLegs gamma_legs = configuration_legs_inline(d_ij, d_ik, d_jk, f);
+  const SkinContactLegs ij = skin_contact_legs_inline(R_i, R_j, d_ij, Rs_ij, "i-j", f);
+  const SkinContactLegs ik = skin_contact_legs_inline(R_i, R_k, d_ik, Rs_ik, "i-k", f);
+  // The forces' half-angle first: its chain is the longer one, and it needs none of the angles.
+  const HalfAngle half = covered_half_angle(gamma_legs, ij, ik);
+  const CoveredAngle a = covered_angle_inline(configuration_angle_from_legs(gamma_legs), skin_contact_angle_of(ij), skin_contact_angle_of(ik));
+  EdgeParticleForces forces = forces_from_half_angle(a, half, R_i, Rs_ij, Rs_ik, P_v);
+  scale_forces(forces, s, P_v);
   return forces;
 }
 
@@ -242,7 +350,6 @@ RegularEdgeForces evaluate_regular_edge_particle(double R_p, double gamma, doubl
     throw InputError("gamma = " + format_number(gamma) + " rad: must lie strictly between 0 and 2 pi");
   }
   const LengthScale s = length_scale({R_p, R_s, R_p, R_s, R_p, R_s, R_p, R_s});
-  const double f = s.scale;
   R_p = s(R_p), R_s = s(R_s);
   // Touching equal disks, d = 2 R_p: tan(beta/2) = y/x = sqrt(R_s / (2 R_p + R_s)), so x^2 - y^2 = 2 R_p
   // exactly and neither beta nor pi/2 - beta suffers cancellation.
@@ -253,7 +360,7 @@ RegularEdgeForces evaluate_regular_edge_particle(double R_p, double gamma, doubl
   const CoveredAngle a = covered_angle_inline(configuration, beta, beta);
   RegularEdgeForces r;
   r.forces = forces_from_angles_inline(a, R_p, R_s, R_s, P_v);
-  scale_forces(r.forces, f, P_v);
+  scale_forces(r.forces, s, P_v);
   r.F_n = r.forces.F_v / (2.0 * std::cos(0.5 * gamma));
   return r;
 }

@@ -4,8 +4,9 @@
 //
 // Accuracy, measured against a 50-digit evaluation in tests/analytic/edge_particle_precision_test.cpp
 // over R_s/R_p 1e-12..1e12, gamma 1e-6..pi-1e-9, radius ratios 1e-2..1e2, touching, 1 % overlap and 1 %
-// gap: angles within 1e-14 rad; forces within 1e-12 relative, or 1e-14 (R_p + R_s) P_v absolute where
-// the force is smaller than that.
+// gap, and lengths from subnormal to 1e300 mm: angles within 1e-14 rad (3.6e-15 measured); forces within
+// 2e-14 relative (3.8e-15 measured) at any covered angle, alpha near 0, pi and 2 pi too: sin(alpha/2)
+// and cos(alpha/2) come from rotations by the triangles' half-angles, not from alpha.
 //
 // Convention: the covered arc of i runs counter-clockwise from its inflection point with the skin arc
 // i-j to the one with the skin arc i-k. "Across" is positive towards the i-k end; the torque is

@@ -55,7 +55,7 @@ Reference reference(const EdgeParticleGeometry& g, double P_v) {
 
 struct Stats {
   int cases = 0, invalid_agreed = 0;
-  double worst_angle = 0, worst_force_rel = 0;
+  double worst_angle = 0, worst_force_rel = 0, worst_force_rel_unallowed = 0;
 };
 
 void compare(const EdgeParticleGeometry& g, double P_v, Stats& stats) {
@@ -84,6 +84,15 @@ void compare(const EdgeParticleGeometry& g, double P_v, Stats& stats) {
   auto force_ok = [&](const char* what, double got, const Real& want_real) {
     const double want = static_cast<double>(want_real);
     const double err = std::fabs(got - want);
+    // Beyond the limits: the sine and cosine of alpha/2 come from turns with no cancellation
+    // where they are small, so every force keeps its relative accuracy even where the absolute allowance
+    // below would excuse it (a force at alpha near pi, 2 pi or 0). 2e-14 is about 90 ulps, five times
+    // the worst measured (3.8e-15, forces of a few terms each a few ulps).
+    const double rel_unallowed = want == 0.0 ? (err == 0.0 ? 0.0 : INFINITY) : err / std::fabs(want);
+    stats.worst_force_rel_unallowed = std::max(stats.worst_force_rel_unallowed, rel_unallowed);
+    EXPECT_LE(rel_unallowed, 2e-14) << what << " (no absolute allowance): expected " << want << " got " << got
+                                    << " (R_i=" << g.R_i << " R_j=" << g.R_j << " R_k=" << g.R_k << " d_ij=" << g.d_ij
+                                    << " d_jk=" << g.d_jk << " R_s=" << g.Rs_ij << " alpha=" << f.angles.alpha << ")";
     if (std::fabs(want) < scale) {
       EXPECT_LE(err, scale) << what << ": expected " << want << " got " << got;
       return;
@@ -139,9 +148,52 @@ TEST(EdgeParticlePrecision, SweepAgainstFiftyDigits) {
       compare(g, P_v, stats);
     }
   std::printf("%d cases (%d invalid, refused as the reference says); worst angle error %.3g rad, worst force "
-              "relative error %.3g\n",
-              stats.cases, stats.invalid_agreed, stats.worst_angle, stats.worst_force_rel);
+              "relative error %.3g (%.3g without the absolute allowance)\n",
+              stats.cases, stats.invalid_agreed, stats.worst_angle, stats.worst_force_rel, stats.worst_force_rel_unallowed);
   EXPECT_GT(stats.cases - stats.invalid_agreed, 1000);
+}
+
+// Lengths at the ends of the range of a double. A neighbour, its distance and its skin arc 1e-200 times
+// the size of the rest (and subnormal, 1e-310 mm, beside lengths of 1 mm): the exact products of beta's
+// complement and the legs of that triangle would underflow unless it is evaluated at its own size (one
+// such case gave alpha = 2.2e-16 rad instead of 0.186). And whole geometries from 2^-430 mm to 1e300 mm,
+// on both sides of where the evaluation stops scaling (the largest length in [2^-400, 2^400] mm), with
+// P_v = 0.1 MPa mm / length so the forces and the torque stay in range. The limits are the sweep's.
+TEST(EdgeParticlePrecision, LengthsAtTheEndsOfTheRangeAgainstFiftyDigits) {
+  const double pi = 3.14159265358979323846;
+  Stats stats;
+  for (double tiny : {1e-200, 1e-310})
+    for (double gamma : {1e-3, 0.5, 2.0, 3.0, pi - 1e-6})
+      for (double rs_small : {1e-2, 1.0, 1e2})
+        for (double rs_big : {1e-3, 1.0, 1e3}) {
+          EdgeParticleGeometry g;
+          g.R_i = tiny, g.R_j = 0.7 * tiny, g.d_ij = g.R_i + g.R_j, g.Rs_ij = rs_small * tiny;
+          g.R_k = 1.0, g.d_ik = g.R_i + g.R_k, g.Rs_ik = rs_big;
+          g.d_jk = third_side(g.d_ij, g.d_ik, gamma);
+          compare(g, 0.1, stats);
+        }
+  // A neighbour 1e-320 mm from i's centre: the legs of i's configuration triangle and of the skin contact
+  // i-j are near 1e-160, their squares subnormal with a dozen bits.
+  for (double gamma : {0.5, 2.0})
+    for (double rs : {1e-3, 1.0, 1e3}) {
+      EdgeParticleGeometry g{1.0, 1.0, 1.0, 1e-320, 2.0, 0.0, rs, rs};
+      g.d_jk = third_side(g.d_ij, g.d_ik, gamma);
+      compare(g, 0.1, stats);
+    }
+  for (double size : {0x1p-430, 1e-100, 1.0, 1e100, 0x1p410, 1e300})
+    for (double gamma : {1e-6, 0.5, 2.0, pi - 1e-9})
+      for (double rs_ratio : {1e-12, 1.0, 1e12}) {
+        EdgeParticleGeometry g;
+        g.R_i = size, g.R_j = 0.5 * size, g.R_k = 3.0 * size;
+        g.d_ij = g.R_i + g.R_j, g.d_ik = 1.01 * (g.R_i + g.R_k), g.d_jk = third_side(g.d_ij, g.d_ik, gamma);
+        g.Rs_ij = rs_ratio * size, g.Rs_ik = 3.7 * rs_ratio * size;
+        if (!(g.Rs_ik < 1e307)) continue;
+        compare(g, 0.1 / size, stats);
+      }
+  std::printf("%d cases (%d invalid); worst angle error %.3g rad, worst force relative error %.3g (%.3g without the "
+              "absolute allowance)\n",
+              stats.cases, stats.invalid_agreed, stats.worst_angle, stats.worst_force_rel, stats.worst_force_rel_unallowed);
+  EXPECT_GT(stats.cases - stats.invalid_agreed, 100);
 }
 
 // The gaps both tests below sweep: skin radii 1e-12..1e12 times R_i, radius ratios 1e-2..1e2, and centre

@@ -208,5 +208,25 @@ TEST(EdgeParticle, BadInputNamesTheParameterAndItsValue) {
   EXPECT_NE(error_of([] { evaluate_regular_edge_particle(50, 0.0, 5, 0.1); }).find("gamma = 0 rad"), std::string::npos);
 }
 
+// Forces or a torque beyond 1.8e308 are refused, whether the lengths are evaluated as they are (the
+// largest within [2^-400, 2^400] mm) or scaled; forces just inside the range are not.
+TEST(EdgeParticle, ForcesBeyondTheRangeOfADoubleAreRefused) {
+  const auto geometry = [](double size, double skin_ratio) {
+    return EdgeParticleGeometry{size, size, size, 2 * size, 2 * size, 2 * size, size, skin_ratio * size};
+  };
+  const std::string beyond = "beyond the range of a double";
+  // Unscaled: forces of about 1e10 mm x 1e300 MPa.
+  EXPECT_NE(error_of([&] { evaluate_edge_particle(geometry(1e10, 1.0), 1e300); }).find(beyond), std::string::npos);
+  // The torque alone: (R_s;i-k - R_s;i-j) P_v R_p = 1e10 x 1e290 x 1e10 mm.
+  EXPECT_NE(error_of([&] { evaluate_edge_particle(geometry(1e10, 2.0), 1e290); }).find(beyond), std::string::npos);
+  // Scaled: lengths of 1e200 mm, the torque 1e400 x 1e-50.
+  EXPECT_NE(error_of([&] { evaluate_edge_particle(geometry(1e200, 2.0), 1e-50); }).find(beyond), std::string::npos);
+  EXPECT_NE(error_of([] { evaluate_regular_edge_particle(1e10, 2.0, 1e10, 1e300); }).find(beyond), std::string::npos);
+  // Inside: forces near 4e300 N/mm and no torque (equal skin radii).
+  const EdgeParticleForces f = evaluate_edge_particle(geometry(1e10, 1.0), 1e290);
+  EXPECT_TRUE(std::isfinite(f.F_v) && f.F_v > 1e300) << f.F_v;
+  EXPECT_EQ(f.M, 0.0);
+}
+
 }  // namespace
 }  // namespace vac
