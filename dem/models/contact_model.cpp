@@ -1,6 +1,7 @@
 #include "dem/models/contact_model.hpp"
 
 #include <immintrin.h>
+#include <omp.h>
 
 #include <algorithm>
 
@@ -290,33 +291,45 @@ void ContactModel::sum_pairs(World& w) {
   const auto& cross = list.cross();
   cross_effects_.resize(cross.size());
   PairEffect* effects = cross_effects_.data();
-  // Blocks go to whichever thread is free (a block's work varies with its contacts); the sums do not
-  // depend on which thread does a block.
-#pragma omp parallel for schedule(dynamic, 1) num_threads(w.threads) if (w.threads > 1) reduction(max : stiffest, deepest)
-  for (long b = 0; b < blocks; ++b) {
-    const auto k = kernel;
-    const std::size_t begin = block_start[static_cast<std::size_t>(b)], end = block_start[static_cast<std::size_t>(b) + 1];
-    if (begin == end) continue;
-    const std::uint32_t last = static_cast<std::uint32_t>((static_cast<std::size_t>(b) + 1) * block);
-    PairEffect* block_cross = effects + (std::lower_bound(cross.begin(), cross.end(), static_cast<std::uint32_t>(begin)) - cross.begin());
-    if constexpr (Hertz && Friction) {
-      if (avx2) {
-        sum_block_avx2<Damped>(k, begin, end, last, force, torque, block_cross, stiffest, deepest);
-        continue;
+  // Each thread takes a contiguous run of blocks holding an equal share of the pairs. The particles its
+  // blocks touch are then about those its share of the integrator's static loop moves, and they stay in
+  // its core's cache from step to step; blocks handed to whichever thread came free moved them between
+  // the cores' caches every step (1e4 disks on 2 threads: 15.5-16.0 against 14.6-14.8 ns a
+  // particle-step, interleaved). The sums do not depend on which thread does a block.
+  const std::size_t pairs = blocks > 0 ? block_start.back() : 0;
+#pragma omp parallel num_threads(w.threads) if (w.threads > 1 && blocks > 0) reduction(max : stiffest, deepest)
+  {
+    const std::size_t threads = static_cast<std::size_t>(omp_get_num_threads()), thread = static_cast<std::size_t>(omp_get_thread_num());
+    const auto first_block_of = [&](std::size_t share) {
+      if (share >= threads || blocks <= 0) return std::max(blocks, 0L);
+      return static_cast<long>(std::lower_bound(block_start.begin(), block_start.end() - 1, pairs * share / threads) - block_start.begin());
+    };
+    const long last_block = first_block_of(thread + 1);
+    for (long b = first_block_of(thread); b < last_block; ++b) {
+      const auto k = kernel;
+      const std::size_t begin = block_start[static_cast<std::size_t>(b)], end = block_start[static_cast<std::size_t>(b) + 1];
+      if (begin == end) continue;
+      const std::uint32_t last = static_cast<std::uint32_t>((static_cast<std::size_t>(b) + 1) * block);
+      PairEffect* block_cross = effects + (std::lower_bound(cross.begin(), cross.end(), static_cast<std::uint32_t>(begin)) - cross.begin());
+      if constexpr (Hertz && Friction) {
+        if (avx2) {
+          sum_block_avx2<Damped>(k, begin, end, last, force, torque, block_cross, stiffest, deepest);
+          continue;
+        }
       }
-    }
-    BlockSums sums(force, torque, first[begin]);
-    PairEffect e;
-    for (std::size_t c = begin; c < end; ++c) {
-      sums.at(first[c]);
-      if (second[c] >= last) {  // a cross pair
-        k.evaluate(c, *block_cross++, stiffest, deepest);
-        continue;
+      BlockSums sums(force, torque, first[begin]);
+      PairEffect e;
+      for (std::size_t c = begin; c < end; ++c) {
+        sums.at(first[c]);
+        if (second[c] >= last) {  // a cross pair
+          k.evaluate(c, *block_cross++, stiffest, deepest);
+          continue;
+        }
+        k.evaluate(c, e, stiffest, deepest);
+        sums.add(second[c], e.on_j, e.torque_i, e.torque_j);
       }
-      k.evaluate(c, e, stiffest, deepest);
-      sums.add(second[c], e.on_j, e.torque_i, e.torque_j);
+      sums.finish();
     }
-    sums.finish();
   }
   const auto& owners = list.cross_particles();
   const auto& start = list.cross_incident_start();
