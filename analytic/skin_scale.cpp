@@ -8,10 +8,14 @@
 // convex hull there to within 1e-12 of its length, and the Hertz-type sums lose their digits), one
 // below what the coordinates resolve (the gaps between touching disks would be rounding noise), and
 // forces or lengths that overflow a double.
+#include <immintrin.h>
+
 #include <algorithm>
+#include <cfloat>
 #include <cmath>
 #include <limits>
 #include <string>
+#include <type_traits>
 
 #include "analytic/skin.hpp"
 #include "analytic/skin_unscaled.hpp"
@@ -63,23 +67,22 @@ Scaled scaled(const Packing& disks, double largest_radius, Packing storage = {})
 const Packing& as_packing(const Packing& disks, Packing&) { return disks; }
 const Packing& as_packing(const DiskView& disks, Packing& storage) { return storage = disks.packing(); }
 
-// What scaled_as_carried's pass finds: validity, the largest radius, the scaled smallest radius and
-// reach, the motion from `seen` and the fresh walk's start disk.
-struct CarriedPass {
-  bool valid = true, same_radii = true;
-  double largest = 0, smallest = INFINITY, reach = 0, moved_squared = 0;
-  std::size_t start = 0;
-};
+}  // namespace
+
+namespace detail {
 
 // A function of its own with its sums in locals: inlined into its caller, GCC kept them in memory, a
-// store and a load in each chain of maxima for every disk.
+// store and a load in each chain of maxima for every disk. `from` and `state` let the four-wide pass
+// below hand its tail to it.
 template <class Disks>
-[[gnu::noinline]] CarriedPass pass_over(const Disks& disks, const Disk* seen, double inverse) {
-  bool valid = true, same_radii = true;
-  double largest = 0, smallest = INFINITY, reach = 0, moved_squared = 0, furthest = -INFINITY;
-  std::size_t start = 0;
+[[gnu::noinline]] CarriedPass pass_over_scalar(const Disks& disks, const Disk* seen, double inverse, std::size_t from,
+                                               CarriedPass state) {
+  bool valid = state.valid, same_radii = state.same_radii;
+  double largest = state.largest, smallest = state.smallest, reach = state.reach, moved_squared = state.moved_squared,
+         furthest = state.furthest;
+  std::size_t start = state.start;
   const std::size_t n = disks.size();
-  for (std::size_t i = 0; i < n; ++i) {
+  for (std::size_t i = from; i < n; ++i) {
     const Disk in = disks[i];
     valid &= std::isfinite(in.centre.x) & std::isfinite(in.centre.y) & std::isfinite(in.radius) & (in.radius > 0.0);
     largest = in.radius > largest ? in.radius : largest;
@@ -93,7 +96,91 @@ template <class Disks>
     same_radii &= d.radius == e.radius;
     if (d.centre.x + d.radius > furthest) furthest = d.centre.x + d.radius, start = i;  // as trace_skin_unscaled
   }
-  return {valid, same_radii, largest, smallest, reach, moved_squared, start};
+  return {valid, same_radii, largest, smallest, reach, moved_squared, furthest, start};
+}
+
+namespace {
+
+using v4d = double __attribute__((vector_size(32)));
+using v4l = long long __attribute__((vector_size(32)));
+
+// The same pass over particles read in place (no member list), four disks at a time: each lane keeps the
+// scalar pass's running values over the disks k, k + 4, ... with its comparisons and selects (so NaN
+// is treated alike), and the lanes are combined in the same way; the start disk, the first of the
+// furthest, is the smallest index among the lanes whose furthest is the largest. A pass over 1e4 disks
+// was as much of a carried update as all its gaps' angles (perf).
+__attribute__((target("avx2"))) CarriedPass pass_over_view_avx2(const DiskView& disks, const Disk* seen, double inverse) {
+  const std::size_t n = disks.size(), groups = n / 4;
+  const v4d zero{0, 0, 0, 0}, largest_double{DBL_MAX, DBL_MAX, DBL_MAX, DBL_MAX}, sign{-0.0, -0.0, -0.0, -0.0};
+  v4l valid{-1, -1, -1, -1}, same_radii{-1, -1, -1, -1};
+  v4d largest = zero, smallest{INFINITY, INFINITY, INFINITY, INFINITY}, reach = zero, moved = zero;
+  v4d furthest{-INFINITY, -INFINITY, -INFINITY, -INFINITY}, start = zero, index{0, 1, 2, 3};
+  const double inflation = disks.inflation;
+  for (std::size_t g = 0; g < groups; ++g) {
+    const std::size_t i = 4 * g;
+    const v4d c01 = _mm256_loadu_pd(&disks.centre[i].x), c23 = _mm256_loadu_pd(&disks.centre[i + 2].x);
+    const v4d x = _mm256_permute4x64_pd(_mm256_unpacklo_pd(c01, c23), 0xd8);
+    const v4d y = _mm256_permute4x64_pd(_mm256_unpackhi_pd(c01, c23), 0xd8);
+    const v4d r = _mm256_loadu_pd(disks.radius + i) + inflation;
+    // Finite: |a| <= DBL_MAX, which NaN fails (a lambda would not take this function's target).
+    valid &= reinterpret_cast<v4l>(_mm256_andnot_pd(sign, x) <= largest_double) &
+             reinterpret_cast<v4l>(_mm256_andnot_pd(sign, y) <= largest_double) &
+             reinterpret_cast<v4l>(_mm256_andnot_pd(sign, r) <= largest_double) & reinterpret_cast<v4l>(r > zero);
+    largest = r > largest ? r : largest;
+    const v4d dx_ = x * inverse, dy_ = y * inverse, dr = r * inverse;
+    smallest = dr < smallest ? dr : smallest;
+    const v4d ax = _mm256_andnot_pd(sign, dx_), ay = _mm256_andnot_pd(sign, dy_);
+    const v4d far = ax < ay ? ay : ax;  // std::max(a, b): b where a < b
+    reach = far > reach ? far : reach;
+    const Disk* e = seen + i;
+    const v4d ex{e[0].centre.x, e[1].centre.x, e[2].centre.x, e[3].centre.x};
+    const v4d ey{e[0].centre.y, e[1].centre.y, e[2].centre.y, e[3].centre.y};
+    const v4d er{e[0].radius, e[1].radius, e[2].radius, e[3].radius};
+    const v4d mx = dx_ - ex, my = dy_ - ey, m = mx * mx + my * my;
+    moved = m > moved ? m : moved;
+    same_radii &= reinterpret_cast<v4l>(dr == er);
+    const v4d reach_x = dx_ + dr;
+    const v4l further = reinterpret_cast<v4l>(reach_x > furthest);
+    furthest = further ? reach_x : furthest;
+    start = further ? index : start;
+    index += 4.0;
+  }
+  CarriedPass p;
+  p.valid = p.same_radii = true;
+  for (int q = 0; q < 4; ++q) {
+    p.valid &= valid[q] != 0, p.same_radii &= same_radii[q] != 0;
+    p.largest = largest[q] > p.largest ? largest[q] : p.largest;
+    p.smallest = smallest[q] < p.smallest ? smallest[q] : p.smallest;
+    p.reach = reach[q] > p.reach ? reach[q] : p.reach;
+    p.moved_squared = moved[q] > p.moved_squared ? moved[q] : p.moved_squared;
+    const std::size_t at = static_cast<std::size_t>(start[q]);
+    if (furthest[q] > p.furthest || (furthest[q] == p.furthest && at < p.start)) p.furthest = furthest[q], p.start = at;
+  }
+  return pass_over_scalar(disks, seen, inverse, 4 * groups, p);
+}
+
+}  // namespace
+
+CarriedPass carried_pass(const Packing& disks, const Disk* seen, double inverse) {
+  return pass_over_scalar(disks, seen, inverse, 0, CarriedPass{});
+}
+CarriedPass carried_pass(const DiskView& disks, const Disk* seen, double inverse, bool four_wide) {
+  if (four_wide && !disks.members && __builtin_cpu_supports("avx2")) return pass_over_view_avx2(disks, seen, inverse);
+  return pass_over_scalar(disks, seen, inverse, 0, CarriedPass{});
+}
+
+}  // namespace detail
+
+namespace {
+
+using detail::CarriedPass;
+
+template <class Disks>
+CarriedPass pass_over(const Disks& disks, const Disk* seen, double inverse) {
+  if constexpr (std::is_same_v<Disks, DiskView>)
+    return detail::carried_pass(disks, seen, inverse, true);
+  else
+    return detail::carried_pass(disks, seen, inverse);
 }
 
 // A carried update's one pass over the packing (after a DEM step it is no longer in the cache, and each

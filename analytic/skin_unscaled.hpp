@@ -33,6 +33,18 @@ SkinTopology trace_skin_unscaled(const Packing& disks, double skin_radius, doubl
 // overlap of the inflated disks and of the distance of their centres (0 for a tree of another packing).
 // While no two centres move apart or together by more than that, the tree holds and refuses no disk.
 double connectivity_slack(const Packing& disks, const ConnectivityCertificate& certificate, double inflation);
+// A carried update's one pass over the packing (skin_scale.cpp): whether every disk is valid, the
+// largest radius, the scaled packing's smallest radius and reach (max |centre|), the largest squared
+// displacement from `seen` (scaled), whether the radii are seen's, and the fresh walk's start disk (the
+// first of those reaching furthest in +x, at `furthest`). Particles read in place without a member list
+// go four at a time where the processor has AVX2 and `four_wide` (the same results; tests compare).
+struct CarriedPass {
+  bool valid = true, same_radii = true;
+  double largest = 0, smallest = INFINITY, reach = 0, moved_squared = 0, furthest = -INFINITY;
+  std::size_t start = 0;
+};
+CarriedPass carried_pass(const Packing& disks, const Disk* seen, double inverse);
+CarriedPass carried_pass(const DiskView& disks, const Disk* seen, double inverse, bool four_wide);
 // How a packing moved from the one a carried walk saw (measured in skin_scale.cpp's scaling pass).
 struct CarriedMotion {
   double moved = INFINITY;  // the largest displacement of a centre, in scaled lengths

@@ -10,6 +10,7 @@
 
 #include "analytic/packing_generators.hpp"
 #include "analytic/skin.hpp"
+#include "analytic/skin_unscaled.hpp"
 #include "analytic/skin_walk_certificate.hpp"
 #include "core/input_error.hpp"
 #include "tests/support/random_packing.hpp"
@@ -321,4 +322,55 @@ TEST(CarriedSkin, TheParticlesReadInPlaceGiveTheCopiedPackingsSkin) {
 }
 
 }  // namespace
+// The carried update's pass over particles read in place, four at a time, against the scalar pass: every
+// field equal, over packings of 0 to 13 disks and of 1003 (every tail length), with an inflation, moved
+// and unmoved disks, several disks tied for the furthest reach in +x (the first must win, in whichever
+// lane it lies), and NaN, infinite and non-positive values in every lane.
+TEST(CarriedSkin, TheFourWidePassFindsWhatTheScalarOneFinds) {
+  if (!__builtin_cpu_supports("avx2")) GTEST_SKIP() << "this processor has no AVX2: only the scalar pass runs here";
+  std::mt19937_64 random(7);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  int compared = 0;
+  for (std::size_t n : {0ul, 1ul, 2ul, 3ul, 4ul, 5ul, 6ul, 7ul, 8ul, 9ul, 10ul, 11ul, 12ul, 13ul, 1003ul})
+    for (int variant = 0; variant < 8; ++variant) {
+      std::vector<Vec2> centre(n);
+      std::vector<double> radius(n);
+      for (std::size_t i = 0; i < n; ++i) centre[i] = {100 * unit(random) - 50, 100 * unit(random) - 50}, radius[i] = 0.5 + unit(random);
+      // Ties for the furthest: three disks reaching exactly x + r = 60 (in distinct lanes where n allows).
+      if (variant % 2 == 1)
+        for (std::size_t i : {n / 3, n / 2 + 1, n - 1})
+          if (i < n) centre[i].x = 59.5, radius[i] = 0.5;
+      const double bad[] = {NAN, INFINITY, -INFINITY, 0.0, -1.0};
+      if (variant >= 2 && n > 0) {
+        const std::size_t at = static_cast<std::size_t>(variant) * 7 % n;
+        const double v = bad[variant % 5];
+        if (variant % 3 == 0) centre[at].x = v;
+        else if (variant % 3 == 1) centre[at].y = v;
+        else radius[at] = v;
+      }
+      const double inflation = variant % 4 == 3 ? 0.25 : 0.0;
+      const DiskView view{centre.data(), radius.data(), inflation, nullptr, n};
+      Packing seen(n);
+      for (std::size_t i = 0; i < n; ++i) {
+        const bool moved = unit(random) < 0.5;
+        seen[i] = {{(centre[i].x + (moved ? 1e-3 * unit(random) : 0.0)) / 4, centre[i].y / 4}, (radius[i] + inflation) / 4};
+        if (variant == 5 && i == n / 2) seen[i].radius *= 2;  // a changed radius
+      }
+      const detail::CarriedPass wide = detail::carried_pass(view, seen.data(), 0.25, true);
+      const detail::CarriedPass one = detail::carried_pass(view, seen.data(), 0.25, false);
+      const std::string where = "n " + std::to_string(n) + ", variant " + std::to_string(variant);
+      EXPECT_EQ(wide.valid, one.valid) << where;
+      EXPECT_EQ(wide.same_radii, one.same_radii) << where;
+      EXPECT_EQ(wide.start, one.start) << where;
+      if (!one.valid) continue;  // the rest is not read where a disk is not valid
+      EXPECT_EQ(wide.largest, one.largest) << where;
+      EXPECT_EQ(wide.smallest, one.smallest) << where;
+      EXPECT_EQ(wide.reach, one.reach) << where;
+      EXPECT_EQ(wide.moved_squared, one.moved_squared) << where;
+      EXPECT_EQ(wide.furthest, one.furthest) << where;
+      ++compared;
+    }
+  EXPECT_GT(compared, 40);
+}
+
 }  // namespace vac
