@@ -207,9 +207,10 @@ TEST(Reliability, OutputsNeverMixOrVanish) {
     EXPECT_EQ(r.exit_code, 1) << name << ": " << r.err;  // 3 steps: not relaxed
   }
   EXPECT_FALSE(fs::exists(fs::current_path() / ".." / ".." / "escape-out"));
+  EXPECT_TRUE(fs::exists(fs::current_path() / "_.._escape-out"));  // the name with its separators replaced
   EXPECT_TRUE(fs::exists(fs::current_path() / "_tmp_absolute-out"));
   EXPECT_TRUE(fs::exists(fs::current_path() / "scene-out"));
-  for (const char* made : {"escape-out", "_tmp_absolute-out", "scene-out"}) fs::remove_all(fs::current_path() / made);
+  for (const char* made : {"_.._escape-out", "_tmp_absolute-out", "scene-out"}) fs::remove_all(fs::current_path() / made);
   // verify refuses an empty data directory, and an unusable --out before any check runs.
   fs::create_directories(d / "empty");
   expect_cases({{"an empty data directory", "verify --data " + (d / "empty").string() + " --out " + (d / "r").string(),
