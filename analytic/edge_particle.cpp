@@ -58,7 +58,9 @@ namespace {
 // A triangle's angles depend on the ratios of its sides alone. One whose size is below 2^-400 (sides that
 // far below the largest length of an evaluation, or subnormal ones) is evaluated on its sides times the
 // power of two that brings its size into [1, 2): its legs would be subnormal and round, and the exact
-// products below would underflow. Above 2^-400 neither happens while the sides' ratios stay within 2^300.
+// products below would underflow. Above 2^-400 a product can underflow only for a side d below 2^-484 (a
+// neighbour almost at i's centre): what it loses, under d^2, is under d / size of the (x + y)^2 >= 4ab
+// it is compared with, an absolute error in the angle far below an ulp.
 [[gnu::always_inline]] inline double tiny_triangle_up(double size) {
   if (!(size < 0x1p-400)) return 1.0;
   return std::ldexp(1.0, std::min(-std::ilogb(size), 1000));
