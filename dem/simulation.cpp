@@ -189,7 +189,14 @@ bool finite_state(Vec2 x, Vec2 f) {
          (std::isfinite(x.x) && std::isfinite(x.y) && std::isfinite(f.x) && std::isfinite(f.y));
 }
 
-// v += dt/2 F/m and omega += dt/2 tau/I for body i, or zero where it is held.
+// One body's half kick on values: v += h F/m and omega += h tau/I (h = dt/2), or zero where it is held.
+inline void half_kick(std::uint8_t c, Vec2 f, double t, double to_v, double to_w, double h, Vec2& v, double& w) {
+  v.x = c & hold_x ? 0.0 : v.x + h * f.x * to_v;
+  v.y = c & hold_y ? 0.0 : v.y + h * f.y * to_v;
+  w = c & hold_rotation ? 0.0 : w + h * t * to_w;
+}
+
+// The half kick of body i, in the state's arrays.
 struct HalfKick {
   Vec2* v;
   double* w;
@@ -200,10 +207,10 @@ struct HalfKick {
   const std::uint8_t* constraint;
   double h;
   void operator()(long i) const {
-    const std::uint8_t c = constraint[i];
-    v[i].x = c & hold_x ? 0.0 : v[i].x + h * f[i].x * inverse_m[i];
-    v[i].y = c & hold_y ? 0.0 : v[i].y + h * f[i].y * inverse_m[i];
-    w[i] = c & hold_rotation ? 0.0 : w[i] + h * torque[i] * inverse_inertia[i];
+    Vec2 vi = v[i];
+    double wi = w[i];
+    half_kick(constraint[i], f[i], torque[i], inverse_m[i], inverse_inertia[i], h, vi, wi);
+    v[i] = vi, w[i] = wi;
   }
 };
 
@@ -244,24 +251,19 @@ struct FirstPass {
     const double h = k.h;
 #pragma omp parallel for schedule(static) num_threads(threads) if (threads > 1) reduction(|| : moved) reduction(min : first_non_finite)
     for (long i = 0; i < n; ++i) {
-      // HalfKick's operations on locals: through the struct, every store to a velocity made the compiler
-      // reload the kick's members, and the two kicks went through memory in between.
+      // The kicks on locals: through HalfKick, every store to a velocity made the compiler reload the
+      // kick's members, and the two kicks went through memory in between.
       const std::uint8_t c = constraint[i];
       const Vec2 f = force[i];
       const double t = torque[i], to_v = inverse_m[i], to_w = inverse_inertia[i];
       Vec2 v = velocity[i];
       double w = spin[i];
-      auto half_kick = [&] {
-        v.x = c & hold_x ? 0.0 : v.x + h * f.x * to_v;
-        v.y = c & hold_y ? 0.0 : v.y + h * f.y * to_v;
-        w = c & hold_rotation ? 0.0 : w + h * t * to_w;
-      };
       Vec2 at = position[i];
       if constexpr (Pending) {
         first_non_finite = finite_state(at, f) ? first_non_finite : std::min(first_non_finite, i);
-        half_kick();
+        half_kick(c, f, t, to_v, to_w, h, v, w);
       }
-      half_kick();
+      half_kick(c, f, t, to_v, to_w, h, v, w);
       velocity[i] = v;
       spin[i] = w;
       at += step * v;
