@@ -235,18 +235,33 @@ Vec2 turn_from_legs(const HalfAngleLegs& legs) {
   return {obtuse ? -c : c, 2.0 * t * q};
 }
 
-}  // namespace
-
-GapContactAngles skin_contact_angles(double R_i, double R_j, double d, double R_s, const char* pair, double unit) {
+// Both ends' half-angle legs of one gap, and its lengths in the legs' units.
+struct GapLegs {
+  HalfAngleLegs at_i, at_j;
+  double R_i, R_j, d, R_s;
+};
+[[gnu::always_inline]] inline GapLegs gap_legs(double R_i, double R_j, double d, double R_s, const char* pair, double unit) {
   const double up = tiny_triangle_up(R_i + R_j + 2.0 * R_s);
   if (up != 1.0) R_i *= up, R_j *= up, d *= up, R_s *= up, unit /= up;
   const HalfAngleFactors at_i = skin_contact_factors(R_i, R_j, d, R_s, pair, unit);
   // Seen from j, d - R_j + R_i and d + R_j - R_i trade places; the other two are symmetric in i and j.
   HalfAngleFactors at_j = at_i;
   at_j.c_minus_a_plus_b = at_i.a_plus_b_minus_c, at_j.a_plus_b_minus_c = at_i.c_minus_a_plus_b;
-  const HalfAngleLegs legs_i = half_angle_legs(at_i), legs_j = half_angle_legs(at_j);
-  return {skin_contact_angle_of(skin_contact_legs(legs_i, R_i, R_j, d, R_s)),
-          skin_contact_angle_of(skin_contact_legs(legs_j, R_j, R_i, d, R_s)), turn_from_legs(legs_i), turn_from_legs(legs_j)};
+  return {half_angle_legs(at_i), half_angle_legs(at_j), R_i, R_j, d, R_s};
+}
+
+}  // namespace
+
+GapContactAngles skin_contact_angles(double R_i, double R_j, double d, double R_s, const char* pair, double unit) {
+  const GapLegs g = gap_legs(R_i, R_j, d, R_s, pair, unit);
+  return {skin_contact_angle_of(skin_contact_legs(g.at_i, g.R_i, g.R_j, g.d, g.R_s)),
+          skin_contact_angle_of(skin_contact_legs(g.at_j, g.R_j, g.R_i, g.d, g.R_s)), turn_from_legs(g.at_i),
+          turn_from_legs(g.at_j)};
+}
+
+GapContactTurns skin_contact_turns(double R_i, double R_j, double d, double R_s, const char* pair, double unit) {
+  const GapLegs g = gap_legs(R_i, R_j, d, R_s, pair, unit);
+  return {turn_from_legs(g.at_i), turn_from_legs(g.at_j)};
 }
 
 AngleAndComplement configuration_angle(double d_ij, double d_ik, double d_jk, double unit) {

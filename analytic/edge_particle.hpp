@@ -73,6 +73,12 @@ struct GapContactAngles {
 };
 GapContactAngles skin_contact_angles(double R_i, double R_j, double d, double R_s, const char* pair = "i-j",
                                      double unit = 1.0);
+// The turns alone (a skin's prestress needs no angle): the same bits as skin_contact_angles' turns, and
+// the same errors.
+struct GapContactTurns {
+  Vec2 turn_at_i, turn_at_j;
+};
+GapContactTurns skin_contact_turns(double R_i, double R_j, double d, double R_s, const char* pair = "i-j", double unit = 1.0);
 
 // gamma: the angle at i of the triangle of centres. Throws InputError on the triangle inequality.
 AngleAndComplement configuration_angle(double d_ij, double d_ik, double d_jk, double unit = 1.0);

@@ -79,4 +79,14 @@ inline double fast_turn_angle(double y, double x) {
   return angle < 0.0 ? angle + 2.0 * pi : angle;
 }
 
+// fast_turn_angle(y, x) > 0, without the arctangent where the answer needs none. The turn is 0 (or -0)
+// only for x >= 0 with y zero, or so small against x that the reduced ratio underflows; it is NaN for a
+// NaN or for inf / inf. With both finite, for x < 0 (a turn in [pi/2, 3 pi/2]) and for |y| > 2^-900 x (a
+// ratio that no scaling or division takes to zero) it is positive; the rest are evaluated.
+inline bool turn_angle_is_positive(double y, double x) {
+  constexpr double largest = std::numeric_limits<double>::max();
+  if (std::fabs(x) <= largest && std::fabs(y) <= largest && (x < 0.0 || std::fabs(y) > 0x1p-900 * x)) return true;
+  return fast_turn_angle(y, x) > 0.0;
+}
+
 }  // namespace vac

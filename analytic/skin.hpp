@@ -96,6 +96,11 @@ struct CarriedSkin {
   std::size_t recorded_walks = 0, carried_since_record = 0, records_to_skip = 0, record_backoff = 0;
   bool last_walk_recorded = false;
   Packing scratch;  // the scaled copy's storage, kept between updates
+  // The last evaluation, for its length on demand (skin_length_of_last): its topology, R_s and scale;
+  // scratch holds its disks. False until an evaluation has finished.
+  SkinTopology evaluated;
+  double evaluated_radius = 0, evaluated_factor = 0;
+  bool has_evaluated = false;
 };
 
 // Throws InputError for: no disks, a non-finite or non-positive value, two disks at the same centre,
@@ -115,11 +120,19 @@ Skin compute_skin(const Packing& disks, double skin_radius, double pressure, Car
 
 // What a DEM applies: the prestress on each edge particle and the skin's length, the same bits as
 // compute_skin's, without the outline's points, skin arcs and area (their sines and their stores).
+// SkinLength::on_demand leaves out the length and the covered angles (perimeter NaN, alpha 0): the
+// arctangents they take were a quarter of a DEM's update, and a DEM applies only the forces.
+// skin_length_of_last(carried) then gives the length, the same bits as the perimeter would have been.
+enum class SkinLength { with_prestress, on_demand };
 struct SkinPrestress {
   std::vector<ParticlePrestress> edge_particles;  // sorted by particle index
-  double perimeter = 0;                           // mm
+  double perimeter = 0;                           // mm (NaN for SkinLength::on_demand)
 };
-SkinPrestress compute_skin_prestress(const Packing& disks, double skin_radius, double pressure, CarriedSkin& carried);
+SkinPrestress compute_skin_prestress(const Packing& disks, double skin_radius, double pressure, CarriedSkin& carried,
+                                     SkinLength length = SkinLength::with_prestress);
+// The perimeter (mm) of the skin that the last compute_skin_prestress or compute_skin with `carried`
+// evaluated, from the disks it kept; std::logic_error where none finished.
+double skin_length_of_last(const CarriedSkin& carried);
 
 // A DEM's particles as the skin's disks, read where they are: disk k is centre[i] with radius radius[i] +
 // inflation, i = members[k] (or k where members is null). A carried update then passes over the
@@ -137,7 +150,8 @@ struct DiskView {
   }
   Packing packing() const;  // every disk, copied
 };
-SkinPrestress compute_skin_prestress(const DiskView& disks, double skin_radius, double pressure, CarriedSkin& carried);
+SkinPrestress compute_skin_prestress(const DiskView& disks, double skin_radius, double pressure, CarriedSkin& carried,
+                                     SkinLength length = SkinLength::with_prestress);
 
 // The skin's outline as circular arcs, in order from the first covered arc: each covered arc
 // (counter-clockwise about its particle, positive sweep) followed by its skin arc (clockwise about the

@@ -34,7 +34,8 @@ double segment_area(double r, double w) {
 }
 
 // Both ends of every gap: beta on the "from" side and on the "to" side, as angles (their complements
-// give the skin arcs' lengths) and as turns, which rotate the gap's direction to the arcs' ends.
+// give the skin arcs' lengths; not formed for the prestress alone) and as turns, which rotate the gap's
+// direction to the arcs' ends.
 struct GapEnds {
   Vec2 along;  // unit direction from -> to
   AngleAndComplement beta_from, beta_to;
@@ -66,7 +67,8 @@ thread_local EvaluationScratch evaluation_scratch;
 namespace detail {
 
 Skin evaluate_skin_unscaled(const Packing& disks, const SkinTopology& topology, double skin_radius, double pressure,
-                            const std::vector<double>& gap_radius, double unit, bool outline) {
+                            const std::vector<double>& gap_radius, double unit, SkinOutput output) {
+  const bool outline = output == SkinOutput::outline, length = output != SkinOutput::prestress;
   require_positive_finite("P_v", pressure, "MPa");
   require_positive_finite("R_s", skin_radius, "mm");
   const std::size_t n = topology.particle.size();
@@ -109,17 +111,21 @@ Skin evaluate_skin_unscaled(const Packing& disks, const SkinTopology& topology, 
     const double rs = radius_of_gap(k);
     GapEnds& g = gaps[k];
     g.along = {v.x / d, v.y / d};
-    GapContactAngles both;
     try {
-      both = skin_contact_angles(a.radius, b.radius, d, rs, "", unit);
+      if (length) {
+        const GapContactAngles both = skin_contact_angles(a.radius, b.radius, d, rs, "", unit);
+        g.beta_from = both.at_i, g.beta_to = both.at_j;
+        g.turn_from = both.turn_at_i, g.turn_to = both.turn_at_j;
+      } else {
+        const GapContactTurns both = skin_contact_turns(a.radius, b.radius, d, rs, "", unit);
+        g.turn_from = both.turn_at_i, g.turn_to = both.turn_at_j;
+      }
     } catch (const InputError&) {
       // The gap's name is built for the message only, not for every gap of every evaluation.
       const std::string pair = std::to_string(topology.particle[k]) + "-" + std::to_string(topology.particle[next]);
-      skin_contact_angles(a.radius, b.radius, d, rs, pair.c_str(), unit);
+      skin_contact_turns(a.radius, b.radius, d, rs, pair.c_str(), unit);
       throw;
     }
-    g.beta_from = both.at_i, g.beta_to = both.at_j;
-    g.turn_from = both.turn_at_i, g.turn_to = both.turn_at_j;
   }
 
   double perimeter = 0, area = 0;
@@ -139,8 +145,8 @@ Skin evaluate_skin_unscaled(const Packing& disks, const SkinTopology& topology, 
     const Vec2 back = -before.along, c = before.turn_to, e_turn = after.turn_from, ahead = after.along;
     const Vec2 start{back.x * c.x - back.y * c.y, back.x * c.y + back.y * c.x};
     const Vec2 end{ahead.x * e_turn.x + ahead.y * e_turn.y, ahead.y * e_turn.x - ahead.x * e_turn.y};
-    const double alpha = fast_turn_angle(cross(start, end), dot(start, end));
-    if (!(alpha > 0))
+    const double alpha = length ? fast_turn_angle(cross(start, end), dot(start, end)) : 0.0;
+    if (length ? !(alpha > 0) : !turn_angle_is_positive(cross(start, end), dot(start, end)))
       throw InputError("particle " + std::to_string(i) + ": its covered angle is not positive at these skin radii "
                        "(the skin does not reach it)");
     const ArcPrestress prestress = covered_arc_prestress(d.radius, start, end, radius_of_gap(previous), radius_of_gap(k), pressure);
@@ -160,7 +166,7 @@ Skin evaluate_skin_unscaled(const Packing& disks, const SkinTopology& topology, 
     area += 0.5 * cross(arc.start_point - origin, arc.end_point - origin) + segment_area(d.radius, alpha);
   }
   // Without the outline, the skin arcs' lengths only (the same products, added in the same order).
-  if (!outline)
+  if (output == SkinOutput::prestress_and_length)
     for (std::size_t k = 0; k < n; ++k) perimeter += radius_of_gap(k) * (gaps[k].beta_from.complement + gaps[k].beta_to.complement);
   if (outline) skin.arcs.resize(n);
   for (std::size_t k = 0; k < n && outline; ++k) {
@@ -180,7 +186,7 @@ Skin evaluate_skin_unscaled(const Packing& disks, const SkinTopology& topology, 
     // The skin arc bulges into the packing: its segment is taken off.
     area += 0.5 * cross(p - origin, q - origin) - segment_area(s.radius, s.angle);
   }
-  skin.perimeter = perimeter;
+  skin.perimeter = length ? perimeter : NAN;
   skin.area = area;
 
   // Per particle, its arcs' forces summed in the skin's order: sorted by particle, then visit.

@@ -14,6 +14,7 @@
 #include <cfloat>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 #include <string>
 #include <type_traits>
 
@@ -291,13 +292,14 @@ SkinTopology trace_skin(const Packing& disks, double skin_radius, ConnectivityCe
 namespace {
 
 // evaluate_skin on a packing already validated and scaled, P_v checked.
-// `outline` false: the prestress and the perimeter only (evaluate_skin_unscaled's), for the DEM.
+// `output`: evaluate_skin_unscaled's; the DEM asks for the prestress without the outline.
 Skin evaluate_scaled(const Scaled& s, const SkinTopology& topology, double skin_radius, double pressure,
-                     const std::vector<double>& gap_radius, bool outline = true) {
+                     const std::vector<double>& gap_radius, detail::SkinOutput output = detail::SkinOutput::outline) {
+  const bool outline = output == detail::SkinOutput::outline;
   std::vector<double> gaps(gap_radius.size());
   for (std::size_t k = 0; k < gaps.size(); ++k) gaps[k] = checked_radius(s, gap_radius[k], "R_s of gap " + std::to_string(k));
   Skin skin = detail::evaluate_skin_unscaled(s.disks, topology, checked_radius(s, skin_radius, "R_s"), pressure, gaps, s.factor,
-                                             outline);
+                                             output);
   const double f = s.factor;
   // Every scaled value is tested, once at the end: which one overflowed does not change the message.
   bool finite = true;
@@ -313,7 +315,7 @@ Skin evaluate_scaled(const Scaled& s, const SkinTopology& topology, double skin_
     point(p.direct), point(p.skin), point(p.total);
     length(p.torque), length(p.torque);
   }
-  length(skin.perimeter);
+  if (output != detail::SkinOutput::prestress) length(skin.perimeter);
   if (!finite) throw_result_beyond_range(pressure, s);
   if (!outline) return skin;
   skin.area *= f * f;
@@ -343,7 +345,8 @@ Skin compute_skin(const Packing& disks, double skin_radius, double pressure, Con
 namespace {
 
 template <class Disks>
-Skin compute_carried(const Disks& disks, double skin_radius, double pressure, CarriedSkin& carried, bool outline) {
+Skin compute_carried(const Disks& disks, double skin_radius, double pressure, CarriedSkin& carried, detail::SkinOutput output) {
+  carried.has_evaluated = false;  // (its disks leave scratch below)
   detail::CarriedMotion motion;
   Scaled s;
   const bool partial = scaled_as_carried(disks, skin_radius, carried, s, motion);
@@ -386,25 +389,48 @@ Skin compute_carried(const Disks& disks, double skin_radius, double pressure, Ca
     }
   }
   require_positive_finite("P_v", pressure, "MPa");
-  Skin skin = evaluate_scaled(s, topology, skin_radius, pressure, {}, outline);
+  Skin skin = evaluate_scaled(s, topology, skin_radius, pressure, {}, output);
   carried.scratch = std::move(s.disks);
+  carried.evaluated = std::move(topology);
+  carried.evaluated_radius = radius, carried.evaluated_factor = s.factor;
+  carried.has_evaluated = true;
   return skin;
+}
+
+detail::SkinOutput prestress_output(SkinLength length) {
+  return length == SkinLength::on_demand ? detail::SkinOutput::prestress : detail::SkinOutput::prestress_and_length;
 }
 
 }  // namespace
 
 Skin compute_skin(const Packing& disks, double skin_radius, double pressure, CarriedSkin& carried) {
-  return compute_carried(disks, skin_radius, pressure, carried, true);
+  return compute_carried(disks, skin_radius, pressure, carried, detail::SkinOutput::outline);
 }
 
-SkinPrestress compute_skin_prestress(const Packing& disks, double skin_radius, double pressure, CarriedSkin& carried) {
-  Skin skin = compute_carried(disks, skin_radius, pressure, carried, false);
+SkinPrestress compute_skin_prestress(const Packing& disks, double skin_radius, double pressure, CarriedSkin& carried,
+                                     SkinLength length) {
+  Skin skin = compute_carried(disks, skin_radius, pressure, carried, prestress_output(length));
   return {std::move(skin.edge_particles), skin.perimeter};
 }
 
-SkinPrestress compute_skin_prestress(const DiskView& disks, double skin_radius, double pressure, CarriedSkin& carried) {
-  Skin skin = compute_carried(disks, skin_radius, pressure, carried, false);
+SkinPrestress compute_skin_prestress(const DiskView& disks, double skin_radius, double pressure, CarriedSkin& carried,
+                                     SkinLength length) {
+  Skin skin = compute_carried(disks, skin_radius, pressure, carried, prestress_output(length));
   return {std::move(skin.edge_particles), skin.perimeter};
+}
+
+// The evaluation's own perimeter, on the same scaled disks, topology and R_s: the same operations, so
+// the same bits (the pressure enters only the forces, which are dropped).
+double skin_length_of_last(const CarriedSkin& carried) {
+  if (!carried.has_evaluated) throw std::logic_error("skin_length_of_last: no skin evaluation has finished with this CarriedSkin");
+  const double perimeter = detail::evaluate_skin_unscaled(carried.scratch, carried.evaluated, carried.evaluated_radius, 1.0, {},
+                                                          carried.evaluated_factor, detail::SkinOutput::prestress_and_length)
+                               .perimeter *
+                           carried.evaluated_factor;
+  if (!std::isfinite(perimeter))
+    throw InputError("the skin's length, on particles scaled by " + format_number(carried.evaluated_factor) +
+                     " mm, overflows a double (1.8e308 mm)");
+  return perimeter;
 }
 
 Packing DiskView::packing() const {

@@ -55,8 +55,11 @@ struct CarriedMotion {
 // bound holds (skin.hpp's CarriedSkin); false when a fresh walk is needed.
 bool carry_walk(const Packing& disks, double factor, double skin_radius, const CarriedMotion& motion, CarriedSkin& carried,
                 SkinTopology& topology);
-// `outline` false: the prestress and the perimeter only (the same bits), no points, skin arcs or area.
+// What an evaluation computes: everything; the prestress and the perimeter (the same bits, without the
+// points, skin arcs and area); or the prestress alone (without the perimeter and the covered angles alpha:
+// the arctangents only the length needs, three in every visit). Each throws where the others throw.
+enum class SkinOutput { outline, prestress_and_length, prestress };
 Skin evaluate_skin_unscaled(const Packing& disks, const SkinTopology& topology, double skin_radius, double pressure,
-                            const std::vector<double>& gap_radius, double unit, bool outline = true);
+                            const std::vector<double>& gap_radius, double unit, SkinOutput output = SkinOutput::outline);
 
 }  // namespace vac::detail

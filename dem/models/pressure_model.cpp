@@ -1,6 +1,7 @@
 #include "dem/models/pressure_model.hpp"
 
 #include <chrono>
+#include <cmath>
 
 #include "analytic/skin.hpp"
 #include "analytic/skin_length_solve.hpp"
@@ -65,8 +66,10 @@ void PressureModel::update(World& w) {
     radius_ = skin_radius_for_elastic_skin_near(disks_, skin_.axial_stiffness_N_per_mm, rest_length_, skin_.pressure_MPa, radius_)
                   .skin_radius;
   }
-  const SkinPrestress skin = skin_.mode == SkinMode::fixed_radius ? compute_skin_prestress(view, radius_, skin_.pressure_MPa, carried_)
-                                                           : compute_skin_prestress(disks_, radius_, skin_.pressure_MPa, carried_);
+  const bool fixed = skin_.mode == SkinMode::fixed_radius;
+  const SkinLength length = fixed && !skin_.record_history ? SkinLength::on_demand : SkinLength::with_prestress;
+  const SkinPrestress skin = fixed ? compute_skin_prestress(view, radius_, skin_.pressure_MPa, carried_, length)
+                                   : compute_skin_prestress(disks_, radius_, skin_.pressure_MPa, carried_, length);
   if (prestress_.size() != s.size() || torque_.size() != s.size()) {
     prestress_.assign(s.size(), {});
     torque_.assign(s.size(), 0.0);
@@ -80,6 +83,7 @@ void PressureModel::update(World& w) {
     loaded_.push_back(i);
   }
   length_ = skin.perimeter;
+  length_known_ = length == SkinLength::with_prestress;
   updated_ = true;
   if (skin_.record_history) {
     lengths_.push_back(skin.perimeter);
@@ -88,6 +92,13 @@ void PressureModel::update(World& w) {
   ++update_stats_.updates;
   update_stats_.fresh_walks = carried_.fresh_walks, update_stats_.carried_walks = carried_.carried_walks;
   update_stats_.seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+}
+
+// NaN after an update that failed (the skin no longer closes), whose disks the next evaluation had
+// already begun to overwrite.
+double PressureModel::length() const {
+  if (!length_known_) length_ = carried_.has_evaluated ? skin_length_of_last(carried_) : NAN, length_known_ = true;
+  return length_;
 }
 
 void PressureModel::add_forces(World& w) {
@@ -101,7 +112,7 @@ void PressureModel::add_forces(World& w) {
 void PressureModel::report(ModelFigures& f, const World& w) const {
   f.scalars.push_back({"pressure_MPa", skin_.pressure_MPa});
   f.scalars.push_back({"skin_radius_mm", radius_});
-  f.scalars.push_back({"skin_length_mm", length_});
+  f.scalars.push_back({"skin_length_mm", length()});
   if (skin_.mode == SkinMode::constant_length) f.scalars.push_back({"target_length_mm", target_length_});
   if (skin_.mode == SkinMode::elastic) f.scalars.push_back({"rest_length_mm", rest_length_});
   f.particle_vectors.push_back({"prestress_N_per_mm", prestress_});
@@ -136,7 +147,7 @@ void PressureModel::report(ModelFigures& f, const World& w) const {
 }
 
 void PressureModel::save(StateWriter& out) const {
-  out.record("skin").real(radius_).real(target_length_).real(length_).count(updated_ ? 1 : 0);
+  out.record("skin").real(radius_).real(target_length_).real(length()).count(updated_ ? 1 : 0);
   out.vecs("prestress", prestress_);
   out.reals("prestress_torque", torque_);
   if (skin_.record_history) {
@@ -150,6 +161,7 @@ void PressureModel::restore(StateReader& in, const World& w) {
   radius_ = in.finite();
   target_length_ = in.finite();
   length_ = in.finite();
+  length_known_ = true;
   if (radius_ < 0 || target_length_ < 0 || length_ < 0) in.fail("the skin's radius and lengths must not be negative");
   updated_ = in.count() != 0;
   prestress_ = in.vecs("prestress");

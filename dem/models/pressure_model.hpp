@@ -46,11 +46,16 @@ public:
 
 private:
   void update(World& world);
+  double length() const;  // mm, of the last update
   UpdateStats update_stats_;
   SkinSpec skin_;
   std::vector<std::size_t> members_;
   double rest_length_ = 0;
-  double radius_ = 0, target_length_ = 0, length_ = 0;  // mm, of the last update
+  double radius_ = 0, target_length_ = 0;  // mm, of the last update
+  // The skin's length at the last update: a fixed skin without a history is evaluated without it (its
+  // arctangents were a quarter of an update) and measures it from carried_ when it is asked for.
+  mutable double length_ = 0;
+  mutable bool length_known_ = true;
   bool updated_ = false;
   std::vector<Vec2> prestress_;      // N/mm, on every particle
   std::vector<double> torque_;       // N mm/mm

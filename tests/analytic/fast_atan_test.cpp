@@ -7,6 +7,8 @@
 #include <cstdio>
 #include <numbers>
 #include <random>
+#include <vector>
+#include <limits>
 
 #include "analytic/fast_atan.hpp"
 #include "tests/support/ulps.hpp"
@@ -89,6 +91,34 @@ TEST(FastAtan, TheTurnAngleCoversTheCircle) {
   EXPECT_GT(fast_turn_angle(-1e-300, 1.0), 6.28);  // just short of a full turn
   EXPECT_DOUBLE_EQ(fast_turn_angle(-0.0, -1.0), std::numbers::pi);
   std::printf("worst turn %.2f ulps of 2 pi\n", worst);
+}
+
+// turn_angle_is_positive against the test it stands for, fast_turn_angle(y, x) > 0, over every pair of a
+// set of values meant to reach each of its branches: zeros of both signs, subnormals, values either side
+// of the 2^-900 shortcut and of the arctangent's underflow (ratios near 2^-1075), and of its 2^1000
+// scaling, DBL_MAX, infinities and NaN, and random pairs over 600 decades either way.
+TEST(FastAtan, TheTurnsPositivityWithoutItsArctangentIsTheArctangentsTest) {
+  const double tiny = std::nextafter(0.0, 1.0), huge = std::numeric_limits<double>::max();
+  std::vector<double> values{0.0, tiny, 2 * tiny, 0x1p-1022, 1e-300, 0x1p-900, 0x1p-899, 0x1p-75, 0.5, 1.0, 3.0,
+                             0x1p200, 0x1p1000, 0x1p1001, 1e307, huge, INFINITY, NAN};
+  for (double v : std::vector<double>(values)) values.push_back(std::nextafter(v, 0.0)), values.push_back(std::nextafter(v, INFINITY));
+  for (double v : std::vector<double>(values)) values.push_back(-v);
+  std::mt19937_64 random(17);
+  std::uniform_real_distribution<double> exponent(-300.0, 300.0), coin(0.0, 1.0);
+  for (int k = 0; k < 2000; ++k) values.push_back((coin(random) < 0.5 ? -1 : 1) * std::pow(10.0, exponent(random)));
+  std::size_t cases = 0, positive = 0;
+  for (double x : values)
+    for (double y : values) {
+      const bool expected = fast_turn_angle(y, x) > 0.0;
+      ASSERT_EQ(turn_angle_is_positive(y, x), expected) << "y = " << y << ", x = " << x;
+      ++cases, positive += expected;
+    }
+  // Both answers reached, the zero turns too (a shortcut that said "positive" everywhere would fail).
+  EXPECT_FALSE(turn_angle_is_positive(0.0, 1.0));
+  EXPECT_FALSE(turn_angle_is_positive(1e-300, 1e300));  // the ratio underflows: the turn is 0
+  EXPECT_FALSE(turn_angle_is_positive(-0.0, 0.0));
+  EXPECT_TRUE(turn_angle_is_positive(-1e-300, 1.0));  // just short of a full turn
+  std::printf("%zu pairs, %zu positive\n", cases, positive);
 }
 
 }  // namespace

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <numbers>
 #include <random>
+#include <stdexcept>
 #include <string>
 
 #include "analytic/packing_generators.hpp"
@@ -131,6 +132,23 @@ void expect_same_prestress(const SkinPrestress& applied, const Skin& fresh, int 
   expect_same_edge_particles(applied.edge_particles, fresh.edge_particles, step);
 }
 
+// SkinLength::on_demand: the same forces and torques without the covered angles and the length (NaN),
+// and the length afterwards from what `carried` kept, the fresh skin's perimeter to the bit.
+void expect_same_prestress_on_demand(const SkinPrestress& applied, const CarriedSkin& carried, const Skin& fresh, int step) {
+  ASSERT_TRUE(std::isnan(applied.perimeter)) << "step " << step;
+  ASSERT_EQ(applied.edge_particles.size(), fresh.edge_particles.size()) << "step " << step;
+  for (std::size_t e = 0; e < fresh.edge_particles.size(); ++e) {
+    const ParticlePrestress &a = applied.edge_particles[e], &f = fresh.edge_particles[e];
+    ASSERT_EQ(a.particle, f.particle) << "step " << step;
+    ASSERT_EQ(a.total.x, f.total.x) << "particle " << f.particle << ", step " << step;
+    ASSERT_EQ(a.total.y, f.total.y) << "particle " << f.particle << ", step " << step;
+    ASSERT_EQ(a.torque, f.torque) << "particle " << f.particle << ", step " << step;
+    ASSERT_EQ(a.direct.y, f.direct.y) << "particle " << f.particle << ", step " << step;
+    ASSERT_EQ(a.skin.x, f.skin.x) << "particle " << f.particle << ", step " << step;
+  }
+  ASSERT_EQ(skin_length_of_last(carried), fresh.perimeter) << "step " << step;
+}
+
 struct CarriedRun {
   std::size_t carried = 0, fresh = 0, topology_changes = 0;
 };
@@ -144,7 +162,7 @@ CarriedRun run_moving(Packing p, double skin_radius, std::uint64_t seed) {
   std::uniform_real_distribution<double> unit(0.0, 1.0), side(-1.0, 1.0);
   double r_mean = 0;
   for (const Disk& d : p) r_mean += d.radius / static_cast<double>(p.size());
-  CarriedSkin carried, prestress_only;
+  CarriedSkin carried, prestress_only, on_demand;
   CarriedRun run;
   std::vector<std::size_t> last;
   for (int step = 0; step < 300; ++step) {
@@ -158,11 +176,16 @@ CarriedRun run_moving(Packing p, double skin_radius, std::uint64_t seed) {
     if (fresh_failed) {
       EXPECT_THROW(compute_skin(p, skin_radius, 0.1, carried), InputError) << "step " << step;
       EXPECT_THROW(compute_skin_prestress(p, skin_radius, 0.1, prestress_only), InputError) << "step " << step;
+      EXPECT_THROW(compute_skin_prestress(p, skin_radius, 0.1, on_demand, SkinLength::on_demand), InputError) << "step " << step;
+      EXPECT_THROW(skin_length_of_last(on_demand), std::logic_error) << "step " << step;  // nothing kept from a failed one
     } else {
       const Skin with = compute_skin(p, skin_radius, 0.1, carried);
       expect_same_skin(with, fresh, step);
       // What the DEM applies, without the outline: the same bits.
       expect_same_prestress(compute_skin_prestress(p, skin_radius, 0.1, prestress_only), fresh, step);
+      // Its length asked for at every other update only: a length measured late is still that update's.
+      const SkinPrestress later = compute_skin_prestress(p, skin_radius, 0.1, on_demand, SkinLength::on_demand);
+      if (step % 2 == 0) expect_same_prestress_on_demand(later, on_demand, fresh, step);
       if (!last.empty() && fresh.topology.particle != last) ++run.topology_changes;
       last = fresh.topology.particle;
     }
@@ -285,6 +308,40 @@ TEST(CarriedSkin, ABadDiskIsNamedAsAFreshTraceNamesIt) {
   expect_same_skin(compute_skin(p, 1.0, 0.1, carried), compute_skin(p, 1.0, 0.1), 0);
 }
 
+// The three outputs of an evaluation throw alike: on a covered angle that is not positive (a visited disk
+// whose centre is NaN: nothing upstream of evaluate_skin_unscaled looks at it, so the visit's own test must
+// catch it, without the arctangent in the prestress alone) and on a gap wider than its skin arc, and each
+// names the disk or the gap.
+TEST(CarriedSkin, EveryOutputOfAnEvaluationThrowsWhereTheOthersThrow) {
+  const Packing p = test::jittered_lattice(200, 1.0, 0.02, 0.02, 13);
+  const SkinTopology topology = trace_skin(p, 0.8);
+  const std::size_t visited = topology.particle[5];
+  Packing bad = p;
+  bad[visited].centre = {NAN, NAN};
+  std::vector<double> narrow(topology.gap_count(), 0.8);
+  narrow[3] = 1e-6;  // the gap after visit 3 is wider than 2e-6
+  for (detail::SkinOutput output : {detail::SkinOutput::outline, detail::SkinOutput::prestress_and_length, detail::SkinOutput::prestress}) {
+    const int which = static_cast<int>(output);
+    EXPECT_NO_THROW(detail::evaluate_skin_unscaled(p, topology, 0.8, 0.1, {}, 1.0, output)) << which;
+    try {
+      detail::evaluate_skin_unscaled(bad, topology, 0.8, 0.1, {}, 1.0, output);
+      ADD_FAILURE() << "output " << which << ": a NaN centre was evaluated";
+    } catch (const InputError& e) {
+      // (visit 4 is the first whose arc ends on a NaN gap)
+      EXPECT_NE(std::string(e.what()).find("particle " + std::to_string(topology.particle[4]) + ": its covered angle is not positive"),
+                std::string::npos)
+          << which << ": " << e.what();
+    }
+    try {
+      detail::evaluate_skin_unscaled(p, topology, 0.8, 0.1, narrow, 1.0, output);
+      ADD_FAILURE() << "output " << which << ": a gap wider than its skin arc was evaluated";
+    } catch (const InputError& e) {
+      const std::string gap = std::to_string(topology.particle[3]) + "-" + std::to_string(topology.particle[4]);
+      EXPECT_NE(std::string(e.what()).find("gap " + gap), std::string::npos) << which << ": " << e.what();
+    }
+  }
+}
+
 // The DEM's particles read in place (DiskView: every other particle a member, the others NaN, which the
 // view must never read; radii inflated by 0.05): each update's prestress is the fresh skin's of the same
 // disks copied, bit for bit, through 300 updates of a moving packing, and a bad member is named by its
@@ -306,7 +363,13 @@ TEST(CarriedSkin, TheParticlesReadInPlaceGiveTheCopiedPackingsSkin) {
   CarriedSkin carried;
   for (int step = 0; step < 300; ++step) {
     const Packing copy = view.packing();
-    expect_same_prestress(compute_skin_prestress(view, 0.8, 0.1, carried), compute_skin(copy, 0.8, 0.1), step);
+    const Skin fresh = compute_skin(copy, 0.8, 0.1);
+    if (step % 2 == 0) {
+      expect_same_prestress(compute_skin_prestress(view, 0.8, 0.1, carried), fresh, step);
+    } else {
+      const SkinPrestress applied = compute_skin_prestress(view, 0.8, 0.1, carried, SkinLength::on_demand);
+      expect_same_prestress_on_demand(applied, carried, fresh, step);
+    }
     const double size = std::pow(10.0, -7.0 + 5.0 * unit(random));  // up to 1e-2 r: most updates carry
     for (std::size_t i : members) centre[i] = centre[i] + size * Vec2{side(random), side(random)};
   }

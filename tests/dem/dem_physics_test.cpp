@@ -49,11 +49,16 @@ std::unique_ptr<Simulation> beam_under_vacuum(const Packing& p, const ContactLaw
   return std::make_unique<Simulation>(world_of(p), std::move(models), rc);
 }
 
-// The prestress the pressure Model reports (it is the second Model of these runs).
+// The prestress the pressure Model reports (it is the second Model of these runs), and the skin's length.
 std::vector<Vec2> prestress_of(const Simulation& sim) {
   ModelFigures f;
   sim.models()[1]->report(f, sim.world());
   return *f.particle_vector("prestress_N_per_mm");
+}
+double skin_length_of(const Simulation& sim) {
+  ModelFigures f;
+  sim.models()[1]->report(f, sim.world());
+  return *f.scalar("skin_length_mm");
 }
 
 struct Impact {
@@ -256,7 +261,9 @@ TEST(DemUnderVacuum, TheResidualOfManyChunksDoesNotDependOnTheThreadCount) {
 // component search spared by the connectivity certificate), gives the forces of a fresh trace of the
 // same positions, bit for bit, through a long run in which the beam is pressed together by the vacuum
 // (1e-12 is what the issue asks; equality is what the certificates promise: the topology is the one a
-// fresh walk finds, evaluated by the same code).
+// fresh walk finds, evaluated by the same code). The skin's length, which the Model evaluates only when
+// it is asked for (SkinLength::on_demand), is the fresh skin's perimeter too; asked for every 100 steps
+// here, so most updates never measure it.
 TEST(DemUnderVacuum, TheSkinUpdatedEveryStepIsAFreshTraceThroughoutALongRun) {
   const Packing p = beam_packing(6, 30, 50);
   ContactLawParameters law;
@@ -278,6 +285,7 @@ TEST(DemUnderVacuum, TheSkinUpdatedEveryStepIsAFreshTraceThroughoutALongRun) {
       ASSERT_EQ(applied[i].x, expected[i].x) << "particle " << i << ", step " << step;
       ASSERT_EQ(applied[i].y, expected[i].y) << "particle " << i << ", step " << step;
     }
+    ASSERT_EQ(skin_length_of(sim), fresh.perimeter) << "step " << step;
     for (std::size_t i = 0; i < s.size(); ++i) moved = std::max(moved, norm(s.position[i] - p[i].centre));
   }
   EXPECT_GT(moved, 1e-3);  // mm: the packing moved, so the trace had something to follow
