@@ -105,8 +105,9 @@ TEST(SkinWalkCertificate, EveryMarginLimitsTheDisplacement) {
   EXPECT_EQ(certified_displacement(refused, 1.0), 0.0);
 }
 
+// `with_alpha` false: the covered angles are not compared (SkinLength::on_demand leaves them 0).
 void expect_same_edge_particles(const std::vector<ParticlePrestress>& got, const std::vector<ParticlePrestress>& fresh,
-                                int step) {
+                                int step, bool with_alpha = true) {
   ASSERT_EQ(got.size(), fresh.size()) << "step " << step;
   for (std::size_t e = 0; e < fresh.size(); ++e) {
     const ParticlePrestress &a = got[e], &f = fresh[e];
@@ -116,7 +117,7 @@ void expect_same_edge_particles(const std::vector<ParticlePrestress>& got, const
     ASSERT_EQ(a.torque, f.torque) << "particle " << f.particle << ", step " << step;
     ASSERT_EQ(a.direct.x, f.direct.x) << "particle " << f.particle << ", step " << step;
     ASSERT_EQ(a.skin.y, f.skin.y) << "particle " << f.particle << ", step " << step;
-    ASSERT_EQ(a.alpha, f.alpha) << "particle " << f.particle << ", step " << step;
+    ASSERT_EQ(a.alpha, with_alpha ? f.alpha : 0.0) << "particle " << f.particle << ", step " << step;
   }
 }
 
@@ -136,16 +137,7 @@ void expect_same_prestress(const SkinPrestress& applied, const Skin& fresh, int 
 // and the length afterwards from what `carried` kept, the fresh skin's perimeter to the bit.
 void expect_same_prestress_on_demand(const SkinPrestress& applied, const CarriedSkin& carried, const Skin& fresh, int step) {
   ASSERT_TRUE(std::isnan(applied.perimeter)) << "step " << step;
-  ASSERT_EQ(applied.edge_particles.size(), fresh.edge_particles.size()) << "step " << step;
-  for (std::size_t e = 0; e < fresh.edge_particles.size(); ++e) {
-    const ParticlePrestress &a = applied.edge_particles[e], &f = fresh.edge_particles[e];
-    ASSERT_EQ(a.particle, f.particle) << "step " << step;
-    ASSERT_EQ(a.total.x, f.total.x) << "particle " << f.particle << ", step " << step;
-    ASSERT_EQ(a.total.y, f.total.y) << "particle " << f.particle << ", step " << step;
-    ASSERT_EQ(a.torque, f.torque) << "particle " << f.particle << ", step " << step;
-    ASSERT_EQ(a.direct.y, f.direct.y) << "particle " << f.particle << ", step " << step;
-    ASSERT_EQ(a.skin.x, f.skin.x) << "particle " << f.particle << ", step " << step;
-  }
+  expect_same_edge_particles(applied.edge_particles, fresh.edge_particles, step, false);
   ASSERT_EQ(skin_length_of_last(carried), fresh.perimeter) << "step " << step;
 }
 
