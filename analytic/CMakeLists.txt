@@ -3,6 +3,7 @@ add_library(vacuumatics_analytic
   disk_csv.cpp
   skin_trace.cpp
   skin_evaluate.cpp
+  skin_gap_turns.cpp
   skin_scale.cpp
   skin_carried.cpp
   skin_walk_certificate.cpp

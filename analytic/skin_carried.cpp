@@ -41,8 +41,9 @@ bool carry_walk(const Packing& disks, double factor, double skin_radius, const C
   const double to_zero = wrap_positive(-enter), covered = wrap_positive(exit - enter);
   if (!(to_zero > start_margin && covered - to_zero > start_margin)) return false;
 
-  topology.particle.resize(n);
-  for (std::size_t k = 0; k < n; ++k) topology.particle[k] = cycle[(first + k) % n];
+  // The cycle from `first` on, then its beginning (one integer division a visit was a tenth of an update).
+  topology.particle.assign(cycle.begin() + static_cast<std::ptrdiff_t>(first), cycle.end());
+  topology.particle.insert(topology.particle.end(), cycle.begin(), cycle.begin() + static_cast<std::ptrdiff_t>(first));
   ++carried.carried_walks;
   ++carried.connectivity.reuses;
   return true;

@@ -13,6 +13,7 @@
 #include "analytic/prestress_kernels.hpp"
 #include "core/input_error.hpp"
 #include "analytic/skin.hpp"
+#include "analytic/skin_gap_turns.hpp"
 #include "analytic/skin_unscaled.hpp"
 
 namespace vac {
@@ -37,9 +38,8 @@ double segment_area(double r, double w) {
 // give the skin arcs' lengths; not formed for the prestress alone) and as turns, which rotate the gap's
 // direction to the arcs' ends.
 struct GapEnds {
-  Vec2 along;  // unit direction from -> to
+  detail::GapTurns ends;  // the unit direction from -> to, and the turns (cos beta, sin beta)
   AngleAndComplement beta_from, beta_to;
-  Vec2 turn_from, turn_to;  // (cos beta, sin beta)
 };
 
 // One visit's share of its particle's sums, in the skin's order.
@@ -55,12 +55,63 @@ struct VisitPrestress {
 // every update.
 struct EvaluationScratch {
   std::vector<GapEnds> gaps;
+  std::vector<double> x, y, r, rs;  // the cycle's disks by visit for the four-wide gaps (the first again at the end)
   std::vector<VisitPrestress> visits;
   std::vector<Vec2> end_direction;
   std::vector<std::pair<std::size_t, std::size_t>> order;
   std::vector<std::size_t> ordered_cycle;  // the visits `order` sorts: a DEM's next update has the same
 };
 thread_local EvaluationScratch evaluation_scratch;
+
+// Gap k's ends (from visit k to k + 1), one at a time; `angles`: the betas too, which the length needs.
+void gap_ends(const Packing& disks, const SkinTopology& topology, std::size_t k, double rs, double unit, bool angles, GapEnds& g) {
+  const std::size_t n = topology.particle.size();
+  const Disk& a = disks[topology.particle[k]];
+  const std::size_t next = k + 1 == n ? 0 : k + 1;  // (an integer division cost as much as a tenth of a gap)
+  const Disk& b = disks[topology.particle[next]];
+  const Vec2 v = b.centre - a.centre;
+  const double d = norm(v);
+  g.ends.along = {v.x / d, v.y / d};
+  try {
+    if (angles) {
+      const GapContactAngles both = skin_contact_angles(a.radius, b.radius, d, rs, "", unit);
+      g.beta_from = both.at_i, g.beta_to = both.at_j;
+      g.ends.turn_from = both.turn_at_i, g.ends.turn_to = both.turn_at_j;
+    } else {
+      const GapContactTurns both = skin_contact_turns(a.radius, b.radius, d, rs, "", unit);
+      g.ends.turn_from = both.turn_at_i, g.ends.turn_to = both.turn_at_j;
+    }
+  } catch (const InputError&) {
+    // The gap's name is built for the message only, not for every gap of every evaluation.
+    const std::string pair = std::to_string(topology.particle[k]) + "-" + std::to_string(topology.particle[next]);
+    skin_contact_turns(a.radius, b.radius, d, rs, pair.c_str(), unit);
+    throw;
+  }
+}
+
+// The prestress alone: gaps 0 .. n - (n mod 4) four at a time (the same bits), a group that one lane
+// cannot take (detail::four_gap_turns) one gap at a time; returns how many gaps are done. The cycle's
+// disks are laid out by visit, the first again after the last, so that gap k reads entries k and k + 1.
+template <class RadiusOfGap>
+std::size_t four_wide_gap_ends(const Packing& disks, const SkinTopology& topology, const RadiusOfGap& radius_of_gap, double unit,
+                               EvaluationScratch& scratch) {
+  const std::size_t n = topology.particle.size(), groups = n / 4;
+  scratch.x.resize(n + 1), scratch.y.resize(n + 1), scratch.r.resize(n + 1), scratch.rs.resize(n);
+  for (std::size_t k = 0; k <= n; ++k) {
+    const Disk& d = disks[topology.particle[k == n ? 0 : k]];
+    scratch.x[k] = d.centre.x, scratch.y[k] = d.centre.y, scratch.r[k] = d.radius;
+  }
+  for (std::size_t k = 0; k < n; ++k) scratch.rs[k] = radius_of_gap(k);
+  detail::GapTurns four[4];
+  for (std::size_t k = 0; k < 4 * groups; k += 4) {
+    if (detail::four_gap_turns(&scratch.x[k], &scratch.y[k], &scratch.r[k], &scratch.rs[k], four)) {
+      for (std::size_t q = 0; q < 4; ++q) scratch.gaps[k + q].ends = four[q];
+    } else {
+      for (std::size_t q = k; q < k + 4; ++q) gap_ends(disks, topology, q, scratch.rs[q], unit, false, scratch.gaps[q]);
+    }
+  }
+  return 4 * groups;
+}
 
 }  // namespace
 
@@ -102,31 +153,10 @@ Skin evaluate_skin_unscaled(const Packing& disks, const SkinTopology& topology, 
   EvaluationScratch& scratch = evaluation_scratch;
   std::vector<GapEnds>& gaps = scratch.gaps;
   gaps.resize(n);
-  for (std::size_t k = 0; k < n; ++k) {
-    const Disk& a = disks[topology.particle[k]];
-    const std::size_t next = k + 1 == n ? 0 : k + 1;  // (an integer division cost as much as a tenth of a gap)
-    const Disk& b = disks[topology.particle[next]];
-    const Vec2 v = b.centre - a.centre;
-    const double d = norm(v);
-    const double rs = radius_of_gap(k);
-    GapEnds& g = gaps[k];
-    g.along = {v.x / d, v.y / d};
-    try {
-      if (length) {
-        const GapContactAngles both = skin_contact_angles(a.radius, b.radius, d, rs, "", unit);
-        g.beta_from = both.at_i, g.beta_to = both.at_j;
-        g.turn_from = both.turn_at_i, g.turn_to = both.turn_at_j;
-      } else {
-        const GapContactTurns both = skin_contact_turns(a.radius, b.radius, d, rs, "", unit);
-        g.turn_from = both.turn_at_i, g.turn_to = both.turn_at_j;
-      }
-    } catch (const InputError&) {
-      // The gap's name is built for the message only, not for every gap of every evaluation.
-      const std::string pair = std::to_string(topology.particle[k]) + "-" + std::to_string(topology.particle[next]);
-      skin_contact_turns(a.radius, b.radius, d, rs, pair.c_str(), unit);
-      throw;
-    }
-  }
+  const std::size_t four_wide = !length && detail::four_gap_turns_available()
+                                    ? four_wide_gap_ends(disks, topology, radius_of_gap, unit, scratch)
+                                    : 0;
+  for (std::size_t k = four_wide; k < n; ++k) gap_ends(disks, topology, k, radius_of_gap(k), unit, length, gaps[k]);
 
   double perimeter = 0, area = 0;
   if (outline) skin.covered.resize(n);
@@ -142,7 +172,7 @@ Skin evaluate_skin_unscaled(const Packing& disks, const SkinTopology& topology, 
     const GapEnds& after = gaps[k];                 // gap out of visit k (its "from" side)
     // The arc starts at the direction to the previous disk turned counter-clockwise by beta_to, and ends
     // at the direction to the next one turned clockwise by beta_from.
-    const Vec2 back = -before.along, c = before.turn_to, e_turn = after.turn_from, ahead = after.along;
+    const Vec2 back = -before.ends.along, c = before.ends.turn_to, e_turn = after.ends.turn_from, ahead = after.ends.along;
     const Vec2 start{back.x * c.x - back.y * c.y, back.x * c.y + back.y * c.x};
     const Vec2 end{ahead.x * e_turn.x + ahead.y * e_turn.y, ahead.y * e_turn.x - ahead.x * e_turn.y};
     const double alpha = length ? fast_turn_angle(cross(start, end), dot(start, end)) : 0.0;

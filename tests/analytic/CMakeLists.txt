@@ -3,7 +3,7 @@ vacuumatics_test(test_edge_particle
   LIBS vacuumatics_analytic
   LABELS analytic)
 vacuumatics_test(test_skin
-  SOURCES skin_test.cpp skin_carried_test.cpp
+  SOURCES skin_test.cpp skin_carried_test.cpp skin_gap_turns_test.cpp
   LIBS vacuumatics_analytic
   LABELS analytic)
 vacuumatics_test(test_truss_solve
