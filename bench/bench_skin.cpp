@@ -4,7 +4,9 @@
 
 #include <cmath>
 #include <map>
+#include <vector>
 
+#include "analytic/packing_generators.hpp"
 #include "analytic/skin.hpp"
 #include "tests/support/random_packing.hpp"
 
@@ -47,3 +49,26 @@ static void BM_SkinSparseAtALargeRadius(benchmark::State& state) {
       static_cast<double>(n) * 1e-9, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
 BENCHMARK(BM_SkinSparseAtALargeRadius)->Arg(10000)->Arg(30000)->Arg(100000)->Unit(benchmark::kMillisecond);
+
+// A DEM's carried update alone, without the DEM between updates (so the particles stay in the cache,
+// unlike bench_dem's BeamSkinShare): the 1e4-disk beam (20 x 500, R_p = 50 mm, R_s = 40 mm, 0.1 MPa) read
+// in place, every disk moved by +-1e-6 mm in turn, so every update carries the walk over. range(0): 1 the
+// length as well (SkinLength::with_prestress), 0 the prestress alone (on_demand, as the DEM asks).
+static void BM_CarriedSkinUpdate(benchmark::State& state) {
+  const bool with_length = state.range(0) == 1;
+  std::vector<vac::Vec2> centre;
+  std::vector<double> radius;
+  for (const vac::Disk& d : vac::beam_packing(20, 500, 50)) centre.push_back(d.centre), radius.push_back(d.radius);
+  const vac::DiskView view{centre.data(), radius.data(), 0.0, nullptr, centre.size()};
+  vac::CarriedSkin carried;
+  const vac::SkinLength length = with_length ? vac::SkinLength::with_prestress : vac::SkinLength::on_demand;
+  vac::compute_skin_prestress(view, 40, 0.1, carried, length);  // the fresh walk
+  double step = 1e-6;
+  for (auto _ : state) {
+    for (vac::Vec2& c : centre) c.x += step;
+    step = -step;
+    benchmark::DoNotOptimize(vac::compute_skin_prestress(view, 40, 0.1, carried, length).edge_particles.data());
+  }
+  state.counters["fresh_walks"] = static_cast<double>(carried.fresh_walks);
+}
+BENCHMARK(BM_CarriedSkinUpdate)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
