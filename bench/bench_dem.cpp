@@ -142,7 +142,7 @@ BENCHMARK(BM_MovingPackingRebuilds)->Arg(10000)->Unit(benchmark::kMillisecond)->
 // difference against the same run with the skin computed once (k = 1e9), over the step with it
 // (`skin_share_by_difference`, which counts the prestress added every step too).
 struct BeamRun {
-  double step_seconds = 0, update_seconds = 0;
+  double step_seconds = 0, update_seconds = 0, fresh_update_seconds = 0;
   std::size_t fresh_walks = 0, carried_walks = 0;
 };
 BeamRun beam_run(int interval, int steps) {
@@ -166,7 +166,7 @@ BeamRun beam_run(int interval, int steps) {
   vac::dem::Simulation sim(std::move(w), std::move(models), rc);
   const double wall = sim.run().wall_seconds;
   const auto& stats = apm.update_stats();
-  return {wall / steps, stats.seconds / steps, stats.fresh_walks, stats.carried_walks};
+  return {wall / steps, stats.seconds / steps, stats.fresh_seconds / steps, stats.fresh_walks, stats.carried_walks};
 }
 
 void BM_BeamSkinShare(benchmark::State& state) {
@@ -183,6 +183,8 @@ void BM_BeamSkinShare(benchmark::State& state) {
   state.counters["fresh_walks"] = static_cast<double>(with.fresh_walks);
   state.counters["carried_walks"] = static_cast<double>(with.carried_walks);
   state.counters["skin_share_by_difference"] = (with.step_seconds - without.step_seconds) / with.step_seconds;
+  // The updates that walked afresh (the first, with its component search, among them), per step of the run.
+  state.counters["fresh_walks_ms_per_step"] = with.fresh_update_seconds * 1e3;
 }
 BENCHMARK(BM_BeamSkinShare)->Arg(1)->Arg(10)->Arg(100)->Unit(benchmark::kMillisecond)->Iterations(3);
 

@@ -90,8 +90,10 @@ void PressureModel::update(World& w) {
     radii_.push_back(radius_);
   }
   ++update_stats_.updates;
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  if (carried_.fresh_walks != update_stats_.fresh_walks) update_stats_.fresh_seconds += seconds;
   update_stats_.fresh_walks = carried_.fresh_walks, update_stats_.carried_walks = carried_.carried_walks;
-  update_stats_.seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  update_stats_.seconds += seconds;
 }
 
 // NaN after an update that failed (the skin no longer closes), whose disks the next evaluation had

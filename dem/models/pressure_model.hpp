@@ -41,6 +41,7 @@ public:
     std::size_t updates = 0;
     double seconds = 0;
     std::size_t fresh_walks = 0, carried_walks = 0;  // of the updates at a fixed skin radius
+    double fresh_seconds = 0;                        // of those that walked afresh (the first among them)
   };
   const UpdateStats& update_stats() const { return update_stats_; }
 
