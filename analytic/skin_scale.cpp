@@ -115,14 +115,16 @@ __attribute__((target("avx2"))) CarriedPass pass_over_view_avx2(const DiskView& 
   const v4d zero{0, 0, 0, 0}, largest_double{DBL_MAX, DBL_MAX, DBL_MAX, DBL_MAX}, sign{-0.0, -0.0, -0.0, -0.0};
   v4l valid{-1, -1, -1, -1}, same_radii{-1, -1, -1, -1};
   v4d largest = zero, smallest{INFINITY, INFINITY, INFINITY, INFINITY}, reach = zero, moved = zero;
-  v4d furthest{-INFINITY, -INFINITY, -INFINITY, -INFINITY}, start = zero, index{0, 1, 2, 3};
+  // The lanes hold disks i, i + 2, i + 1, i + 3 (the order in which two in-lane unpacks leave the
+  // centres' x and y): the radii and the carried copy are permuted alike, `index` names them, and each
+  // lane still sees its disks in increasing order, so its first of the furthest is the first.
+  v4d furthest{-INFINITY, -INFINITY, -INFINITY, -INFINITY}, start = zero, index{0, 2, 1, 3};
   const double inflation = disks.inflation;
   for (std::size_t g = 0; g < groups; ++g) {
     const std::size_t i = 4 * g;
     const v4d c01 = _mm256_loadu_pd(&disks.centre[i].x), c23 = _mm256_loadu_pd(&disks.centre[i + 2].x);
-    const v4d x = _mm256_permute4x64_pd(_mm256_unpacklo_pd(c01, c23), 0xd8);
-    const v4d y = _mm256_permute4x64_pd(_mm256_unpackhi_pd(c01, c23), 0xd8);
-    const v4d r = _mm256_loadu_pd(disks.radius + i) + inflation;
+    const v4d x = _mm256_unpacklo_pd(c01, c23), y = _mm256_unpackhi_pd(c01, c23);
+    const v4d r = _mm256_permute4x64_pd(_mm256_loadu_pd(disks.radius + i), 0xd8) + inflation;
     // Finite: |a| <= DBL_MAX, which NaN fails (a lambda would not take this function's target).
     valid &= reinterpret_cast<v4l>(_mm256_andnot_pd(sign, x) <= largest_double) &
              reinterpret_cast<v4l>(_mm256_andnot_pd(sign, y) <= largest_double) &
@@ -133,10 +135,17 @@ __attribute__((target("avx2"))) CarriedPass pass_over_view_avx2(const DiskView& 
     const v4d ax = _mm256_andnot_pd(sign, dx_), ay = _mm256_andnot_pd(sign, dy_);
     const v4d far = ax < ay ? ay : ax;  // std::max(a, b): b where a < b
     reach = far > reach ? far : reach;
-    const Disk* e = seen + i;
-    const v4d ex{e[0].centre.x, e[1].centre.x, e[2].centre.x, e[3].centre.x};
-    const v4d ey{e[0].centre.y, e[1].centre.y, e[2].centre.y, e[3].centre.y};
-    const v4d er{e[0].radius, e[1].radius, e[2].radius, e[3].radius};
+    // The carried copy's four disks, 12 doubles x0 y0 r0 x1 | y1 r1 x2 y2 | r2 x3 y3 r3, by three loads,
+    // two blends and one permute a field (a gather of twelve scalars was three shuffles a field, all
+    // on the one port the centres' unpacks need too).
+    const double* e = &seen[i].centre.x;
+    const v4d e0 = _mm256_loadu_pd(e), e1 = _mm256_loadu_pd(e + 4), e2 = _mm256_loadu_pd(e + 8);
+    // x0 y0 x2 x1 -> x0 x3 x2 x1 -> x0 x2 x1 x3
+    const v4d ex = _mm256_permute4x64_pd(_mm256_blend_pd(_mm256_blend_pd(e0, e1, 0b0100), e2, 0b0010), 0b01111000);
+    // y1 y0 r0 y2 -> y1 y0 y3 y2 -> y0 y2 y1 y3
+    const v4d ey = _mm256_permute4x64_pd(_mm256_blend_pd(_mm256_blend_pd(e0, e1, 0b1001), e2, 0b0100), 0b10001101);
+    // x0 r1 r0 x1 -> r2 r1 r0 r3 -> r0 r2 r1 r3
+    const v4d er = _mm256_permute4x64_pd(_mm256_blend_pd(_mm256_blend_pd(e0, e1, 0b0010), e2, 0b1001), 0b11010010);
     const v4d mx = dx_ - ex, my = dy_ - ey, m = mx * mx + my * my;
     moved = m > moved ? m : moved;
     same_radii &= reinterpret_cast<v4l>(dr == er);
