@@ -26,18 +26,24 @@ std::vector<Vec2> centres_of(const Packing& disks) {
   return c;
 }
 
+// Union by size with path halving: a sweep over a packing joins each disk to its later neighbours, and
+// without the sizes the roots formed chains whose halving was most of a fresh trace. Which pairs join
+// (the spanning forest) depends on the partition alone, not on which disk is a root.
 struct UnionFind {
-  std::vector<std::size_t> parent;
-  explicit UnionFind(std::size_t n) : parent(n) { std::iota(parent.begin(), parent.end(), 0); }
+  std::vector<std::size_t> parent, size;
+  explicit UnionFind(std::size_t n) : parent(n), size(n, 1) { std::iota(parent.begin(), parent.end(), 0); }
   std::size_t find(std::size_t i) {
     while (parent[i] != i) i = parent[i] = parent[parent[i]];
     return i;
   }
   // Whether a and b were in different components (then the pair is an edge of the spanning forest).
   bool unite(std::size_t a, std::size_t b) {
-    const std::size_t ra = find(a), rb = find(b);
+    std::size_t ra = find(a), rb = find(b);
+    if (ra == rb) return false;
+    if (size[ra] > size[rb]) std::swap(ra, rb);
     parent[ra] = rb;
-    return ra != rb;
+    size[rb] += size[ra];
+    return true;
   }
 };
 
