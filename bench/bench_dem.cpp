@@ -136,7 +136,7 @@ void BM_MovingPackingRebuilds(benchmark::State& state) {
 BENCHMARK(BM_MovingPackingRebuilds)->Arg(10000)->Unit(benchmark::kMillisecond)->Iterations(1);
 
 // The skin update inside the DEM: a 1e4-disk beam (20 x 500, R_p = 50 mm) under the APM (R_s 40 mm,
-// fixed radius) recomputed every k steps (range(0)), Hertz with friction, Cundall damping. The share of
+// fixed radius) recomputed every k steps (range(0)) for range(1) steps, Hertz with friction, Cundall damping. The share of
 // the step the skin takes (the goal: <= 20 % at k = 1), two ways: the pressure Model's own update time
 // over the run's wall time (one run, so the machine's drift cannot enter: `skin_share`), and the
 // difference against the same run with the skin computed once (k = 1e9), over the step with it
@@ -170,11 +170,11 @@ BeamRun beam_run(int interval, int steps) {
 }
 
 void BM_BeamSkinShare(benchmark::State& state) {
-  const int interval = static_cast<int>(state.range(0));
+  const int interval = static_cast<int>(state.range(0)), steps = static_cast<int>(state.range(1));
   BeamRun with, without;
   for (auto _ : state) {
-    with = beam_run(interval, 200);
-    without = beam_run(1000000000, 200);
+    with = beam_run(interval, steps);
+    without = beam_run(1000000000, steps);
   }
   state.counters["step_ms"] = with.step_seconds * 1e3;
   state.counters["skin_ms_per_step"] = with.update_seconds * 1e3;
@@ -186,7 +186,15 @@ void BM_BeamSkinShare(benchmark::State& state) {
   // The updates that walked afresh (the first, with its component search, among them), per step of the run.
   state.counters["fresh_walks_ms_per_step"] = with.fresh_update_seconds * 1e3;
 }
-BENCHMARK(BM_BeamSkinShare)->Arg(1)->Arg(10)->Arg(100)->Unit(benchmark::kMillisecond)->Iterations(3);
+// range(1): the steps of the run. 200 as before; 2000 for the update at k = 1 in a run of a relaxation's
+// length, where the first update's fresh walk (its component search) is spread over more steps.
+BENCHMARK(BM_BeamSkinShare)
+    ->Args({1, 200})
+    ->Args({1, 2000})
+    ->Args({10, 200})
+    ->Args({100, 200})
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(3);
 
 void BM_Relax(benchmark::State& state) {
   const bool beam = state.range(0) == 1;
