@@ -42,24 +42,16 @@ struct GapEnds {
   AngleAndComplement beta_from, beta_to;
 };
 
-// One visit's share of its particle's sums, in the skin's order.
-struct VisitPrestress {
-  std::size_t particle;
-  double alpha;
-  Vec2 direct, skin, total;
-  double torque;
-};
-
 // Buffers an evaluation fills and drops, kept per thread: a DEM evaluates every step, and the covered
 // arcs of a 1e4-disk beam alone were above malloc's mmap threshold, a fresh mapping and its page faults
 // every update.
 struct EvaluationScratch {
   std::vector<GapEnds> gaps;
   std::vector<double> x, y, r, rs;  // the cycle's disks by visit for the four-wide gaps (the first again at the end)
-  std::vector<VisitPrestress> visits;
   std::vector<Vec2> end_direction;
-  std::vector<std::pair<std::size_t, std::size_t>> order;
-  std::vector<std::size_t> ordered_cycle;  // the visits `order` sorts: a DEM's next update has the same
+  // Each visit's place among the edge particles (sorted by particle), and the particle of each place,
+  // for the cycle `slotted_cycle` (a DEM's next update has the same).
+  std::vector<std::size_t> slot, slot_particle, slotted_cycle;
 };
 thread_local EvaluationScratch evaluation_scratch;
 
@@ -113,6 +105,46 @@ std::size_t four_wide_gap_ends(const Packing& disks, const SkinTopology& topolog
   return 4 * groups;
 }
 
+// Visit k's covered arc, from the direction to the previous disk turned counter-clockwise by beta_to
+// to the direction to the next one turned clockwise by beta_from: its ends' unit directions.
+struct ArcEnds {
+  Vec2 start, end;
+};
+inline ArcEnds arc_ends(const GapEnds& before, const GapEnds& after) {
+  const Vec2 back = -before.ends.along, c = before.ends.turn_to, e_turn = after.ends.turn_from, ahead = after.ends.along;
+  return {{back.x * c.x - back.y * c.y, back.x * c.y + back.y * c.x},
+          {ahead.x * e_turn.x + ahead.y * e_turn.y, ahead.y * e_turn.x - ahead.x * e_turn.y}};
+}
+
+[[noreturn, gnu::cold]] void throw_arc_not_positive(std::size_t particle) {
+  throw InputError("particle " + std::to_string(particle) + ": its covered angle is not positive at these skin radii "
+                   "(the skin does not reach it)");
+}
+
+// A visit's arc added to its particle's sums.
+inline void add_arc(ParticlePrestress& sums, double alpha, const ArcPrestress& prestress) {
+  sums.alpha += alpha;
+  sums.direct += prestress.direct;
+  sums.skin += prestress.skin_start + prestress.skin_end;
+  sums.total += prestress.total;
+  sums.torque += prestress.torque;
+}
+
+// The visits of the prestress alone: the general loop's operations without its covered angle and its
+// outline (a loop of its own, so that none of the outline's values is kept for it).
+template <class RadiusOfGap>
+void prestress_visits(const Packing& disks, const SkinTopology& topology, const std::vector<GapEnds>& gaps,
+                      const RadiusOfGap& radius_of_gap, double pressure, const std::vector<std::size_t>& slot, Skin& skin) {
+  const std::size_t n = topology.particle.size();
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::size_t i = topology.particle[k], previous = k == 0 ? n - 1 : k - 1;
+    const ArcEnds arc = arc_ends(gaps[previous], gaps[k]);
+    if (!turn_angle_is_positive(cross(arc.start, arc.end), dot(arc.start, arc.end))) throw_arc_not_positive(i);
+    add_arc(skin.edge_particles[slot[k]], 0.0,
+            covered_arc_prestress(disks[i].radius, arc.start, arc.end, radius_of_gap(previous), radius_of_gap(k), pressure));
+  }
+}
+
 }  // namespace
 
 namespace detail {
@@ -160,27 +192,39 @@ Skin evaluate_skin_unscaled(const Packing& disks, const SkinTopology& topology, 
 
   double perimeter = 0, area = 0;
   if (outline) skin.covered.resize(n);
-  std::vector<VisitPrestress>& visits = scratch.visits;
-  visits.resize(n);
+  // Per particle, its arcs' forces summed in the skin's order: each visit adds to its particle's place
+  // as it comes, so a particle visited twice sums them in the order of its visits.
+  if (scratch.slotted_cycle != topology.particle) {
+    std::vector<std::pair<std::size_t, std::size_t>> order(n);
+    for (std::size_t k = 0; k < n; ++k) order[k] = {topology.particle[k], k};
+    std::sort(order.begin(), order.end());
+    scratch.slot.resize(n);
+    scratch.slot_particle.clear();
+    for (const auto& [particle, k] : order) {
+      if (scratch.slot_particle.empty() || scratch.slot_particle.back() != particle) scratch.slot_particle.push_back(particle);
+      scratch.slot[k] = scratch.slot_particle.size() - 1;
+    }
+    scratch.slotted_cycle = topology.particle;
+  }
+  skin.edge_particles.resize(scratch.slot_particle.size());
+  for (std::size_t e = 0; e < scratch.slot_particle.size(); ++e) skin.edge_particles[e].particle = scratch.slot_particle[e];
+  if (!length) {
+    prestress_visits(disks, topology, gaps, radius_of_gap, pressure, scratch.slot, skin);
+    skin.perimeter = NAN;
+    return skin;
+  }
   std::vector<Vec2>& end_direction = scratch.end_direction;  // of each covered arc's end, where its skin arc's probe centre lies too
   end_direction.resize(outline ? n : 0);
   for (std::size_t k = 0; k < n; ++k) {
     const std::size_t i = topology.particle[k];
     const Disk& d = disks[i];
     const std::size_t previous = k == 0 ? n - 1 : k - 1;
-    const GapEnds& before = gaps[previous];  // gap into visit k (visit k is its "to" side)
-    const GapEnds& after = gaps[k];                 // gap out of visit k (its "from" side)
-    // The arc starts at the direction to the previous disk turned counter-clockwise by beta_to, and ends
-    // at the direction to the next one turned clockwise by beta_from.
-    const Vec2 back = -before.ends.along, c = before.ends.turn_to, e_turn = after.ends.turn_from, ahead = after.ends.along;
-    const Vec2 start{back.x * c.x - back.y * c.y, back.x * c.y + back.y * c.x};
-    const Vec2 end{ahead.x * e_turn.x + ahead.y * e_turn.y, ahead.y * e_turn.x - ahead.x * e_turn.y};
-    const double alpha = length ? fast_turn_angle(cross(start, end), dot(start, end)) : 0.0;
-    if (length ? !(alpha > 0) : !turn_angle_is_positive(cross(start, end), dot(start, end)))
-      throw InputError("particle " + std::to_string(i) + ": its covered angle is not positive at these skin radii "
-                       "(the skin does not reach it)");
+    // Gap `previous` comes into visit k (visit k is its "to" side), gap k goes out of it.
+    const auto [start, end] = arc_ends(gaps[previous], gaps[k]);
+    const double alpha = fast_turn_angle(cross(start, end), dot(start, end));
+    if (!(alpha > 0)) throw_arc_not_positive(i);
     const ArcPrestress prestress = covered_arc_prestress(d.radius, start, end, radius_of_gap(previous), radius_of_gap(k), pressure);
-    visits[k] = {i, alpha, prestress.direct, prestress.skin_start + prestress.skin_end, prestress.total, prestress.torque};
+    add_arc(skin.edge_particles[scratch.slot[k]], alpha, prestress);
     perimeter += d.radius * alpha;
     if (!outline) continue;
     CoveredArc& arc = skin.covered[k];
@@ -216,31 +260,9 @@ Skin evaluate_skin_unscaled(const Packing& disks, const SkinTopology& topology, 
     // The skin arc bulges into the packing: its segment is taken off.
     area += 0.5 * cross(p - origin, q - origin) - segment_area(s.radius, s.angle);
   }
-  skin.perimeter = length ? perimeter : NAN;
+  skin.perimeter = perimeter;
   skin.area = area;
 
-  // Per particle, its arcs' forces summed in the skin's order: sorted by particle, then visit.
-  std::vector<std::pair<std::size_t, std::size_t>>& order = scratch.order;
-  if (scratch.ordered_cycle != topology.particle) {
-    order.resize(n);
-    for (std::size_t k = 0; k < n; ++k) order[k] = {visits[k].particle, k};
-    std::sort(order.begin(), order.end());
-    scratch.ordered_cycle = topology.particle;
-  }
-  skin.edge_particles.reserve(n);
-  for (const auto& [particle, k] : order) {
-    const VisitPrestress& visit = visits[k];
-    if (skin.edge_particles.empty() || skin.edge_particles.back().particle != particle) {
-      skin.edge_particles.emplace_back();
-      skin.edge_particles.back().particle = particle;
-    }
-    ParticlePrestress& p = skin.edge_particles.back();
-    p.alpha += visit.alpha;
-    p.direct += visit.direct;
-    p.skin += visit.skin;
-    p.total += visit.total;
-    p.torque += visit.torque;
-  }
   return skin;
 }
 

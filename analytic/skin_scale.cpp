@@ -300,6 +300,20 @@ SkinTopology trace_skin(const Packing& disks, double skin_radius, ConnectivityCe
 
 namespace {
 
+// Whether no force or torque of an evaluation's prestress, in the scaled lengths or scaled back, can
+// overflow. A visit's forces are below 2 (r_max + R_s) P_v (a chord of its disk, two skin tensions) and its
+// torque below R_s r_max P_v; a particle's sums, over at most n visits, below n times those. Below
+// DBL_MAX / 16, scaled back by a power of two, they are finite, and so nothing needs its test. (No NaN
+// reaches them: a visit whose turn is NaN throws.)
+bool prestress_cannot_overflow(const Scaled& s, const SkinTopology& topology, double radius, const std::vector<double>& gaps,
+                               double pressure) {
+  double largest = radius;
+  for (double r : gaps) largest = r > largest ? r : largest;
+  const double n = static_cast<double>(topology.particle.size()), up = std::max(1.0, s.factor);
+  const double force = n * 2.0 * (s.r_max + largest) * pressure, torque = n * largest * s.r_max * pressure;
+  return force * up < DBL_MAX / 16 && torque * up * up < DBL_MAX / 16;
+}
+
 // evaluate_skin on a packing already validated and scaled, P_v checked.
 // `output`: evaluate_skin_unscaled's; the DEM asks for the prestress without the outline.
 Skin evaluate_scaled(const Scaled& s, const SkinTopology& topology, double skin_radius, double pressure,
@@ -307,9 +321,16 @@ Skin evaluate_scaled(const Scaled& s, const SkinTopology& topology, double skin_
   const bool outline = output == detail::SkinOutput::outline;
   std::vector<double> gaps(gap_radius.size());
   for (std::size_t k = 0; k < gaps.size(); ++k) gaps[k] = checked_radius(s, gap_radius[k], "R_s of gap " + std::to_string(k));
-  Skin skin = detail::evaluate_skin_unscaled(s.disks, topology, checked_radius(s, skin_radius, "R_s"), pressure, gaps, s.factor,
-                                             output);
+  const double radius = checked_radius(s, skin_radius, "R_s");
+  Skin skin = detail::evaluate_skin_unscaled(s.disks, topology, radius, pressure, gaps, s.factor, output);
   const double f = s.factor;
+  if (output == detail::SkinOutput::prestress && prestress_cannot_overflow(s, topology, radius, gaps, pressure)) {
+    for (ParticlePrestress& p : skin.edge_particles) {
+      p.direct = {p.direct.x * f, p.direct.y * f}, p.skin = {p.skin.x * f, p.skin.y * f}, p.total = {p.total.x * f, p.total.y * f};
+      p.torque = p.torque * f * f;
+    }
+    return skin;
+  }
   // Every scaled value is tested, once at the end: which one overflowed does not change the message.
   bool finite = true;
   auto length = [&](double& v) { v *= f, finite &= std::isfinite(v); };

@@ -334,6 +334,42 @@ TEST(CarriedSkin, EveryOutputOfAnEvaluationThrowsWhereTheOthersThrow) {
   }
 }
 
+// The prestress alone skips the finite tests of its results where a bound proves them finite; at every
+// pressure and scale it must throw where the prestress with its length (every value tested) throws, and
+// equal it elsewhere. Packings of radius 1e-300, 1 and 1e300 mm at pressures from 1 to 1e308 MPa, so that
+// the bound holds, fails with the results finite, and fails with them overflowing (forces of P_v times
+// 1e300 mm overflow from 1e8 MPa).
+TEST(CarriedSkin, ThePrestressAloneOverflowsWhereItsTestedFormDoes) {
+  const Packing base = test::jittered_lattice(200, 1.0, 0.02, 0.02, 15);
+  std::size_t thrown = 0, equal = 0;
+  for (double scale : {1e-300, 1.0, 1e300}) {
+    Packing p = base;
+    for (Disk& d : p) d.centre = scale * d.centre, d.radius *= scale;
+    for (double exponent : {0.0, 5.0, 7.0, 7.5, 8.0, 9.0, 100.0, 300.0, 305.0, 306.0, 307.0, 308.0}) {
+      const double pressure = std::pow(10.0, exponent);
+      CarriedSkin carried, tested;
+      bool full_failed = false;
+      SkinPrestress full;
+      try {
+        full = compute_skin_prestress(p, 0.8 * scale, pressure, tested, SkinLength::with_prestress);
+      } catch (const InputError&) {
+        full_failed = true;
+      }
+      if (full_failed) {
+        EXPECT_THROW(compute_skin_prestress(p, 0.8 * scale, pressure, carried, SkinLength::on_demand), InputError)
+            << "scale " << scale << ", P_v " << pressure;
+        ++thrown;
+        continue;
+      }
+      const SkinPrestress applied = compute_skin_prestress(p, 0.8 * scale, pressure, carried, SkinLength::on_demand);
+      expect_same_edge_particles(applied.edge_particles, full.edge_particles, 0, false);
+      ++equal;
+    }
+  }
+  EXPECT_GT(thrown, 5u);  // both outcomes reached (coverage, not a tolerance)
+  EXPECT_GT(equal, 15u);
+}
+
 // The DEM's particles read in place (DiskView: every other particle a member, the others NaN, which the
 // view must never read; radii inflated by 0.05): each update's prestress is the fresh skin's of the same
 // disks copied, bit for bit, through 300 updates of a moving packing, and a bad member is named by its
