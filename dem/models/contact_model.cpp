@@ -352,10 +352,19 @@ void ContactModel::refresh_coefficients(const World& w) {
   const ContactList& list = w.contacts;
   const ParticleState& s = w.particles;
   coefficient_.resize(list.candidate_count());
-  for (std::size_t c = 0; c < coefficient_.size(); ++c)
-    coefficient_[c] = hertz_coefficient(parameters_.hertz, s.radius[list.first()[c]], s.radius[list.second()[c]]);
+  // In parallel: serial, it was a step's worth of one thread's time at each rebuild of a 1e4-disk
+  // packing, while the other waited.
+  const long pairs = static_cast<long>(coefficient_.size()), n = static_cast<long>(s.size());
+  const std::uint32_t *first = list.first().data(), *second = list.second().data();
+  const double* radius = s.radius.data();
+  double* coefficient = coefficient_.data();
+  const HertzContactLaw hertz = parameters_.hertz;
+#pragma omp parallel for schedule(static) num_threads(w.threads) if (w.threads > 1)
+  for (long c = 0; c < pairs; ++c) coefficient[c] = hertz_coefficient(hertz, radius[first[c]], radius[second[c]]);
   inverse_radius_.resize(s.size());
-  for (std::size_t i = 0; i < s.size(); ++i) inverse_radius_[i] = 1.0 / s.radius[i];
+  double* inverse = inverse_radius_.data();
+#pragma omp parallel for schedule(static) num_threads(w.threads) if (w.threads > 1)
+  for (long i = 0; i < n; ++i) inverse[i] = 1.0 / radius[i];
   generation_ = list.generation();
 }
 
