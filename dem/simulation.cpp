@@ -101,7 +101,7 @@ namespace {
 
 // The residual's sums over fixed chunks: independent of the thread count, so a run's residual (and the
 // step at which it relaxes) is too, while its particles and contacts are measured in parallel.
-constexpr std::size_t residual_chunk = 4096;
+constexpr std::size_t residual_chunk = 1024;
 
 std::size_t chunk_count(std::size_t n) { return (n + residual_chunk - 1) / residual_chunk; }
 
