@@ -18,6 +18,7 @@ import json
 import math
 import os
 import re
+import statistics
 import subprocess
 import sys
 import tempfile
@@ -44,6 +45,8 @@ def main():
     a.add_argument("--disks", type=int, default=100000)
     a.add_argument("--steps", type=int, default=2000)
     a.add_argument("--threads", type=int, default=1)
+    a.add_argument("--repeats", type=int, default=1,
+                   help="runs of each engine, alternating; the median and the least of their times are printed")
     o = a.parse_args()
     x, y, r = packing(o.disks)
     E, nu, depth, density = 3000.0, 0.35, 2.0, 1000e-12  # MPa, -, mm, t/mm^3
@@ -112,22 +115,32 @@ run {o.steps}
         command = ["lmp", "-in", "in.lammps", "-log", "none", "-nocite"]
         if o.threads > 1:
             command = ["mpirun", "--allow-run-as-root", "--oversubscribe", "-np", str(o.threads)] + command
-        lmp = subprocess.run(command, cwd=tmp, capture_output=True, text=True, env=env)
-        if lmp.returncode != 0:
-            sys.exit("lmp failed:\n" + lmp.stdout[-2000:] + lmp.stderr[-2000:])
-        loop = float(re.search(r"Loop time of ([0-9.eE+-]+)", lmp.stdout).group(1))
-        ours = subprocess.run([CLI, "simulate", scene, "--out", os.path.join(tmp, "out"), "--quiet"], capture_output=True, text=True)
-        if ours.returncode != 0:
-            sys.exit("vacuumatics failed:\n" + ours.stderr)
-        with open(os.path.join(tmp, "out", "summary.json")) as f:
-            summary = json.load(f)
-        wall = summary["wall_seconds"]
-        contacts = len(summary["contacts"])
+        loops, walls = [], []
+        for _ in range(max(1, o.repeats)):  # alternating, so that the machine's drift meets both alike
+            lmp = subprocess.run(command, cwd=tmp, capture_output=True, text=True, env=env)
+            if lmp.returncode != 0:
+                sys.exit("lmp failed:\n" + lmp.stdout[-2000:] + lmp.stderr[-2000:])
+            loops.append(float(re.search(r"Loop time of ([0-9.eE+-]+)", lmp.stdout).group(1)))
+            ours = subprocess.run([CLI, "simulate", scene, "--out", os.path.join(tmp, "out"), "--quiet"], capture_output=True, text=True)
+            if ours.returncode != 0:
+                sys.exit("vacuumatics failed:\n" + ours.stderr)
+            with open(os.path.join(tmp, "out", "summary.json")) as f:
+                summary = json.load(f)
+            walls.append(summary["wall_seconds"])
+            contacts = len(summary["contacts"])
     per = lambda s: s / o.steps / o.disks * 1e9
+    loop, wall = statistics.median(loops), statistics.median(walls)
     print(f"{o.disks} disks, {contacts} contacts ({2 * contacts / o.disks:.2f} a disk), {o.steps} steps, dt {dt} s")
-    print(f"LAMMPS gran/hertz/history, {o.threads} rank(s): {loop:8.3f} s  {per(loop):7.1f} ns/particle-step")
-    print(f"vacuumatics native, {o.threads} thread(s):      {wall:8.3f} s  {per(wall):7.1f} ns/particle-step")
-    print(f"ratio ours / LAMMPS: {wall / loop:.3f}  (goal: <= 0.25)")
+    if len(walls) == 1:
+        print(f"LAMMPS gran/hertz/history, {o.threads} rank(s): {loop:8.3f} s  {per(loop):7.1f} ns/particle-step")
+        print(f"vacuumatics native, {o.threads} thread(s):      {wall:8.3f} s  {per(wall):7.1f} ns/particle-step")
+        print(f"ratio ours / LAMMPS: {wall / loop:.3f}  (goal: <= 0.25)")
+        return
+    print(f"LAMMPS gran/hertz/history, {o.threads} rank(s), median of {len(loops)}: {loop:8.3f} s  {per(loop):7.1f} "
+          f"ns/particle-step (least {per(min(loops)):.1f})")
+    print(f"vacuumatics native, {o.threads} thread(s), median of {len(walls)}:      {wall:8.3f} s  {per(wall):7.1f} "
+          f"ns/particle-step (least {per(min(walls)):.1f})")
+    print(f"ratio ours / LAMMPS: {wall / loop:.3f} of the medians, {min(walls) / min(loops):.3f} of the least  (goal: <= 0.25)")
 
 
 if __name__ == "__main__":
