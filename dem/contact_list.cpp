@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <omp.h>
 #include <stdexcept>
 
 #include "dem/contact_force.hpp"
@@ -59,30 +60,34 @@ void ContactList::rebuild(const ParticleState& s, const ChainBodies& chain, int 
     std::sort(mine.begin(), mine.end());
   }
   // Merge with the old candidates (both in (i, j) order): a persisting pair keeps its spring and forces.
-  // Each particle's new partners meet its old ones (found by a binary search) on their own, at places a
-  // prefix sum of the counts gives, so the particles merge in parallel (serial, the merge was most of
-  // what the second thread waited for at a rebuild).
+  // Each thread merges a run of particles, from the first old pair of its first particle (a binary
+  // search) along both lists, into places a prefix sum of the counts gives (serial, the merge was most of
+  // what the second thread waited for at a rebuild; one search a particle made a rebuild on one thread
+  // a third slower).
   std::vector<std::size_t> offset(n + 1, 0);
   for (std::size_t i = 0; i < n; ++i) offset[i + 1] = offset[i] + scratch_[i].size();
   const std::size_t total = offset[n];
   std::vector<std::uint32_t> first(total), second(total);
   std::vector<double> spring(total, 0.0), normal(total, 0.0), tangential(total, 0.0);
   const std::size_t old_count = first_.size();
-#pragma omp parallel for schedule(static) num_threads(threads) if (threads > 1)
-  for (std::size_t i = 0; i < n; ++i) {
-    const auto i32 = static_cast<std::uint32_t>(i);
-    std::size_t old = static_cast<std::size_t>(std::lower_bound(first_.begin(), first_.end(), i32) - first_.begin());
-    std::size_t c = offset[i];
-    for (std::uint32_t j : scratch_[i]) {
-      while (old < old_count && first_[old] == i32 && second_[old] < j) ++old;
-      if (old < old_count && first_[old] == i32 && second_[old] == j) {
-        spring[c] = spring_[old];
-        normal[c] = normal_force_[old];
-        tangential[c] = tangential_force_[old];
+#pragma omp parallel num_threads(threads) if (threads > 1)
+  {
+    const std::size_t team = static_cast<std::size_t>(omp_get_num_threads()), me = static_cast<std::size_t>(omp_get_thread_num());
+    const auto from = static_cast<std::uint32_t>(n * me / team), to = static_cast<std::uint32_t>(n * (me + 1) / team);
+    std::size_t old = static_cast<std::size_t>(std::lower_bound(first_.begin(), first_.end(), from) - first_.begin());
+    for (std::uint32_t i = from; i < to; ++i) {
+      std::size_t c = offset[i];
+      for (std::uint32_t j : scratch_[i]) {
+        while (old < old_count && (first_[old] < i || (first_[old] == i && second_[old] < j))) ++old;
+        if (old < old_count && first_[old] == i && second_[old] == j) {
+          spring[c] = spring_[old];
+          normal[c] = normal_force_[old];
+          tangential[c] = tangential_force_[old];
+        }
+        first[c] = i;
+        second[c] = j;
+        ++c;
       }
-      first[c] = i32;
-      second[c] = j;
-      ++c;
     }
   }
   first_.swap(first);
