@@ -166,9 +166,10 @@ __attribute__((target("avx2"), always_inline)) inline v4l at_least(const std::ui
 // `cross_effects`: where this block's cross pairs' effects go, in the order of their pair index (the
 // cross pass adds them to both particles later); the lanes compute them anyway.
 template <bool Damped, class Effect>
-__attribute__((target("avx2"))) void sum_block_avx2(const PairKernel<true, Damped, true>& k, std::size_t begin, std::size_t end,
-                                                    std::uint32_t last, Vec2* force, double* torque, Effect* cross_effects,
-                                                    double& stiffest, double& deepest) {
+__attribute__((target("avx2"), always_inline)) inline void sum_block_four_wide(const PairKernel<true, Damped, true>& k, std::size_t begin,
+                                                                              std::size_t end, std::uint32_t last, Vec2* force,
+                                                                              double* torque, Effect* cross_effects, double& stiffest,
+                                                                              double& deepest) {
   BlockSums sums(force, torque, k.first[begin]);
   const v4d zero{0, 0, 0, 0}, sign{-0.0, -0.0, -0.0, -0.0};
   v4d stiffest4{stiffest, stiffest, stiffest, stiffest}, deepest4{deepest, deepest, deepest, deepest};
@@ -261,6 +262,22 @@ __attribute__((target("avx2"))) void sum_block_avx2(const PairKernel<true, Dampe
   sums.finish();
 }
 
+template <bool Damped, class Effect>
+__attribute__((target("avx2"))) void sum_block_avx2(const PairKernel<true, Damped, true>& k, std::size_t begin, std::size_t end,
+                                                    std::uint32_t last, Vec2* force, double* torque, Effect* cross_effects,
+                                                    double& stiffest, double& deepest) {
+  sum_block_four_wide<Damped>(k, begin, end, last, force, torque, cross_effects, stiffest, deepest);
+}
+
+// The same instructions' four lanes with AVX-512's 32 vector registers (and its encodings): the
+// four-wide loop kept about twenty values on the stack with 16.
+template <bool Damped, class Effect>
+__attribute__((target("avx2,avx512f,avx512vl"))) void sum_block_avx512(const PairKernel<true, Damped, true>& k, std::size_t begin,
+                                                                      std::size_t end, std::uint32_t last, Vec2* force, double* torque,
+                                                                      Effect* cross_effects, double& stiffest, double& deepest) {
+  sum_block_four_wide<Damped>(k, begin, end, last, force, torque, cross_effects, stiffest, deepest);
+}
+
 }  // namespace
 
 template <bool Hertz, bool Damped, bool Friction>
@@ -283,7 +300,7 @@ void ContactModel::sum_pairs(World& w) {
   const std::size_t block = list.block_size();
   const long blocks = static_cast<long>(block_start.size()) - 1;
   double stiffest = 0, deepest = 0;
-  const bool avx2 = use_avx2_;
+  const bool avx2 = use_avx2_, avx512 = use_avx2_ && use_avx512_;
   // The cross pairs (between blocks) are evaluated with their block's, where the four-wide lanes compute
   // them anyway, into effects indexed as in cross() (ascending pair index, so a block's are consecutive);
   // they are added to each particle after its interior ones, below. An evaluation reads nothing the
@@ -313,7 +330,8 @@ void ContactModel::sum_pairs(World& w) {
       PairEffect* block_cross = effects + (std::lower_bound(cross.begin(), cross.end(), static_cast<std::uint32_t>(begin)) - cross.begin());
       if constexpr (Hertz && Friction) {
         if (avx2) {
-          sum_block_avx2<Damped>(k, begin, end, last, force, torque, block_cross, stiffest, deepest);
+          if (avx512) sum_block_avx512<Damped>(k, begin, end, last, force, torque, block_cross, stiffest, deepest);
+          else sum_block_avx2<Damped>(k, begin, end, last, force, torque, block_cross, stiffest, deepest);
           continue;
         }
       }

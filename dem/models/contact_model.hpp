@@ -49,9 +49,11 @@ public:
   void check_health(const World& world, const RunControls& controls) const override;
   void report(ModelFigures& figures, const World& world) const override;
   const ContactLawParameters& parameters() const { return parameters_; }
-  // The pair loop's four-wide AVX2 path, where the processor has it (bit-identical to the scalar one;
-  // the scalar one can be forced for the test that says so).
+  // The pair loop's four-wide AVX2 path, where the processor has it, built for AVX-512's 32 registers
+  // where it has those too (each bit-identical to the scalar one; either can be turned off for the test
+  // that says so).
   void use_avx2(bool on) { use_avx2_ = on && __builtin_cpu_supports("avx2"); }
+  void use_avx512(bool on) { use_avx512_ = on && __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512vl"); }
 
 private:
   void refresh_coefficients(const World& world);
@@ -62,6 +64,7 @@ private:
   }
   ContactLawParameters parameters_;
   bool use_avx2_ = __builtin_cpu_supports("avx2");
+  bool use_avx512_ = __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512vl");
   std::vector<double> inverse_radius_;  // 1/mm, per body (the deepest overlap without a division a pair)
   std::vector<double> coefficient_;  // per candidate, the pair's Hertz K (analytic/contact_laws.hpp)
   std::uint64_t generation_ = ~std::uint64_t{0};  // of the candidates coefficient_ was computed for

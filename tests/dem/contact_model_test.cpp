@@ -123,16 +123,23 @@ TEST(ContactModel, RunsOnOneAndTwoThreadsAreBitIdenticalAcrossBlocks) {
   }
 }
 
+// The four-wide path in its AVX2 build and, where the processor has it, in its AVX-512 one (the same
+// lanes with 32 registers), each against the scalar loop.
 TEST(ContactModel, TheAvx2PathIsBitIdenticalToTheScalarOne) {
   if (!__builtin_cpu_supports("avx2")) GTEST_SKIP() << "this processor has no AVX2: only the scalar path runs here";
+  enum Path { scalar_path, avx2_path, avx512_path };
+  std::vector<Path> wide_paths{avx2_path};
+  if (__builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512vl")) wide_paths.push_back(avx512_path);
   // Without and with the dashpot (the two variants with a four-wide path), and with the last 1000 bodies
   // taken as a chain's beads, whose contacts have their own friction (selected lane by lane).
+  for (const Path path : wide_paths)
   for (const auto& [restitution, beads] : {std::pair{1.0, false}, std::pair{0.5, false}, std::pair{1.0, true}}) {
-    auto run = [&](bool avx2) {
+    auto run = [&](Path p) {
       ContactLawParameters law = frictional_law(NormalLaw::hertz);
       law.damping_ratio = damping_ratio_from_restitution(restitution);
       auto model = std::make_unique<ContactModel>(law);
-      model->use_avx2(avx2);
+      model->use_avx2(p != scalar_path);
+      model->use_avx512(p == avx512_path);
       std::vector<std::unique_ptr<Model>> models;
       models.push_back(std::move(model));
       RunControls rc;
@@ -146,8 +153,9 @@ TEST(ContactModel, TheAvx2PathIsBitIdenticalToTheScalarOne) {
       sim.run();
       return sim.world();
     };
-    const World scalar = run(false), wide = run(true);
-    EXPECT_EQ(differing_bodies(scalar.particles, wide.particles), 0u) << "restitution " << restitution << (beads ? ", beads" : "");
+    const World scalar = run(scalar_path), wide = run(path);
+    EXPECT_EQ(differing_bodies(scalar.particles, wide.particles), 0u)
+        << (path == avx512_path ? "AVX-512" : "AVX2") << ", restitution " << restitution << (beads ? ", beads" : "");
     // And the pairs' records: springs and forces, every candidate.
     ASSERT_EQ(scalar.contacts.candidate_count(), wide.contacts.candidate_count());
     World& s = const_cast<World&>(scalar);
