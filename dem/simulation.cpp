@@ -311,9 +311,18 @@ void Simulation::fire_mix() {
   if (power > 0) {
     const double mix = f2 > 0 ? fire_.alpha * std::sqrt(v2 / f2) : 0.0;
     const double mix_rotation = t2 > 0 ? fire_.alpha * std::sqrt(w2 / t2) : 0.0;
-    for (std::size_t i = 0; i < s.size(); ++i) {
-      s.velocity[i] = (1 - fire_.alpha) * s.velocity[i] + mix * s.force[i];
-      s.angular_velocity[i] = (1 - fire_.alpha) * s.angular_velocity[i] + mix_rotation * s.torque[i];
+    // Each body on its own, so in parallel (the sums above keep one order: a parallel reduction's would
+    // depend on the thread count).
+    const double keep = 1 - fire_.alpha;
+    const long n = static_cast<long>(s.size());
+    Vec2* velocity = s.velocity.data();
+    double* angular_velocity = s.angular_velocity.data();
+    const Vec2* force = s.force.data();
+    const double* torque = s.torque.data();
+#pragma omp parallel for schedule(static) num_threads(world_.threads) if (world_.threads > 1)
+    for (long i = 0; i < n; ++i) {
+      velocity[i] = keep * velocity[i] + mix * force[i];
+      angular_velocity[i] = keep * angular_velocity[i] + mix_rotation * torque[i];
     }
     if (++fire_.positive_steps > fire_n_min) {
       const double critical = current_critical_time_step();

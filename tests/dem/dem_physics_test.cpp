@@ -227,7 +227,7 @@ TEST(DemUnderVacuum, ResultsDoNotDependOnTheThreadCount) {
   }
 }
 
-// The residual of a packing of more than one chunk (4096 particles, and as many contacts) is summed over
+// The residual of a packing of more than one chunk (1024 particles, and as many contacts) is summed over
 // fixed chunks, measured in parallel: a 6000-disk beam relaxing under vacuum reports the same residual,
 // bit for bit, and stops at the same step on one thread and on two. (A tolerance of 0.3 is where this
 // beam's residual is after about 1000 steps: the residual is measured a hundred times before it stops.)
@@ -255,6 +255,36 @@ TEST(DemUnderVacuum, TheResidualOfManyChunksDoesNotDependOnTheThreadCount) {
   EXPECT_EQ(one.residual.mean_torque_relative, two.residual.mean_torque_relative);
   EXPECT_EQ(one.residual.mean_contact_force, two.residual.mean_contact_force);
   EXPECT_GT(one.residual.mean_contact_force, 0.0);
+}
+
+// A FIRE relaxation mixes every body's velocity towards its force in parallel, from sums taken in one
+// order: 2000 disks under vacuum relax to the same step and the same state, bit for bit, on one thread and
+// on two.
+TEST(DemUnderVacuum, AFireRelaxationDoesNotDependOnTheThreadCount) {
+  const Packing p = beam_packing(20, 100, 50);
+  auto run = [&](int threads) {
+    std::vector<std::unique_ptr<Model>> models;
+    models.push_back(std::make_unique<ContactModel>(ContactLawParameters{}));
+    models.push_back(fixed_skin(0.1, 40));
+    RunControls rc;
+    rc.relaxation = Relaxation::fire;
+    rc.tolerance = 1e-3;
+    rc.max_steps = 20000;
+    rc.threads = threads;
+    auto sim = std::make_unique<Simulation>(world_of(p), std::move(models), rc);
+    const RunReport report = sim->run();
+    return std::pair{report, sim->world()};
+  };
+  const auto [one, one_world] = run(1);
+  const auto [two, two_world] = run(2);
+  EXPECT_TRUE(one.converged);
+  EXPECT_GT(one.steps, 100u);  // FIRE mixed over many steps before it stopped
+  EXPECT_EQ(one.steps, two.steps);
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    ASSERT_EQ(one_world.particles.position[i].x, two_world.particles.position[i].x) << "particle " << i;
+    ASSERT_EQ(one_world.particles.position[i].y, two_world.particles.position[i].y) << "particle " << i;
+    ASSERT_EQ(one_world.particles.velocity[i].x, two_world.particles.velocity[i].x) << "particle " << i;
+  }
 }
 
 // Issue 16: the skin updated at every step, its walk carried over while its certificate holds (and its
