@@ -76,6 +76,12 @@ struct ConnectivityCertificate {
   std::vector<std::pair<std::uint32_t, std::uint32_t>> edges;
   std::size_t searches = 0, reuses = 0;  // how often the search ran and was spared
 };
+// A certificate to try, from pairs of disks the caller already knows to be near (a DEM's contact
+// candidates, disk indices < n): a spanning forest of them. A trace trusts it only where every edge is an
+// overlap at its own inflation and there are n - 1 of them, else it searches; so the first trace of a DEM
+// packing in contact spares its search too (at 1e4 disks, 1 ms of a 1.9 ms first update).
+ConnectivityCertificate connectivity_certificate_from_pairs(std::size_t n, const std::uint32_t* first, const std::uint32_t* second,
+                                                            std::size_t pairs);
 
 // What a DEM carries between skin updates of one packing that moves (dem/models/pressure_model.cpp): the
 // connectivity certificate, and the last fresh walk with a displacement under which a bound proves that

@@ -323,6 +323,15 @@ void trace_connectivity(const Packing& disks, double skin_radius, double r_max, 
 
 }  // namespace
 
+ConnectivityCertificate connectivity_certificate_from_pairs(std::size_t n, const std::uint32_t* first, const std::uint32_t* second,
+                                                            std::size_t pairs) {
+  ConnectivityCertificate certificate;
+  UnionFind uf(n);
+  for (std::size_t c = 0; c < pairs && certificate.edges.size() + 1 < n; ++c)
+    if (first[c] < n && second[c] < n && uf.unite(first[c], second[c])) certificate.edges.emplace_back(first[c], second[c]);
+  return certificate;
+}
+
 namespace detail {
 
 double validate_packing(const Packing& disks, double skin_radius) { return validate(disks, skin_radius); }

@@ -67,6 +67,12 @@ void PressureModel::update(World& w) {
                   .skin_radius;
   }
   const bool fixed = skin_.mode == SkinMode::fixed_radius;
+  // The first trace's connectivity search spared by a spanning forest of the contact candidates, where
+  // they join every particle (the trace checks each edge at its inflation before it trusts them).
+  if (fixed && members_.empty() && carried_.connectivity.edges.empty() && w.contacts.candidate_count() > 0 &&
+      w.contacts.searched_at().size() == s.size())
+    carried_.connectivity = connectivity_certificate_from_pairs(s.size(), w.contacts.first().data(), w.contacts.second().data(),
+                                                                w.contacts.candidate_count());
   const SkinLength length = fixed && !skin_.record_history ? SkinLength::on_demand : SkinLength::with_prestress;
   const SkinPrestress skin = fixed ? compute_skin_prestress(view, radius_, skin_.pressure_MPa, carried_, length)
                                    : compute_skin_prestress(disks_, radius_, skin_.pressure_MPa, carried_, length);

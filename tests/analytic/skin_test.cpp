@@ -385,6 +385,43 @@ TEST(Skin, AConnectivityCertificateSparesTheSearchAndChangesNoVisit) {
   EXPECT_FALSE(first.particle.empty());
 }
 
+// A certificate from a caller's own near pairs (a DEM's contact candidates) spares the first trace's search
+// where it spans the packing, and changes no visit; one from too few pairs (a forest), or with a pair of
+// disks far apart, is checked, refused, and the search runs.
+TEST(Skin, ACertificateFromNearPairsSparesTheFirstSearchOnlyWhereItHolds) {
+  const Packing p = test::grown_cluster(400, 40, 60, 5);
+  std::vector<std::uint32_t> first, second;
+  for (std::uint32_t i = 0; i < p.size(); ++i)
+    for (std::uint32_t j = i + 1; j < p.size(); ++j)
+      if (norm(p[j].centre - p[i].centre) < p[i].radius + p[j].radius + 1.0) first.push_back(i), second.push_back(j);
+  const SkinTopology fresh = trace_skin(p, 30);
+  ConnectivityCertificate near = connectivity_certificate_from_pairs(p.size(), first.data(), second.data(), first.size());
+  ASSERT_EQ(near.edges.size(), p.size() - 1);  // this cluster's near pairs join it
+  EXPECT_EQ(trace_skin(p, 30, &near).particle, fresh.particle);
+  EXPECT_EQ(near.searches, 0u);
+  EXPECT_EQ(near.reuses, 1u);
+  // Half the pairs: a forest, refused.
+  ConnectivityCertificate forest = connectivity_certificate_from_pairs(p.size(), first.data(), second.data(), first.size() / 2);
+  EXPECT_LT(forest.edges.size(), p.size() - 1);
+  EXPECT_EQ(trace_skin(p, 30, &forest).particle, fresh.particle);
+  EXPECT_EQ(forest.searches, 1u);
+  // A spanning set with one pair of disks far apart (the two furthest in x): its edge fails the check.
+  const auto by_x = [&](std::size_t a, std::size_t b) { return p[a].centre.x < p[b].centre.x; };
+  std::vector<std::size_t> order(p.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::sort(order.begin(), order.end(), by_x);
+  std::vector<std::uint32_t> far_first{static_cast<std::uint32_t>(order.front())}, far_second{static_cast<std::uint32_t>(order.back())};
+  far_first.insert(far_first.end(), first.begin(), first.end());
+  far_second.insert(far_second.end(), second.begin(), second.end());
+  ConnectivityCertificate far = connectivity_certificate_from_pairs(p.size(), far_first.data(), far_second.data(), far_first.size());
+  ASSERT_EQ(far.edges.size(), p.size() - 1);
+  EXPECT_EQ(trace_skin(p, 30, &far).particle, fresh.particle);
+  EXPECT_EQ(far.searches, 1u);
+  // Indices beyond the packing are never taken.
+  const std::uint32_t beyond[] = {0, 7}, other[] = {static_cast<std::uint32_t>(p.size()), 9};
+  EXPECT_EQ(connectivity_certificate_from_pairs(p.size(), beyond, other, 2).edges.size(), 1u);
+}
+
 // The walk screens its neighbours by a pseudo-angle of the turn and evaluates exactly only those within
 // screen_window (1e-5) of the smallest; that keeps every choice of the exhaustive walk if the screened
 // turn is within E of the exact one's pseudo-angle with 2 E + 1e-12 <= 1e-5. Asked here: E <= 1e-6 (5 times
