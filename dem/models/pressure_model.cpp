@@ -99,6 +99,7 @@ void PressureModel::update(World& w) {
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   if (carried_.fresh_walks != update_stats_.fresh_walks) update_stats_.fresh_seconds += seconds;
   update_stats_.fresh_walks = carried_.fresh_walks, update_stats_.carried_walks = carried_.carried_walks;
+  update_stats_.connectivity_searches = carried_.connectivity.searches;
   update_stats_.seconds += seconds;
 }
 

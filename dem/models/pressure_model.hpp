@@ -42,6 +42,7 @@ public:
     double seconds = 0;
     std::size_t fresh_walks = 0, carried_walks = 0;  // of the updates at a fixed skin radius
     double fresh_seconds = 0;                        // of those that walked afresh (the first among them)
+    std::size_t connectivity_searches = 0;           // of those fresh walks, the ones no certificate spared
   };
   const UpdateStats& update_stats() const { return update_stats_; }
 

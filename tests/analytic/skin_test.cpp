@@ -6,6 +6,7 @@
 #include <cmath>
 #include <numbers>
 #include <functional>
+#include <map>
 #include <numeric>
 #include <random>
 #include <set>
@@ -110,6 +111,23 @@ TEST(Skin, RandomPolydispersePackingsAreInEquilibriumAndMeasureRight) {
       expect_closed_skin_balances(disks, skin, what);
       std::set<std::size_t> seen;
       for (const CoveredArc& a : skin.covered) with_several_arcs += !seen.insert(a.particle).second;
+      // Each edge particle's sums are its covered arcs' in the skin's order, to the bit, and the edge
+      // particles are sorted by index.
+      std::map<std::size_t, ParticlePrestress> by_arcs;
+      for (const CoveredArc& a : skin.covered) {
+        ParticlePrestress& q = by_arcs[a.particle];
+        q.alpha += a.alpha, q.total += a.prestress.total, q.torque += a.prestress.torque;
+      }
+      ASSERT_EQ(by_arcs.size(), skin.edge_particles.size()) << what;
+      auto arcs = by_arcs.begin();
+      for (const ParticlePrestress& p : skin.edge_particles) {
+        ASSERT_EQ(p.particle, arcs->first) << what;
+        ASSERT_EQ(p.alpha, arcs->second.alpha) << what << ", particle " << p.particle;
+        ASSERT_EQ(p.total.x, arcs->second.total.x) << what << ", particle " << p.particle;
+        ASSERT_EQ(p.total.y, arcs->second.total.y) << what << ", particle " << p.particle;
+        ASSERT_EQ(p.torque, arcs->second.torque) << what << ", particle " << p.particle;
+        ++arcs;
+      }
       with_unreached_particles += skin.edge_particles.size() < disks.size();
       if (n > 1000) continue;  // the polygon check is O(N segments)
       // Independent polygons converge as 1/m^2: the error at 4096 chords per arc is below 1e-5 of the

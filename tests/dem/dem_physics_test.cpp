@@ -324,6 +324,9 @@ TEST(DemUnderVacuum, TheSkinUpdatedEveryStepIsAFreshTraceThroughoutALongRun) {
   EXPECT_GT(stats.carried_walks, stats.updates / 2);
   EXPECT_GE(stats.fresh_walks, 1u);
   EXPECT_EQ(stats.carried_walks + stats.fresh_walks, stats.updates);
+  // The beam's contacts join it, so no trace searched for its components: the first took its certificate
+  // from the contact candidates.
+  EXPECT_EQ(stats.connectivity_searches, 0u);
 }
 
 // Inside run() without relaxation a step's second half kick rides in the next step's first pass; the
