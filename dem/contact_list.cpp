@@ -148,6 +148,16 @@ const std::vector<double>& ContactList::normal_force() const {
   return normal_force_;
 }
 
+double ContactList::mean_normal_force() const {
+  if (!normal_sums_valid_)
+    throw std::logic_error("the contact pairs' normal forces were not summed at the last evaluation (World::sum_normal_forces "
+                           "was false)");
+  double sum = 0;
+  std::uint64_t count = 0;
+  for (const NormalForceSum& b : block_normal_sums_) sum += b.sum, count += b.count;
+  return count ? sum / static_cast<double>(count) : 0.0;
+}
+
 const std::vector<ContactPair>& ContactList::pairs(const ParticleState& s) const {
   if (!forces_recorded_) throw_not_recorded();
   if (!active_valid_) {
@@ -195,6 +205,7 @@ void ContactList::restore(const std::vector<ContactPair>& pairs) {
   ++generation_;
   active_valid_ = false;
   forces_recorded_ = true;
+  normal_sums_valid_ = false;
 }
 
 }  // namespace vac::dem

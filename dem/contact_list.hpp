@@ -84,9 +84,24 @@ public:
   // built on demand after the forces changed. Throws std::logic_error when the last evaluation did
   // not record the pairs' forces (World::record_pair_forces): a caller that reads them must ask first.
   const std::vector<ContactPair>& pairs(const ParticleState& state) const;
-  // After an evaluation; `recorded`: it wrote every pair's normal and tangential force.
-  void forces_changed(bool recorded) { active_valid_ = false, forces_recorded_ = recorded; }
+  // After an evaluation; `recorded`: it wrote every pair's normal and tangential force; `summed`: it
+  // wrote every block's normal-force sum (below).
+  void forces_changed(bool recorded, bool summed) {
+    active_valid_ = false, forces_recorded_ = recorded, normal_sums_valid_ = summed;
+  }
   bool forces_recorded() const { return forces_recorded_; }
+
+  // The residual's mean contact force without a record of every pair: the pair loop sums each block's
+  // positive normal forces in pair order and counts them, where World::sum_normal_forces asks, and
+  // mean_normal_force adds the blocks in order, so the mean has one value on any number of threads.
+  struct NormalForceSum {
+    double sum = 0;  // N/mm
+    std::uint64_t count = 0;
+  };
+  std::vector<NormalForceSum>& block_normal_sums() { return block_normal_sums_; }  // one a block
+  // N/mm, over the pairs with a positive normal force at the last evaluation (0 without any); throws
+  // std::logic_error when that evaluation did not sum them.
+  double mean_normal_force() const;
 
   // For restart: the pairs in contact with their springs and forces; the next update searches afresh.
   void restore(const std::vector<ContactPair>& pairs);
@@ -111,6 +126,8 @@ private:
   double skin_ = 0;
   bool force_rebuild_ = true;
   bool forces_recorded_ = true;
+  std::vector<NormalForceSum> block_normal_sums_;
+  bool normal_sums_valid_ = true;  // no evaluation yet: no pairs, a mean of 0
   int checked_ = 0;  // 0: not checked since the last update; 1: checked, none moved past skin/2; 2: some did
   std::uint64_t generation_ = 0;
   CellGrid grid_;

@@ -90,10 +90,14 @@ void Simulation::compute_forces(bool zeroed) {
       }
     }
   };
+  // Only where the run tests it: a full pass over the particles, and the pair loop's sums of the normal
+  // forces, that no other stage needs.
+  const bool residual_step = world_.step % controls_.residual_interval == 0;
+  world_.sum_normal_forces = residual_step;
   run_stage(ModelStage::force);
   run_stage(ModelStage::support);
-  // Only where the run tests it: a full pass over particles and pairs that no other stage needs.
-  if (world_.step % controls_.residual_interval == 0) measure_residual();
+  world_.sum_normal_forces = false;
+  if (residual_step) measure_residual();
   run_stage(ModelStage::damping);
 }
 
@@ -154,24 +158,7 @@ Residual residual_of(const UnbalancedSums& u, double mean_contact_force) {
 }
 
 void Simulation::measure_residual() {
-  const UnbalancedSums u = unbalanced_sums(world_.particles, world_.threads);
-  const std::vector<double>& normal = std::as_const(world_.contacts).normal_force();  // throws if not recorded
-  const std::size_t chunks = chunk_count(normal.size());
-  std::vector<double> sum(chunks, 0.0);
-  std::vector<std::size_t> count(chunks, 0);
-#pragma omp parallel for schedule(static) num_threads(world_.threads) if (world_.threads > 1 && chunks > 1)
-  for (long c = 0; c < static_cast<long>(chunks); ++c) {
-    const std::size_t begin = static_cast<std::size_t>(c) * residual_chunk, end = std::min(normal.size(), begin + residual_chunk);
-    double s = 0;
-    std::size_t n = 0;
-    for (std::size_t k = begin; k < end; ++k)
-      if (normal[k] > 0) s += normal[k], ++n;
-    sum[static_cast<std::size_t>(c)] = s, count[static_cast<std::size_t>(c)] = n;
-  }
-  double sum_contact = 0;
-  std::size_t contacts = 0;
-  for (std::size_t c = 0; c < chunks; ++c) sum_contact += sum[c], contacts += count[c];
-  residual_ = residual_of(u, contacts ? sum_contact / static_cast<double>(contacts) : 0.0);
+  residual_ = residual_of(unbalanced_sums(world_.particles, world_.threads), world_.contacts.mean_normal_force());
 }
 
 double Simulation::current_critical_time_step() const {
@@ -368,8 +355,7 @@ void Simulation::advance(bool record_pair_forces) {
   world_.time += dt;
   world_.elapsed = dt;
   ++world_.step;
-  // The residual's mean contact force reads them on its steps.
-  world_.record_pair_forces = record_pair_forces || world_.step % controls_.residual_interval == 0;
+  world_.record_pair_forces = record_pair_forces;
   compute_forces(true);
   world_.record_pair_forces = true;
   kick_pending_ = true;

@@ -60,7 +60,7 @@ public:
   // after every step; it returns false to stop the run there (an interrupt). `reads_state_after(step)`
   // says whether on_step reads the velocities, the forces or the contact pairs after that step; empty:
   // after every step. Between such steps a run without relaxation leaves each step's second half kick
-  // to the next step's first pass (below) and records the pairs' forces only on the residual's steps;
+  // to the next step's first pass (below) and does not record the pairs' forces;
   // run() returns with every kick done and the last step's pair forces recorded.
   RunReport run(const std::function<bool(const Simulation&)>& on_step = {},
                 const std::function<bool(std::uint64_t)>& reads_state_after = {});
@@ -89,7 +89,7 @@ private:
   // (the error names that step). That spares a pass over the particles per step (about a sixth of the
   // bytes a step streams); it needs no observer of the velocities in between (FIRE is one).
   // record_pair_forces: this step's evaluation writes every pair's forces (World::record_pair_forces);
-  // the residual's steps record them whatever it says.
+  // the residual's steps need only their mean (World::sum_normal_forces).
   void advance(bool record_pair_forces);
   void finish_kick();  // the pending second half kick, the finite check, and FIRE's mixing
   bool kick_pending_ = false;

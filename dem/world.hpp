@@ -26,6 +26,9 @@ struct World {
   // a pair written, of about 64 B a pair the step streams). Simulation::run clears it on steps after
   // which no one reads them; every other step records.
   bool record_pair_forces = true;
+  // Whether it sums each block's positive normal forces (ContactList::mean_normal_force): on the
+  // residual's steps, which need only that mean.
+  bool sum_normal_forces = false;
 
   // The pairs in contact at the last force evaluation, with their forces (ContactList::pairs).
   const std::vector<ContactPair>& contact_pairs() const { return contacts.pairs(particles); }

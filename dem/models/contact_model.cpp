@@ -55,7 +55,7 @@ void ContactModel::add_forces(World& w) {
     case 6: sum_pairs<true, true, false>(w); break;
     default: sum_pairs<true, true, true>(w); break;
   }
-  w.contacts.forces_changed(w.record_pair_forces);
+  w.contacts.forces_changed(w.record_pair_forces, w.sum_normal_forces);
 }
 
 namespace {
@@ -81,11 +81,13 @@ struct PairKernel {
   std::size_t first_bead;          // SIZE_MAX without a bead chain
   double elapsed;                  // s, World::elapsed
   bool record;                     // World::record_pair_forces
+  bool sum_normal;                 // World::sum_normal_forces
 
   // Evaluates pair c, advances its spring and records its forces; a candidate not in contact gets zero
   // forces, and adding them leaves every sum as it was (the sums start at +0, so x + 0 = x exactly).
+  // Returns the pair's normal force (N/mm, 0 out of contact).
   template <class Effect>
-  __attribute__((always_inline)) inline void evaluate(std::size_t c, Effect& e, double& stiffest, double& deepest) const {
+  __attribute__((always_inline)) inline double evaluate(std::size_t c, Effect& e, double& stiffest, double& deepest) const {
     const std::uint32_t i = first[c], j = second[c];
     const Vec2 d = position[j] - position[i];
     const double distance = norm(d);
@@ -105,8 +107,18 @@ struct PairKernel {
     e.torque_j = t.on_j;
     stiffest = std::max(stiffest, out.stiffness);
     deepest = std::max(deepest, overlap * std::max(inverse_radius[i], inverse_radius[j]));
+    return out.normal_force;
   }
 };
+
+// A block's positive normal forces, added in pair order (the same order in every path and on any
+// thread count); a pair out of contact has +0, which a sum and the count skip alike.
+// (Without a branch: on a summing step a third of the pairs is out of contact, at random.)
+__attribute__((always_inline)) inline void add_normal(ContactList::NormalForceSum& s, double normal_force) {
+  const bool positive = normal_force > 0;
+  s.sum += positive ? normal_force : 0.0;
+  s.count += positive;
+}
 
 
 // A block's running sums: the pairs of one i are consecutive, so i's force and torque are carried in
@@ -169,8 +181,10 @@ template <bool Damped, class Effect>
 __attribute__((target("avx2"), always_inline)) inline void sum_block_four_wide(const PairKernel<true, Damped, true>& k, std::size_t begin,
                                                                               std::size_t end, std::uint32_t last, Vec2* force,
                                                                               double* torque, Effect* cross_effects, double& stiffest,
-                                                                              double& deepest) {
+                                                                              double& deepest, ContactList::NormalForceSum& block_normal_sum) {
   BlockSums sums(force, torque, k.first[begin]);
+  // In registers (a reference's double may alias the forces the loop stores); written back at the end.
+  ContactList::NormalForceSum normal_sum = block_normal_sum;
   const v4d zero{0, 0, 0, 0}, sign{-0.0, -0.0, -0.0, -0.0};
   v4d stiffest4{stiffest, stiffest, stiffest, stiffest}, deepest4{deepest, deepest, deepest, deepest};
   const v4d friction4{k.friction, k.friction, k.friction, k.friction};
@@ -230,6 +244,8 @@ __attribute__((target("avx2"), always_inline)) inline void sum_block_four_wide(c
     for (int q = 0; q < 4; ++q) k.spring[c + q] = spring[q];
     if (k.record)
       for (int q = 0; q < 4; ++q) k.normal_force[c + q] = fn[q], k.tangential_force[c + q] = ft[q];
+    if (k.sum_normal)
+      for (int q = 0; q < 4; ++q) add_normal(normal_sum, fn[q]);
     const v4d on_x = fn * nx + ft * tx, on_y = fn * ny + ft * ty;
     const v4d moment_i = -(ri - 0.5 * overlap) * ft, moment_j = -(rj - 0.5 * overlap) * ft;
     stiffest4 = stiffest4 < stiffness ? stiffness : stiffest4;
@@ -253,20 +269,23 @@ __attribute__((target("avx2"), always_inline)) inline void sum_block_four_wide(c
   for (; c < end; ++c) {
     sums.at(k.first[c]);
     if (k.second[c] >= last) {
-      k.evaluate(c, *cross_effects++, stiffest, deepest);
+      const double fn = k.evaluate(c, *cross_effects++, stiffest, deepest);
+      if (k.sum_normal) add_normal(normal_sum, fn);
       continue;
     }
-    k.evaluate(c, e, stiffest, deepest);
+    const double fn = k.evaluate(c, e, stiffest, deepest);
+    if (k.sum_normal) add_normal(normal_sum, fn);
     sums.add(k.second[c], e.on_j, e.torque_i, e.torque_j);
   }
   sums.finish();
+  block_normal_sum = normal_sum;
 }
 
 template <bool Damped, class Effect>
 __attribute__((target("avx2"))) void sum_block_avx2(const PairKernel<true, Damped, true>& k, std::size_t begin, std::size_t end,
                                                     std::uint32_t last, Vec2* force, double* torque, Effect* cross_effects,
-                                                    double& stiffest, double& deepest) {
-  sum_block_four_wide<Damped>(k, begin, end, last, force, torque, cross_effects, stiffest, deepest);
+                                                    double& stiffest, double& deepest, ContactList::NormalForceSum& normal_sum) {
+  sum_block_four_wide<Damped>(k, begin, end, last, force, torque, cross_effects, stiffest, deepest, normal_sum);
 }
 
 // The same instructions' four lanes with AVX-512's 32 vector registers (and its encodings): the
@@ -274,8 +293,9 @@ __attribute__((target("avx2"))) void sum_block_avx2(const PairKernel<true, Dampe
 template <bool Damped, class Effect>
 __attribute__((target("avx2,avx512f,avx512vl"))) void sum_block_avx512(const PairKernel<true, Damped, true>& k, std::size_t begin,
                                                                       std::size_t end, std::uint32_t last, Vec2* force, double* torque,
-                                                                      Effect* cross_effects, double& stiffest, double& deepest) {
-  sum_block_four_wide<Damped>(k, begin, end, last, force, torque, cross_effects, stiffest, deepest);
+                                                                      Effect* cross_effects, double& stiffest, double& deepest,
+                                                                      ContactList::NormalForceSum& normal_sum) {
+  sum_block_four_wide<Damped>(k, begin, end, last, force, torque, cross_effects, stiffest, deepest, normal_sum);
 }
 
 }  // namespace
@@ -287,7 +307,7 @@ void ContactModel::sum_pairs(World& w) {
   const PairKernel<Hertz, Damped, Friction> kernel{list.first().data(), list.second().data(), list.spring().data(),
       list.normal_force().data(), list.tangential_force().data(), coefficient_.data(), inverse_radius_.data(),
       s.position.data(), s.velocity.data(), s.angular_velocity.data(), s.radius.data(), s.mass.data(), parameters_,
-      parameters_.friction, w.chain.friction, w.chain.count > 0 ? w.chain.first : SIZE_MAX, w.elapsed, w.record_pair_forces};
+      parameters_.friction, w.chain.friction, w.chain.count > 0 ? w.chain.first : SIZE_MAX, w.elapsed, w.record_pair_forces, w.sum_normal_forces};
   const std::uint32_t* first = kernel.first;
   const std::uint32_t* second = kernel.second;
   Vec2* force = s.force.data();
@@ -314,6 +334,8 @@ void ContactModel::sum_pairs(World& w) {
   // the cores' caches every step (1e4 disks on 2 threads: 15.5-16.0 against 14.6-14.8 ns a
   // particle-step, interleaved). The sums do not depend on which thread does a block.
   const std::size_t pairs = blocks > 0 ? block_start.back() : 0;
+  std::vector<ContactList::NormalForceSum>& normal_sums = list.block_normal_sums();
+  if (w.sum_normal_forces) normal_sums.assign(static_cast<std::size_t>(std::max(blocks, 0L)), {});
 #pragma omp parallel num_threads(w.threads) if (w.threads > 1 && blocks > 0) reduction(max : stiffest, deepest)
   {
     const std::size_t threads = static_cast<std::size_t>(omp_get_num_threads()), thread = static_cast<std::size_t>(omp_get_thread_num());
@@ -326,12 +348,14 @@ void ContactModel::sum_pairs(World& w) {
       const auto k = kernel;
       const std::size_t begin = block_start[static_cast<std::size_t>(b)], end = block_start[static_cast<std::size_t>(b) + 1];
       if (begin == end) continue;
+      ContactList::NormalForceSum normal_sum;
       const std::uint32_t last = static_cast<std::uint32_t>((static_cast<std::size_t>(b) + 1) * block);
       PairEffect* block_cross = effects + (std::lower_bound(cross.begin(), cross.end(), static_cast<std::uint32_t>(begin)) - cross.begin());
       if constexpr (Hertz && Friction) {
         if (avx2) {
-          if (avx512) sum_block_avx512<Damped>(k, begin, end, last, force, torque, block_cross, stiffest, deepest);
-          else sum_block_avx2<Damped>(k, begin, end, last, force, torque, block_cross, stiffest, deepest);
+          if (avx512) sum_block_avx512<Damped>(k, begin, end, last, force, torque, block_cross, stiffest, deepest, normal_sum);
+          else sum_block_avx2<Damped>(k, begin, end, last, force, torque, block_cross, stiffest, deepest, normal_sum);
+          if (k.sum_normal) normal_sums[static_cast<std::size_t>(b)] = normal_sum;
           continue;
         }
       }
@@ -340,13 +364,16 @@ void ContactModel::sum_pairs(World& w) {
       for (std::size_t c = begin; c < end; ++c) {
         sums.at(first[c]);
         if (second[c] >= last) {  // a cross pair
-          k.evaluate(c, *block_cross++, stiffest, deepest);
+          const double fn = k.evaluate(c, *block_cross++, stiffest, deepest);
+          if (k.sum_normal) add_normal(normal_sum, fn);
           continue;
         }
-        k.evaluate(c, e, stiffest, deepest);
+        const double fn = k.evaluate(c, e, stiffest, deepest);
+        if (k.sum_normal) add_normal(normal_sum, fn);
         sums.add(second[c], e.on_j, e.torque_i, e.torque_j);
       }
       sums.finish();
+      if (k.sum_normal) normal_sums[static_cast<std::size_t>(b)] = normal_sum;
     }
   }
   const auto& owners = list.cross_particles();

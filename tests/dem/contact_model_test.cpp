@@ -2,11 +2,13 @@
 // pairs in place and cross pairs through their scratch records, equal a plain sum over every touching
 // pair; runs on 1 and 2 threads are bit-identical on a packing large enough to have several blocks
 // and cross pairs between them, while it expands and its candidates are searched again; and the
-// four-wide AVX2 path is bit-identical to the scalar one.
+// four-wide AVX2 path is bit-identical to the scalar one. The residual's mean normal force, which the
+// pair loop sums block by block, is each block's sum in pair order, on any path and thread count.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <random>
+#include <stdexcept>
 #include <utility>
 
 #include "dem/models/contact_model.hpp"
@@ -59,9 +61,26 @@ TEST(ContactModel, TheBlockedSumsEqualAPlainSumOverEveryTouchingPair) {
     const ContactLawParameters law = frictional_law(normal);
     ContactModel model(law);
     model.initialise(w);
+    w.sum_normal_forces = true;
     model.add_forces(w);
     ASSERT_GE(w.contacts.block_start().size(), 3u);  // 3000 disks in blocks of 1024: three blocks
     ASSERT_GT(w.contacts.cross().size(), 100u);
+    // The mean normal force: each block's positive forces in pair order, the blocks in order, to the bit
+    // (cross pairs included with their block, not after it).
+    {
+      const std::vector<double>& fn = std::as_const(w.contacts).normal_force();
+      const auto& start = w.contacts.block_start();
+      double sum = 0;
+      std::size_t count = 0;
+      for (std::size_t b = 0; b + 1 < start.size(); ++b) {
+        double block_sum = 0;
+        for (std::size_t c = start[b]; c < start[b + 1]; ++c)
+          if (fn[c] > 0) block_sum += fn[c], ++count;
+        sum += block_sum;
+      }
+      ASSERT_GT(count, 1000u);
+      EXPECT_EQ(w.contacts.mean_normal_force(), sum / static_cast<double>(count)) << "blocked order";
+    }
     // The plain sum: every pair in contact by a search over all pairs, in long double.
     const ParticleState& s = w.particles;
     const std::size_t n = s.size();
@@ -88,6 +107,15 @@ TEST(ContactModel, TheBlockedSumsEqualAPlainSumOverEveryTouchingPair) {
         t[i] += torques.on_i, t[j] += torques.on_j;
       }
     EXPECT_EQ(w.contact_pairs().size(), touching);
+    // The mean counts the pairs pressed together (a dashpot may cancel a touching pair's force).
+    long double plain_sum = 0;
+    std::size_t pressed = 0;
+    for (const ContactPair& p : w.contact_pairs())
+      if (p.normal_force > 0) plain_sum += p.normal_force, ++pressed;
+    // About 4000 positive terms, each rounded once into a sum of their order: 4000 eps bounds the
+    // difference from the long double sum (by far; it is random-walk in practice).
+    EXPECT_NEAR(w.contacts.mean_normal_force(), static_cast<double>(plain_sum / static_cast<long double>(pressed)),
+                4000 * 2.2e-16 * w.contacts.mean_normal_force());
     long double largest = 0;
     for (std::size_t i = 0; i < n; ++i) largest = std::max(largest, std::hypot(fx[i], fy[i]));
     ASSERT_GT(largest, 0);
@@ -98,6 +126,10 @@ TEST(ContactModel, TheBlockedSumsEqualAPlainSumOverEveryTouchingPair) {
       EXPECT_NEAR(s.force[i].y, static_cast<double>(fy[i]), tolerance) << "particle " << i;
       EXPECT_NEAR(s.torque[i], static_cast<double>(t[i]), tolerance * 1.1) << "particle " << i;  // arms of ~1 mm
     }
+    // An evaluation that did not sum leaves no mean to read.
+    w.sum_normal_forces = false;
+    model.add_forces(w);
+    EXPECT_THROW(w.contacts.mean_normal_force(), std::logic_error);
   }
 }
 
@@ -120,6 +152,7 @@ TEST(ContactModel, RunsOnOneAndTwoThreadsAreBitIdenticalAcrossBlocks) {
   for (int threads : {2}) {
     const World other = run(threads);
     EXPECT_EQ(differing_bodies(one.particles, other.particles), 0u) << threads << " threads";
+    EXPECT_EQ(one.contacts.mean_normal_force(), other.contacts.mean_normal_force()) << threads << " threads";
   }
 }
 
@@ -163,6 +196,7 @@ TEST(ContactModel, TheAvx2PathIsBitIdenticalToTheScalarOne) {
     EXPECT_EQ(s.contacts.spring(), v.contacts.spring());
     EXPECT_EQ(s.contacts.normal_force(), v.contacts.normal_force());
     EXPECT_EQ(s.contacts.tangential_force(), v.contacts.tangential_force());
+    EXPECT_EQ(scalar.contacts.mean_normal_force(), wide.contacts.mean_normal_force());
   }
 }
 
