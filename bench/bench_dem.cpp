@@ -43,6 +43,28 @@ void BM_ContactStep(benchmark::State& state) {
 }
 BENCHMARK(BM_ContactStep)->ArgsProduct({{300, 1000, 3000, 10000, 100000}, {1, 2}})->UseRealTime();
 
+// One search of the Verlet list (dem/contact_list.hpp) and its merge with the candidates before it, on
+// the dense lattice shifted by 0.75 of the skin each time (so every search is due and every pair
+// persists, as in most rebuilds of a packing that moves): ns per particle a rebuild.
+void BM_ContactListRebuild(benchmark::State& state) {
+  const std::size_t n = static_cast<std::size_t>(state.range(0));
+  const int threads = static_cast<int>(state.range(1));
+  vac::dem::World w = dense_world(n);
+  w.contacts.update(w.particles, threads);
+  double r_min = INFINITY;
+  for (double r : w.particles.radius) r_min = std::min(r_min, r);
+  double shift = 0.75 * 0.2 * r_min;  // mm, 0.75 of the skin (dem/contact_list.hpp: skin = 0.2 r_min)
+  for (auto _ : state) {
+    for (vac::Vec2& x : w.particles.position) x.x += shift;
+    shift = -shift;
+    w.contacts.update(w.particles, threads);
+  }
+  state.counters["candidates_per_disk"] = static_cast<double>(w.contacts.candidate_count()) / static_cast<double>(n);
+  state.counters["ns_per_particle_rebuild"] = benchmark::Counter(
+      static_cast<double>(n) * 1e-9, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+}
+BENCHMARK(BM_ContactListRebuild)->ArgsProduct({{10000, 100000}, {1, 2}})->UseRealTime();
+
 // Heap bytes in use (glibc's mallinfo2: small blocks plus mmapped ones). Unlike the resident size,
 // it does not count memory a previous benchmark freed and the allocator kept.
 double heap_bytes() {

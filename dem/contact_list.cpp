@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <omp.h>
 #include <stdexcept>
 
@@ -35,6 +36,21 @@ void ContactList::update(const ParticleState& s, const ChainBodies& chain, int t
   stats_.seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
+namespace {
+
+// A particle's partners arrive nearly sorted (cells row by row, each in index order) and are few (about
+// three in a dense packing): insertion sort, without std::sort's set-up a call.
+void sort_few(std::uint32_t* begin, std::uint32_t* end) {
+  for (std::uint32_t* p = begin + (begin != end); p < end; ++p) {
+    const std::uint32_t v = *p;
+    std::uint32_t* q = p;
+    for (; q > begin && q[-1] > v; --q) *q = q[-1];
+    *q = v;
+  }
+}
+
+}  // namespace
+
 void ContactList::rebuild(const ParticleState& s, const ChainBodies& chain, int threads) {
   const std::size_t n = s.size();
   double r_min = INFINITY, r_max = 0;
@@ -42,59 +58,74 @@ void ContactList::rebuild(const ParticleState& s, const ChainBodies& chain, int 
   skin_ = 0.2 * r_min;
   grid_.rebuild(s.position, 2.0 * r_max + skin_);
   const CellGrid& grid = grid_;
-  scratch_.resize(n);
   const double skin = skin_;
-  // Each particle collects its partners j > i, sorted: the concatenation is sorted by (i, j).
-#pragma omp parallel for schedule(static) num_threads(threads) if (threads > 1)
-  for (std::size_t i = 0; i < n; ++i) {
-    auto& mine = scratch_[i];
-    mine.clear();
-    const bool bead_i = chain.count > 0 && chain.contains(i);
-    grid.for_each_near(s.position[i], [&](std::size_t j) {
-      if (j <= i) return;
-      if (bead_i && chain.contains(j) && chain.joined(i - chain.first, j - chain.first)) return;
-      const Vec2 d = s.position[j] - s.position[i];
-      const double reach = s.radius[i] + s.radius[j] + skin;
-      if (d.x * d.x + d.y * d.y < reach * reach) mine.push_back(static_cast<std::uint32_t>(j));
-    });
-    std::sort(mine.begin(), mine.end());
-  }
-  // Merge with the old candidates (both in (i, j) order): a persisting pair keeps its spring and forces.
-  // Each thread merges a run of particles, from the first old pair of its first particle (a binary
-  // search) along both lists, into places a prefix sum of the counts gives (serial, the merge was most of
-  // what the second thread waited for at a rebuild; one search a particle made a rebuild on one thread
-  // a third slower).
-  std::vector<std::size_t> offset(n + 1, 0);
-  for (std::size_t i = 0; i < n; ++i) offset[i + 1] = offset[i] + scratch_[i].size();
-  const std::size_t total = offset[n];
-  std::vector<std::uint32_t> first(total), second(total);
-  std::vector<double> spring(total, 0.0), normal(total, 0.0), tangential(total, 0.0);
+  partners_.resize(static_cast<std::size_t>(std::max(threads, 1)));
+  offset_.resize(n + 1);
+  offset_[0] = 0;
   const std::size_t old_count = first_.size();
+  std::size_t total = 0;
+  // One team for the search and the merge, each thread on the same run of particles in both: it collects
+  // its particles' partners j > i, sorted, into its own buffer (in (i, j) order, its slice of the new
+  // list), and after the counts' prefix sum merges that slice with the old candidates, from the first
+  // old pair of its first particle (a binary search): a persisting pair keeps its spring and its cached
+  // value. (The merge was most of what the second thread waited for at a rebuild; one search a particle
+  // made a rebuild on one thread a third slower.)
 #pragma omp parallel num_threads(threads) if (threads > 1)
   {
     const std::size_t team = static_cast<std::size_t>(omp_get_num_threads()), me = static_cast<std::size_t>(omp_get_thread_num());
     const auto from = static_cast<std::uint32_t>(n * me / team), to = static_cast<std::uint32_t>(n * (me + 1) / team);
-    std::size_t old = static_cast<std::size_t>(std::lower_bound(first_.begin(), first_.end(), from) - first_.begin());
+    std::vector<std::uint32_t>& mine = partners_[me].partners;
+    mine.clear();
     for (std::uint32_t i = from; i < to; ++i) {
-      std::size_t c = offset[i];
-      for (std::uint32_t j : scratch_[i]) {
-        while (old < old_count && (first_[old] < i || (first_[old] == i && second_[old] < j))) ++old;
-        if (old < old_count && first_[old] == i && second_[old] == j) {
-          spring[c] = spring_[old];
-          normal[c] = normal_force_[old];
-          tangential[c] = tangential_force_[old];
-        }
-        first[c] = i;
-        second[c] = j;
-        ++c;
-      }
+      const std::size_t before = mine.size();
+      const bool bead_i = chain.count > 0 && chain.contains(i);
+      const Vec2 xi = s.position[i];
+      const double ri = s.radius[i];
+      grid.for_each_near(xi, [&](std::size_t j) {
+        if (j <= i) return;
+        if (bead_i && chain.contains(j) && chain.joined(i - chain.first, j - chain.first)) return;
+        const Vec2 d = s.position[j] - xi;
+        const double reach = ri + s.radius[j] + skin;
+        if (d.x * d.x + d.y * d.y < reach * reach) mine.push_back(static_cast<std::uint32_t>(j));
+      });
+      sort_few(mine.data() + before, mine.data() + mine.size());
+      offset_[i + 1] = mine.size() - before;
     }
+#pragma omp barrier
+#pragma omp single
+    {
+      for (std::size_t i = 0; i < n; ++i) offset_[i + 1] += offset_[i];
+      total = offset_[n];
+      // The other generation's buffers, reused (no allocation, no page faults, at a steady size).
+      next_first_.resize(total);
+      next_second_.resize(total);
+      next_spring_.resize(total);
+      next_cache_.resize(total);
+    }
+    std::size_t old = static_cast<std::size_t>(std::lower_bound(first_.begin(), first_.end(), from) - first_.begin());
+    std::size_t c = offset_[from];
+    const std::uint32_t* partner = mine.data();
+    for (std::uint32_t i = from; i < to; ++i)
+      for (const std::size_t end = offset_[i + 1]; c < end; ++c) {
+        const std::uint32_t j = *partner++;
+        while (old < old_count && (first_[old] < i || (first_[old] == i && second_[old] < j))) ++old;
+        const bool persists = old < old_count && first_[old] == i && second_[old] == j;
+        next_first_[c] = i;
+        next_second_[c] = j;
+        next_spring_[c] = persists ? spring_[old] : 0.0;
+        next_cache_[c] = persists ? cache_[old] : NAN;
+      }
   }
-  first_.swap(first);
-  second_.swap(second);
-  spring_.swap(spring);
-  normal_force_.swap(normal);
-  tangential_force_.swap(tangential);
+  first_.swap(next_first_);
+  second_.swap(next_second_);
+  spring_.swap(next_spring_);
+  cache_.swap(next_cache_);
+  // The force records belong to the candidates of the evaluation that wrote them: unread until the
+  // next one writes them again.
+  normal_force_.resize(total);
+  tangential_force_.resize(total);
+  forces_recorded_ = false;
+  normal_sums_valid_ = false;
   searched_at_ = s.position;
   force_rebuild_ = false;
   rebuild_blocks(n);
@@ -192,6 +223,7 @@ void ContactList::restore(const std::vector<ContactPair>& pairs) {
   first_.resize(pairs.size());
   second_.resize(pairs.size());
   spring_.resize(pairs.size());
+  cache_.assign(pairs.size(), NAN);
   normal_force_.resize(pairs.size());
   tangential_force_.resize(pairs.size());
   for (std::size_t c = 0; c < pairs.size(); ++c) {

@@ -64,6 +64,10 @@ public:
   const std::vector<std::uint32_t>& first() const { return first_; }    // i
   const std::vector<std::uint32_t>& second() const { return second_; }  // j > i
   std::vector<double>& spring() { return spring_; }  // mm along t; 0 for a pair not in contact
+  // One value a candidate that the contact Model derives from the pair's two bodies alone (its Hertz
+  // coefficient; the radii do not change during a run): carried across a rebuild for a pair that
+  // persists, NaN for a new pair, which the Model fills in.
+  std::vector<double>& pair_cache() { return cache_; }
   std::vector<double>& normal_force() { return normal_force_; }            // N/mm of the last evaluation
   std::vector<double>& tangential_force() { return tangential_force_; }    // N/mm along t
   const std::vector<double>& normal_force() const;  // throws as pairs() does when not recorded
@@ -118,10 +122,18 @@ private:
   void rebuild(const ParticleState& state, const ChainBodies& chain, int threads);
   void rebuild_blocks(std::size_t particle_count);
   std::vector<std::uint32_t> first_, second_;
-  std::vector<double> spring_, normal_force_, tangential_force_;
+  std::vector<double> spring_, normal_force_, tangential_force_, cache_;
+  // A rebuild's scratch, kept for the next: each thread's partners, the prefix of their counts, and the
+  // candidates' arrays of the other generation (swapped in).
+  struct alignas(64) ThreadPartners {  // a cache line each: a push_back writes its vector's end
+    std::vector<std::uint32_t> partners;
+  };
+  std::vector<ThreadPartners> partners_;
+  std::vector<std::size_t> offset_;
+  std::vector<std::uint32_t> next_first_, next_second_;
+  std::vector<double> next_spring_, next_cache_;
   std::size_t block_size_ = 1;
   std::vector<std::uint32_t> block_start_, cross_, cross_particles_, cross_incident_start_, cross_incident_, fill_;
-  std::vector<std::vector<std::uint32_t>> scratch_;
   std::vector<Vec2> searched_at_;
   double skin_ = 0;
   bool force_rebuild_ = true;

@@ -305,7 +305,7 @@ void ContactModel::sum_pairs(World& w) {
   ParticleState& s = w.particles;
   ContactList& list = w.contacts;
   const PairKernel<Hertz, Damped, Friction> kernel{list.first().data(), list.second().data(), list.spring().data(),
-      list.normal_force().data(), list.tangential_force().data(), coefficient_.data(), inverse_radius_.data(),
+      list.normal_force().data(), list.tangential_force().data(), list.pair_cache().data(), inverse_radius_.data(),
       s.position.data(), s.velocity.data(), s.angular_velocity.data(), s.radius.data(), s.mass.data(), parameters_,
       parameters_.friction, w.chain.friction, w.chain.count > 0 ? w.chain.first : SIZE_MAX, w.elapsed, w.record_pair_forces, w.sum_normal_forces};
   const std::uint32_t* first = kernel.first;
@@ -393,23 +393,26 @@ void ContactModel::sum_pairs(World& w) {
   deepest_ = deepest;
 }
 
-void ContactModel::refresh_coefficients(const World& w) {
-  const ContactList& list = w.contacts;
+void ContactModel::refresh_coefficients(World& w) {
+  ContactList& list = w.contacts;
   const ParticleState& s = w.particles;
-  coefficient_.resize(list.candidate_count());
-  // In parallel: serial, it was a step's worth of one thread's time at each rebuild of a 1e4-disk
-  // packing, while the other waited.
-  const long pairs = static_cast<long>(coefficient_.size()), n = static_cast<long>(s.size());
+  // Only the new pairs' (NaN: the list carries a persisting pair's value across a rebuild). In
+  // parallel: serial and for every pair, it was a step's worth of one thread's time at each rebuild of
+  // a 1e4-disk packing, while the other waited.
+  const long pairs = static_cast<long>(list.candidate_count()), n = static_cast<long>(s.size());
   const std::uint32_t *first = list.first().data(), *second = list.second().data();
   const double* radius = s.radius.data();
-  double* coefficient = coefficient_.data();
+  double* coefficient = list.pair_cache().data();
   const HertzContactLaw hertz = parameters_.hertz;
 #pragma omp parallel for schedule(static) num_threads(w.threads) if (w.threads > 1)
-  for (long c = 0; c < pairs; ++c) coefficient[c] = hertz_coefficient(hertz, radius[first[c]], radius[second[c]]);
-  inverse_radius_.resize(s.size());
-  double* inverse = inverse_radius_.data();
+  for (long c = 0; c < pairs; ++c)
+    if (std::isnan(coefficient[c])) coefficient[c] = hertz_coefficient(hertz, radius[first[c]], radius[second[c]]);
+  if (inverse_radius_.size() != s.size()) {
+    inverse_radius_.resize(s.size());
+    double* inverse = inverse_radius_.data();
 #pragma omp parallel for schedule(static) num_threads(w.threads) if (w.threads > 1)
-  for (long i = 0; i < n; ++i) inverse[i] = 1.0 / radius[i];
+    for (long i = 0; i < n; ++i) inverse[i] = 1.0 / radius[i];
+  }
   generation_ = list.generation();
 }
 

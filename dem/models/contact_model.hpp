@@ -56,7 +56,7 @@ public:
   void use_avx512(bool on) { use_avx512_ = on && __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512vl"); }
 
 private:
-  void refresh_coefficients(const World& world);
+  void refresh_coefficients(World& world);
   template <bool Hertz, bool Damped, bool Friction>
   void sum_pairs(World& world);
   double critical_for_stiffness(double k) const {
@@ -66,8 +66,8 @@ private:
   bool use_avx2_ = __builtin_cpu_supports("avx2");
   bool use_avx512_ = __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512vl");
   std::vector<double> inverse_radius_;  // 1/mm, per body (the deepest overlap without a division a pair)
-  std::vector<double> coefficient_;  // per candidate, the pair's Hertz K (analytic/contact_laws.hpp)
-  std::uint64_t generation_ = ~std::uint64_t{0};  // of the candidates coefficient_ was computed for
+  // Each candidate's Hertz K (analytic/contact_laws.hpp) is the list's pair_cache().
+  std::uint64_t generation_ = ~std::uint64_t{0};  // of the candidates whose coefficients were filled in
   // One pair's effect on its two particles.
   struct PairEffect {
     Vec2 on_j;                  // N/mm; i gets the opposite

@@ -1,12 +1,14 @@
 // The Verlet contact list: candidates match a brute-force search, stay sorted by (i, j), the blocks'
 // interior and cross pairs partition them with complete, ascending cross incidence, the tangential
-// history survives a rebuild for the pairs that persist while new pairs start from none, and joined
-// beads are never candidates.
+// history and the pair cache survive a rebuild for the pairs that persist while new pairs start from
+// none, the same on 1 and 2 threads, and joined beads are never candidates.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
 #include <random>
+#include <stdexcept>
+#include <utility>
 
 #include "dem/contact_list.hpp"
 
@@ -91,17 +93,19 @@ TEST(ContactList, JoinedBeadsAreNeverCandidates) {
   }
 }
 
-TEST(ContactList, HistorySurvivesARebuildForPersistingPairsOnly) {
+// Each thread count's list after the second search (the particles split between the threads for the
+// search and the merge alike).
+ContactList rebuilt_with_history(int threads) {
   ParticleState s = random_state(300, 2);
   ContactList list;
-  list.update(s, 2);
+  list.update(s, threads);
   using Pair = std::pair<std::uint32_t, std::uint32_t>;
   std::vector<Pair> before;
   for (std::size_t c = 0; c < list.candidate_count(); ++c) {
     const std::uint32_t i = list.first()[c], j = list.second()[c];
     list.spring()[c] = 1000.0 * i + j;
-    list.normal_force()[c] = i + 0.5;
-    list.tangential_force()[c] = j + 0.25;
+    EXPECT_TRUE(std::isnan(list.pair_cache()[c]));  // a new pair's, for its Model to fill in
+    list.pair_cache()[c] = i + 0.5;
     before.push_back({i, j});
   }
   // Put particle 0 beside a particle it was not near, which forces a rebuild, and shift everything a little.
@@ -118,18 +122,30 @@ TEST(ContactList, HistorySurvivesARebuildForPersistingPairsOnly) {
     const std::uint32_t i = list.first()[c], j = list.second()[c];
     if (std::find(before.begin(), before.end(), Pair{i, j}) != before.end()) {
       EXPECT_EQ(list.spring()[c], 1000.0 * i + j);
-      EXPECT_EQ(list.normal_force()[c], i + 0.5);
-      EXPECT_EQ(list.tangential_force()[c], j + 0.25);
+      EXPECT_EQ(list.pair_cache()[c], i + 0.5);
       ++kept;
     } else {
       EXPECT_EQ(list.spring()[c], 0);
-      EXPECT_EQ(list.normal_force()[c], 0);
-      EXPECT_EQ(list.tangential_force()[c], 0);
+      EXPECT_TRUE(std::isnan(list.pair_cache()[c]));
       ++fresh;
     }
   }
   EXPECT_GT(kept, 100u);
   EXPECT_GT(fresh, 0u);  // particle 0 met new neighbours
+  // The force records were the old candidates': unreadable until an evaluation writes them again.
+  EXPECT_FALSE(list.forces_recorded());
+  EXPECT_THROW(std::as_const(list).normal_force(), std::logic_error);
+  EXPECT_THROW(list.mean_normal_force(), std::logic_error);
+  return list;
+}
+
+TEST(ContactList, HistorySurvivesARebuildForPersistingPairsOnly) {
+  ContactList one = rebuilt_with_history(1), two = rebuilt_with_history(2);
+  EXPECT_EQ(one.first(), two.first());
+  EXPECT_EQ(one.second(), two.second());
+  EXPECT_EQ(one.spring(), two.spring());
+  for (std::size_t c = 0; c < one.candidate_count() && c < two.candidate_count(); ++c)
+    EXPECT_TRUE(one.pair_cache()[c] == two.pair_cache()[c] || (std::isnan(one.pair_cache()[c]) && std::isnan(two.pair_cache()[c]))) << c;
 }
 
 TEST(ContactList, NoRebuildWhileEveryParticleMovedLessThanHalfTheSkin) {
