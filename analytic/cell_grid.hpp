@@ -54,16 +54,17 @@ public:
 
   double cell_size() const { return cell_; }
 
-  // Calls f(j) for every item in the 3 x 3 block of cells around p.
+  // Calls f(j) for every item in the 3 x 3 block of cells around p, cell by cell along each row. A row's
+  // cells are consecutive in the counting sort, so each row is one run of items.
   template <class F>
   void for_each_near(Vec2 p, F&& f) const {
     if (items_.empty()) return;
     const long x0 = cx(p.x), y0 = cy(p.y);
-    for (long y = std::max(0L, y0 - 1); y <= std::min(ny_ - 1, y0 + 1); ++y)
-      for (long x = std::max(0L, x0 - 1); x <= std::min(nx_ - 1, x0 + 1); ++x) {
-        const std::size_t c = index(x, y);
-        for (std::size_t k = start_[c]; k < start_[c + 1]; ++k) f(items_[k]);
-      }
+    const long x_first = std::max(0L, x0 - 1), x_last = std::min(nx_ - 1, x0 + 1);
+    for (long y = std::max(0L, y0 - 1); y <= std::min(ny_ - 1, y0 + 1); ++y) {
+      const std::size_t end = start_[index(x_last, y) + 1];
+      for (std::size_t k = start_[index(x_first, y)]; k < end; ++k) f(items_[k]);
+    }
   }
 
   // Calls f(j) for every item in the cells at Chebyshev distance `ring` from p's cell (ring 1 and the
