@@ -237,7 +237,9 @@ void ContactList::restore(const std::vector<ContactPair>& pairs) {
   ++generation_;
   active_valid_ = false;
   forces_recorded_ = true;
-  normal_sums_valid_ = false;
+  // No evaluation of its own: a mean of 0 until the contact Model's first (a scene without one keeps it).
+  block_normal_sums_.clear();
+  normal_sums_valid_ = true;
 }
 
 }  // namespace vac::dem

@@ -65,9 +65,26 @@ std::string refusal(Engine& e, const fs::path& file) {
   return "(accepted)";
 }
 
-TEST(Restart, ARestartedRunContinuesBitIdentically) {
+// Without contacts (gravity alone): the residual after the restart has no contact force to scale by,
+// as before it.
+const char* falling_scene_text = R"([particles]
+source = "generator"
+generator = "hexagon"
+rings = 1
+radius_mm = 10.0
+[[models]]
+type = "gravity"
+[run]
+relaxation = "none"
+max_steps = 120
+threads = 1
+)";
+
+class RestartedScene : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(RestartedScene, ARestartedRunContinuesBitIdentically) {
   const fs::path d = scratch();
-  SceneSpec spec = read_scene_text(scene_text, "restart.toml");
+  SceneSpec spec = read_scene_text(GetParam(), "restart.toml");
   NativeEngine full(spec);
   full.run({});
   spec.run.max_steps = 50;
@@ -89,6 +106,7 @@ TEST(Restart, ARestartedRunContinuesBitIdentically) {
   }
   fs::remove_all(d);
 }
+INSTANTIATE_TEST_SUITE_P(WithAndWithoutContacts, RestartedScene, ::testing::Values(scene_text, falling_scene_text));
 
 // A version 2 file (the tangential spring and the pair's force as vectors, with the pair's normal, overlap
 // and torques) is still read: written here from a version 3 file of the same state, it continues the run
