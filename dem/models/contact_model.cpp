@@ -175,6 +175,38 @@ __attribute__((target("avx2"), always_inline)) inline v4l at_least(const std::ui
   return reinterpret_cast<v4l>(_mm256_cvtepi32_epi64(at_least));
 }
 
+// A group's geometry: the first half of the four lanes' dependency chain (the distance's root, the
+// overlap, the overlap's root). A group's chain, root after root and then the sliding spring's division,
+// is about as long as the time its 300 instructions take to issue, and the reorder buffer holds less
+// than two groups: the loop below takes the next group's geometry one iteration early, so that its roots
+// run beside this group's friction. (Reading only positions, radii and coefficients, which the loop does
+// not write, it computes what it would have.)
+struct GroupGeometry {
+  v4d ri, rj, nx, ny, overlap, ov, root, K;
+};
+template <bool Damped>
+__attribute__((target("avx2"), always_inline)) inline GroupGeometry group_geometry(const PairKernel<true, Damped, true>& k, std::size_t c) {
+  const std::uint32_t* I = k.first + c;
+  const std::uint32_t* J = k.second + c;
+  const v4d zero{0, 0, 0, 0};
+  v4d xi, yi, xj, yj;
+  gather_xy(k.position, I, xi, yi);
+  gather_xy(k.position, J, xj, yj);
+  const v4d dx = xj - xi, dy = yj - yi;
+  GroupGeometry g;
+  g.ri = v4d{k.radius[I[0]], k.radius[I[1]], k.radius[I[2]], k.radius[I[3]]};
+  g.rj = v4d{k.radius[J[0]], k.radius[J[1]], k.radius[J[2]], k.radius[J[3]]};
+  const v4d distance = _mm256_sqrt_pd(dx * dx + dy * dy);
+  g.overlap = g.ri + g.rj - distance;
+  const v4d inverse = 1.0 / distance;
+  g.nx = inverse * dx, g.ny = inverse * dy;
+  const v4l touching = g.overlap > zero;
+  g.ov = touching ? g.overlap : zero;
+  g.K = v4d{k.coefficient[c], k.coefficient[c + 1], k.coefficient[c + 2], k.coefficient[c + 3]};
+  g.root = _mm256_sqrt_pd(g.ov);
+  return g;
+}
+
 // `cross_effects`: where this block's cross pairs' effects go, in the order of their pair index (the
 // cross pass adds them to both particles later); the lanes compute them anyway.
 template <bool Damped, class Effect>
@@ -196,24 +228,17 @@ __attribute__((target("avx2"), always_inline)) inline void sum_block_four_wide(c
   const bool has_beads = k.first_bead <= UINT32_MAX;
   const std::uint32_t first_bead = has_beads ? static_cast<std::uint32_t>(k.first_bead) : 0;
   std::size_t c = begin;
+  GroupGeometry next{};
+  if (c + 4 <= end) next = group_geometry(k, c);
   for (; c + 4 <= end; c += 4) {
     const std::uint32_t* I = k.first + c;
     const std::uint32_t* J = k.second + c;
 #define gather(a, idx) (v4d{(a)[(idx)[0]], (a)[(idx)[1]], (a)[(idx)[2]], (a)[(idx)[3]]})
 #define load(a) (v4d{(a)[c], (a)[c + 1], (a)[c + 2], (a)[c + 3]})
-    v4d xi, yi, xj, yj;
-    gather_xy(k.position, I, xi, yi);
-    gather_xy(k.position, J, xj, yj);
-    const v4d dx = xj - xi, dy = yj - yi;
-    const v4d ri = gather(k.radius, I), rj = gather(k.radius, J);
-    const v4d distance = _mm256_sqrt_pd(dx * dx + dy * dy);
-    const v4d overlap = ri + rj - distance;
-    const v4d inverse = 1.0 / distance;
-    const v4d nx = inverse * dx, ny = inverse * dy;
+    const GroupGeometry g = next;
+    if (c + 8 <= end) next = group_geometry(k, c + 4);
+    const v4d ri = g.ri, rj = g.rj, overlap = g.overlap, nx = g.nx, ny = g.ny, ov = g.ov, K = g.K, root = g.root;
     const v4l touching = overlap > zero;
-    const v4d ov = touching ? overlap : zero;
-    const v4d K = load(k.coefficient);
-    const v4d root = _mm256_sqrt_pd(ov);
     const v4d elastic = K * ov * root;
     const v4d stiffness = 1.5 * K * root;
     v4d vxi, vyi, vxj, vyj;
