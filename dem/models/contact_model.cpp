@@ -176,13 +176,13 @@ __attribute__((target("avx2"), always_inline)) inline v4l at_least(const std::ui
 }
 
 // A group's geometry: the first half of the four lanes' dependency chain (the distance's root, the
-// overlap, the overlap's root). A group's chain, root after root and then the sliding spring's division,
+// overlap, the overlap's root), and the relative velocity its friction reads. A group's chain, root after root and then the sliding spring's division,
 // is about as long as the time its 300 instructions take to issue, and the reorder buffer holds less
 // than two groups: the loop below takes the next group's geometry one iteration early, so that its roots
 // run beside this group's friction. (Reading only positions, radii and coefficients, which the loop does
 // not write, it computes what it would have.)
 struct GroupGeometry {
-  v4d ri, rj, nx, ny, overlap, ov, root, K;
+  v4d ri, rj, nx, ny, overlap, ov, root, K, rvx, rvy;
 };
 template <bool Damped>
 __attribute__((target("avx2"), always_inline)) inline GroupGeometry group_geometry(const PairKernel<true, Damped, true>& k, std::size_t c) {
@@ -204,6 +204,10 @@ __attribute__((target("avx2"), always_inline)) inline GroupGeometry group_geomet
   g.ov = touching ? g.overlap : zero;
   g.K = v4d{k.coefficient[c], k.coefficient[c + 1], k.coefficient[c + 2], k.coefficient[c + 3]};
   g.root = _mm256_sqrt_pd(g.ov);
+  v4d vxi, vyi, vxj, vyj;
+  gather_xy(k.velocity, I, vxi, vyi);
+  gather_xy(k.velocity, J, vxj, vyj);
+  g.rvx = vxj - vxi, g.rvy = vyj - vyi;
   return g;
 }
 
@@ -241,10 +245,7 @@ __attribute__((target("avx2"), always_inline)) inline void sum_block_four_wide(c
     const v4l touching = overlap > zero;
     const v4d elastic = K * ov * root;
     const v4d stiffness = 1.5 * K * root;
-    v4d vxi, vyi, vxj, vyj;
-    gather_xy(k.velocity, I, vxi, vyi);
-    gather_xy(k.velocity, J, vxj, vyj);
-    const v4d rvx = vxj - vxi, rvy = vyj - vyi;
+    const v4d rvx = g.rvx, rvy = g.rvy;
     v4d fn = elastic;
     if constexpr (Damped) {
       const v4d mi = gather(k.mass, I), mj = gather(k.mass, J);
