@@ -1,6 +1,7 @@
 #include "io/svg_plot.hpp"
 
 #include <algorithm>
+#include <cfloat>
 #include <cmath>
 #include <cstdio>
 #include <map>
@@ -20,23 +21,6 @@ std::string escape(const std::string& s) {
   return o;
 }
 
-// A tick label: as short as the value allows: 0.05, 200, 1500, 1e6, 2.5e-7, never 6 digits of rounding.
-std::string tick_label(double v, double step) {
-  if (std::fabs(v) < 1e-12 * std::fabs(step)) return "0";
-  const double a = std::fabs(v);
-  char b[48];
-  if (a >= 1e-4 && a < 1e6) {
-    const int decimals = std::clamp(static_cast<int>(-std::floor(std::log10(std::fabs(step)) + 1e-9)), 0, 10);
-    std::snprintf(b, sizeof b, "%.*f", decimals, v);
-    return b;
-  }
-  // Mantissa digits down to the step's, so the labels of one axis read alike: 1.8e8, 1.9e8, 2.0e8.
-  const int e = static_cast<int>(std::floor(std::log10(a) + 1e-12));
-  const int decimals = std::clamp(e - static_cast<int>(std::floor(std::log10(std::fabs(step)) + 1e-9)), 0, 6);
-  std::snprintf(b, sizeof b, "%.*fe%d", decimals, v / std::pow(10.0, e), e);
-  return b;
-}
-
 double text_width(const std::string& s, double size_px) {  // sans-serif, about 0.58 em a character
   std::size_t n = 0;
   for (char c : s) n += (static_cast<unsigned char>(c) & 0xC0) != 0x80;
@@ -48,7 +32,9 @@ struct Axis {
   bool log = false;
   std::vector<double> ticks;
   double map(double v, double from, double to) const {  // value -> pixel, from (at lo) to (at hi)
-    const double t = log ? (std::log10(v) - std::log10(lo)) / (std::log10(hi) - std::log10(lo)) : (v - lo) / (hi - lo);
+    // Halves on a linear axis: hi - lo overflows for a range of +-1.8e308.
+    const double t = log ? (std::log10(v) - std::log10(lo)) / (std::log10(hi) - std::log10(lo))
+                         : (0.5 * v - 0.5 * lo) / (0.5 * hi - 0.5 * lo);
     return from + t * (to - from);
   }
 };
@@ -58,12 +44,14 @@ bool drawable(double v, bool log) { return std::isfinite(v) && (!log || v > 0); 
 Axis axis_of(double lo, double hi, bool log) {
   Axis a;
   a.log = log;
-  if (!(hi >= lo)) lo = log ? 1 : 0, hi = log ? 10 : 1;
+  if (!(hi >= lo)) lo = log ? 1 : 0, hi = log ? 10 : 1;  // nothing drawable
   if (log) {
-    if (hi == lo) lo /= 2, hi *= 2;
+    lo = std::clamp(lo, DBL_TRUE_MIN, DBL_MAX), hi = std::clamp(hi, DBL_TRUE_MIN, DBL_MAX);
+    if (hi == lo) lo = std::max(lo / 2, DBL_TRUE_MIN), hi = std::min(hi * 2, DBL_MAX);
     a.ticks = log_ticks(lo, hi);
   } else {
-    if (hi == lo) lo -= std::max(0.5, 0.1 * std::fabs(lo)), hi += std::max(0.5, 0.1 * std::fabs(hi));
+    if (hi == lo)
+      lo = std::max(lo - std::max(0.5, 0.1 * std::fabs(lo)), -DBL_MAX), hi = std::min(hi + std::max(0.5, 0.1 * std::fabs(hi)), DBL_MAX);
     a.ticks = nice_ticks(lo, hi);
   }
   a.lo = std::min(lo, a.ticks.front());
@@ -73,31 +61,89 @@ Axis axis_of(double lo, double hi, bool log) {
 
 }  // namespace
 
+// A tick label, as short as the value allows (0.05, 200, 1500, 1e6, 2.5e-7), with the digits the step
+// needs so that neighbouring ticks never read alike (1.8e8, 1.9e8; 11.546, 11.547). Any finite value
+// and step, subnormal or huge, gives a label; snprintf does the powers of ten, so nothing overflows.
+std::string tick_label(double v, double step) {
+  step = std::fabs(step);
+  if (!std::isfinite(v)) return std::isnan(v) ? "NaN" : v > 0 ? "inf" : "-inf";
+  if (v == 0 || std::fabs(v) < 1e-12 * step) return "0";
+  const double a = std::fabs(v);
+  // Significant digits the step leaves: its decade against the value's (at most 17, a double's).
+  const int value_decade = static_cast<int>(std::floor(std::log10(a) + 1e-12));
+  const int step_decade = step > 0 && std::isfinite(step) ? static_cast<int>(std::floor(std::log10(step) + 1e-9)) : value_decade;
+  char b[64];
+  if (a >= 1e-4 && a < 1e6) {
+    std::snprintf(b, sizeof b, "%.*f", std::clamp(-step_decade, 0, 16), v);
+    return b;
+  }
+  std::snprintf(b, sizeof b, "%.*e", std::clamp(value_decade - step_decade, 0, 16), v);
+  // "1.5e+08" -> "1.5e8", "2.5e-07" -> "2.5e-7"
+  std::string s = b;
+  const std::size_t e = s.find('e');
+  std::string exponent = s.substr(e + 1);
+  const bool negative = exponent[0] == '-';
+  exponent.erase(0, exponent.find_first_not_of("+-0"));
+  return s.substr(0, e) + "e" + (negative ? "-" : "") + (exponent.empty() ? "0" : exponent);
+}
+
 std::vector<double> nice_ticks(double lo, double hi, int count) {
-  const double raw = (hi - lo) / std::max(count, 1);
+  count = std::clamp(count, 1, max_tick_count);
+  // Ends that are not numbers: the finite one (or 0) stands for both, widened below.
+  if (!std::isfinite(lo)) lo = std::isfinite(hi) ? hi : 0.0;
+  if (!std::isfinite(hi)) hi = lo;
+  if (lo > hi) std::swap(lo, hi);
+  // A range narrower than min_relative_span of its magnitude is widened about its middle to that width
+  // (one of 1 about 0): its values are equal to the digits a label can show. Halves, so that nothing
+  // overflows near 1.8e308.
+  const double magnitude = std::max(std::fabs(lo), std::fabs(hi));
+  const double least_half = magnitude > 0 ? std::max(0.5 * min_relative_span * magnitude, DBL_MIN) : 0.5;
+  if (!(0.5 * hi - 0.5 * lo >= least_half)) {
+    const double middle = 0.5 * lo + 0.5 * hi;
+    lo = std::max(middle - least_half, -DBL_MAX), hi = std::min(middle + least_half, DBL_MAX);
+  }
+  // The step: the 1-2-5 value at or above (hi - lo) / count (divided first: no overflow).
+  const double raw = hi / count - lo / count;
   const double decade = std::pow(10.0, std::floor(std::log10(raw)));
-  double step = decade;
-  for (double m : {1.0, 2.0, 5.0, 10.0})
+  double step = 10 * decade;
+  for (double m : {1.0, 2.0, 5.0})
     if (m * decade >= raw) {
       step = m * decade;
       break;
     }
+  if (!std::isfinite(step)) step = DBL_MAX;
+  if (!(step > 0)) step = DBL_TRUE_MIN;  // (raw >= DBL_MIN / 50 above: not reached, but never a zero step)
+  // Ticks k * step for the integers k from floor(lo / step) to ceil(hi / step): at most count + 2 of them
+  // (hi - lo <= count * step), each from its own k, so no tick stalls on the one before it. With the
+  // relative span above, |k| <= 2 count / min_relative_span, an integer a double holds exactly.
+  const double first = std::floor(lo / step), last = std::ceil(hi / step);
   std::vector<double> ticks;
-  for (double t = std::floor(lo / step) * step; t <= hi + 1e-9 * step || ticks.size() < 2; t += step)
-    ticks.push_back(std::fabs(t) < 1e-12 * step ? 0.0 : t);
-  if (ticks.back() < hi) ticks.push_back(ticks.back() + step);
+  for (double k = first; k <= last && ticks.size() < static_cast<std::size_t>(count) + 3; ++k)
+    ticks.push_back(std::clamp(k * step, -DBL_MAX, DBL_MAX));
   return ticks;
 }
 
 std::vector<double> log_ticks(double lo, double hi) {
-  std::vector<double> ticks;
+  // Ends clamped into the positive doubles (0, a negative or NaN end is the smallest, inf the largest):
+  // the exponents then run over at most 632 decades, and the loops below over at most 1 + 632 / every.
+  lo = std::isnan(lo) ? DBL_TRUE_MIN : std::clamp(lo, DBL_TRUE_MIN, DBL_MAX);
+  hi = std::isnan(hi) ? lo : std::clamp(hi, DBL_TRUE_MIN, DBL_MAX);
+  if (lo > hi) std::swap(lo, hi);
   const int first = static_cast<int>(std::floor(std::log10(lo))), last = static_cast<int>(std::ceil(std::log10(hi)));
-  const bool few = last - first < 2;
-  for (int e = first; e <= last; ++e)
-    for (double m : few ? std::vector<double>{1, 2, 5} : std::vector<double>{1}) {
-      const double t = m * std::pow(10.0, e);
-      if (t >= lo / (few ? 5.0 : 10.0) && t <= hi * (few ? 5.0 : 10.0)) ticks.push_back(t);
+  std::vector<double> ticks;
+  if (last - first < 2) {  // under two decades: 1-2-5 within them
+    for (int e = first; e <= last; ++e)
+      for (double m : {1.0, 2.0, 5.0}) {
+        const double t = m * std::pow(10.0, e);
+        if (t >= lo / 5.0 && t <= hi * 5.0 && t > 0 && t <= DBL_MAX) ticks.push_back(t);
+      }
+  } else {  // decades; over more than ten, every k-th, so that an axis keeps about ten labels
+    const int every = std::max(1, (last - first + 9) / 10);
+    for (int e = first;; e += every) {
+      ticks.push_back(std::clamp(std::pow(10.0, e), DBL_TRUE_MIN, DBL_MAX));  // 1e-324 underflows to 0
+      if (ticks.back() >= hi) break;
     }
+  }
   // Only those needed to cover [lo, hi] with one tick at or beyond each end.
   while (ticks.size() > 2 && ticks[1] <= lo) ticks.erase(ticks.begin());
   while (ticks.size() > 2 && ticks[ticks.size() - 2] >= hi) ticks.pop_back();

@@ -43,8 +43,17 @@ struct PlotFigure {
 
 void render_svg_plot(const PlotFigure& figure, std::ostream& out);
 
-// Tick values for [lo, hi]: 1-2-5 steps, about `count` of them, covering the range (exposed for tests).
+// Tick values for [lo, hi]: multiples of a 1-2-5 step, about `count` of them (1 to max_tick_count), at
+// least two, covering the range. Any input terminates: non-finite ends stand for the finite one, and a
+// range narrower than min_relative_span of its magnitude (equal values, a span of one ulp) is widened
+// about its middle to that width, whose ticks are still distinct in a label's 17 digits.
+constexpr int max_tick_count = 100;
+constexpr double min_relative_span = 1e-9;
 std::vector<double> nice_ticks(double lo, double hi, int count = 5);
-std::vector<double> log_ticks(double lo, double hi);  // lo, hi > 0: decades, or 1-2-5 when under two decades
+// Decades, every k-th over more than ten of them, or 1-2-5 when under two; ends clamped into the positive
+// doubles, so any input terminates.
+std::vector<double> log_ticks(double lo, double hi);
+// The label of tick v on an axis of the given step (exposed for tests): the digits the step needs.
+std::string tick_label(double v, double step);
 
 }  // namespace vac::io
