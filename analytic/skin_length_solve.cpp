@@ -8,6 +8,7 @@
 #include <functional>
 #include <memory>
 #include <numbers>
+#include <stdexcept>
 #include <string>
 
 #include "core/input_error.hpp"
@@ -77,7 +78,10 @@ SkinRadiusSolution solve_near(const std::function<double(double)>& f, double gue
 struct ScaledProblem {
   double factor;
   Packing disks;
-  explicit ScaledProblem(const Packing& d) : factor(detail::scale_factor(d)), disks(detail::scaled_packing(d, factor)) {}
+  // Every disk checked first (detail::validate_packing), so that no search starts on a packing the skin
+  // cannot resolve.
+  explicit ScaledProblem(const Packing& d)
+      : factor((detail::validate_packing(d, 1.0), detail::scale_factor(d))), disks(detail::scaled_packing(d, factor)) {}
   SkinRadiusSolution back(SkinRadiusSolution s) const {
     s.skin_radius *= factor;
     s.length *= factor;
@@ -156,32 +160,31 @@ SkinRadiusSolution skin_radius_for_elastic_skin_near(const Packing& disks, doubl
 namespace {
 
 SkinLengthRange unscaled_range(const Packing& disks) {
-  if (disks.empty()) throw InputError("the packing has no disks");
+  // Every disk checked before any solve: a packing the skin cannot resolve (a radius below 2.3e-13 of
+  // its extent) is refused here, not by every trace of the search below.
+  detail::validate_packing(disks, 1.0);
   double r_min = INFINITY, r_max = 0;
   for (const Disk& d : disks) r_min = std::min(r_min, d.radius), r_max = std::max(r_max, d.radius);
   SkinLengthRange range;
   range.largest_radius = 1e12 * r_max;
-  // The smallest closing radius: half the widest gap of the cheapest connection, found by bisection on
-  // connectivity (trace_skin refuses a disconnected packing), starting from 1e-9 r_min.
-  double lo = 1e-9 * r_min;
-  auto closes = [&](double rs) {
-    try {
-      trace_skin(disks, rs);
-      return true;
-    } catch (const InputError&) {
-      return false;
-    }
-  };
-  if (!closes(lo)) {
+  // The smallest closing radius: the least inflation at which the inflated disks are one cluster (half
+  // the widest gap of the cheapest connection), by doubling and then bisection on connectivity, from
+  // the smallest R_s the packing resolves (or 1e-9 r_min, if larger).
+  double lo = std::max(1e-9 * r_min, detail::smallest_resolved_skin_radius(disks));
+  if (!detail::inflated_disks_connected(disks, lo)) {
+    // Bounds: lo >= 1e-9 r_min and the limit is 1e12 r_max, with r_max / r_min <= 1 / 2.3e-13 (the
+    // resolution above), a ratio under 2^114: 120 doublings always reach it.
+    constexpr int max_doublings = 120;
     double hi = lo;
-    while (!closes(hi)) {  // at most log2(1e21) = 70 doublings to 1e12 r_max
+    for (int k = 0; !detail::inflated_disks_connected(disks, hi); ++k) {
       hi *= 2;
-      if (hi > range.largest_radius) throw InputError("no skin radius up to 1e12 r_max closes this packing");
+      if (hi > range.largest_radius || k == max_doublings) throw InputError("no skin radius up to 1e12 r_max closes this packing");
     }
+    // A bracket [hi / 2, hi] halved to 1e-15 of hi: 50 halvings; 64 is the bound.
     lo = hi / 2;
-    for (int k = 0; k < 200 && hi - lo > 1e-15 * hi; ++k) {
+    for (int k = 0; k < 64 && hi - lo > 1e-15 * hi; ++k) {
       const double mid = 0.5 * (lo + hi);
-      (closes(mid) ? hi : lo) = mid;
+      (detail::inflated_disks_connected(disks, mid) ? hi : lo) = mid;
     }
     lo = hi;
   }
@@ -238,8 +241,13 @@ SkinRadiusSolution skin_radius_for_elastic_skin(const Packing& disks, double axi
     throw InputError("EA = " + format_number(axial_stiffness) + " N/mm with L0 = " + format_number(rest_length) +
                      " mm: the skin's tension exceeds R_s P_v even at R_s = 1e12 r_max, where the skin is the convex "
                      "hull: it is inextensible to within 1e-12, so give its length instead");
+  // T = R_s P_v overtakes the bounded EA strain: g(largest) <= 0 above, and from the smallest to the
+  // largest radius is a ratio under 2^114 (unscaled_range), so 57 quadruplings reach it; 64 is the bound.
   double hi = range.smallest_radius;
-  while (g(hi) > 0) hi = std::min(4 * hi, range.largest_radius);  // T = R_s P_v overtakes the bounded EA strain
+  for (int k = 0; g(hi) > 0; ++k) {
+    if (k == 64) throw std::logic_error("elastic skin: no bracket in 64 quadruplings though g(1e12 r_max) <= 0");
+    hi = std::min(4 * hi, range.largest_radius);
+  }
   SkinRadiusSolution s = brent_on_log_radius(g, range.smallest_radius, hi);
   s.length = skin_length(p.disks, s.skin_radius);
   return p.back(s);

@@ -25,8 +25,6 @@
 namespace vac {
 namespace {
 
-constexpr double epsilon = std::numeric_limits<double>::epsilon();
-
 struct Scaled {
   Packing disks;
   double factor = 1;  // lengths of `disks` are the originals divided by this
@@ -236,7 +234,7 @@ void complete_scaled_copy(const Disks& disks, Scaled& s) {
 
 // Below this the overlap 2 R_s of two touching inflated disks is within 2^10 ulps of the coordinates'
 // rounding, and which disks the probe touches is decided by noise.
-double smallest_resolved_radius(const Scaled& s) { return std::max(1e-12 * s.r_min, 1024 * epsilon * s.extent); }
+double smallest_resolved_radius(const Scaled& s) { return std::max(1e-12 * s.r_min, detail::smallest_resolved_fraction * s.extent); }
 constexpr double largest_radius_ratio = 1e12;
 
 double checked_radius(const Scaled& s, double skin_radius, const std::string& name) {
@@ -283,6 +281,13 @@ void scale_into(const Packing& disks, double factor, Packing& out) {
   }
   for (std::size_t i = 0; i < disks.size(); ++i)
     out[i] = {{disks[i].centre.x / factor, disks[i].centre.y / factor}, disks[i].radius / factor};
+}
+
+double smallest_resolved_skin_radius(const Packing& disks) {
+  double r_max = 0;
+  for (const Disk& d : disks) r_max = d.radius > r_max ? d.radius : r_max;
+  const Scaled s = scaled(disks, r_max);
+  return smallest_resolved_radius(s) * s.factor;
 }
 
 Packing scaled_packing(const Packing& disks, double factor) {

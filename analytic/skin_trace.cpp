@@ -1,6 +1,7 @@
 // trace_skin: validation, the connectivity of the inflated disks, and the walk around the outer
 // boundary of their union.
 #include <algorithm>
+#include <cstdio>
 #include <cmath>
 #include <numbers>
 #include <numeric>
@@ -17,6 +18,7 @@
 namespace vac {
 namespace {
 
+using detail::smallest_resolved_fraction;
 constexpr double two_pi = 2.0 * std::numbers::pi;
 
 
@@ -49,6 +51,23 @@ struct UnionFind {
 
 using TreeEdges = std::vector<std::pair<std::uint32_t, std::uint32_t>>;
 
+// The smallest disk the coordinates resolve (analytic/skin_unscaled.hpp): named with its ratio to the
+// packing's extent and the limit.
+[[noreturn]] void throw_unresolved_radius(const Packing& disks, double extent) {
+  std::size_t smallest = 0;
+  for (std::size_t i = 1; i < disks.size(); ++i)
+    if (disks[i].radius < disks[smallest].radius) smallest = i;
+  const double r = disks[smallest].radius;
+  // The ratio in long double (to 1e-4951): in double it underflows to 0 for a subnormal radius.
+  char ratio[32];
+  std::snprintf(ratio, sizeof ratio, "%.3Lg", static_cast<long double>(r) / static_cast<long double>(extent));
+  throw InputError("disk " + std::to_string(smallest) + " radius " + format_number(r) + " mm is " + ratio +
+                   " of the packing's extent " + significant(extent, 6) +
+                   " mm (the largest |x| or |y| of a centre plus the largest radius): the skin resolves radii down to " +
+                   significant(smallest_resolved_fraction, 3) +
+                   " of the extent (1024 ulps of the coordinates); below that a disk's outline is rounding noise");
+}
+
 // Every edge of `tree` still an overlap of inflated disks at s (and no two disks of it at one centre),
 // by the same test as components_at's, and N - 1 of them: then they span the packing, connected at s.
 bool tree_still_connects(const Packing& disks, const TreeEdges& tree, double s) {
@@ -69,12 +88,19 @@ double validate(const Packing& disks, double skin_radius) {
   require_positive_finite("R_s", skin_radius, "mm");
   // One test of all disks without a branch each; the loop below names the first bad one.
   bool valid = true;
-  double r_max = 0;
+  double r_min = INFINITY, r_max = 0, reach = 0;
   for (const Disk& d : disks) {
     valid &= std::isfinite(d.centre.x) & std::isfinite(d.centre.y) & std::isfinite(d.radius) & (d.radius > 0.0);
+    r_min = d.radius < r_min ? d.radius : r_min;
     r_max = d.radius > r_max ? d.radius : r_max;
+    const double far = std::max(std::fabs(d.centre.x), std::fabs(d.centre.y));
+    reach = far > reach ? far : reach;
   }
-  if (valid) return r_max;
+  if (valid) {
+    // Halves: reach + r_max may overflow near 1.8e308.
+    if (r_min < 2 * smallest_resolved_fraction * (0.5 * reach + 0.5 * r_max)) throw_unresolved_radius(disks, reach + r_max);
+    return r_max;
+  }
   for (std::size_t i = 0; i < disks.size(); ++i) {
     const Disk& d = disks[i];
     if (!std::isfinite(d.centre.x) || !std::isfinite(d.centre.y))
@@ -336,6 +362,15 @@ namespace detail {
 
 double validate_packing(const Packing& disks, double skin_radius) { return validate(disks, skin_radius); }
 
+bool inflated_disks_connected(const Packing& disks, double inflation) {
+  double r_max = 0;
+  for (const Disk& d : disks) r_max = std::max(r_max, d.radius);
+  UnionFind uf = components_at(disks, inflation, r_max, 1.0);
+  for (std::size_t i = 1; i < disks.size(); ++i)
+    if (uf.find(i) != uf.find(0)) return false;
+  return true;
+}
+
 double connectivity_slack(const Packing& disks, const ConnectivityCertificate& certificate, double inflation) {
   if (certificate.edges.size() + 1 != disks.size()) return 0.0;
   double slack = INFINITY;
@@ -514,8 +549,14 @@ SkinTopology trace_skin_unscaled(const Packing& disks, double skin_radius, doubl
   if (record) record->visits.emplace_back();  // the start's bounds: its choice from where the walk closes
   std::size_t current = first.next;
   std::size_t previous = start;
-  const std::size_t step_limit = 4 * disks.size() + 16;
-  while (true) {
+  // Bounds: an outline visits a disk at most 2 (N - 1) times in all (the boundary of a union of N disks
+  // has at most 6 N - 12 arcs, and each visit here ends one), so 4 N + 16 visits, and as many again
+  // skipped empty arcs, mean the walk is not closing.
+  const std::size_t step_limit = 4 * disks.size() + 16, turn_limit = 2 * step_limit;
+  for (std::size_t turn = 0;; ++turn) {
+    if (turn > turn_limit)
+      throw InputError("the skin walk did not close after " + std::to_string(turn_limit) +
+                       " turns (degenerate packing: several disks touch the probe at once?)");
     // Enter `current` where it leaves the inflated disk of `previous`: at phi_ji + beta_ji.
     const Disk& dc = disks[current];
     const Vec2 back = disks[previous].centre - dc.centre;

@@ -2,6 +2,7 @@
 // The skin's computation on a packing already brought to unit scale (analytic/skin_scale.cpp does that);
 // skin.hpp's functions are the public entry points.
 #include <cmath>
+#include <limits>
 #include <vector>
 
 #include "analytic/skin.hpp"
@@ -23,8 +24,21 @@ double scale_factor_for(double largest_radius);
 Packing scaled_packing(const Packing& disks, double factor);
 void scale_into(const Packing& disks, double factor, Packing& out);  // out: disks.size() already
 
-// Finite, positive, non-empty; returns the largest radius.
+// The smallest radius the skin resolves, as a fraction of the packing's extent E = max |x|, |y| of a
+// centre + the largest radius. Coordinates carry a rounding of up to eps E / 2 (eps = 2^-52); the skin's
+// floor for R_s is 1024 such ulps (skin_scale.cpp), and a disk below it is as unresolved: which disks
+// its inflated circle meets, and where, is decided by noise. At the floor a covered angle holds to about
+// eps E / r = 1e-3 rad, at r = 1e-6 E to 2e-10 rad.
+constexpr double smallest_resolved_fraction = 1024 * std::numeric_limits<double>::epsilon();
+// Finite, positive, non-empty, and every radius at least smallest_resolved_fraction of the extent;
+// returns the largest radius.
 double validate_packing(const Packing& disks, double skin_radius);
+// Whether the disks inflated by `inflation` form one cluster (no error for a packing that is not one:
+// the length solve asks this while it searches). Disks of one centre are refused (InputError).
+bool inflated_disks_connected(const Packing& disks, double inflation);
+// The smallest R_s the skin of `disks` resolves (mm): 1e-12 of the smallest radius, or
+// smallest_resolved_fraction of the extent, whichever is larger (skin_scale.cpp refuses a smaller one).
+double smallest_resolved_skin_radius(const Packing& disks);
 // `unit` (mm): what one length of `disks` stands for, for the numbers in error messages.
 // `record`, when given, receives the bounds of the walk's choices (skin_walk_certificate.hpp).
 SkinTopology trace_skin_unscaled(const Packing& disks, double skin_radius, double unit,

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <numbers>
 #include <functional>
+#include <limits>
 #include <map>
 #include <numeric>
 #include <random>
@@ -466,6 +467,48 @@ TEST(Skin, TheWalksScreenedTurnIsWithinAMillionthOfTheExactTurn) {
   }
   EXPECT_LE(worst, 1e-6);
   EXPECT_GT(worst, 0.0);  // the screen is an approximation: this test would not notice it being exact
+}
+
+}  // namespace
+}  // namespace vac
+
+namespace vac {
+namespace {
+
+// Issue 32: radii across scales. The skin resolves a disk down to 1024 ulps of the coordinates
+// (detail::smallest_resolved_fraction of the packing's extent): just above that, every entry point
+// answers, the length solve included; just below, and at the smallest subnormal, each refuses before any
+// solve, naming the disk, its ratio and the limit.
+TEST(SkinResolution, RadiiAtTheLimitAreSolvedAndBelowItRefusedBeforeAnySolve) {
+  const Packing base = test::grown_cluster(15, 1.0, 2.5, 7);
+  double reach = 0, r_max = 0;
+  for (const Disk& d : base) reach = std::max({reach, std::fabs(d.centre.x), std::fabs(d.centre.y)}), r_max = std::max(r_max, d.radius);
+  const double limit = 1024 * std::numeric_limits<double>::epsilon() * (reach + r_max);  // mm
+  const double length = skin_length(base, 2.0);
+  for (double factor : {1.01, 0.99, 1e-300 / limit, 5e-324 / limit}) {
+    Packing p = base;
+    p[2].radius = factor * limit;
+    SCOPED_TRACE(p[2].radius);
+    if (factor > 1) {
+      // The tiny disk changes nothing a solve could see at this R_s: the same skin length, the same root.
+      const SkinRadiusSolution s = skin_radius_for_length(p, length);
+      EXPECT_NEAR(s.skin_radius, skin_radius_for_length(base, length).skin_radius, 1e-9 * s.skin_radius);
+      EXPECT_GT(skin_length_range(p).tight_wrap_length, length);
+      continue;
+    }
+    for (const std::function<void()>& solve : std::vector<std::function<void()>>{
+             [&] { skin_radius_for_length(p, length); }, [&] { skin_length_range(p); },
+             [&] { skin_radius_for_elastic_skin(p, 1000, 0.9 * length, 0.1); }, [&] { compute_skin(p, 2.0, 0.1); },
+             [&] { skin_radius_for_length_near(p, length, 2.0); }}) {
+      try {
+        solve();
+        ADD_FAILURE() << "not refused";
+      } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("disk 2 radius"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("the skin resolves radii down to 2.27e-13 of the extent"), std::string::npos) << e.what();
+      }
+    }
+  }
 }
 
 }  // namespace
