@@ -1,27 +1,57 @@
 #include "cli/interrupt.hpp"
 
+#include <unistd.h>
+
+#include "io/exit_cleanup.hpp"
+
 namespace vac::cli {
 namespace {
 
-volatile std::sig_atomic_t received = 0;
+volatile std::sig_atomic_t received = 0;        // the first signal a guard recorded
+volatile std::sig_atomic_t graceful_stop = 0;   // a guard lives
 
-extern "C" void record_signal(int signo) { received = signo; }
+void say(const char* text) {
+  std::size_t n = 0;
+  while (text[n] != '\0' && n < 512) ++n;
+  [[maybe_unused]] const ssize_t written = ::write(STDERR_FILENO, text, n);
+}
+
+// Only async-signal-safe calls: write, unlink (remove_registered_paths), signal, sigprocmask, raise.
+extern "C" void on_signal(int signo) {
+  if (graceful_stop && received == 0) {
+    received = signo;
+    return;
+  }
+  io::remove_registered_paths();
+  say(received != 0 ? "\nvacuumatics: a second signal: ended at once (the files already written are kept)\n"
+                    : "\nvacuumatics: interrupted: ended at once (the files already written are kept)\n");
+  std::signal(signo, SIG_DFL);
+  sigset_t just_this;
+  sigemptyset(&just_this);
+  sigaddset(&just_this, signo);
+  sigprocmask(SIG_UNBLOCK, &just_this, nullptr);
+  std::raise(signo);  // delivered here, with the default action: the process ends
+  _exit(128 + signo);  // (not reached)
+}
 
 }  // namespace
 
-InterruptGuard::InterruptGuard() {
-  received = 0;
+void install_signal_handlers() {
   struct sigaction action {};
-  action.sa_handler = record_signal;
+  action.sa_handler = on_signal;
   sigemptyset(&action.sa_mask);
-  sigaction(SIGINT, &action, &previous_int_);
-  sigaction(SIGTERM, &action, &previous_term_);
+  sigaddset(&action.sa_mask, SIGINT);  // one handler at a time for the pair
+  sigaddset(&action.sa_mask, SIGTERM);
+  sigaction(SIGINT, &action, nullptr);
+  sigaction(SIGTERM, &action, nullptr);
 }
 
-InterruptGuard::~InterruptGuard() {
-  sigaction(SIGINT, &previous_int_, nullptr);
-  sigaction(SIGTERM, &previous_term_, nullptr);
+InterruptGuard::InterruptGuard() {
+  received = 0;
+  graceful_stop = 1;
 }
+
+InterruptGuard::~InterruptGuard() { graceful_stop = 0; }
 
 bool InterruptGuard::requested() const { return received != 0; }
 int InterruptGuard::signal() const { return received; }

@@ -15,6 +15,7 @@
 #include "core/input_error.hpp"
 #include "dem/lammps/mpi_context.hpp"
 #include "cli/commands.hpp"
+#include "cli/interrupt.hpp"
 #include "commit.hpp"  // generated: VACUUMATICS_COMMIT
 
 namespace {
@@ -66,6 +67,7 @@ int main(int argc, char** argv) {
       return 2;
     }
   }
+  vac::cli::install_signal_handlers();
   CLI::App app{"vacuumatics: mechanics of vacuumatic structures (closed forms, skin, packings, DEM, verification)"};
   app.require_subcommand(1);
   app.set_version_flag("--version", "vacuumatics " VACUUMATICS_VERSION " (commit " VACUUMATICS_COMMIT ")");

@@ -6,11 +6,14 @@
 #include <stdexcept>
 #include <string>
 
+#include "io/exit_cleanup.hpp"
+
 namespace vac::io {
 
 void write_file_atomically(const std::filesystem::path& path, const std::function<void(std::ostream&)>& write) {
   std::filesystem::path temporary = path;
   temporary += ".tmp." + std::to_string(::getpid());
+  const RemovedOnAbruptExit cleanup(temporary);  // a second signal mid-write leaves no half file
   try {
     {
       std::ofstream out(temporary, std::ios::binary | std::ios::trunc);

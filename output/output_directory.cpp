@@ -2,6 +2,7 @@
 
 #include <fcntl.h>
 #include <sys/file.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cctype>
@@ -30,15 +31,29 @@ OutputDirectory::OutputDirectory(std::filesystem::path directory, const std::str
     throw io::OutputError(option + " " + dir_.string() + ": cannot create the output directory" +
                           (error ? " (" + error.message() + ")" : " (a file of that name is in the way)"));
   const std::string lock = (dir_ / lock_name).string();
-  lock_fd_ = ::open(lock.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
-  if (lock_fd_ < 0)
-    throw io::OutputError(option + " " + dir_.string() + ": the output directory is not writable (" + std::strerror(errno) + ")");
-  if (::flock(lock_fd_, LOCK_EX | LOCK_NB) != 0) {
+  // The lock file is removed when a run ends, so a run that opened it just before may hold a lock on a
+  // file no longer there while a third run creates a new one: a lock counts only where the path still
+  // names the file locked. Each retry follows a run that ended meanwhile; 8 of them in a row is refused.
+  for (int attempt = 0;; ++attempt) {
+    lock_fd_ = ::open(lock.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+    if (lock_fd_ < 0)
+      throw io::OutputError(option + " " + dir_.string() + ": the output directory is not writable (" + std::strerror(errno) + ")");
+    if (::flock(lock_fd_, LOCK_EX | LOCK_NB) != 0) {
+      ::close(lock_fd_);
+      lock_fd_ = -1;
+      throw io::OutputError(option + " " + dir_.string() + ": another vacuumatics run is writing into this directory (it holds " +
+                            lock + "); wait for it to end, or choose another directory");
+    }
+    struct stat held {}, named {};
+    if (::fstat(lock_fd_, &held) == 0 && ::stat(lock.c_str(), &named) == 0 && held.st_ino == named.st_ino && held.st_dev == named.st_dev)
+      break;
     ::close(lock_fd_);
     lock_fd_ = -1;
-    throw io::OutputError(option + " " + dir_.string() + ": another vacuumatics run is writing into this directory (it holds " +
-                          lock + "); wait for it to end, or choose another directory");
+    if (attempt == 7)
+      throw io::OutputError(option + " " + dir_.string() + ": other vacuumatics runs keep starting and ending in this directory; "
+                            "choose another directory");
   }
+  lock_cleanup_ = std::make_unique<io::RemovedOnAbruptExit>(dir_ / lock_name);
   // The previous run's files, and only those.
   std::ifstream old(dir_ / manifest_name);
   std::string name;
@@ -52,7 +67,10 @@ OutputDirectory::OutputDirectory(std::filesystem::path directory, const std::str
 
 OutputDirectory::~OutputDirectory() {
   if (manifest_fd_ >= 0) ::close(manifest_fd_);
-  if (lock_fd_ >= 0) ::close(lock_fd_);  // releases the lock
+  if (lock_fd_ >= 0) {
+    ::unlink((dir_ / lock_name).c_str());  // while still held: no run can have locked the file since
+    ::close(lock_fd_);                     // releases the lock
+  }
 }
 
 std::filesystem::path OutputDirectory::file(const std::string& name) {

@@ -1,13 +1,17 @@
 #pragma once
 // An output directory one run owns. Opening it creates it if needed, proves it writable, and takes an
 // exclusive lock (flock on DIR/.vacuumatics.lock), so a second run into the same directory refuses at
-// once instead of mixing its files with the first's. It then removes the files that the previous run
+// once instead of mixing its files with the first's. The lock file lives as long as the run: it is
+// removed when the directory is released, or when a signal ends the process at once. It then removes the files that the previous run
 // of the toolkit wrote there, as listed in its manifest (DIR/.vacuumatics-manifest), and no other file:
 // a file the user put there survives every run. Each file this run writes is listed in the new
 // manifest before it is written.
 #include <filesystem>
+#include <memory>
 #include <string>
 #include <unordered_set>
+
+#include "io/exit_cleanup.hpp"
 
 namespace vac::output {
 
@@ -27,6 +31,7 @@ public:
 private:
   std::filesystem::path dir_;
   int lock_fd_ = -1, manifest_fd_ = -1;
+  std::unique_ptr<io::RemovedOnAbruptExit> lock_cleanup_;
   std::unordered_set<std::string> recorded_;
 };
 
