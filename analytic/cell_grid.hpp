@@ -37,6 +37,8 @@ public:
     // Cap the cell count near the item count: for a huge spread, fewer cells than that only means more
     // items per cell, never a wrong neighbour set.
     const double max_cells = 4.0 * static_cast<double>(positions.size()) + 16.0;
+    // Bound: the span is finite (checked above) and each turn doubles the cell, so at most the ~2100
+    // binary exponents of a double pass before one cell covers it all.
     while ((std::floor((hi.x - lo.x) / cell_) + 1) * (std::floor((hi.y - lo.y) / cell_) + 1) > max_cells) cell_ *= 2;
     nx_ = static_cast<long>(std::floor((hi.x - lo.x) / cell_)) + 1;
     ny_ = static_cast<long>(std::floor((hi.y - lo.y) / cell_)) + 1;

@@ -98,7 +98,13 @@ Packing grown_cluster(std::size_t count, double r_min, double r_max, std::uint64
   std::unordered_map<std::int64_t, std::vector<std::size_t>> cells;
   Packing disks{{{0, 0}, r_min + (r_max - r_min) * uniform(rng)}};
   cells[key(0, 0)].push_back(0);
-  while (disks.size() < count) {
+  // Each try places a disk tangent to a random one at a random angle; most succeed (a grown cluster's
+  // rim is open), so 1000 tries a disk on average is a bound no seed reaches (tested at 1e5 disks).
+  const std::size_t max_tries = 1000 * count + 1000;
+  for (std::size_t tries = 0; disks.size() < count; ++tries) {
+    if (tries == max_tries)
+      throw InputError("the grown cluster placed only " + std::to_string(disks.size()) + " of " + std::to_string(count) +
+                       " disks in " + std::to_string(max_tries) + " tries");
     const Disk& parent = disks[static_cast<std::size_t>(uniform(rng) * static_cast<double>(disks.size())) % disks.size()];
     const double r = r_min + (r_max - r_min) * uniform(rng);
     const double theta = 2 * M_PI * uniform(rng);

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <stdexcept>
 #include <cmath>
 #include <set>
 
@@ -128,7 +129,12 @@ BeamBendingResult run_beam_bending(const BeamBendingSpec& spec,
   auto locate_peak = [&](dem::Engine& e, std::string relaxed_at, double lo, double hi) {
     dem::RunObserver observer;
     observer.stop_requested = stop_requested;
-    while (hi - lo > spec.peak_tolerance * hi) {
+    // Bound: the bracket starts no wider than hi and halves each try, so ceil(log2(1 / peak_tolerance))
+    // tries reach the tolerance: at most 20 for the smallest tolerance a scene takes (1e-6).
+    const int max_tries = static_cast<int>(std::ceil(std::log2(1.0 / spec.peak_tolerance))) + 1;
+    for (int tries = 0; hi - lo > spec.peak_tolerance * hi; ++tries) {
+      if (tries == max_tries)
+        throw std::logic_error("the peak's bisection did not reach peak_tolerance in " + std::to_string(max_tries) + " tries");
       const double mid = 0.5 * (lo + hi);
       e.restore(relaxed_at);
       e.set_control("load_factor", mid);

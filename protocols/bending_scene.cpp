@@ -78,7 +78,10 @@ BendingScene read_bending(const io::TomlReader& reader, const std::filesystem::p
   b.snapshot_levels = bt.numbers("snapshot_levels").value_or(std::vector<double>{});
   b.snapshot_magnification = bt.positive("snapshot_magnification", 1.0);
   b.peak_tolerance = bt.positive("peak_tolerance", 0.01);
-  if (b.peak_tolerance >= 1) bt.fail("peak_tolerance", format_number(b.peak_tolerance) + " must lie in (0, 1): a fraction of the peak load");
+  // Below 1e-6 of the peak, the bracket is finer than the relaxations that decide each try resolve.
+  if (b.peak_tolerance >= 1 || b.peak_tolerance < 1e-6)
+    bt.fail("peak_tolerance", format_number(b.peak_tolerance) + " must lie in [1e-6, 1): a fraction of the peak load (each "
+                              "halving of the bracket costs a level's run; below 1e-6 the relaxations decide nothing finer)");
   b.relax.relaxation = dem::Relaxation::fire;
   if (const auto run = root.table("run")) {
     run->only_keys({"tolerance", "max_steps_per_level", "threads", "time_step_safety", "engine"});

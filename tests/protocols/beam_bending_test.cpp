@@ -159,3 +159,28 @@ TEST(BeamBending, DisplacementControlFollowsTheCurve) {
 
 }  // namespace
 }  // namespace vac::protocols
+
+#include "core/input_error.hpp"
+#include "protocols/bending_scene.hpp"
+
+namespace vac::protocols {
+namespace {
+
+// The peak's bisection is bounded by its tolerance (ceil(log2(1 / tolerance)) tries), so a scene may not
+// ask for a tolerance below 1e-6 (20 tries, each a level's run), and 1e-6 itself is taken.
+TEST(BendingScene, ThePeakToleranceHasAFloorThatBoundsTheBisection) {
+  const std::string beam =
+      "[beam]\nrows = 2\ncolumns = 6\nradius_mm = 10.0\n[skin]\nskin_radius_mm = 8.0\n[bending]\nlevels = [1.0]\npeak_tolerance = ";
+  EXPECT_DOUBLE_EQ(read_bending_scene_text(beam + "1e-6\n", "ok.toml").spec.peak_tolerance, 1e-6);
+  for (const char* bad : {"9.9e-7", "1e-300", "1.0"}) {
+    try {
+      read_bending_scene_text(beam + bad + "\n", "bad.toml");
+      ADD_FAILURE() << bad << " taken";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("must lie in [1e-6, 1)"), std::string::npos) << e.what();
+    }
+  }
+}
+
+}  // namespace
+}  // namespace vac::protocols
