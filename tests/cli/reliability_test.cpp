@@ -280,3 +280,84 @@ svg = false
 
 }  // namespace
 }  // namespace vac::test
+
+namespace vac::test {
+namespace {
+
+// Issue 32: the two inputs a mutation fuzz found that never answered, now answered within a second.
+TEST(NoHang, ASubnormalRadiusAmongNormalOnesIsRefusedAtOnce) {
+  const fs::path d = scratch("subnormal");
+  std::string cluster;
+  {
+    std::ifstream in(data + "/packings/cluster15.csv");
+    cluster.assign(std::istreambuf_iterator<char>(in), {});
+  }
+  // The fourth line's radius (disk 2) becomes the smallest subnormal double.
+  std::size_t line_start = 0;
+  for (int k = 0; k < 3; ++k) line_start = cluster.find('\n', line_start) + 1;
+  const std::size_t line_end = cluster.find('\n', line_start);
+  const std::size_t comma = cluster.rfind(',', line_end);
+  write(d / "subnormal.csv", cluster.substr(0, comma + 1) + "4.9406564584124654e-324" + cluster.substr(line_end));
+  const std::string file = (d / "subnormal.csv").string();
+  for (const std::string length : {"60", "950", "1e4", "1e9"}) {
+    const auto start = std::chrono::steady_clock::now();
+    const CommandResult r = run_vacuumatics("skin " + file + " --pv 0.1 --length " + length, 20);
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    EXPECT_EQ(r.exit_code, 2) << length << ": " << r.err;
+    EXPECT_NE(r.err.find("disk 2 radius 5e-324 mm is 3.15e-325 of the packing's extent 15.6855 mm"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("the skin resolves radii down to 2.27e-13 of the extent"), std::string::npos) << r.err;
+    EXPECT_LT(seconds, 5.0) << "--length " << length;  // (it answers in milliseconds; the old search never did)
+  }
+  // The same refusal for every other entry point of the skin, before any solve.
+  expect_cases({{"--rs", "skin " + file + " --pv 0.1 --rs 50", "the skin resolves radii down to"},
+                {"--ea", "skin " + file + " --pv 0.1 --ea 1000 --rest-length 900", "the skin resolves radii down to"}});
+  fs::remove_all(d);
+}
+
+TEST(NoHang, AContactNetworkOfNearlyEqualForcesIsDrawnAtOnce) {
+  // Relaxed for one to three steps, the hexagon's contacts carry forces a few ulps apart: the colour
+  // scale's ticks once stalled on that range and grew until memory ran out.
+  const fs::path d = scratch("equal_forces");
+  for (const char* steps : {"1", "2", "3"}) {
+    const fs::path out = d / (std::string("o") + steps);
+    const auto start = std::chrono::steady_clock::now();
+    const CommandResult r =
+        run_vacuumatics("simulate " + data + "/scenes/hexagon7.toml --max-steps " + steps + " --out " + out.string(), 20);
+    EXPECT_NE(r.exit_code, 124) << "a hang";
+    EXPECT_TRUE(r.exit_code == 0 || r.exit_code == 1) << r.err;  // 1: not relaxed in so few steps
+    EXPECT_TRUE(fs::exists(out / "network.svg")) << r.err;
+    EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 10.0);
+  }
+  fs::remove_all(d);
+}
+
+// The first signal asks for a graceful stop; a second ends the process at once, whatever it is doing.
+// Here the graceful stop's write of summary.json blocks for ever (its temporary file is a FIFO nobody
+// reads, as a stalled file system would): the second SIGINT must end the process within a second, by
+// the signal, with the temporary file removed and no summary.json, half or whole.
+TEST(NoHang, ASecondSignalEndsTheProcessAtOnce) {
+  const fs::path d = scratch("second_signal");
+  write(d / "long.toml", std::string(triangle_scene) + "[run]\nrelaxation = \"none\"\nmax_steps = 1000000000\n[output]\nvtk = false\nsvg = false\n");
+  const fs::path out = d / "out";
+  fs::create_directories(out);
+  // $$ of `sh -c` is the program's pid after exec: the temporary file's name is "<file>.tmp.<pid>".
+  const std::string command =
+      "sh -c '" + std::string("(exec sh -c \"mkfifo ") + out.string() + "/summary.json.tmp.\\$\\$ && exec " + VACUUMATICS_CLI +
+      " simulate " + (d / "long.toml").string() + " --out " + out.string() + " --quiet\") 2>" + (d / "err").string() +
+      " & p=$!; sleep 1; kill -INT $p; sleep 1; date +%s.%N > " + (d / "second").string() + "; kill -INT $p; wait $p; echo $? > " +
+      (d / "status").string() + "; date +%s.%N > " + (d / "ended").string() + "'";
+  ASSERT_EQ(std::system(command.c_str()), 0);
+  const double second = std::stod(slurp(d / "second")), ended = std::stod(slurp(d / "ended"));
+  EXPECT_LT(ended - second, 1.0) << slurp(d / "err");
+  EXPECT_EQ(std::stoi(slurp(d / "status")), 130) << "ended by SIGINT: " << slurp(d / "err");
+  EXPECT_NE(slurp(d / "err").find("a second signal: ended at once"), std::string::npos) << slurp(d / "err");
+  for (const auto& entry : fs::directory_iterator(out)) {
+    EXPECT_EQ(entry.path().filename().string().find(".tmp."), std::string::npos) << entry.path() << " left behind";
+    EXPECT_NE(entry.path().filename(), "summary.json");
+    EXPECT_NE(entry.path().filename(), ".vacuumatics.lock");
+  }
+  fs::remove_all(d);
+}
+
+}  // namespace
+}  // namespace vac::test
