@@ -52,7 +52,7 @@ clean:
 # new inputs stay in build/fuzz/corpus, crashes in build/fuzz/crashes (add each to
 # tests/fuzz/regressions/<harness>/ once fixed: CI replays them in `make test`).
 FUZZ_SECONDS ?= 60
-FUZZ_HARNESSES = scene_reader disk_csv scenario restart cli_numbers
+FUZZ_HARNESSES = scene_reader disk_csv scenario restart cli_numbers figures
 fuzz:
 	@scripts/install-deps.sh --fuzz
 	@cmake --preset fuzz > build-fuzz-configure.log 2>&1 || (cat build-fuzz-configure.log; exit 1)

@@ -1,11 +1,12 @@
 # Fuzz targets. Each harness is built twice: as a replay program (any compiler) that CTest runs over the
 # committed corpus and every input that ever crashed (regressions/), within seconds; and, with
 # VACUUMATICS_FUZZ=ON under clang, as a libFuzzer program that `make fuzz` runs for a set time.
-set(FUZZ_HARNESSES scene_reader disk_csv scenario restart cli_numbers)
+set(FUZZ_HARNESSES scene_reader disk_csv scenario restart cli_numbers figures)
 set(FUZZ_LIBS_scene_reader vacuumatics_dem)
 set(FUZZ_LIBS_disk_csv vacuumatics_analytic)
 set(FUZZ_LIBS_scenario vacuumatics_verify)
 set(FUZZ_LIBS_restart vacuumatics_dem)
+set(FUZZ_LIBS_figures vacuumatics_output)
 set(FUZZ_LIBS_cli_numbers vacuumatics_analytic vacuumatics_io CLI11::CLI11)
 set(FUZZ_SOURCES_cli_numbers ${PROJECT_SOURCE_DIR}/cli/calc_command.cpp)
 

@@ -9,10 +9,10 @@ import argparse, collections, os, random, re, shutil, signal, subprocess, sys, t
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 DATA = os.path.join(HERE, "..", "..", "data")
-NASTY = ["0", "-1", "-3", "1", "2", "1e308", "-1e308", "1e-308", "1e-320", "nan", "inf", "-inf", "4294967296",
+NASTY = ["0", "-1", "-3", "1", "2", "1e308", "-1e308", "1e-308", "1e-320", "5e-324", "nan", "inf", "-inf", "4294967296",
          "18446744073709551616", "1e20", "0.5", "-0.0", "1e6", "1e-6", "\"x\"", "\"\"", "[]", "[1, 2]", "{}", "true",
          "99999999999"]
-CLI_NUMBERS = ["0", "-1", "-5", "1e308", "1e-308", "nan", "inf", "3e307", "1e-15", "1e300", "50", "0.1", "x", "",
+CLI_NUMBERS = ["0", "-1", "-5", "1e308", "1e-308", "5e-324", "4.9406564584124654e-324", "nan", "inf", "3e307", "1e-15", "1e300", "50", "0.1", "x", "",
                "4294967295", "4294967296", "-3", "1e20", "60", "180", "0.0001"]
 
 
@@ -124,7 +124,11 @@ def main():
     program = os.path.abspath(a.program)
     rng = random.Random(a.seed)
     scenes = [os.path.join(DATA, "scenes", f) for f in sorted(os.listdir(os.path.join(DATA, "scenes"))) if f.endswith(".toml")]
-    csvs = [os.path.join(DATA, "packings", f) for f in sorted(os.listdir(os.path.join(DATA, "packings")))]
+    # The disk CSVs: the data's packings and the fuzzers' regressions (among them the cluster with one
+    # subnormal radius on which `skin --length` once searched for ever).
+    regressions = os.path.join(HERE, "regressions", "disk_csv")
+    csvs = [os.path.join(DATA, "packings", f) for f in sorted(os.listdir(os.path.join(DATA, "packings")))] + \
+        [os.path.join(regressions, f) for f in sorted(os.listdir(regressions)) if f.endswith(".csv")]
     outcomes, kinds = collections.Counter(), collections.Counter()
     findings = []
     work = tempfile.mkdtemp(prefix="vac-mutate-")
@@ -138,7 +142,9 @@ def main():
             path = os.path.join(work, "case.toml")
             open(path, "w").write(text.replace("packings/", os.path.join(work, "packings") + "/"))
             bending = "[bending]" in text
-            args = ["simulate", path, "--out", os.path.join(work, "out")] + ([] if bending else ["--max-steps", "300"])
+            # One to three steps as well as 300: a scene stopped that early once stalled the figure's ticks.
+            steps = rng.choice(["1", "2", "3", "300", "300", "300"])
+            args = ["simulate", path, "--out", os.path.join(work, "out")] + ([] if bending else ["--max-steps", steps])
             if bending:  # a small budget per level: not relaxing is an input-level outcome, not a finding
                 text2 = re.sub(r"max_steps_per_level\s*=\s*\d+", "max_steps_per_level = 300", text)
                 if "max_steps_per_level" not in text2:
