@@ -18,7 +18,7 @@ namespace {
 // the largest force.
 std::string colour_at(double t) {
   static const double stops[][3] = {{253, 231, 37}, {94, 201, 98}, {33, 145, 140}, {59, 82, 139}, {68, 1, 84}};
-  t = std::clamp(t, 0.0, 1.0) * 4;
+  t = (t >= 0 ? std::min(t, 1.0) : 0.0) * 4;  // NaN -> 0
   const int k = std::min(3, static_cast<int>(t));
   const double u = t - k;
   char b[16];
@@ -30,6 +30,7 @@ std::string colour_at(double t) {
 
 // A round number for a scale arrow: the largest of 1, 2, 5 x 10^k not above `v`.
 double round_down(double v) {
+  if (!(v > 0) || !std::isfinite(v)) return 1.0;
   const double decade = std::pow(10.0, std::floor(std::log10(v)));
   for (double m : {5.0, 2.0, 1.0})
     if (m * decade <= v) return m * decade;
@@ -37,9 +38,10 @@ double round_down(double v) {
 }
 
 struct Canvas {
-  double x_min, y_max, scale, margin;
-  double px(Vec2 p) const { return margin + (p.x - x_min) * scale; }
-  double py(Vec2 p) const { return margin + (y_max - p.y) * scale; }
+  double x_min, y_max, scale, margin;  // mm, mm, px per mm, px
+  // Halves: p.x - x_min overflows for coordinates near +-1.8e308.
+  double px(Vec2 p) const { return margin + (0.5 * p.x - 0.5 * x_min) * (2 * scale); }
+  double py(Vec2 p) const { return margin + (0.5 * y_max - 0.5 * p.y) * (2 * scale); }
 };
 
 void arrow(std::ostream& out, const Canvas& c, Vec2 at, Vec2 v, double mm_per_unit, const std::string& colour, double width) {
@@ -89,8 +91,7 @@ NetworkFigure network_of(const dem::Snapshot& s, const std::string& title, const
     for (const dem::SnapshotContact& c : reference->contacts)
       if (!now.count({c.i, c.j})) f.opened.push_back({c.i, c.j});
   }
-  f.held.resize(s.size());
-  for (std::size_t i = 0; i < s.size(); ++i) f.held[i] = s.held[i] != 0;
+  f.held.assign(s.held.begin(), s.held.end());
   for (const dem::ModelFigures& m : s.models) {
     for (const auto& [name, line] : m.polylines)
       if (name == "skin_outline_mm") {
@@ -107,6 +108,7 @@ NetworkFigure network_of(const dem::Snapshot& s, const std::string& title, const
   if (const auto m = dem::membrane_view(s)) {
     for (Vec2 p : m->beads) f.membrane.push_back(moved(p));
     f.membrane_tension = m->tension;
+    f.bead_first = m->first, f.bead_count = m->beads.size();
   }
   const std::vector<Vec2> loads = s.particle_vector_sum("point_load_N_per_mm"), reactions = s.reactions();
   for (std::size_t i = 0; i < s.size(); ++i) {
@@ -116,58 +118,150 @@ NetworkFigure network_of(const dem::Snapshot& s, const std::string& title, const
   return f;
 }
 
+namespace {
+
+bool finite(Vec2 v) { return std::isfinite(v.x) && std::isfinite(v.y); }
+bool drawable(const Disk& d) { return finite(d.centre) && std::isfinite(d.radius) && d.radius > 0; }
+
+// The contact forces' one scale for colour and width, over the finite compressive forces drawn.
+struct ForceScale {
+  double lo = INFINITY, hi = 0;  // N/mm
+  std::size_t drawn = 0, not_finite = 0;
+  bool uniform() const { return drawn > 0 && hi - lo <= uniform_force_width * hi; }
+  // 0 at the smallest force, 1 at the largest; every force of a uniform network mid-scale. NaN -> 0.
+  double t(double force) const {
+    if (uniform()) return 0.5;
+    const double u = (force - lo) / (hi - lo);
+    return u >= 0 ? std::min(u, 1.0) : 0.0;
+  }
+};
+
+ForceScale force_scale(const NetworkFigure& f) {
+  ForceScale s;
+  for (const NetworkContact& k : f.contacts) {
+    if (k.tension) continue;
+    if (!std::isfinite(k.force)) {
+      ++s.not_finite;
+      continue;
+    }
+    if (k.force > 0) s.lo = std::min(s.lo, k.force), s.hi = std::max(s.hi, k.force), ++s.drawn;
+  }
+  if (s.drawn == 0) s.lo = 0, s.hi = 1;
+  return s;
+}
+
+// A round length for the scale bar: the largest 1, 2 or 5 x 10^k mm at or below `v`.
+double round_length(double v) { return v > 0 && std::isfinite(v) ? round_down(v) : 1.0; }
+
+// The largest finite arrow (0 if none): arrows with a non-finite end or force are not drawn.
+double largest_arrow(std::initializer_list<const std::vector<NetworkArrow>*> lists) {
+  double m = 0;
+  for (const auto* list : lists)
+    for (const NetworkArrow& a : *list)
+      if (finite(a.at) && finite(a.force) && std::isfinite(norm(a.force))) m = std::max(m, norm(a.force));
+  return m;
+}
+
+std::string escaped(const std::string& text) {
+  std::string o;
+  for (char ch : text) o += ch == '<' ? "&lt;" : ch == '>' ? "&gt;" : ch == '&' ? "&amp;" : std::string(1, ch);
+  return o;
+}
+
+}  // namespace
+
 void render_network_svg(const NetworkFigure& f, std::ostream& out) {
-  double x0 = INFINITY, x1 = -INFINITY, y0 = INFINITY, y1 = -INFINITY, r_mean = 0;
+  // The drawing's extent, over what can be drawn (non-finite particles are counted and named below).
+  double x0 = INFINITY, x1 = -INFINITY, y0 = INFINITY, y1 = -INFINITY, r_sum = 0;
+  std::size_t drawn_particles = 0;
   for (const Disk& d : f.particles) {
+    if (!drawable(d)) continue;
     x0 = std::min(x0, d.centre.x - d.radius), x1 = std::max(x1, d.centre.x + d.radius);
     y0 = std::min(y0, d.centre.y - d.radius), y1 = std::max(y1, d.centre.y + d.radius);
-    r_mean += d.radius / static_cast<double>(f.particles.size());
+    r_sum += d.radius, ++drawn_particles;
   }
+  const double r_mean = drawn_particles ? r_sum / static_cast<double>(drawn_particles) : 1.0;
   for (const auto& line : f.outline)
-    for (Vec2 p : line) x0 = std::min(x0, p.x), x1 = std::max(x1, p.x), y0 = std::min(y0, p.y), y1 = std::max(y1, p.y);
+    for (Vec2 p : line)
+      if (finite(p)) x0 = std::min(x0, p.x), x1 = std::max(x1, p.x), y0 = std::min(y0, p.y), y1 = std::max(y1, p.y);
   if (!(x1 > x0)) x0 = 0, x1 = 1;
   if (!(y1 > y0)) y0 = 0, y1 = 1;
-  x0 -= 2 * r_mean, x1 += 2 * r_mean, y0 -= 2 * r_mean, y1 += 2 * r_mean;  // room for the arrows
-  const double width = 960, margin = 20;
-  const Canvas c{x0, y1, (width - 2 * margin) / (x1 - x0), margin};
-  const double drawing_h = (y1 - y0) * c.scale + 2 * margin;
-  // The legend's second column holds up to six keys (loads, reactions, their scale, opened, tension, held).
+  // Room for the arrows; halves wherever a span could overflow (coordinates near 1.8e308).
+  x0 -= 2 * r_mean, x1 += 2 * r_mean, y0 -= 2 * r_mean, y1 += 2 * r_mean;
+  const double width = 960, margin = 20, max_height = 1600;
+  const double half_w = 0.5 * x1 - 0.5 * x0, half_h = 0.5 * y1 - 0.5 * y0;
+  const double scale = std::min((width - 2 * margin) / (2 * half_w), (max_height - 2 * margin) / (2 * half_h));  // px per mm
+  const Canvas c{x0, y1, scale, margin};
+  const double drawing_h = 2 * half_h * scale + 2 * margin;
+  const ForceScale forces = force_scale(f);
+
+  // Which keys the legend needs.
   const bool any_tension = std::any_of(f.contacts.begin(), f.contacts.end(), [](const NetworkContact& k) { return k.tension; });
-  const bool any_held = std::find(f.held.begin(), f.held.end(), true) != f.held.end();
-  const int keys = !f.loads.empty() + !f.reactions.empty() + 2 * !(f.loads.empty() && f.reactions.empty()) + !f.opened.empty() +
-                   any_tension + any_held + !f.membrane.empty();
-  const double legend_h = std::max(96.0, 44.0 + 16.0 * keys), H = drawing_h + legend_h;
+  bool any_support = false, any_roller_x = false, any_roller_y = false, any_rotation = false;
+  auto is_bead = [&](std::size_t i) { return i >= f.bead_first && i < f.bead_first + f.bead_count; };
+  for (std::size_t i = 0; i < f.held.size() && i < f.particles.size(); ++i) {
+    if (is_bead(i)) continue;
+    const std::uint8_t h = f.held[i];
+    any_support |= (h & 3) == 3, any_roller_x |= (h & 3) == 1, any_roller_y |= (h & 3) == 2, any_rotation |= (h & 4) != 0;
+  }
+  const double p_max = largest_arrow({&f.direct, &f.skin}), l_max = largest_arrow({&f.loads, &f.reactions});
+  const double p_mm = p_max > 0 ? 1.5 * r_mean / p_max : 0, l_mm = l_max > 0 ? 3 * r_mean / l_max : 0;  // mm per N/mm
+  const std::size_t not_drawn = f.particles.size() - drawn_particles;
+  const int keys = 2 * (p_mm > 0) + !f.loads.empty() + !f.reactions.empty() + !f.membrane.empty() + !f.opened.empty() + any_tension +
+                   any_support + any_roller_x + any_roller_y + any_rotation + (f.bead_count > 0) + (forces.not_finite > 0);
+  const double legend_h = std::max(110.0, 52.0 + 18.0 * std::ceil(keys / 2.0)) + (not_drawn ? 16 : 0), H = drawing_h + legend_h;
   out << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << width << "\" height=\"" << H
       << "\" viewBox=\"0 0 " << width << ' ' << H << "\" font-family=\"sans-serif\" font-size=\"12\">\n"
       << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
-  // Particles.
+
+  // Particles: a support (x and y held) dark with a ground triangle under it, a roller (one direction
+  // held) with its guide on the held side, a rotation lock as a small square at the centre; a bead
+  // chain's beads in the membrane's colour, whatever they hold.
   for (std::size_t i = 0; i < f.particles.size(); ++i) {
     const Disk& d = f.particles[i];
-    const bool held = i < f.held.size() && f.held[i];
-    out << "<circle cx=\"" << c.px(d.centre) << "\" cy=\"" << c.py(d.centre) << "\" r=\"" << d.radius * c.scale << "\" fill=\""
-        << (held ? "#9a9a9a" : "#f2f2f2") << "\" stroke=\"#999\" stroke-width=\"0.7\"/>\n";
+    if (!drawable(d)) continue;
+    const std::uint8_t h = i < f.held.size() && !is_bead(i) ? f.held[i] : 0;
+    const double cx = c.px(d.centre), cy = c.py(d.centre), r = d.radius * c.scale;
+    const bool support = (h & 3) == 3;
+    out << "<circle cx=\"" << cx << "\" cy=\"" << cy << "\" r=\"" << r << "\" fill=\""
+        << (is_bead(i) ? "#fde3c8" : support ? "#9a9a9a" : "#f2f2f2") << "\" stroke=\"" << (is_bead(i) ? "#e6770b" : "#999")
+        << "\" stroke-width=\"0.7\"/>\n";
+    const double g = std::max(4.0, 0.6 * r);  // the symbols' size (px)
+    if (support)
+      out << "<polygon points=\"" << cx << ',' << cy + r << ' ' << cx - g << ',' << cy + r + g << ' ' << cx + g << ',' << cy + r + g
+          << "\" fill=\"#555\"/>\n";
+    else if ((h & 3) == 1)  // x held: a vertical guide left of the disk
+      out << "<line x1=\"" << cx - r - 2 << "\" y1=\"" << cy - g << "\" x2=\"" << cx - r - 2 << "\" y2=\"" << cy + g
+          << "\" stroke=\"#555\" stroke-width=\"2.5\"/>\n";
+    else if ((h & 3) == 2)  // y held: a horizontal guide under it
+      out << "<line x1=\"" << cx - g << "\" y1=\"" << cy + r + 2 << "\" x2=\"" << cx + g << "\" y2=\"" << cy + r + 2
+          << "\" stroke=\"#555\" stroke-width=\"2.5\"/>\n";
+    if (h & 4) {
+      const double q = std::clamp(0.25 * r, 1.5, 5.0);
+      out << "<rect x=\"" << cx - q << "\" y=\"" << cy - q << "\" width=\"" << 2 * q << "\" height=\"" << 2 * q << "\" fill=\"#555\"/>\n";
+    }
   }
   // Contacts: width and colour by F_n on one scale.
-  double f_min = INFINITY, f_max = 0;
-  for (const NetworkContact& k : f.contacts)
-    if (!k.tension && k.force > 0) f_min = std::min(f_min, k.force), f_max = std::max(f_max, k.force);
-  if (!(f_max > 0)) f_min = 0, f_max = 1;
-  if (!(f_max > f_min)) f_min = 0;
   const double max_px = std::clamp(0.35 * r_mean * c.scale, 2.0, 12.0);
-  auto t_of = [&](double force) { return (force - f_min) / (f_max - f_min); };
+  auto both_drawable = [&](const NetworkContact& k) {
+    return k.i < f.particles.size() && k.j < f.particles.size() && drawable(f.particles[k.i]) && drawable(f.particles[k.j]);
+  };
   for (const NetworkContact& k : f.contacts) {
+    if (!both_drawable(k)) continue;
     const Vec2 a = f.particles[k.i].centre, b = f.particles[k.j].centre;
+    const std::string line = "<line x1=\"" + std::to_string(c.px(a)) + "\" y1=\"" + std::to_string(c.py(a)) + "\" x2=\"" +
+                             std::to_string(c.px(b)) + "\" y2=\"" + std::to_string(c.py(b)) + "\"";
     if (k.tension) {
-      out << "<line x1=\"" << c.px(a) << "\" y1=\"" << c.py(a) << "\" x2=\"" << c.px(b) << "\" y2=\"" << c.py(b)
-          << "\" stroke=\"#d62728\" stroke-width=\"2\" stroke-dasharray=\"5 3\"/>\n";
-      continue;
+      out << line << " stroke=\"#d62728\" stroke-width=\"2\" stroke-dasharray=\"5 3\"/>\n";
+    } else if (!std::isfinite(k.force)) {
+      out << line << " stroke=\"#000\" stroke-width=\"1.5\" stroke-dasharray=\"1 2\"/>\n";
+    } else if (k.force > 0) {
+      const double t = forces.t(k.force);
+      out << line << " stroke=\"" << colour_at(t) << "\" stroke-width=\"" << 0.8 + (max_px - 0.8) * t << "\" stroke-linecap=\"round\"/>\n";
     }
-    if (!(k.force > 0)) continue;
-    const double t = t_of(k.force);
-    out << "<line x1=\"" << c.px(a) << "\" y1=\"" << c.py(a) << "\" x2=\"" << c.px(b) << "\" y2=\"" << c.py(b) << "\" stroke=\""
-        << colour_at(t) << "\" stroke-width=\"" << 0.8 + (max_px - 0.8) * t << "\" stroke-linecap=\"round\"/>\n";
   }
   for (const auto& [i, j] : f.opened) {
+    if (i >= f.particles.size() || j >= f.particles.size() || !drawable(f.particles[i]) || !drawable(f.particles[j])) continue;
     const Vec2 a = f.particles[i].centre, b = f.particles[j].centre, m = 0.5 * (a + b);
     out << "<line x1=\"" << c.px(a) << "\" y1=\"" << c.py(a) << "\" x2=\"" << c.px(b) << "\" y2=\"" << c.py(b)
         << "\" stroke=\"#d62728\" stroke-width=\"1.2\" stroke-dasharray=\"2 3\"/>\n<text x=\"" << c.px(m) << "\" y=\"" << c.py(m) + 5
@@ -175,86 +269,136 @@ void render_network_svg(const NetworkFigure& f, std::ostream& out) {
   }
   for (const auto& line : f.outline) {
     out << "<polyline fill=\"none\" stroke=\"black\" stroke-width=\"1.4\" points=\"";
-    for (Vec2 p : line) out << c.px(p) << ',' << c.py(p) << ' ';
+    for (Vec2 p : line)
+      if (finite(p)) out << c.px(p) << ',' << c.py(p) << ' ';
     out << "\"/>\n";
   }
   // The membrane: each segment's width by its tension, on a scale of its own.
   double t_max = 0;
-  for (double t : f.membrane_tension) t_max = std::max(t_max, t);
+  for (double t : f.membrane_tension)
+    if (std::isfinite(t)) t_max = std::max(t_max, t);
   for (std::size_t k = 0; k < f.membrane.size(); ++k) {
     const Vec2 a = f.membrane[k], b = f.membrane[(k + 1) % f.membrane.size()];
-    const double t = k < f.membrane_tension.size() && t_max > 0 ? f.membrane_tension[k] / t_max : 0.0;
+    if (!finite(a) || !finite(b)) continue;
+    const double tension = k < f.membrane_tension.size() ? f.membrane_tension[k] : 0.0;
+    const double t = t_max > 0 && tension > 0 ? std::min(tension / t_max, 1.0) : 0.0;
     out << "<line x1=\"" << c.px(a) << "\" y1=\"" << c.py(a) << "\" x2=\"" << c.px(b) << "\" y2=\"" << c.py(b)
         << "\" stroke=\"#e6770b\" stroke-width=\"" << 0.6 + 3.4 * t << "\" stroke-linecap=\"round\"/>\n";
   }
-  // Prestress arrows, one scale: the largest force drawn 1.5 mean radii long.
-  double p_max = 0, l_max = 0;
-  for (const auto* list : {&f.direct, &f.skin})
-    for (const NetworkArrow& a : *list) p_max = std::max(p_max, norm(a.force));
-  for (const auto* list : {&f.loads, &f.reactions})
-    for (const NetworkArrow& a : *list) l_max = std::max(l_max, norm(a.force));
-  const double p_mm = p_max > 0 ? 1.5 * r_mean / p_max : 0, l_mm = l_max > 0 ? 3 * r_mean / l_max : 0;
-  for (const NetworkArrow& a : f.direct) arrow(out, c, a.at, a.force, p_mm, "#d62728", 1.6);
-  for (const NetworkArrow& a : f.skin) arrow(out, c, a.at, a.force, p_mm, "#1f77b4", 1.6);
-  for (const NetworkArrow& a : f.loads) arrow(out, c, a.at - l_mm * a.force, a.force, l_mm, "#2ca02c", 2.4);
-  for (const NetworkArrow& a : f.reactions) arrow(out, c, a.at - l_mm * a.force, a.force, l_mm, "#9467bd", 2.4);
+  // Arrows: prestress on one scale (the largest 1.5 mean radii long), loads and reactions on another.
+  auto arrows = [&](const std::vector<NetworkArrow>& list, double mm, const char* colour, double w, bool ending_at) {
+    for (const NetworkArrow& a : list)
+      if (finite(a.at) && finite(a.force) && std::isfinite(norm(a.force)))
+        arrow(out, c, ending_at ? a.at - mm * a.force : a.at, a.force, mm, colour, w);
+  };
+  arrows(f.direct, p_mm, "#d62728", 1.6, false);
+  arrows(f.skin, p_mm, "#1f77b4", 1.6, false);
+  arrows(f.loads, l_mm, "#2ca02c", 2.4, true);
+  arrows(f.reactions, l_mm, "#9467bd", 2.4, true);
   // Particle numbers on top of everything, with a white halo so lines do not hide them.
   if (f.numbers)
     for (std::size_t i = 0; i < f.particles.size(); ++i)
-      out << "<text x=\"" << c.px(f.particles[i].centre) << "\" y=\"" << c.py(f.particles[i].centre) + 5
-          << "\" text-anchor=\"middle\" font-size=\"" << std::clamp(0.6 * f.particles[i].radius * c.scale, 8.0, 15.0)
-          << "\" font-weight=\"bold\" fill=\"#111\" stroke=\"white\" stroke-width=\"3\" paint-order=\"stroke\">" << i << "</text>\n";
-  // Legend: the title, the colour bar of F_n with its ticks, the scale arrows, the key.
+      if (drawable(f.particles[i]))
+        out << "<text x=\"" << c.px(f.particles[i].centre) << "\" y=\"" << c.py(f.particles[i].centre) + 5
+            << "\" text-anchor=\"middle\" font-size=\"" << std::clamp(0.6 * f.particles[i].radius * c.scale, 8.0, 15.0)
+            << "\" font-weight=\"bold\" fill=\"#111\" stroke=\"white\" stroke-width=\"3\" paint-order=\"stroke\">" << i << "</text>\n";
+  // The length scale bar, bottom left of the drawing: a round length near a fifth of the width.
+  {
+    const double bar_mm = round_length(0.2 * 2 * half_w), bar_px = bar_mm * c.scale, bx = margin, by = drawing_h - 8;
+    out << "<line x1=\"" << bx << "\" y1=\"" << by << "\" x2=\"" << bx + bar_px << "\" y2=\"" << by
+        << "\" stroke=\"#222\" stroke-width=\"2\"/>\n<line x1=\"" << bx << "\" y1=\"" << by - 4 << "\" x2=\"" << bx << "\" y2=\"" << by + 4
+        << "\" stroke=\"#222\"/>\n<line x1=\"" << bx + bar_px << "\" y1=\"" << by - 4 << "\" x2=\"" << bx + bar_px << "\" y2=\"" << by + 4
+        << "\" stroke=\"#222\"/>\n<text x=\"" << bx + bar_px + 6 << "\" y=\"" << by + 4 << "\">" << significant(bar_mm) << " mm</text>\n";
+  }
+
+  // Legend: the title, the colour bar of F_n with its ticks, then the keys in two columns.
   const double ly = drawing_h + 8;
-  std::string title;
-  for (char ch : f.title) title += ch == '<' ? "&lt;" : ch == '>' ? "&gt;" : ch == '&' ? "&amp;" : std::string(1, ch);
-  out << "<text x=\"" << margin << "\" y=\"" << ly + 12 << "\" font-size=\"14\">" << title << "</text>\n";
-  const double bar_x = margin, bar_y = ly + 34, bar_w = f.contacts.empty() ? 0 : 260, bar_h = 10;
-  if (!f.contacts.empty()) {
-  out << "<defs><linearGradient id=\"fn\">";
-  for (int k = 0; k <= 8; ++k) out << "<stop offset=\"" << k / 8.0 << "\" stop-color=\"" << colour_at(k / 8.0) << "\"/>";
-  out << "</linearGradient></defs>\n<rect x=\"" << bar_x << "\" y=\"" << bar_y << "\" width=\"" << bar_w << "\" height=\"" << bar_h
-      << "\" fill=\"url(#fn)\" stroke=\"#666\" stroke-width=\"0.5\"/>\n";
-  for (double t : io::nice_ticks(f_min, f_max, 4)) {
-    if (t < f_min - 1e-9 * f_max || t > f_max + 1e-9 * f_max) continue;
-    const double x = bar_x + bar_w * t_of(t);
-    out << "<line x1=\"" << x << "\" y1=\"" << bar_y + bar_h << "\" x2=\"" << x << "\" y2=\"" << bar_y + bar_h + 4
-        << "\" stroke=\"#333\"/>\n<text x=\"" << x << "\" y=\"" << bar_y + bar_h + 16 << "\" text-anchor=\"middle\">"
-        << significant(t, 3) << "</text>\n";
+  out << "<text x=\"" << margin << "\" y=\"" << ly + 12 << "\" font-size=\"14\">" << escaped(f.title) << "</text>\n";
+  const double bar_x = margin, bar_y = ly + 34, bar_w = 260, bar_h = 10;
+  if (forces.drawn > 0 && forces.uniform()) {
+    // Forces equal to within uniform_force_width: one colour and one width, said so.
+    out << "<rect x=\"" << bar_x << "\" y=\"" << bar_y << "\" width=\"" << 40 << "\" height=\"" << bar_h << "\" fill=\"" << colour_at(0.5)
+        << "\" stroke=\"#666\" stroke-width=\"0.5\"/>\n<text x=\"" << bar_x << "\" y=\"" << bar_y - 4 << "\">contact force F_n (N/mm)</text>\n"
+        << "<text x=\"" << bar_x + 48 << "\" y=\"" << bar_y + 9 << "\">all " << count_of(forces.drawn, "contact", "contacts") << ": "
+        << significant(0.5 * forces.lo + 0.5 * forces.hi, 6) << " N/mm (equal to within " << significant(100 * uniform_force_width)
+        << " %: one colour)</text>\n";
+  } else if (forces.drawn > 0) {
+    out << "<defs><linearGradient id=\"fn\">";
+    for (int k = 0; k <= 8; ++k) out << "<stop offset=\"" << k / 8.0 << "\" stop-color=\"" << colour_at(k / 8.0) << "\"/>";
+    out << "</linearGradient></defs>\n<rect x=\"" << bar_x << "\" y=\"" << bar_y << "\" width=\"" << bar_w << "\" height=\"" << bar_h
+        << "\" fill=\"url(#fn)\" stroke=\"#666\" stroke-width=\"0.5\"/>\n";
+    // The ends labelled with the smallest and largest force, the nice ticks between them where they do
+    // not crowd an end or each other; every label with the digits its neighbours need to differ.
+    const std::vector<double> ticks = io::nice_ticks(forces.lo, forces.hi, 4);
+    const double step = ticks.size() > 1 ? ticks[1] - ticks[0] : forces.hi - forces.lo;
+    std::vector<std::pair<double, std::string>> labels = {{forces.lo, io::tick_label(forces.lo, step / 10)},
+                                                          {forces.hi, io::tick_label(forces.hi, step / 10)}};
+    double last_x = bar_x;
+    for (double t : ticks) {
+      const double x = bar_x + bar_w * forces.t(t);
+      if (t <= forces.lo || t >= forces.hi || x - last_x < 44 || bar_x + bar_w - x < 44) continue;
+      labels.push_back({t, io::tick_label(t, step)});
+      last_x = x;
+    }
+    for (const auto& [t, text] : labels) {
+      const double x = bar_x + bar_w * forces.t(t);
+      out << "<line x1=\"" << x << "\" y1=\"" << bar_y + bar_h << "\" x2=\"" << x << "\" y2=\"" << bar_y + bar_h + 4
+          << "\" stroke=\"#333\"/>\n<text x=\"" << x << "\" y=\"" << bar_y + bar_h + 16 << "\" text-anchor=\"middle\">" << text << "</text>\n";
+    }
+    out << "<text x=\"" << bar_x << "\" y=\"" << bar_y - 4 << "\">contact force F_n (N/mm): line width and colour</text>\n";
   }
-  out << "<text x=\"" << bar_x << "\" y=\"" << bar_y - 4 << "\">contact force F_n (N/mm): line width and colour</text>\n";
-  }
-  double kx = bar_x + bar_w + 40, ky = ly + 30;
-  auto key = [&](const std::string& colour, const std::string& text, bool dashed) {
+  // Keys: a sample and its text, in two columns right of the colour bar; an arrow key carries its scale.
+  int placed = 0;
+  auto next_key = [&](double& kx, double& ky) {
+    kx = bar_x + bar_w + 36 + (placed % 2) * 320.0, ky = ly + 30 + (placed / 2) * 18.0;
+    ++placed;
+  };
+  auto key = [&](const std::string& colour, const std::string& text, const char* dash) {
+    double kx, ky;
+    next_key(kx, ky);
     out << "<line x1=\"" << kx << "\" y1=\"" << ky - 4 << "\" x2=\"" << kx + 22 << "\" y2=\"" << ky - 4 << "\" stroke=\"" << colour
-        << "\" stroke-width=\"2\"" << (dashed ? " stroke-dasharray=\"4 2\"" : "") << "/>\n<text x=\"" << kx + 28 << "\" y=\"" << ky
-        << "\">" << text << "</text>\n";
-    ky += 16;
+        << "\" stroke-width=\"2\"" << (dash ? std::string(" stroke-dasharray=\"") + dash + "\"" : "") << "/>\n<text x=\"" << kx + 28
+        << "\" y=\"" << ky << "\">" << text << "</text>\n";
+  };
+  auto arrow_key = [&](const char* colour, const std::string& text, double largest, double mm, double w) {
+    double kx, ky;
+    next_key(kx, ky);
+    const double value = round_down(largest), length_px = std::min(value * mm * c.scale, 90.0);
+    arrow(out, Canvas{0, 0, 1, 0}, {kx, -(ky - 4)}, {1, 0}, length_px, colour, w);
+    out << "<text x=\"" << kx + length_px + 6 << "\" y=\"" << ky << "\">" << text << ": " << significant(length_px / (mm * c.scale))
+        << " N/mm</text>\n";
+  };
+  auto symbol_key = [&](const std::string& svg, const std::string& text) {
+    double kx, ky;
+    next_key(kx, ky);
+    std::string shape = svg;
+    for (const char* xy : {"@X", "@Y"})
+      for (std::size_t at; (at = shape.find(xy)) != std::string::npos;)
+        shape.replace(at, 2, std::to_string(xy[1] == 'X' ? kx + 11 : ky - 4));
+    out << shape << "<text x=\"" << kx + 28 << "\" y=\"" << ky << "\">" << text << "</text>\n";
   };
   if (p_mm > 0) {
-    const double s = round_down(p_max);
-    key("#d62728", "direct force (eq. 2)", false);
-    key("#1f77b4", "skin force (eq. 1)", false);
-    arrow(out, Canvas{0, 0, 1, 0}, {kx, -(ky + 2)}, {1, 0}, s * p_mm * c.scale, "#444", 1.6);
-    out << "<text x=\"" << kx + s * p_mm * c.scale + 8 << "\" y=\"" << ky + 6 << "\">" << significant(s) << " N/mm</text>\n";
-    ky += 18;
+    arrow_key("#d62728", "direct force (eq. 2)", p_max, p_mm, 1.6);
+    arrow_key("#1f77b4", "skin force (eq. 1)", p_max, p_mm, 1.6);
   }
-  kx += 230, ky = ly + 30;
-  if (!f.loads.empty()) key("#2ca02c", "point load", false);
-  if (!f.reactions.empty()) key("#9467bd", "support reaction", false);
-  if (l_mm > 0) {
-    const double s = round_down(l_max);
-    arrow(out, Canvas{0, 0, 1, 0}, {kx, -(ky + 2)}, {1, 0}, s * l_mm * c.scale, "#444", 2.0);
-    out << "<text x=\"" << kx + s * l_mm * c.scale + 8 << "\" y=\"" << ky + 6 << "\">" << significant(s) << " N/mm</text>\n";
-    ky += 18;
-  }
-  if (!f.membrane.empty()) key("#e6770b", "membrane, width by tension (max " + significant(t_max, 3) + " N/mm)", false);
-  if (!f.opened.empty()) key("#d62728", "opened contact (×)", true);
-  if (any_tension) key("#d62728", "would pull (tension)", true);
-  if (any_held) {
-    out << "<circle cx=\"" << kx + 11 << "\" cy=\"" << ky - 4 << "\" r=\"6\" fill=\"#9a9a9a\" stroke=\"#999\"/>\n<text x=\"" << kx + 28
-        << "\" y=\"" << ky << "\">held (support)</text>\n";
-  }
+  if (!f.loads.empty() && l_mm > 0) arrow_key("#2ca02c", "point load", l_max, l_mm, 2.4);
+  if (!f.reactions.empty() && l_mm > 0) arrow_key("#9467bd", "support reaction", l_max, l_mm, 2.4);
+  if (!f.membrane.empty()) key("#e6770b", "membrane, width by tension (max " + significant(t_max, 3) + " N/mm)", nullptr);
+  if (f.bead_count > 0)
+    symbol_key("<circle cx=\"@X\" cy=\"@Y\" r=\"5\" fill=\"#fde3c8\" stroke=\"#e6770b\"/>\n", "membrane bead");
+  if (!f.opened.empty()) key("#d62728", "opened contact (×)", "4 2");
+  if (any_tension) key("#d62728", "would pull (tension)", "5 3");
+  if (forces.not_finite > 0) key("#000", std::to_string(forces.not_finite) + " contact force(s) not finite", "1 2");
+  if (any_support)
+    symbol_key("<circle cx=\"@X\" cy=\"@Y\" r=\"6\" fill=\"#9a9a9a\" stroke=\"#999\"/>\n", "support (x and y held)");
+  if (any_roller_x)
+    symbol_key("<circle cx=\"@X\" cy=\"@Y\" r=\"6\" fill=\"#f2f2f2\" stroke=\"#999\"/>\n", "roller (x held, y free): guide at its side");
+  if (any_roller_y)
+    symbol_key("<circle cx=\"@X\" cy=\"@Y\" r=\"6\" fill=\"#f2f2f2\" stroke=\"#999\"/>\n", "roller (y held, x free): guide under it");
+  if (any_rotation) symbol_key("<rect x=\"@X\" y=\"@Y\" width=\"6\" height=\"6\" fill=\"#555\"/>\n", "rotation held (square)");
+  if (not_drawn)
+    out << "<text x=\"" << margin << "\" y=\"" << H - 8 << "\" font-size=\"11\" fill=\"#555\">not drawn: " << not_drawn
+        << " particle(s) whose position or radius is not finite</text>\n";
   out << "</svg>\n";
 }
 

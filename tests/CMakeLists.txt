@@ -11,6 +11,7 @@ add_subdirectory(analytic)
 add_subdirectory(verify)
 add_subdirectory(dem)
 add_subdirectory(protocols)
+add_subdirectory(output)
 add_subdirectory(fuzz)
 
 # The CLI tests run the real program, as a user does.
