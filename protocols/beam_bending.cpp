@@ -129,12 +129,13 @@ BeamBendingResult run_beam_bending(const BeamBendingSpec& spec,
   auto locate_peak = [&](dem::Engine& e, std::string relaxed_at, double lo, double hi) {
     dem::RunObserver observer;
     observer.stop_requested = stop_requested;
-    // Bound: the bracket starts no wider than hi and halves each try, so ceil(log2(1 / peak_tolerance))
-    // tries reach the tolerance: at most 20 for the smallest tolerance a scene takes (1e-6).
+    // Bound: the bracket [lo, hi] halves each try, so after ceil(log2(1 / peak_tolerance)) + 1 tries it
+    // is narrower than peak_tolerance of the load the search began at (at most 21 tries: the tolerance
+    // is at least 1e-6). Usually it is within peak_tolerance of the peak (hi) long before; when every try
+    // fails and hi falls towards lo = 0 (nothing holds, e.g. a vanishing vacuum), it never would be, and
+    // the bracket found is the answer: the peak lies below that resolution.
     const int max_tries = static_cast<int>(std::ceil(std::log2(1.0 / spec.peak_tolerance))) + 1;
-    for (int tries = 0; hi - lo > spec.peak_tolerance * hi; ++tries) {
-      if (tries == max_tries)
-        throw std::logic_error("the peak's bisection did not reach peak_tolerance in " + std::to_string(max_tries) + " tries");
+    for (int tries = 0; tries < max_tries && hi - lo > spec.peak_tolerance * hi; ++tries) {
       const double mid = 0.5 * (lo + hi);
       e.restore(relaxed_at);
       e.set_control("load_factor", mid);

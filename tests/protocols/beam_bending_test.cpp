@@ -123,6 +123,23 @@ TEST(BeamBending, LoadControlBracketsThePeakLoad) {
   EXPECT_EQ(run_beam_bending(s).unstable_level, 1u) << "the upper end must find no equilibrium";
 }
 
+// Found by the mutation fuzz: with a vanishing vacuum no load holds, every try of the peak's bisection
+// fails, hi falls towards lo = 0 and the bracket never becomes narrow relative to hi. The search stops
+// after its bound, ceil(log2(1 / tolerance)) + 1 tries, with the bracket narrower than the tolerance of
+// the load it began at.
+TEST(BeamBending, ThePeakBisectionEndsWhereNoLoadHolds) {
+  BeamBendingSpec s = small_beam();
+  s.skin.pressure_MPa = 1e-300;
+  s.levels = {1};
+  s.peak_tolerance = 0.1;
+  s.relax.max_steps = 300;
+  const BeamBendingResult r = run_beam_bending(s);
+  ASSERT_EQ(r.unstable_level, 1u);
+  EXPECT_EQ(r.peak_lower, 0.0);
+  EXPECT_GT(r.peak_upper, 0.0);
+  EXPECT_LE(r.peak_upper, std::ldexp(1.0, -5)) << "5 = ceil(log2(1 / 0.1)) + 1 halvings of the bracket [0, 1]";
+}
+
 TEST(BeamBending, ConstantLengthKeepsTheSkinLengthAndElasticKeepsItsLaw) {
   BeamBendingSpec s = small_beam();
   s.levels = {0.5, 1.0};
