@@ -22,6 +22,8 @@ void add_verify_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--out", *out_dir, "directory for report.md, report.json and junit.xml")->capture_default_str();
   cmd->add_option("--only", options->only, "run only the scenario of this name");
   cmd->add_flag("--fast", options->fast, "skip the expensive settings of DEM studies");
+  cmd->add_option("--jobs", options->jobs, "scenarios run at once (0: one per core); the report is the same for any number")
+      ->capture_default_str();
   cmd->add_flag("--verbose", *verbose, "also print every result in one wide table");
   cmd->add_flag("--quiet", *quiet, "no progress lines on stderr");
   cmd->add_option("--baseline", *baseline,

@@ -18,4 +18,5 @@ add_library(vacuumatics_verify
   driver.cpp
   reports.cpp
   baseline.cpp)
-target_link_libraries(vacuumatics_verify PUBLIC vacuumatics_analytic vacuumatics_dem vacuumatics_protocols vacuumatics_output vacuumatics_io tomlplusplus::tomlplusplus NLopt::nlopt nlohmann_json::nlohmann_json)
+find_package(Threads REQUIRED)
+target_link_libraries(vacuumatics_verify PUBLIC Threads::Threads vacuumatics_analytic vacuumatics_dem vacuumatics_protocols vacuumatics_output vacuumatics_io tomlplusplus::tomlplusplus NLopt::nlopt nlohmann_json::nlohmann_json)

@@ -1,7 +1,11 @@
 #include "verify/driver.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
+#include <mutex>
+#include <optional>
+#include <thread>
 
 #include "core/input_error.hpp"
 #include "verify/check_helpers.hpp"
@@ -59,6 +63,69 @@ int VerificationRun::exit_code() const {
   return all_must_hold_pass() ? 0 : 1;
 }
 
+double VerificationRun::scenario_seconds() const {
+  double sum = 0;
+  for (const ScenarioSummary& s : scenarios) sum += s.seconds;
+  return sum;
+}
+
+namespace {
+
+// What one scenario file gave: run by any worker, merged in file order.
+struct ScenarioOutcome {
+  bool ran = false;
+  std::vector<CheckResult> results;
+  ReportExtras extras;
+  ScenarioSummary summary;
+  std::vector<CheckTiming> timings;
+  std::optional<ScenarioInputError> error;
+  std::exception_ptr bug;  // anything but bad input: rethrown after every worker has stopped
+};
+
+ScenarioOutcome run_scenario(const std::filesystem::path& file, const VerifyOptions& options, RunCache& cache,
+                             const std::function<void(const std::string&)>& starting) {
+  ScenarioOutcome o;
+  try {
+    const Scenario s(file);
+    if (!options.only.empty() && s.name != options.only) return o;
+    starting(s.name);
+    const auto scenario_start = std::chrono::steady_clock::now();
+    validate_scenario(s);
+    for (const io::TomlTable& spec : s.root.tables("checks")) {
+      const std::string name = spec.string("name");
+      const CheckContext ctx{s, spec, name, o.extras, cache, options.fast};
+      CheckCosts costs{s.name, name};
+      RunCache::attribute_to(&costs);
+      const auto check_start = std::chrono::steady_clock::now();
+      std::vector<CheckResult> results;
+      try {
+        results = check_registry().at(name).run(ctx);
+      } catch (...) {
+        RunCache::attribute_to(nullptr);
+        throw;
+      }
+      RunCache::attribute_to(nullptr);
+      o.timings.push_back({s.name, name, std::chrono::duration<double>(std::chrono::steady_clock::now() - check_start).count(),
+                           costs.runs_made, costs.runs_reused, costs.made_seconds, costs.reused_seconds});
+      for (auto& r : results) o.results.push_back(std::move(r));
+    }
+    for (CheckResult& r : o.results) judge(r);
+    o.summary = {s.name, s.title, s.source, file,
+                 std::chrono::duration<double>(std::chrono::steady_clock::now() - scenario_start).count(), 0, o.extras.figures.size(), 0,
+                 o.extras.markdown.size()};
+    o.ran = true;
+  } catch (const io::TomlError& e) {
+    o.error = ScenarioInputError{file, e.what()};
+  } catch (const InputError& e) {
+    o.error = ScenarioInputError{file, file.string() + ": " + e.what()};
+  } catch (...) {
+    o.bug = std::current_exception();
+  }
+  return o;
+}
+
+}  // namespace
+
 VerificationRun run_verification(const VerifyOptions& options,
                                  const std::function<void(double, const std::string&)>& on_progress) {
   const auto start = std::chrono::steady_clock::now();
@@ -68,50 +135,58 @@ VerificationRun run_verification(const VerifyOptions& options,
     throw InputError("--data " + options.data_dir.string() + ": not a directory");
   const std::vector<std::filesystem::path> files = scenario_files(options.data_dir);
   if (files.empty()) throw InputError("--data " + options.data_dir.string() + ": no scenario files (*.toml) in it");
+  if (options.jobs < 0) throw InputError("--jobs " + std::to_string(options.jobs) + ": give 0 (one per core) or more");
+  // Workers: one per core unless told, never more than there are scenarios to run. With several, each
+  // engine runs on one thread (the same results: an engine's figures do not depend on its thread count).
+  const std::size_t cores = std::max(1u, std::thread::hardware_concurrency());
+  const std::size_t to_run = options.only.empty() ? files.size() : 1;
+  const std::size_t jobs = std::min<std::size_t>(options.jobs > 0 ? static_cast<std::size_t>(options.jobs) : cores, to_run);
+  run.jobs = static_cast<int>(jobs);
   RunCache cache;
-  std::size_t index = 0;
-  std::string current;
-  if (on_progress)
-    cache.on_run = [&](const std::string& what) {
-      on_progress(static_cast<double>(index) / static_cast<double>(files.size()), current + ": " + what);
-    };
-  for (const auto& file : files) {
-    try {
-      const Scenario s(file);
-      if (!options.only.empty() && s.name != options.only) {
-        ++index;
-        continue;
-      }
-      current = s.name;
-      if (on_progress) on_progress(static_cast<double>(index) / static_cast<double>(files.size()), s.name);
-      const auto scenario_start = std::chrono::steady_clock::now();
-      validate_scenario(s);
-      const std::vector<io::TomlTable> checks = s.root.tables("checks");
-      std::vector<CheckResult> results;
-      ReportExtras extras;
-      for (const io::TomlTable& spec : checks) {
-        const std::string name = spec.string("name");
-        const CheckContext ctx{s, spec, name, extras, cache, options.fast};
-        for (auto& r : check_registry().at(name).run(ctx)) results.push_back(std::move(r));
-      }
-      for (CheckResult& r : results) judge(r);
-      run.results.insert(run.results.end(), results.begin(), results.end());
-      ScenarioSummary summary{s.name, s.title, s.source, file,
-                              std::chrono::duration<double>(std::chrono::steady_clock::now() - scenario_start).count(),
-                              run.figures.size(), extras.figures.size(), run.markdown.size(), extras.markdown.size()};
-      run.figures.insert(run.figures.end(), extras.figures.begin(), extras.figures.end());
-      run.markdown.insert(run.markdown.end(), extras.markdown.begin(), extras.markdown.end());
-      run.scenarios.push_back(summary);
-      ++run.scenarios_run;
-    } catch (const io::TomlError& e) {
-      run.input_errors.push_back({file, e.what()});
-    } catch (const InputError& e) {
-      run.input_errors.push_back({file, file.string() + ": " + e.what()});
+  cache.one_engine_thread = jobs > 1;
+  // Progress from every worker, one line at a time: the files done, and what runs where.
+  std::mutex progress_mutex;
+  std::size_t done = 0;
+  auto report = [&](const std::string& what) {
+    if (!on_progress) return;
+    const std::lock_guard lock(progress_mutex);
+    on_progress(static_cast<double>(done) / static_cast<double>(files.size()), what);
+  };
+  thread_local std::string current;
+  if (on_progress) cache.on_run = [&](const std::string& what) { report(current + ": " + what); };
+  std::vector<ScenarioOutcome> outcomes(files.size());
+  std::atomic<std::size_t> next{0};
+  auto work = [&] {
+    for (std::size_t k; (k = next.fetch_add(1)) < files.size();) {
+      outcomes[k] = run_scenario(files[k], options, cache, [&](const std::string& name) {
+        current = name;
+        report(name);
+      });
+      const std::lock_guard lock(progress_mutex);
+      ++done;
     }
-    ++index;
+  };
+  std::vector<std::thread> workers;
+  for (std::size_t w = 1; w < jobs; ++w) workers.emplace_back(work);
+  work();
+  for (std::thread& w : workers) w.join();
+  // Merged in file order, so that nothing in the report depends on the schedule.
+  for (ScenarioOutcome& o : outcomes) {
+    if (o.bug) std::rethrow_exception(o.bug);
+    if (o.error) run.input_errors.push_back(*o.error);
+    if (!o.ran) continue;
+    o.summary.first_figure = run.figures.size();
+    o.summary.first_markdown = run.markdown.size();
+    run.results.insert(run.results.end(), o.results.begin(), o.results.end());
+    run.figures.insert(run.figures.end(), o.extras.figures.begin(), o.extras.figures.end());
+    run.markdown.insert(run.markdown.end(), o.extras.markdown.begin(), o.extras.markdown.end());
+    run.check_timings.insert(run.check_timings.end(), o.timings.begin(), o.timings.end());
+    run.scenarios.push_back(o.summary);
+    ++run.scenarios_run;
   }
   if (!options.only.empty() && run.scenarios_run == 0 && run.input_errors.empty())
     throw InputError("--only " + options.only + ": no scenario of that name in " + options.data_dir.string());
+  run.runs = cache.records();
   run.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return run;
 }

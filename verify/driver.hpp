@@ -9,6 +9,7 @@
 
 #include "io/svg_plot.hpp"
 #include "verify/check_result.hpp"
+#include "verify/run_cache.hpp"
 
 namespace vac::verify {
 
@@ -16,6 +17,7 @@ struct VerifyOptions {
   std::filesystem::path data_dir = "data";
   std::string only;   // run only the scenario of this name (empty: all)
   bool fast = false;  // skip the expensive settings of DEM studies
+  int jobs = 0;       // scenarios run at once (0: one per core); the report is the same for any number
 };
 
 struct ScenarioInputError {
@@ -31,14 +33,25 @@ struct ScenarioSummary {
   std::size_t first_markdown = 0, markdown_count = 0;  // its sections in VerificationRun::markdown
 };
 
+// One check of one scenario: its wall time on its worker, and the runs it made and reused (RunCache).
+struct CheckTiming {
+  std::string scenario, check;
+  double seconds = 0;
+  std::size_t runs_made = 0, runs_reused = 0;
+  double made_seconds = 0, reused_seconds = 0;
+};
+
 struct VerificationRun {
   std::vector<CheckResult> results;
   std::vector<io::PlotFigure> figures;
   std::vector<std::string> markdown;
   std::vector<ScenarioInputError> input_errors;
   std::vector<ScenarioSummary> scenarios;  // those that ran, in order
-  double seconds = 0;
-  int scenarios_run = 0;
+  std::vector<CheckTiming> check_timings;  // in scenario and check order
+  std::vector<RunRecord> runs;              // every run the cache made
+  double seconds = 0;                       // wall time of the whole verification
+  int scenarios_run = 0, jobs = 1;          // jobs: the workers it ran on
+  double scenario_seconds() const;          // the scenarios' own times, summed (more than `seconds` on several workers)
 
   bool all_must_hold_pass() const;
   int exit_code() const;  // 2 on any input error, else 1 on any failed check, else 0

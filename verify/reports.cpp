@@ -62,6 +62,33 @@ std::string anchor_of(const std::string& name) {
 
 std::string reference_of(const CheckResult& r) { return r.expected_text.empty() ? significant(r.expected, 8) : r.expected_text; }
 
+// Where the time went: every scenario's checks with their wall times, the runs each made and the runs it
+// took from the cache (made, and paid for, by an earlier check). A scenario's checks add up to its own
+// time but for its validation; on several workers the scenarios' times add up to more than the wall time.
+std::string timing_markdown(const VerificationRun& run) {
+  std::ostringstream md;
+  md << "## Where the time goes\n\n" << count_of(static_cast<std::size_t>(run.scenarios_run), "scenario", "scenarios") << " on "
+     << count_of(static_cast<std::size_t>(run.jobs), "worker", "workers") << ": " << significant(run.seconds, 3)
+     << " s of wall time; the scenarios' own times add up to " << significant(run.scenario_seconds(), 3)
+     << " s. A run reused from the cache costs the check that reuses it nothing: its time is listed where it was made.\n\n"
+     << "| scenario | check | wall (s) | runs made | their time (s) | runs reused | their time where made (s) |\n"
+     << "|---|---|---|---|---|---|---|\n";
+  for (const CheckTiming& t : run.check_timings)
+    md << "| " << t.scenario << " | " << t.check << " | " << significant(t.seconds, 3) << " | " << t.runs_made << " | "
+       << significant(t.made_seconds, 3) << " | " << t.runs_reused << " | " << significant(t.reused_seconds, 3) << " |\n";
+  // The costliest runs, for a reader deciding what to speed up.
+  std::vector<const RunRecord*> runs;
+  for (const RunRecord& r : run.runs) runs.push_back(&r);
+  std::stable_sort(runs.begin(), runs.end(), [](const RunRecord* a, const RunRecord* b) { return a->seconds > b->seconds; });
+  if (runs.size() > 10) runs.resize(10);
+  if (!runs.empty()) {
+    md << "\nThe ten costliest runs:\n\n| run | wall (s) | made by | reused |\n|---|---|---|---|\n";
+    for (const RunRecord* r : runs)
+      md << "| " << r->what << " | " << significant(r->seconds, 3) << " | " << r->scenario << ", " << r->check << " | " << r->reuses << " |\n";
+  }
+  return md.str();
+}
+
 void write_markdown(const VerificationRun& run, std::ostream& out) {
   out << "# vacuumatics verification report\n\n"
       << count(run, Outcome::pass) << " checks pass, " << count(run, Outcome::fail) << " fail, "
@@ -86,6 +113,7 @@ void write_markdown(const VerificationRun& run, std::ostream& out) {
     out << "\n## Broken scenario files\n\n";
     for (const auto& e : run.input_errors) out << "- " << e.message << '\n';
   }
+  out << '\n' << timing_markdown(run);
 }
 
 // The Markdown the checks write (headings, paragraphs, "- " lists, pipe tables), as HTML.
@@ -189,7 +217,7 @@ void write_html(const VerificationRun& run, const std::vector<std::string>& svgs
           << "</figcaption></figure>\n";
     }
   }
-  out << "</body></html>\n";
+  out << markdown_to_html(timing_markdown(run)) << "</body></html>\n";
 }
 
 }  // namespace
@@ -234,7 +262,7 @@ void print_summary(const VerificationRun& run, std::ostream& out) {
       << count_of(static_cast<std::size_t>(count(run, Outcome::known_discrepancy)), "known discrepancy", "known discrepancies")
       << ", " << count_of(run.input_errors.size(), "broken scenario", "broken scenarios") << "; "
       << count_of(static_cast<std::size_t>(run.scenarios_run), "scenario", "scenarios") << " in " << significant(run.seconds, 3)
-      << " s\n";
+      << " s" << (run.jobs > 1 ? " on " + std::to_string(run.jobs) + " workers" : "") << "\n";
 }
 
 void write_reports(const VerificationRun& run, output::OutputDirectory& directory) {
@@ -250,7 +278,13 @@ void write_reports(const VerificationRun& run, output::OutputDirectory& director
   io::write_file_atomically(directory.file("report.html"), [&](std::ostream& out) { write_html(run, svgs, out); });
   io::write_file_atomically(directory.file("report.json"), [&](std::ostream& out) {
     io::JsonWriter w(out);
-    w.begin_object().field("seconds", run.seconds).field("scenarios_run", run.scenarios_run);
+    w.begin_object().field("seconds", run.seconds).field("scenarios_run", run.scenarios_run).field("jobs", run.jobs);
+    w.key("check_timings").begin_array();
+    for (const CheckTiming& t : run.check_timings)
+      w.begin_object().field("scenario", t.scenario).field("check", t.check).field("seconds", t.seconds)
+          .field("runs_made", t.runs_made).field("made_seconds", t.made_seconds)
+          .field("runs_reused", t.runs_reused).field("reused_seconds", t.reused_seconds).end_object();
+    w.end_array();
     w.key("results").begin_array();
     for (const auto& r : run.results) {
       w.begin_object()

@@ -1,9 +1,13 @@
 #include "verify/run_cache.hpp"
 
+#include <chrono>
+
 #include "dem/scene_reader.hpp"
 
 namespace vac::verify {
 namespace {
+
+thread_local CheckCosts* asking = nullptr;
 
 std::string budget_of(const dem::RunControls& c) {
   dem::SpecWriter w;
@@ -15,42 +19,98 @@ std::string budget_of(const dem::RunControls& c) {
 
 }  // namespace
 
-const SceneRun& RunCache::scene(const std::filesystem::path& file) { return scene(dem::read_scene(file)); }
+void RunCache::attribute_to(CheckCosts* costs) { asking = costs; }
 
-const SceneRun& RunCache::scene(const dem::SceneSpec& spec) {
-  const std::string key = spec.describe() + budget_of(spec.run) + "engine " + spec.engine + "\n";
-  auto it = scenes_.find(key);
-  if (it != scenes_.end()) return it->second;
-  if (on_run) on_run("scene " + spec.name);
-  SceneRun run;
-  run.spec = spec;
-  const auto engine = dem::make_engine(spec);
-  run.initial = engine->snapshot();
-  dem::RunObserver observer;
-  observer.on_progress = [&](const dem::RunProgress& p) {
-    if (p.step % spec.run.residual_interval == 0) {
-      run.history_step.push_back(static_cast<double>(p.step));
-      run.history_residual.push_back(p.residual.max_relative);
-    }
-  };
-  run.report = engine->run(observer);
-  run.final = engine->snapshot();
-  return scenes_.emplace(key, std::move(run)).first->second;
+std::vector<RunRecord> RunCache::records() const {
+  const std::lock_guard lock(mutex_);
+  return records_;
 }
 
-const protocols::BeamBendingResult& RunCache::bending(const protocols::BeamBendingSpec& spec) {
+template <class T>
+const T& RunCache::once(std::map<std::string, Slot<T>>& slots, const std::string& key, const std::string& what,
+                        const std::function<T()>& compute) {
+  std::unique_lock lock(mutex_);
+  auto [it, first] = slots.try_emplace(key);
+  Slot<T>& slot = it->second;  // map nodes stay put: the reference outlives later insertions
+  if (!first) {
+    const std::shared_future<void> ready = slot.ready;
+    lock.unlock();
+    ready.wait();  // (made by another worker, or already there)
+    lock.lock();
+    RunRecord& r = records_[slot.record];
+    ++r.reuses;
+    if (asking) ++asking->runs_reused, asking->reused_seconds += r.seconds;
+    lock.unlock();
+    if (slot.error) std::rethrow_exception(slot.error);
+    return *slot.value;
+  }
+  std::promise<void> done;
+  slot.ready = done.get_future().share();
+  slot.record = records_.size();
+  records_.push_back({what, 0, asking ? asking->scenario : "", asking ? asking->check : "", 0});
+  lock.unlock();
+  if (on_run) on_run(what);
+  const auto start = std::chrono::steady_clock::now();
+  try {
+    slot.value.emplace(compute());
+  } catch (...) {
+    slot.error = std::current_exception();
+  }
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  lock.lock();
+  records_[slot.record].seconds = seconds;
+  if (asking) ++asking->runs_made, asking->made_seconds += seconds;
+  lock.unlock();
+  done.set_value();
+  if (slot.error) std::rethrow_exception(slot.error);
+  return *slot.value;
+}
+
+const SceneRun& RunCache::scene(const std::filesystem::path& file) { return scene(dem::read_scene(file)); }
+
+const SceneRun& RunCache::scene(const dem::SceneSpec& given) {
+  dem::SceneSpec spec = given;
+  if (one_engine_thread) spec.run.threads = 1;
+  const std::string key = given.describe() + budget_of(spec.run) + "engine " + spec.engine + "\n";
+  return once<SceneRun>(scenes_, key, "scene " + spec.name, [&] {
+    std::unique_lock<std::mutex> one_lammps(lammps_, std::defer_lock);
+    if (spec.engine == "lammps") one_lammps.lock();
+    SceneRun run;
+    run.spec = given;
+    const auto engine = dem::make_engine(spec);
+    run.initial = engine->snapshot();
+    dem::RunObserver observer;
+    observer.on_progress = [&](const dem::RunProgress& p) {
+      if (p.step % spec.run.residual_interval == 0) {
+        run.history_step.push_back(static_cast<double>(p.step));
+        run.history_residual.push_back(p.residual.max_relative);
+      }
+    };
+    run.report = engine->run(observer);
+    run.final = engine->snapshot();
+    return run;
+  });
+}
+
+const protocols::BeamBendingResult& RunCache::bending(const protocols::BeamBendingSpec& given) {
+  protocols::BeamBendingSpec spec = given;
+  if (one_engine_thread) spec.relax.threads = 1;
   dem::SpecWriter w;
   w.value("loading", static_cast<int>(spec.loading));
   w.value("control", static_cast<int>(spec.control));
   for (double v : spec.levels) w.value("level", v);
   for (double v : spec.snapshot_levels) w.value("snapshot_level", v);
-  const std::string key = protocols::bending_scene_spec(spec).describe() + budget_of(spec.relax) + w.text();
-  auto it = bending_.find(key);
-  if (it == bending_.end()) {
-    if (on_run) on_run("bending " + std::to_string(spec.rows) + " x " + std::to_string(spec.columns));
-    it = bending_.emplace(key, protocols::run_beam_bending(spec)).first;
-  }
-  return it->second;
+  const std::string key = protocols::bending_scene_spec(given).describe() + budget_of(spec.relax) + w.text();
+  return once<protocols::BeamBendingResult>(bending_, key, "bending " + std::to_string(spec.rows) + " x " + std::to_string(spec.columns), [&] {
+    std::unique_lock<std::mutex> one_lammps(lammps_, std::defer_lock);
+    if (spec.engine == "lammps") one_lammps.lock();
+    return protocols::run_beam_bending(spec);
+  });
 }
+
+
+
+template const std::any& RunCache::once<std::any>(std::map<std::string, Slot<std::any>>&, const std::string&, const std::string&,
+                                                  const std::function<std::any()>&);
 
 }  // namespace vac::verify

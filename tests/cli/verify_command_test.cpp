@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <set>
 #include <nlohmann/json.hpp>
 
 #include "tests/cli/run_command.hpp"
@@ -118,6 +119,55 @@ TEST(VerifyCommand, ABaselineNamesWhatDriftedAndPassesWhenNothingDid) {
   EXPECT_NE(drift.out.find("DRIFT: " + report["figures"][0]["name"].get<std::string>()), std::string::npos) << drift.out;
   EXPECT_NE(drift.out.find("2 drifts"), std::string::npos) << drift.out;
   fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace vac::test
+
+namespace vac::test {
+namespace {
+
+// Scenarios run on several workers at once; the report may not depend on how many, nor on which
+// finished first: every result and figure of --jobs 1 and --jobs 3 the same, to the bit, in the same
+// order (wall times, and the settings chosen by them, aside). Six cheap scenarios that share runs.
+TEST(VerifyCommand, TheReportIsTheSameOnOneWorkerAndOnSeveral) {
+  const fs::path data = copy_of_data("jobs");
+  const std::set<std::string> kept = {"table1.toml", "dem_triangle.toml", "dem_friction.toml", "membrane_fit.toml",
+                                      "bead_chain_young_laplace.toml", "dem_trade_triangle.toml"};
+  for (const auto& e : fs::directory_iterator(data))
+    if (e.path().extension() == ".toml" && !kept.count(e.path().filename().string())) fs::remove(e.path());
+  nlohmann::json reports[2];
+  for (int k = 0; k < 2; ++k) {
+    const fs::path out = data / ("out" + std::to_string(k));
+    const CommandResult r = run_vacuumatics("verify --quiet --jobs " + std::string(k ? "3" : "1") + " --data " + data.string() +
+                                            " --out " + out.string());
+    ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
+    EXPECT_NE(r.out.find("6 scenarios in"), std::string::npos) << r.out;
+    EXPECT_EQ(r.out.find(" on 3 workers") != std::string::npos, k == 1) << r.out;
+    reports[k] = nlohmann::json::parse(slurp(out / "report.json"));
+  }
+  EXPECT_EQ(reports[0]["jobs"], 1);
+  EXPECT_EQ(reports[1]["jobs"], 3);
+  for (const char* list : {"results", "figures"}) {
+    auto strip = [&](nlohmann::json j) {
+      nlohmann::json kept_items = nlohmann::json::array();
+      for (auto& item : j[list]) {
+        if (item["timing"].get<bool>()) continue;
+        item.erase("seconds");
+        kept_items.push_back(item);
+      }
+      return kept_items;
+    };
+    const nlohmann::json one = strip(reports[0]), several = strip(reports[1]);
+    EXPECT_GT(one.size(), 0u);
+    EXPECT_EQ(one, several) << list;
+  }
+  // The timing table names every check of every scenario, in the same order.
+  ASSERT_EQ(reports[0]["check_timings"].size(), reports[1]["check_timings"].size());
+  for (std::size_t k = 0; k < reports[0]["check_timings"].size(); ++k)
+    EXPECT_EQ(reports[0]["check_timings"][k]["check"], reports[1]["check_timings"][k]["check"]);
+  EXPECT_NE(slurp(data / "out1" / "report.md").find("## Where the time goes"), std::string::npos);
+  fs::remove_all(data);
 }
 
 }  // namespace
