@@ -1,6 +1,7 @@
 # The two commands of the README's quick start. Each does all of its own set-up:
 # installs missing Debian packages, configures and builds, then runs.
 #   make verify   the verification suite on data/, summary on the terminal, reports in $(REPORT_DIR)
+#                 (make verify-long: its long tier, reports in $(REPORT_DIR)-long)
 #   make test     every test, in the release build and in the sanitizer build
 # Tests labelled "long" (studies) are left out; run them with `make test-long`.
 
@@ -9,7 +10,7 @@ WERROR     ?= ON
 REPORT_DIR ?= build/verify-report
 CMAKE_FLAGS = -DVACUUMATICS_WERROR=$(WERROR)
 
-.PHONY: verify test test-long bench deps release sanitize clean fuzz python
+.PHONY: verify verify-long test test-long bench deps release sanitize clean fuzz python
 
 deps:
 	@scripts/install-deps.sh
@@ -26,6 +27,10 @@ sanitize: deps
 
 verify: release
 	build/release/cli/vacuumatics verify --data data --out $(REPORT_DIR)
+
+# The long tier: every scenario's [long] settings (the finest bead sizes, the stiffest membranes).
+verify-long: release
+	build/release/cli/vacuumatics verify --long --data data --out $(REPORT_DIR)-long
 
 test: release sanitize
 	ctest --preset release -j $(JOBS)

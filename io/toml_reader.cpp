@@ -38,6 +38,23 @@ TomlReader::TomlReader(std::string_view text, const std::filesystem::path& name)
   }
 }
 
+void TomlReader::overlay(std::string_view name) {
+  toml::table* over = root_[name].as_table();
+  if (!over) {
+    if (const toml::node* n = root_.get(name)) fail(*n, std::string(name), "must be a table of tables ([" + std::string(name) + ".case], ...)");
+    return;
+  }
+  for (auto& [key, sub] : *over) {
+    const std::string dotted = std::string(name) + "." + std::string(key.str());
+    toml::table* from = sub.as_table();
+    if (!from) fail(sub, dotted, "must be a table: its keys replace those of [" + std::string(key.str()) + "]");
+    toml::table* to = root_[key.str()].as_table();
+    if (!to) fail(sub, dotted, "there is no [" + std::string(key.str()) + "] for it to replace keys of");
+    for (auto& [k, v] : *from) v.visit([&, &k = k](auto& typed) { to->insert_or_assign(k, std::move(typed)); });
+  }
+  root_.erase(name);
+}
+
 void TomlReader::fail(const toml::node& at, const std::string& dotted_key, const std::string& what) const {
   const auto line = at.source().begin.line;
   throw TomlError(file_.string() + ":" + std::to_string(line > 0 ? line : 1) + ": key '" + dotted_key + "': " + what);

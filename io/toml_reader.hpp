@@ -81,6 +81,11 @@ public:
   TomlReader& operator=(const TomlReader&) = delete;
 
   TomlTable root() const { return TomlTable(*this, root_, ""); }
+  // Moves every key of each sub-table of [name] (e.g. [long.case]) into the root's table of the same name
+  // ([case]), replacing the key there, then drops [name]: a tier of settings laid over the defaults. The
+  // moved keys keep their lines for messages. Call before taking root(). A sub-table that is not a table,
+  // or names no table of the root, is an error.
+  void overlay(std::string_view name);
   const std::filesystem::path& file() const { return file_; }
   [[noreturn]] void fail(const toml::node& at, const std::string& dotted_key, const std::string& what) const;
 

@@ -13,13 +13,16 @@
 namespace vac::python {
 namespace {
 
-py::list verify(const std::filesystem::path& data_dir, const std::string& only, bool fast, std::optional<std::filesystem::path> out,
-                bool raise_on_input_error) {
+py::list verify(const std::filesystem::path& data_dir, const std::string& only, bool fast, bool long_tier, int jobs,
+                std::optional<std::filesystem::path> out, bool raise_on_input_error) {
+  if (fast && long_tier) throw InputError("fast and long_tier: choose one (the cheapest settings, or the long tier)");
   if (!std::filesystem::is_directory(data_dir)) throw InputError("data_dir " + data_dir.string() + ": no such directory");
   verify::VerifyOptions options;
   options.data_dir = data_dir;
   options.only = only;
   options.fast = fast;
+  options.long_tier = long_tier;
+  options.jobs = jobs;
   verify::VerificationRun run;
   {
     py::gil_scoped_release release;
@@ -54,10 +57,12 @@ py::list verify(const std::filesystem::path& data_dir, const std::string& only, 
 
 void bind_verify(py::module_& m) {
   m.def("verify", &verify, py::arg("data_dir") = "data", py::kw_only(), py::arg("only") = "", py::arg("fast") = false,
-        py::arg("out") = py::none(), py::arg("raise_on_input_error") = true,
+        py::arg("long_tier") = false, py::arg("jobs") = 0, py::arg("out") = py::none(), py::arg("raise_on_input_error") = true,
         R"(Runs the verification scenarios in data_dir, as `vacuumatics verify` does.
 
-only: the name of one scenario (default: all); fast: skip the expensive settings of DEM studies; out: a
+only: the name of one scenario (default: all); fast: skip the expensive settings of DEM studies; long_tier:
+every scenario's [long] settings (verify --long); jobs: scenarios run at once (0: one per core; the
+results are the same for any number); out: a
 directory to write report.html, report.md, report.json and junit.xml into. A broken scenario raises
 ValueError with its file, line and key (raise_on_input_error=False: the others' results are returned).
 

@@ -109,7 +109,19 @@ std::vector<CheckResult> beam_sweep(const CheckContext& ctx) {
   std::ostringstream md;
   md << "### Sweeps of " << base.name << "\n\n| parameter | value | EI (N·mm²/mm) | first opening (N/mm) |\n|---|---|---|---|\n";
   std::vector<CheckResult> out;
+  // Two passes over the sweeps: the first only plans their tests, which then run side by side where cores
+  // are spare; the second reads them from the cache and reports.
+  bool planning = true;
+  std::vector<std::function<void()>> planned;
   auto sweep = [&](const std::string& name, const std::vector<double>& values, auto apply) {
+    if (planning) {
+      for (double v : values) {
+        protocols::BeamBendingSpec spec = base.spec;
+        apply(spec, v);
+        planned.push_back([&ctx, spec] { ctx.cache.bending(spec); });
+      }
+      return std::vector<double>{};
+    }
     io::PlotSeries ei{"EI", {}, {}, true, true}, open{"first opening load", {}, {}, true, true, "", true};
     std::vector<double> eis;
     for (double v : values) {
@@ -128,27 +140,34 @@ std::vector<CheckResult> beam_sweep(const CheckContext& ctx) {
     ctx.extras.figures.push_back(figure);
     return eis;
   };
-  if (!pressures.empty()) {
-    const auto eis = sweep("pressure_MPa", pressures, [](protocols::BeamBendingSpec& b, double v) { b.skin.pressure_MPa = v; });
-    bool increasing = true;
-    for (std::size_t k = 1; k < eis.size(); ++k) increasing = increasing && eis[k] > eis[k - 1];
-    out.push_back(ctx.result("EI grows with P_v over " + std::to_string(eis.size()) + " pressures", 1, increasing ? 1 : 0, 0, "",
-                             "vacuum prestress stiffens the jammed beam"));
-  }
-  if (!radii.empty()) sweep("radius_mm", radii, [](protocols::BeamBendingSpec& b, double v) { b.radius_mm = v; });
-  if (!stiffnesses.empty()) {
-    sweep("axial_stiffness_N_per_mm", stiffnesses, [&](protocols::BeamBendingSpec& b, double v) {
-      b.skin.mode = dem::SkinMode::elastic;
-      b.skin.axial_stiffness_N_per_mm = v;
-      b.skin.rest_length_mm.reset();
-      b.skin.rest_length_fraction = L0_fraction;
-    });
-  }
-  if (!frictions.empty()) {
-    // Every level relaxed to run.tolerance in forces and torques (the protocol throws otherwise), so the
-    // frictional states are static in rotation too.
-    sweep("friction", frictions, [](protocols::BeamBendingSpec& b, double v) { b.material.friction = v; });
-  }
+  auto all_sweeps = [&] {
+    if (!pressures.empty()) {
+      const auto eis = sweep("pressure_MPa", pressures, [](protocols::BeamBendingSpec& b, double v) { b.skin.pressure_MPa = v; });
+      bool increasing = true;
+      for (std::size_t k = 1; k < eis.size(); ++k) increasing = increasing && eis[k] > eis[k - 1];
+      if (!planning)
+        out.push_back(ctx.result("EI grows with P_v over " + std::to_string(eis.size()) + " pressures", 1, increasing ? 1 : 0, 0, "",
+                               "vacuum prestress stiffens the jammed beam"));
+    }
+    if (!radii.empty()) sweep("radius_mm", radii, [](protocols::BeamBendingSpec& b, double v) { b.radius_mm = v; });
+    if (!stiffnesses.empty()) {
+      sweep("axial_stiffness_N_per_mm", stiffnesses, [&](protocols::BeamBendingSpec& b, double v) {
+        b.skin.mode = dem::SkinMode::elastic;
+        b.skin.axial_stiffness_N_per_mm = v;
+        b.skin.rest_length_mm.reset();
+        b.skin.rest_length_fraction = L0_fraction;
+      });
+    }
+    if (!frictions.empty()) {
+      // Every level relaxed to run.tolerance in forces and torques (the protocol throws otherwise), so the
+      // frictional states are static in rotation too.
+      sweep("friction", frictions, [](protocols::BeamBendingSpec& b, double v) { b.material.friction = v; });
+    }
+  };
+  all_sweeps();
+  ctx.cache.in_parallel(planned);
+  planning = false;
+  all_sweeps();
   ctx.extras.markdown.push_back(md.str());
   return out;
 }

@@ -27,7 +27,7 @@ void add_keys(std::vector<std::string_view>& to, const std::vector<std::string_v
 void validate_scenario(const Scenario& s) {
   const std::vector<io::TomlTable> checks = s.root.tables("checks");
   if (checks.empty()) s.root.fail("checks", "missing: a scenario names at least one check");
-  s.root.only_keys({"name", "title", "source", "case", "table", "settings", "checks", "known_discrepancy"});
+  s.root.only_keys({"name", "title", "source", "case", "table", "settings", "checks", "known_discrepancy", "long"});
   std::vector<std::string_view> case_keys, table_keys, settings_keys;
   for (const io::TomlTable& spec : checks) {
     const std::string name = spec.string("name");
@@ -49,6 +49,15 @@ void validate_scenario(const Scenario& s) {
   check_table("case", case_keys);
   check_table("table", table_keys);
   check_table("settings", settings_keys);
+  // The long tier's settings ([long.case], ...; laid over these by `verify --long`): the same keys.
+  if (const auto l = s.root.table("long")) {
+    l->only_keys({"case", "table", "settings"});
+    for (const auto& [key, keys] : {std::pair{"case", &case_keys}, {"table", &table_keys}, {"settings", &settings_keys}})
+      if (const auto t = l->table(key)) {
+        if (!s.root.table(key)) l->fail(key, std::string("there is no [") + key + "] for it to replace keys of");
+        t->only_keys(*keys);
+      }
+  }
   known_discrepancies(s);  // validates its entries
 }
 
@@ -86,7 +95,7 @@ ScenarioOutcome run_scenario(const std::filesystem::path& file, const VerifyOpti
                              const std::function<void(const std::string&)>& starting) {
   ScenarioOutcome o;
   try {
-    const Scenario s(file);
+    const Scenario s(file, options.long_tier ? Tier::long_tier : Tier::standard);
     if (!options.only.empty() && s.name != options.only) return o;
     starting(s.name);
     const auto scenario_start = std::chrono::steady_clock::now();
@@ -136,14 +145,14 @@ VerificationRun run_verification(const VerifyOptions& options,
   const std::vector<std::filesystem::path> files = scenario_files(options.data_dir);
   if (files.empty()) throw InputError("--data " + options.data_dir.string() + ": no scenario files (*.toml) in it");
   if (options.jobs < 0) throw InputError("--jobs " + std::to_string(options.jobs) + ": give 0 (one per core) or more");
-  // Workers: one per core unless told, never more than there are scenarios to run. With several, each
-  // engine runs on one thread (the same results: an engine's figures do not depend on its thread count).
+  // Workers: one per core unless told, never more than there are scenarios to run; cores no worker holds
+  // (with --only, or once the scenarios are all started) run a check's runs side by side (in_parallel).
   const std::size_t cores = std::max(1u, std::thread::hardware_concurrency());
   const std::size_t to_run = options.only.empty() ? files.size() : 1;
   const std::size_t jobs = std::min<std::size_t>(options.jobs > 0 ? static_cast<std::size_t>(options.jobs) : cores, to_run);
   run.jobs = static_cast<int>(jobs);
   RunCache cache;
-  cache.one_engine_thread = jobs > 1;
+  cache.set_threads(cores, jobs);
   // Progress from every worker, one line at a time: the files done, and what runs where.
   std::mutex progress_mutex;
   std::size_t done = 0;
@@ -152,19 +161,16 @@ VerificationRun run_verification(const VerifyOptions& options,
     const std::lock_guard lock(progress_mutex);
     on_progress(static_cast<double>(done) / static_cast<double>(files.size()), what);
   };
-  thread_local std::string current;
-  if (on_progress) cache.on_run = [&](const std::string& what) { report(current + ": " + what); };
+  if (on_progress) cache.on_run = [&](const std::string& scenario, const std::string& what) { report(scenario + ": " + what); };
   std::vector<ScenarioOutcome> outcomes(files.size());
   std::atomic<std::size_t> next{0};
   auto work = [&] {
     for (std::size_t k; (k = next.fetch_add(1)) < files.size();) {
-      outcomes[k] = run_scenario(files[k], options, cache, [&](const std::string& name) {
-        current = name;
-        report(name);
-      });
+      outcomes[k] = run_scenario(files[k], options, cache, report);
       const std::lock_guard lock(progress_mutex);
       ++done;
     }
+    cache.release_worker();  // nothing left to start: this core is spare for the runs of the others
   };
   std::vector<std::thread> workers;
   for (std::size_t w = 1; w < jobs; ++w) workers.emplace_back(work);

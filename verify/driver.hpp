@@ -17,6 +17,7 @@ struct VerifyOptions {
   std::filesystem::path data_dir = "data";
   std::string only;   // run only the scenario of this name (empty: all)
   bool fast = false;  // skip the expensive settings of DEM studies
+  bool long_tier = false;  // the long tier: every scenario's [long] settings over its defaults
   int jobs = 0;       // scenarios run at once (0: one per core); the report is the same for any number
 };
 

@@ -198,6 +198,36 @@ std::vector<CheckResult> bead_chain_wrapped_disk(const CheckContext& ctx) {
   return results;
 }
 
+// The elastic APM of a scene of the bead-chain study, and its index among the scene's Models.
+std::pair<std::shared_ptr<const dem::PressureModelSpec>, std::size_t> elastic_apm_of(const dem::SceneSpec& base, const std::string& name) {
+  for (std::size_t k = 0; k < base.models.size(); ++k)
+    if (auto p = std::dynamic_pointer_cast<const dem::PressureModelSpec>(base.models[k]))
+      if (p->skin.mode == dem::SkinMode::elastic && p->skin.rest_length_fraction) return {p, k};
+  throw InputError(name + ": bead_chain_converges_to_apm needs an elastic atmospheric_pressure skin with rest_length_fraction");
+}
+
+// One bead size of the study: the APM on the packing inflated by r_b = fraction R_p, and the chain of the
+// same EA and rest-length fraction laid on it.
+std::pair<dem::SceneSpec, dem::SceneSpec> bead_chain_case(const dem::SceneSpec& base, const dem::PressureModelSpec& apm, std::size_t at,
+                                                          double fraction, double mean_particle_radius) {
+  const double rb = fraction * mean_particle_radius;
+  dem::SceneSpec inflated = base;
+  auto skin = std::make_shared<dem::PressureModelSpec>(apm);
+  skin->skin.inflation_mm = rb;
+  inflated.models[at] = skin;
+  dem::SceneSpec chained = base;
+  auto chain = std::make_shared<dem::BeadChainSpec>();
+  chain->pressure_MPa = apm.skin.pressure_MPa;
+  chain->bead_radius_mm = rb;
+  chain->skin_radius_mm = apm.skin.skin_radius_mm;
+  chain->axial_stiffness_N_per_mm = apm.skin.axial_stiffness_N_per_mm;
+  chain->rest_length_fraction = *apm.skin.rest_length_fraction;
+  chain->mass = dem::BeadMass::quasi_static;
+  chained.models[at] = chain;
+  chained.name = base.name + "_bead_chain_" + significant(fraction, 3);
+  return {inflated, chained};
+}
+
 std::vector<CheckResult> bead_chain_converges_to_apm(const CheckContext& ctx) {
   const double tol = ctx.spec.positive("tolerance_relative");
   const double order_min = ctx.spec.positive("order_min");
@@ -225,14 +255,23 @@ std::vector<CheckResult> bead_chain_converges_to_apm(const CheckContext& ctx) {
     require_relaxed(f, r);
     results.push_back(f);
   };
+  // Every run of the study side by side where cores are spare, the costliest (the finest chains) first;
+  // the loop below reads them from the cache.
+  std::vector<std::function<void()>> runs;
+  for (auto fraction = bead_fractions.rbegin(); fraction != bead_fractions.rend(); ++fraction)
+    for (const std::string& name : c.strings("scenes"))
+      for (int chained : {1, 0})
+        runs.push_back([&, name, chained, f = *fraction] {
+          const dem::SceneSpec base = dem::read_scene(ctx.scenario.relative(name));
+          const auto [apm, at] = elastic_apm_of(base, name);
+          const auto both = bead_chain_case(base, *apm, at, f, mean_radius(base.particles));
+          ctx.cache.scene(chained ? both.second : both.first);
+        });
+  for (const std::string& name : c.strings("scenes")) runs.push_back([&, name] { ctx.cache.scene(ctx.scenario.relative(name)); });
+  ctx.cache.in_parallel(runs);
   for (const std::string& name : c.strings("scenes")) {
     const dem::SceneSpec base = dem::read_scene(ctx.scenario.relative(name));
-    std::shared_ptr<const dem::PressureModelSpec> apm;
-    std::size_t at = 0;
-    for (std::size_t k = 0; k < base.models.size(); ++k)
-      if (auto p = std::dynamic_pointer_cast<const dem::PressureModelSpec>(base.models[k])) apm = p, at = k;
-    if (!apm || apm->skin.mode != dem::SkinMode::elastic || !apm->skin.rest_length_fraction)
-      throw InputError(name + ": bead_chain_converges_to_apm needs an elastic atmospheric_pressure skin with rest_length_fraction");
+    const auto [apm, at] = elastic_apm_of(base, name);
     const double Rp = mean_radius(base.particles);
     md << "\n| scene | r_b/R_p | beads | steps | bead overlap δ (mm) | ΔF_n vs inflated APM | ΔF_n vs APM | R_s chain (mm) | R_s APM (mm) | "
           "ΔR_s/R_s vs APM |\n|---|---|---|---|---|---|---|---|---|---|\n";
@@ -240,21 +279,7 @@ std::vector<CheckResult> bead_chain_converges_to_apm(const CheckContext& ctx) {
     const double Rs_apm = plain.final.scalar("atmospheric_pressure", "skin_radius_mm").value_or(NAN);
     std::vector<double> x, e_same, e_limit, e_radius;
     for (double fraction : bead_fractions) {
-      const double rb = fraction * Rp;
-      dem::SceneSpec inflated = base;
-      auto skin = std::make_shared<dem::PressureModelSpec>(*apm);
-      skin->skin.inflation_mm = rb;
-      inflated.models[at] = skin;
-      dem::SceneSpec chained = base;
-      auto chain = std::make_shared<dem::BeadChainSpec>();
-      chain->pressure_MPa = apm->skin.pressure_MPa;
-      chain->bead_radius_mm = rb;
-      chain->skin_radius_mm = apm->skin.skin_radius_mm;
-      chain->axial_stiffness_N_per_mm = apm->skin.axial_stiffness_N_per_mm;
-      chain->rest_length_fraction = *apm->skin.rest_length_fraction;
-      chain->mass = dem::BeadMass::quasi_static;
-      chained.models[at] = chain;
-      chained.name = base.name + "_bead_chain_" + significant(fraction, 3);
+      const auto [inflated, chained] = bead_chain_case(base, *apm, at, fraction, Rp);
       const SceneRun& same = ctx.cache.scene(inflated);
       const SceneRun& run = ctx.cache.scene(chained);
       const MembraneView m = membrane_of(run, chained.name);
@@ -322,29 +347,41 @@ std::vector<CheckResult> bead_chain_beam_bending(const CheckContext& ctx) {
   };
   // --fast: no APM scenes and no friction sweep, and the first two EA values only (enough for the one
   // judged claim).
-  for (const std::string& file : ctx.fast ? std::vector<std::string>{} : c.strings("apm_scenes")) {
+  const std::vector<std::string> apm_scenes = ctx.fast ? std::vector<std::string>{} : c.strings("apm_scenes");
+  const std::vector<double> frictions = ctx.fast ? std::vector<double>{} : c.numbers("skin_friction").value_or(std::vector<double>{});
+  auto stiffnesses = c.numbers("axial_stiffness_N_per_mm").value_or(std::vector<double>{});
+  if (ctx.fast && stiffnesses.size() > 2) stiffnesses.resize(2);
+  const dem::BeadChainSpec& base = *chain_scene.spec.bead_chain;
+  // The sweeps: skin friction, then EA, each a change of the bead-chain scene's membrane.
+  auto chain_spec = [&](double mu, double ea) {
+    protocols::BeamBendingSpec spec = chain_scene.spec;
+    auto chain = std::make_shared<dem::BeadChainSpec>(*spec.bead_chain);
+    chain->skin_friction = mu;
+    chain->axial_stiffness_N_per_mm = ea;
+    spec.bead_chain = chain;
+    return spec;
+  };
+  // Every test side by side where cores are spare, the stiffest membranes (the longest) first; read below.
+  std::vector<std::function<void()>> tests;
+  for (auto ea = stiffnesses.rbegin(); ea != stiffnesses.rend(); ++ea)
+    tests.push_back([&, ea = *ea] { ctx.cache.bending(chain_spec(base.skin_friction, ea)); });
+  for (double mu : frictions) tests.push_back([&, mu] { ctx.cache.bending(chain_spec(mu, base.axial_stiffness_N_per_mm)); });
+  for (const std::string& file : apm_scenes)
+    tests.push_back([&, file] { ctx.cache.bending(protocols::read_bending_scene(ctx.scenario.relative(file)).spec); });
+  ctx.cache.in_parallel(tests);
+  for (const std::string& file : apm_scenes) {
     const protocols::BendingScene s = protocols::read_bending_scene(ctx.scenario.relative(file));
     const auto& r = ctx.cache.bending(s.spec);
     const char* mode = s.spec.skin.mode == dem::SkinMode::fixed_radius ? "APM fixed R_s"
                        : s.spec.skin.mode == dem::SkinMode::constant_length ? "APM constant length" : "APM elastic";
     row(s.name, mode, s.spec.skin.mode == dem::SkinMode::elastic ? significant(s.spec.skin.axial_stiffness_N_per_mm) : "", "", r);
   }
-  // The sweeps: skin friction, then EA, each a change of the bead-chain scene's membrane.
   auto bend_with = [&](double mu, double ea) -> const protocols::BeamBendingResult& {
-    protocols::BeamBendingSpec spec = chain_scene.spec;
-    auto chain = std::make_shared<dem::BeadChainSpec>(*spec.bead_chain);
-    chain->skin_friction = mu;
-    chain->axial_stiffness_N_per_mm = ea;
-    spec.bead_chain = chain;
-    const auto& r = ctx.cache.bending(spec);
+    const auto& r = ctx.cache.bending(chain_spec(mu, ea));
     row(chain_scene.name, "bead chain", significant(ea), significant(mu), r);
     return r;
   };
-  const dem::BeadChainSpec& base = *chain_scene.spec.bead_chain;
-  for (double mu : ctx.fast ? std::vector<double>{} : c.numbers("skin_friction").value_or(std::vector<double>{}))
-    bend_with(mu, base.axial_stiffness_N_per_mm);
-  auto stiffnesses = c.numbers("axial_stiffness_N_per_mm").value_or(std::vector<double>{});
-  if (ctx.fast && stiffnesses.size() > 2) stiffnesses.resize(2);
+  for (double mu : frictions) bend_with(mu, base.axial_stiffness_N_per_mm);
   std::vector<double> ei;
   for (double ea : stiffnesses) ei.push_back(bend_with(base.skin_friction, ea).flexural_rigidity);
   bool increasing = ei.size() >= 2;

@@ -1,6 +1,7 @@
 #include "verify/run_cache.hpp"
 
 #include <chrono>
+#include <thread>
 
 #include "dem/scene_reader.hpp"
 
@@ -48,8 +49,9 @@ const T& RunCache::once(std::map<std::string, Slot<T>>& slots, const std::string
   slot.ready = done.get_future().share();
   slot.record = records_.size();
   records_.push_back({what, 0, asking ? asking->scenario : "", asking ? asking->check : "", 0});
+  const std::string scenario = asking ? asking->scenario : "";
   lock.unlock();
-  if (on_run) on_run(what);
+  if (on_run) on_run(scenario, what);
   const auto start = std::chrono::steady_clock::now();
   try {
     slot.value.emplace(compute());
@@ -64,6 +66,35 @@ const T& RunCache::once(std::map<std::string, Slot<T>>& slots, const std::string
   done.set_value();
   if (slot.error) std::rethrow_exception(slot.error);
   return *slot.value;
+}
+
+void RunCache::in_parallel(const std::vector<std::function<void()>>& tasks) {
+  // Borrow up to one spare thread per task beyond the first (the caller takes tasks too).
+  long borrowed = 0;
+  for (long s = spare_.load(); borrowed + 1 < static_cast<long>(tasks.size()) && s > 0;)
+    if (spare_.compare_exchange_weak(s, s - 1)) ++borrowed, s = spare_.load();
+  CheckCosts* costs = asking;  // the helpers' runs are the calling check's
+  std::atomic<std::size_t> next{0};
+  std::vector<std::exception_ptr> errors(tasks.size());
+  auto take_tasks = [&] {
+    for (std::size_t k; (k = next.fetch_add(1)) < tasks.size();) try {
+        tasks[k]();
+      } catch (...) {
+        errors[k] = std::current_exception();
+      }
+  };
+  std::vector<std::thread> helpers;
+  for (long h = 0; h < borrowed; ++h)
+    helpers.emplace_back([&] {
+      attribute_to(costs);
+      take_tasks();
+      attribute_to(nullptr);
+    });
+  take_tasks();
+  for (std::thread& t : helpers) t.join();
+  spare_ += borrowed;
+  for (const std::exception_ptr& e : errors)
+    if (e) std::rethrow_exception(e);
 }
 
 const SceneRun& RunCache::scene(const std::filesystem::path& file) { return scene(dem::read_scene(file)); }

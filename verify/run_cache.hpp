@@ -9,6 +9,7 @@
 // count of its engine, so neither the schedule nor `one_engine_thread` changes any figure.
 #include <algorithm>
 #include <any>
+#include <atomic>
 #include <exception>
 #include <filesystem>
 #include <functional>
@@ -49,11 +50,22 @@ struct CheckCosts {
 
 class RunCache {
 public:
-  // Told what is about to run (a scene, a bending test), for progress lines; may be empty. Called from
-  // the worker that runs it.
-  std::function<void(const std::string&)> on_run;
-  // Run every engine on one thread (set while several scenarios run at once; the results are the same).
-  bool one_engine_thread = false;
+  // Told what is about to run (a scene, a bending test) and for which scenario, for progress lines; may
+  // be empty. Called from the thread that runs it.
+  std::function<void(const std::string& scenario, const std::string& what)> on_run;
+  // Run every engine on one thread: the verification's scenes are small (at most a few thousand bodies),
+  // where a second OpenMP thread costs more than it gains, and the cores go to scenarios and runs side by
+  // side instead. The results are the same (an engine's figures do not depend on its thread count).
+  bool one_engine_thread = true;
+
+  // The threads the verification may run at once, and how many of them scenario workers hold; the rest
+  // are spare for in_parallel. A worker with no scenario left hands its thread back.
+  void set_threads(std::size_t total, std::size_t workers) { spare_ = static_cast<long>(total) - static_cast<long>(workers); }
+  void release_worker() { ++spare_; }
+  // Runs `tasks` (each asking this cache for runs) side by side on the spare threads and the calling one,
+  // returning when all are done; the first task's error, in task order, is rethrown. A check calls it with
+  // the runs it is about to read, then reads them as before: it changes when they run, not what they give.
+  void in_parallel(const std::vector<std::function<void()>>& tasks);
 
   // The scene file read, run on its engine to the end of its budget.
   const SceneRun& scene(const std::filesystem::path& file);
@@ -90,6 +102,7 @@ private:
   std::map<std::string, Slot<std::any>> other_;
   std::vector<RunRecord> records_;
   std::mutex lammps_;  // LAMMPS' library keeps global state: one instance runs at a time
+  std::atomic<long> spare_{0};
 };
 
 }  // namespace vac::verify

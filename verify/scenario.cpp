@@ -4,13 +4,23 @@
 
 namespace vac::verify {
 
-Scenario::Scenario(const std::filesystem::path& f) : file(f), reader(f), root(reader.root()) {
+namespace {
+
+const io::TomlReader& tiered(io::TomlReader& reader, Tier tier) {
+  if (tier == Tier::long_tier) reader.overlay("long");
+  return reader;
+}
+
+}  // namespace
+
+Scenario::Scenario(const std::filesystem::path& f, Tier tier) : file(f), reader(f), root(tiered(reader, tier).root()) {
   name = root.string("name");
   title = root.string("title");
   source = root.string("source", "");
 }
 
-Scenario::Scenario(std::string_view text, const std::filesystem::path& f) : file(f), reader(text, f), root(reader.root()) {
+Scenario::Scenario(std::string_view text, const std::filesystem::path& f, Tier tier)
+    : file(f), reader(text, f), root(tiered(reader, tier).root()) {
   name = root.string("name");
   title = root.string("title");
   source = root.string("source", "");

@@ -11,11 +11,16 @@
 
 namespace vac::verify {
 
+// Which settings a scenario runs with: its defaults, or its [long] settings laid over them.
+enum class Tier { standard, long_tier };
+
 class Scenario {
 public:
-  explicit Scenario(const std::filesystem::path& file);
+  // Tier::long_tier: the scenario's [long] settings replace its defaults ([long.case] keys those of
+  // [case], and so on): the long tier of `verify --long`. Otherwise [long] is only validated.
+  explicit Scenario(const std::filesystem::path& file, Tier tier = Tier::standard);
   // The same from text, as if read from `file` (tests, fuzzing).
-  Scenario(std::string_view text, const std::filesystem::path& file);
+  Scenario(std::string_view text, const std::filesystem::path& file, Tier tier = Tier::standard);
   Scenario(const Scenario&) = delete;
   Scenario& operator=(const Scenario&) = delete;
 

@@ -79,3 +79,37 @@ TEST(TomlReader, ItsErrorIsAnInputError) {
 
 }  // namespace
 }  // namespace vac::io
+
+namespace vac::io {
+namespace {
+
+// A tier of settings laid over the defaults ([long.case] over [case]): the keys it names are replaced,
+// the others kept, the tier's table dropped, and a replaced key's errors name the tier's line.
+TEST(TomlReader, AnOverlayReplacesTheKeysItNamesAndKeepsTheirLines) {
+  const std::string tiers = "[case]\nfractions = [0.2, 0.1]\nkept = 3\n[long.case]\nfractions = [0.2, 0.1, 0.01]\nbad = \"x\"\n";
+  TomlReader defaults(tiers, "s.toml");
+  EXPECT_EQ(defaults.root().required_table("case").numbers("fractions")->size(), 2u);
+  TomlReader tiered(tiers, "s.toml");
+  tiered.overlay("long");
+  const TomlTable c = tiered.root().required_table("case");
+  EXPECT_EQ(*c.numbers("fractions"), (std::vector<double>{0.2, 0.1, 0.01}));
+  EXPECT_EQ(c.integer("kept"), 3);
+  EXPECT_FALSE(tiered.root().has("long"));
+  try {
+    c.number("bad");
+    ADD_FAILURE();
+  } catch (const TomlError& e) {
+    EXPECT_NE(std::string(e.what()).find("s.toml:6: key 'case.bad'"), std::string::npos) << e.what();
+  }
+  // Nothing to lay over: no change. A sub-table with no table to replace keys of, or not a table: errors.
+  TomlReader plain("[case]\nx = 1\n", "p.toml");
+  plain.overlay("long");
+  EXPECT_EQ(plain.root().required_table("case").integer("x"), 1);
+  for (const char* bad : {"[case]\nx = 1\n[long.settings]\ny = 2\n", "[case]\nx = 1\n[long]\ncase = 3\n", "long = 2\n"}) {
+    TomlReader r(bad, "b.toml");
+    EXPECT_THROW(r.overlay("long"), TomlError) << bad;
+  }
+}
+
+}  // namespace
+}  // namespace vac::io
