@@ -16,6 +16,17 @@ option(VACUUMATICS_PYTHON "Build the Python module in python/ (pybind11-dev, pyt
 option(VACUUMATICS_LAMMPS "Build the LAMMPS engine, when Debian's liblammps-dev is installed" ON)
 option(VACUUMATICS_FUZZ "Build the libFuzzer programs in tests/fuzz (clang only; `make fuzz`)" OFF)
 
+# Unity builds: each target's sources compiled in batches of 8 as one translation unit, so that the heavy
+# headers (GoogleTest, CLI11, pybind11, Eigen, nlohmann_json, toml++) are parsed once a batch: half the
+# compile time of a build (656 s of compiler time file by file, 327 s in batches, release, 2 cores). Each
+# source still compiles alone (-DCMAKE_UNITY_BUILD=OFF): names at namespace scope are unique per target.
+if(NOT DEFINED CMAKE_UNITY_BUILD)
+  set(CMAKE_UNITY_BUILD ON)
+endif()
+if(NOT DEFINED CMAKE_UNITY_BUILD_BATCH_SIZE)
+  set(CMAKE_UNITY_BUILD_BATCH_SIZE 8)
+endif()
+
 # Shared compile settings for every target of the project.
 add_library(vacuumatics_options INTERFACE)
 target_compile_options(vacuumatics_options INTERFACE

@@ -19,7 +19,7 @@
 namespace vac {
 namespace {
 
-constexpr double two_pi = 2.0 * std::numbers::pi;
+using detail::two_pi;
 
 // The segment area of an arc, r^2 (w - sin w)/2,
 // by its series where w is small: w - sin w = w^3/6 (1 - w^2/20 (1 - w^2/42 (1 - w^2/72))).

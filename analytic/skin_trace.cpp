@@ -19,7 +19,7 @@ namespace vac {
 namespace {
 
 using detail::smallest_resolved_fraction;
-constexpr double two_pi = 2.0 * std::numbers::pi;
+using detail::two_pi;
 
 
 std::vector<Vec2> centres_of(const Packing& disks) {

@@ -10,9 +10,10 @@
 
 namespace vac::detail {
 
+inline constexpr double two_pi = 2.0 * 3.14159265358979323846;
+
 // An angle (rad) into [0, 2 pi): the walk's turns and the covered arcs it tests.
 inline double wrap_positive(double angle) {
-  constexpr double two_pi = 2.0 * 3.14159265358979323846;
   double a = std::fmod(angle, two_pi);
   if (a < 0) a += two_pi;
   return a >= two_pi ? 0.0 : a;

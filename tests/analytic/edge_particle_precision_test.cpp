@@ -11,6 +11,7 @@
 #include <boost/math/constants/constants.hpp>
 #include <boost/multiprecision/cpp_bin_float.hpp>
 #include <cmath>
+#include <numbers>
 #include <vector>
 
 #include "analytic/edge_particle.hpp"
@@ -31,10 +32,10 @@ Real beta_reference(Real Ri, Real Rj, Real d, Real Rs) {
   return acos((d * d + a * a - c * c) / (2 * d * a));
 }
 
-Reference reference(const EdgeParticleGeometry& g, double P_v) {
+Reference reference(const EdgeParticleGeometry& g, double pressure) {
   Reference r;
   const Real Ri = g.R_i, Rj = g.R_j, Rk = g.R_k, dij = g.d_ij, dik = g.d_ik, djk = g.d_jk;
-  const Real Rsij = g.Rs_ij, Rsik = g.Rs_ik, P = P_v;
+  const Real Rsij = g.Rs_ij, Rsik = g.Rs_ik, P = pressure;
   if (dij + dik < djk || dij + djk < dik || dik + djk < dij) return r;
   if (Ri + Rj + 2 * Rsij < dij || Ri + Rk + 2 * Rsik < dik) return r;
   if (abs(Ri - Rj) > dij || abs(Ri - Rk) > dik) return r;
@@ -58,17 +59,17 @@ struct Stats {
   double worst_angle = 0, worst_force_rel = 0, worst_force_rel_unallowed = 0;
 };
 
-void compare(const EdgeParticleGeometry& g, double P_v, Stats& stats) {
-  const Reference ref = reference(g, P_v);
+void compare(const EdgeParticleGeometry& g, double pressure, Stats& stats) {
+  const Reference ref = reference(g, pressure);
   ++stats.cases;
   if (!ref.valid) {
-    EXPECT_THROW(evaluate_edge_particle(g, P_v), InputError)
+    EXPECT_THROW(evaluate_edge_particle(g, pressure), InputError)
         << "R=" << g.R_i << "," << g.R_j << "," << g.R_k << " d=" << g.d_ij << "," << g.d_ik << "," << g.d_jk
         << " Rs=" << g.Rs_ij;
     ++stats.invalid_agreed;
     return;
   }
-  const EdgeParticleForces f = evaluate_edge_particle(g, P_v);
+  const EdgeParticleForces f = evaluate_edge_particle(g, pressure);
   auto angle_ok = [&](const char* what, double got, const Real& want) {
     const double err = std::fabs(got - static_cast<double>(want));
     stats.worst_angle = std::max(stats.worst_angle, err);
@@ -80,7 +81,7 @@ void compare(const EdgeParticleGeometry& g, double P_v, Stats& stats) {
   angle_ok("beta_ij", f.angles.beta_ij, ref.beta_ij);
   angle_ok("beta_ik", f.angles.beta_ik, ref.beta_ik);
   angle_ok("alpha", f.angles.alpha, ref.alpha);
-  const double scale = 1e-14 * (g.R_i + std::max(g.Rs_ij, g.Rs_ik)) * P_v;
+  const double scale = 1e-14 * (g.R_i + std::max(g.Rs_ij, g.Rs_ik)) * pressure;
   auto force_ok = [&](const char* what, double got, const Real& want_real) {
     const double want = static_cast<double>(want_real);
     const double err = std::fabs(got - want);
@@ -117,11 +118,10 @@ double third_side(double d_ij, double d_ik, double gamma) {
 }
 
 TEST(EdgeParticlePrecision, SweepAgainstFiftyDigits) {
-  const double R_i = 50.0, P_v = 0.1;
+  const double R_i = 50.0, pressure = 0.1;
   std::vector<double> skin_ratios;
   for (int e = -12; e <= 12; e += 2) skin_ratios.push_back(std::pow(10.0, e));
-  const double pi = 3.14159265358979323846;
-  const double gammas[] = {1e-6, 1e-3, 0.5, pi / 3, 2.0, 3.0, pi - 1e-6, pi - 1e-9};
+  const double gammas[] = {1e-6, 1e-3, 0.5, std::numbers::pi / 3, 2.0, 3.0, std::numbers::pi - 1e-6, std::numbers::pi - 1e-9};
   const double radius_ratios[] = {1e-2, 1.0, 1e2};
   const double contact[] = {0.0, -0.01, 0.01};  // touching, 1 % overlap, 1 % gap of R_i + R_j
   Stats stats;
@@ -138,14 +138,14 @@ TEST(EdgeParticlePrecision, SweepAgainstFiftyDigits) {
             g.d_ik = (g.R_i + g.R_k) * (1 + c);
             g.d_jk = third_side(g.d_ij, g.d_ik, gamma);
             g.Rs_ij = g.Rs_ik = R_i * rs_ratio;
-            compare(g, P_v, stats);
+            compare(g, pressure, stats);
           }
   // Unequal skin radii on the two sides, for the torque and the across-bisector force.
   for (double rs_ratio : skin_ratios)
     for (double gamma : gammas) {
       EdgeParticleGeometry g{R_i, R_i, R_i, 2 * R_i, 2 * R_i, third_side(2 * R_i, 2 * R_i, gamma), R_i * rs_ratio,
                              R_i * rs_ratio * 3.7};
-      compare(g, P_v, stats);
+      compare(g, pressure, stats);
     }
   std::printf("%d cases (%d invalid, refused as the reference says); worst angle error %.3g rad, worst force "
               "relative error %.3g (%.3g without the absolute allowance)\n",
@@ -160,10 +160,9 @@ TEST(EdgeParticlePrecision, SweepAgainstFiftyDigits) {
 // on both sides of where the evaluation stops scaling (the largest length in [2^-400, 2^400] mm), with
 // P_v = 0.1 MPa mm / length so the forces and the torque stay in range. The limits are the sweep's.
 TEST(EdgeParticlePrecision, LengthsAtTheEndsOfTheRangeAgainstFiftyDigits) {
-  const double pi = 3.14159265358979323846;
   Stats stats;
   for (double tiny : {1e-200, 1e-310})
-    for (double gamma : {1e-3, 0.5, 2.0, 3.0, pi - 1e-6})
+    for (double gamma : {1e-3, 0.5, 2.0, 3.0, std::numbers::pi - 1e-6})
       for (double rs_small : {1e-2, 1.0, 1e2})
         for (double rs_big : {1e-3, 1.0, 1e3}) {
           EdgeParticleGeometry g;
@@ -181,7 +180,7 @@ TEST(EdgeParticlePrecision, LengthsAtTheEndsOfTheRangeAgainstFiftyDigits) {
       compare(g, 0.1, stats);
     }
   for (double size : {0x1p-430, 1e-100, 1.0, 1e100, 0x1p410, 1e300})
-    for (double gamma : {1e-6, 0.5, 2.0, pi - 1e-9})
+    for (double gamma : {1e-6, 0.5, 2.0, std::numbers::pi - 1e-9})
       for (double rs_ratio : {1e-12, 1.0, 1e12}) {
         EdgeParticleGeometry g;
         g.R_i = size, g.R_j = 0.5 * size, g.R_k = 3.0 * size;

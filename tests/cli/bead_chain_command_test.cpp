@@ -8,7 +8,7 @@
 
 #include "tests/cli/run_command.hpp"
 
-namespace vac::test {
+namespace vac::test::bead_chain_cli {
 namespace {
 
 namespace fs = std::filesystem;
@@ -96,4 +96,4 @@ TEST(BeadChainCommand, TheChainConvergesToTheApmAtFirstOrderOrBetter) {
 }
 
 }  // namespace
-}  // namespace vac::test
+}  // namespace vac::test::bead_chain_cli

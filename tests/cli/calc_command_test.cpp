@@ -6,7 +6,7 @@
 
 #include "tests/cli/run_command.hpp"
 
-namespace vac::test {
+namespace vac::test::calc_cli {
 namespace {
 
 TEST(CalcCommand, RegularTableHasOneRowPerSkinRadius) {
@@ -68,4 +68,4 @@ TEST(CalcCommand, BadInputExitsTwoWithOneLineNamingTheParameter) {
 }
 
 }  // namespace
-}  // namespace vac::test
+}  // namespace vac::test::calc_cli

@@ -11,7 +11,7 @@
 
 #include "tests/cli/run_command.hpp"
 
-namespace vac::test {
+namespace vac::test::lammps_cli {
 namespace {
 
 namespace fs = std::filesystem;
@@ -130,4 +130,4 @@ TEST(LammpsCommand, ARunThatBlowsUpStopsWithTheStepAndTheParticle) {
 }
 
 }  // namespace
-}  // namespace vac::test
+}  // namespace vac::test::lammps_cli

@@ -7,7 +7,7 @@
 
 #include "tests/cli/run_command.hpp"
 
-namespace vac::test {
+namespace vac::test::packing_cli {
 namespace {
 
 TEST(PackingCommand, HexagonJsonHasParticlesAndTwelveEqualContacts) {
@@ -65,4 +65,4 @@ TEST(PackingCommand, BadInputExitsTwo) {
 }
 
 }  // namespace
-}  // namespace vac::test
+}  // namespace vac::test::packing_cli

@@ -13,7 +13,7 @@
 #include "output/output_directory.hpp"
 #include "tests/cli/run_command.hpp"
 
-namespace vac::test {
+namespace vac::test::reliability_cli {
 namespace {
 
 namespace fs = std::filesystem;
@@ -279,9 +279,9 @@ svg = false
 }
 
 }  // namespace
-}  // namespace vac::test
+}  // namespace vac::test::reliability_cli
 
-namespace vac::test {
+namespace vac::test::reliability_cli {
 namespace {
 
 // Issue 32: the two inputs a mutation fuzz found that never answered, now answered within a second.
@@ -360,4 +360,4 @@ TEST(NoHang, ASecondSignalEndsTheProcessAtOnce) {
 }
 
 }  // namespace
-}  // namespace vac::test
+}  // namespace vac::test::reliability_cli

@@ -7,7 +7,7 @@
 
 #include "tests/cli/run_command.hpp"
 
-namespace vac::test {
+namespace vac::test::simulate_cli {
 namespace {
 
 namespace fs = std::filesystem;
@@ -115,4 +115,4 @@ TEST(SimulateCommand, ABlownUpRunNamesTheStepAndKeepsItsFrames) {
 }
 
 }  // namespace
-}  // namespace vac::test
+}  // namespace vac::test::simulate_cli

@@ -8,7 +8,7 @@
 
 #include "tests/cli/run_command.hpp"
 
-namespace vac::test {
+namespace vac::test::skin_cli {
 namespace {
 
 namespace fs = std::filesystem;
@@ -90,9 +90,9 @@ TEST(SkinCommand, AFailedSvgLeavesTheUsersFileAlone) {
 }
 
 }  // namespace
-}  // namespace vac::test
+}  // namespace vac::test::skin_cli
 
-namespace vac::test {
+namespace vac::test::skin_cli {
 namespace {
 
 // The skin's totals and the packing's header fit 100 columns (they were 130 and 129 wide).
@@ -109,4 +109,4 @@ TEST(TerminalOutput, SkinTotalsAndPackingHeadersFitOneHundredColumns) {
 }
 
 }  // namespace
-}  // namespace vac::test
+}  // namespace vac::test::skin_cli

@@ -9,7 +9,7 @@
 
 #include "tests/cli/run_command.hpp"
 
-namespace vac::test {
+namespace vac::test::verify_cli {
 namespace {
 
 namespace fs = std::filesystem;
@@ -90,9 +90,9 @@ TEST(VerifyCommand, ABrokenScenarioNamesFileLineAndKeyAndTheOthersStillRun) {
 }
 
 }  // namespace
-}  // namespace vac::test
+}  // namespace vac::test::verify_cli
 
-namespace vac::test {
+namespace vac::test::verify_cli {
 namespace {
 
 // --baseline: the same data against its own report passes; one result and one figure point moved beyond
@@ -122,9 +122,9 @@ TEST(VerifyCommand, ABaselineNamesWhatDriftedAndPassesWhenNothingDid) {
 }
 
 }  // namespace
-}  // namespace vac::test
+}  // namespace vac::test::verify_cli
 
-namespace vac::test {
+namespace vac::test::verify_cli {
 namespace {
 
 // Scenarios run on several workers at once; the report may not depend on how many, nor on which
@@ -171,4 +171,4 @@ TEST(VerifyCommand, TheReportIsTheSameOnOneWorkerAndOnSeveral) {
 }
 
 }  // namespace
-}  // namespace vac::test
+}  // namespace vac::test::verify_cli

@@ -6,6 +6,8 @@
 // pair loop sums block by block, is each block's sum in pair order, on any path and thread count.
 #include <gtest/gtest.h>
 
+#include "tests/support/units.hpp"
+
 #include <cmath>
 #include <random>
 #include <stdexcept>
@@ -18,7 +20,6 @@
 namespace vac::dem {
 namespace {
 
-constexpr double density = 1000e-12;  // t/mm^3
 
 // 3000 disks of radii 0.9-1.1 mm on a lattice pressed 0.5 % together, moving and spinning at random.
 World pressed_world(unsigned seed) {
@@ -26,7 +27,7 @@ World pressed_world(unsigned seed) {
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   World w;
   for (const Disk& d : test::jittered_lattice(3000, 1.0, -0.005, 0.002, seed))
-    w.particles.add(d.centre, d.radius * (1 + 0.1 * u(rng)), density);
+    w.particles.add(d.centre, d.radius * (1 + 0.1 * u(rng)), test::water_density_t_per_mm3);
   for (std::size_t i = 0; i < w.particles.size(); ++i) {
     w.particles.velocity[i] = {50 * u(rng), 50 * u(rng)};  // mm/s
     w.particles.angular_velocity[i] = 50 * u(rng);         // rad/s

@@ -2,6 +2,8 @@
 // against the Newton solve of the deformed packing, conservation of the prestress, thread-count
 // independence.
 #include <gtest/gtest.h>
+
+#include "tests/support/units.hpp"
 #include <gsl/gsl_sf_gamma.h>
 
 #include <algorithm>
@@ -21,11 +23,10 @@
 namespace vac::dem {
 namespace {
 
-constexpr double density = 1000e-12;  // 1000 kg/m^3 in t/mm^3
 
 World world_of(const Packing& p) {
   World w;
-  for (const Disk& d : p) w.particles.add(d.centre, d.radius, density);
+  for (const Disk& d : p) w.particles.add(d.centre, d.radius, test::water_density_t_per_mm3);
   return w;
 }
 
@@ -116,7 +117,7 @@ TEST(TwoDiskImpact, LinearLawMatchesItsClosedForm) {
   ContactLawParameters law;
   law.law = NormalLaw::linear;
   law.linear_stiffness_MPa = 1e3;
-  const double m = density * std::numbers::pi * 100, m_star = m / 2, v0 = 100;  // mm/s each way
+  const double m = test::water_density_t_per_mm3 * std::numbers::pi * 100, m_star = m / 2, v0 = 100;  // mm/s each way
   const double omega = std::sqrt(law.linear_stiffness_MPa / m_star);
   const double duration = std::numbers::pi / omega;  // half a period of the pair's oscillation
   // dt = T/2000: Verlet's error in the phase is O((omega dt)^2) ~ 2.5e-6, so 1e-4 holds with margin.
@@ -128,7 +129,7 @@ TEST(TwoDiskImpact, LinearLawMatchesItsClosedForm) {
 
 TEST(TwoDiskImpact, HertzLawMatchesItsClosedForm) {
   ContactLawParameters law;  // Hertz, default material
-  const double m = density * std::numbers::pi * 100, m_star = m / 2, v = 200;  // approach speed
+  const double m = test::water_density_t_per_mm3 * std::numbers::pi * 100, m_star = m / 2, v = 200;  // approach speed
   const double K = hertz_coefficient(law.hertz, 10, 10);
   // Energy: m* v^2 / 2 = (2/5) K delta^(5/2); duration 2 (delta/v) int_0^1 (1 - x^(5/2))^(-1/2) dx
   // = (4/5) B(2/5, 1/2) delta / v = 2.943 delta / v.

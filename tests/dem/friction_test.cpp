@@ -5,6 +5,8 @@
 // balances every particle's force and torque, skin torques of unequal skin radii (eq. 7) included.
 #include <gtest/gtest.h>
 
+#include "tests/support/units.hpp"
+
 #include <cmath>
 #include <cstdio>
 
@@ -20,7 +22,6 @@
 namespace vac::dem {
 namespace {
 
-constexpr double density = 1000e-12;  // t/mm^3
 
 struct Body {
   Vec2 x, v;
@@ -43,8 +44,8 @@ ContactLawParameters frictional_law() {
 // Two free disks: i at the origin, j approaching obliquely, both spinning.
 World impact_world(Vec2 v_j, double omega_i, double omega_j) {
   World w;
-  w.particles.add({0, 0}, 10, density);
-  w.particles.add({0, 10.0 + 8.0 + 1e-6}, 8, density);
+  w.particles.add({0, 0}, 10, test::water_density_t_per_mm3);
+  w.particles.add({0, 10.0 + 8.0 + 1e-6}, 8, test::water_density_t_per_mm3);
   w.particles.velocity[1] = v_j;
   w.particles.angular_velocity[0] = omega_i;
   w.particles.angular_velocity[1] = omega_j;
@@ -167,7 +168,7 @@ TEST(Friction, TheEngineMatchesAReplicaOfTheLawAndTheOldLeverArmsDifferLittle) {
 TEST(Friction, AFreeFrictionalClusterUnderThePressureRelaxesWithNoNetMoment) {
   const Packing p = grown_cluster(40, 20, 60, 3);
   World w;
-  for (const Disk& d : p) w.particles.add(d.centre, d.radius, density);
+  for (const Disk& d : p) w.particles.add(d.centre, d.radius, test::water_density_t_per_mm3);
   std::vector<std::unique_ptr<Model>> models;
   models.push_back(std::make_unique<ContactModel>(frictional_law()));
   SkinSpec skin;
@@ -218,7 +219,7 @@ TEST(Friction, ARelaxedFrictionalPackingBalancesEveryForceAndTorqueOfItsContacts
   }
   ASSERT_GT(largest_torque, 1.0);  // N mm/mm: the skin torques are there
   World w;
-  for (const Disk& d : p) w.particles.add(d.centre, d.radius, density);
+  for (const Disk& d : p) w.particles.add(d.centre, d.radius, test::water_density_t_per_mm3);
   std::vector<std::unique_ptr<Model>> models;
   models.push_back(std::make_unique<ContactModel>(frictional_law()));
   models.push_back(std::make_unique<PointLoadModel>(loads, 0, 1.0));
@@ -275,8 +276,8 @@ namespace {
 // both engines equal to 2e-16 in force after one step). The step then advances the spring by v_t dt.
 TEST(Friction, TheFirstEvaluationTakesTheSpringsAsGiven) {
   World w;
-  w.particles.add({0, 0}, 10, density);
-  w.particles.add({19.9, 0}, 10, density);
+  w.particles.add({0, 0}, 10, test::water_density_t_per_mm3);
+  w.particles.add({19.9, 0}, 10, test::water_density_t_per_mm3);
   w.particles.velocity[1] = {0, 50};  // sliding along the contact's tangent
   std::vector<std::unique_ptr<Model>> models;
   models.push_back(std::make_unique<ContactModel>(frictional_law()));
