@@ -7,7 +7,6 @@
 
 #include <cmath>
 #include <limits>
-#include <regex>
 #include <set>
 #include <sstream>
 #include <string>
@@ -29,21 +28,29 @@ std::string svg_of(const NetworkFigure& f) {
   return out.str();
 }
 
+// Every text between `before` and the next `after` (no std::regex: GCC 12 warns inside <regex> at -O1).
+std::vector<std::string> between(const std::string& svg, const std::string& before, const std::string& after) {
+  std::vector<std::string> found;
+  for (std::size_t at = svg.find(before); at != std::string::npos; at = svg.find(before, at + 1)) {
+    const std::size_t start = at + before.size(), end = svg.find(after, start);
+    if (end != std::string::npos) found.push_back(svg.substr(start, end - start));
+  }
+  return found;
+}
+
 // The stroke colours of the contact lines (lines with stroke-linecap round).
 std::set<std::string> contact_colours(const std::string& svg) {
   std::set<std::string> colours;
-  const std::regex line(R"re(stroke="(#[0-9a-f]{6})" stroke-width="[^"]*" stroke-linecap="round")re");
-  for (std::sregex_iterator it(svg.begin(), svg.end(), line), end; it != end; ++it) colours.insert((*it)[1]);
+  for (const std::string& line : between(svg, "<line ", "/>")) {
+    if (line.find("stroke-linecap=\"round\"") == std::string::npos) continue;
+    const std::size_t at = line.find("stroke=\"#");
+    if (at != std::string::npos) colours.insert(line.substr(at + 8, 7));
+  }
   return colours;
 }
 
 // The colour bar's labels (text anchored at the middle, under the bar).
-std::vector<std::string> bar_labels(const std::string& svg) {
-  std::vector<std::string> labels;
-  const std::regex text(R"re(text-anchor="middle">([^<]*)</text>)re");
-  for (std::sregex_iterator it(svg.begin(), svg.end(), text), end; it != end; ++it) labels.push_back((*it)[1]);
-  return labels;
-}
+std::vector<std::string> bar_labels(const std::string& svg) { return between(svg, "text-anchor=\"middle\">", "</text>"); }
 
 TEST(NetworkFigure, ForcesEqualToRoundOffAreOneColourAndTheLegendSaysSo) {
   const double f = 20 / std::sqrt(3.0);
@@ -113,9 +120,9 @@ TEST(NetworkFigure, EveryFigureHasALengthScaleBarOfARoundLength) {
     NetworkFigure f = triangle(1, 2, 3);
     for (Disk& d : f.particles) d.centre = r / 50 * d.centre, d.radius *= r / 50;
     const std::string svg = svg_of(f);
-    std::smatch m;
-    ASSERT_TRUE(std::regex_search(svg, m, std::regex(R"re(>([0-9.e+-]+) mm</text>)re"))) << r;
-    const double bar = std::stod(m[1]);
+    const std::size_t end = svg.find(" mm</text>"), start = svg.rfind('>', end) + 1;
+    ASSERT_NE(end, std::string::npos) << r;
+    const double bar = std::stod(svg.substr(start, end - start));
     const double mantissa = bar / std::pow(10.0, std::floor(std::log10(bar)));
     EXPECT_TRUE(std::fabs(mantissa - 1) < 1e-9 || std::fabs(mantissa - 2) < 1e-9 || std::fabs(mantissa - 5) < 1e-9) << bar;
     EXPECT_GT(bar, 0.05 * 4 * r);  // about a fifth of the drawing (the packing and its margins: ~8 r)
