@@ -27,6 +27,13 @@ if(NOT DEFINED CMAKE_UNITY_BUILD_BATCH_SIZE)
   set(CMAKE_UNITY_BUILD_BATCH_SIZE 8)
 endif()
 
+# ccache, where it is installed, for rebuilds of a tree already built once (a fresh clone on a machine
+# without it builds the same, only without the cache).
+find_program(VACUUMATICS_CCACHE ccache)
+if(VACUUMATICS_CCACHE AND NOT DEFINED CMAKE_CXX_COMPILER_LAUNCHER)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${VACUUMATICS_CCACHE})
+endif()
+
 # Shared compile settings for every target of the project.
 add_library(vacuumatics_options INTERFACE)
 target_compile_options(vacuumatics_options INTERFACE
@@ -48,6 +55,14 @@ endif()
 if(VACUUMATICS_SANITIZE)
   target_compile_options(vacuumatics_options INTERFACE -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
   target_link_options(vacuumatics_options INTERFACE -fsanitize=address,undefined)
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    # One ASan runtime for every program and the Python module: clang's shared one (the module needs it
+    # preloaded into python, and the programs the tests start inherit that preload), found by rpath.
+    execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libclang_rt.asan-x86_64.so OUTPUT_VARIABLE clang_asan
+                    OUTPUT_STRIP_TRAILING_WHITESPACE)
+    get_filename_component(clang_runtime_dir "${clang_asan}" DIRECTORY)
+    target_link_options(vacuumatics_options INTERFACE -shared-libasan "-Wl,-rpath,${clang_runtime_dir}")
+  endif()
 endif()
 target_include_directories(vacuumatics_options INTERFACE ${PROJECT_SOURCE_DIR})
 

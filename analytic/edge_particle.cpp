@@ -324,8 +324,9 @@ void scale_forces(EdgeParticleForces& f, const LengthScale& s, double P_v) {
   // overflowing bound is inf and fails the test).
   const double m = std::max(4.0, s.largest);
   if (16.0 * P_v * m * m < DBL_MAX) return;
-  const bool finite = std::isfinite(f.F_dir) & std::isfinite(f.F_s_ij) & std::isfinite(f.F_s_ik) & std::isfinite(f.F_indir) &
-                      std::isfinite(f.F_v) & std::isfinite(f.F_across) & std::isfinite(f.M);
+  // Integer ands: every test evaluated, no branch each.
+  const bool finite = int{std::isfinite(f.F_dir)} & int{std::isfinite(f.F_s_ij)} & int{std::isfinite(f.F_s_ik)} & int{std::isfinite(f.F_indir)} &
+                      int{std::isfinite(f.F_v)} & int{std::isfinite(f.F_across)} & int{std::isfinite(f.M)};
   if (!finite)
     throw InputError("P_v = " + format_number(P_v) + " MPa on lengths of up to " + format_number(s.largest) +
                      " mm gives forces or a torque beyond the range of a double (1.8e308)");

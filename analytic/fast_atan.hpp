@@ -74,9 +74,9 @@ inline double fast_atan2(double y, double x) {
 // y = cross of two directions), within 1 ulp of pi absolute: where x < 0, atan2(y, x) = +-pi - atan(y/|x|),
 // which fast_atan2 takes with a positive second argument.
 inline double fast_turn_angle(double y, double x) {
-  constexpr double pi = 3.14159265358979311600e+00;
-  const double angle = x >= 0.0 ? fast_atan2(y, x) : std::copysign(pi, y) - fast_atan2(y, -x);
-  return angle < 0.0 ? angle + 2.0 * pi : angle;
+  constexpr double pi_rounded = 3.14159265358979311600e+00;
+  const double angle = x >= 0.0 ? fast_atan2(y, x) : std::copysign(pi_rounded, y) - fast_atan2(y, -x);
+  return angle < 0.0 ? angle + 2.0 * pi_rounded : angle;
 }
 
 // fast_turn_angle(y, x) > 0, without the arctangent where the answer needs none. The turn is 0 (or -0)

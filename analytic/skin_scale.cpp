@@ -83,7 +83,7 @@ template <class Disks>
   const std::size_t n = disks.size();
   for (std::size_t i = from; i < n; ++i) {
     const Disk in = disks[i];
-    valid &= std::isfinite(in.centre.x) & std::isfinite(in.centre.y) & std::isfinite(in.radius) & (in.radius > 0.0);
+    valid &= int{std::isfinite(in.centre.x)} & int{std::isfinite(in.centre.y)} & int{std::isfinite(in.radius)} & int{in.radius > 0.0};
     largest = in.radius > largest ? in.radius : largest;
     const Disk d = scaled_disk(in, inverse);
     smallest = d.radius < smallest ? d.radius : smallest;

@@ -90,7 +90,7 @@ double validate(const Packing& disks, double skin_radius) {
   bool valid = true;
   double r_min = INFINITY, r_max = 0, reach = 0;
   for (const Disk& d : disks) {
-    valid &= std::isfinite(d.centre.x) & std::isfinite(d.centre.y) & std::isfinite(d.radius) & (d.radius > 0.0);
+    valid &= int{std::isfinite(d.centre.x)} & int{std::isfinite(d.centre.y)} & int{std::isfinite(d.radius)} & int{d.radius > 0.0};
     r_min = d.radius < r_min ? d.radius : r_min;
     r_max = d.radius > r_max ? d.radius : r_max;
     const double far = std::max(std::fabs(d.centre.x), std::fabs(d.centre.y));

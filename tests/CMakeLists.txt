@@ -24,7 +24,8 @@ target_compile_definitions(test_cli PRIVATE
   VACUUMATICS_CLI="$<TARGET_FILE:vacuumatics>"
   VACUUMATICS_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
   VACUUMATICS_MPIEXEC="${MPIEXEC_EXECUTABLE}"
-  $<$<BOOL:${VACUUMATICS_LAMMPS}>:VACUUMATICS_HAVE_LAMMPS>)
+  $<$<BOOL:${VACUUMATICS_LAMMPS}>:VACUUMATICS_HAVE_LAMMPS>
+  $<$<BOOL:${VACUUMATICS_SANITIZE}>:VACUUMATICS_SANITIZED>)
 add_dependencies(test_cli vacuumatics)
 
 # The Python module's tests (unittest, Debian's python3), run against the built module and program.

@@ -164,8 +164,8 @@ SkinRadiusFit fit_skin_radius_to_contact_forces(const Packing& disks, const std:
     }
   };
   nlopt::opt opt(nlopt::LN_BOBYQA, 1);
-  opt.set_lower_bounds({std::log(R_p / 100)});
-  opt.set_upper_bounds({std::log(100 * R_p)});
+  opt.set_lower_bounds(std::vector<double>{std::log(R_p / 100)});
+  opt.set_upper_bounds(std::vector<double>{std::log(100 * R_p)});
   opt.set_xtol_rel(1e-12);
   opt.set_maxeval(2000);
   opt.set_min_objective(objective_adapter<decltype(objective)>, &objective);

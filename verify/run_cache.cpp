@@ -39,8 +39,12 @@ const T& RunCache::once(std::map<std::string, Slot<T>>& slots, const std::string
     ready.wait();  // (made by another worker, or already there)
     lock.lock();
     RunRecord& r = records_[slot.record];
-    ++r.reuses;
-    if (asking) ++asking->runs_reused, asking->reused_seconds += r.seconds;
+    // A check reading a run it made itself (after in_parallel) reuses nothing.
+    const bool own = asking && asking->scenario == r.scenario && asking->check == r.check;
+    if (!own) {
+      ++r.reuses;
+      if (asking) ++asking->runs_reused, asking->reused_seconds += r.seconds;
+    }
     lock.unlock();
     if (slot.error) std::rethrow_exception(slot.error);
     return *slot.value;

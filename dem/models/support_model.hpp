@@ -27,7 +27,7 @@ std::shared_ptr<const ModelSpec> read_support_model(const io::TomlTable& entry, 
 
 class SupportModel final : public Model {
 public:
-  SupportModel(std::vector<std::size_t> particles, std::uint8_t hold) : particles_(std::move(particles)), hold_(hold) {}
+  SupportModel(std::vector<std::size_t> held, std::uint8_t hold) : particles_(std::move(held)), hold_(hold) {}
   const char* name() const override { return "supports"; }
   ModelStage stage() const override { return ModelStage::support; }
   void initialise(World& w) override {

@@ -31,9 +31,16 @@ void replace_in_file(const fs::path& file, const std::string& from, const std::s
 
 TEST(VerifyCommand, ShippedDataPassesAndReportsTheKnownDiscrepancy) {
   const fs::path out = fs::temp_directory_path() / ("vac_report_" + std::to_string(::getpid()));
-  // --fast: every scenario and check, at their cheapest settings (the full run is make verify).
+  // --fast: every scenario and check, at their cheapest settings (the full run is make verify). Under the
+  // sanitizers the 4 x 40 bead-chain beam is left out: the same check as bead_chain_bending's on a beam
+  // twice as long, 50 s of the run's 100 there (the release build runs it).
   allow_mpi_leaks();  // dem_engines runs the LAMMPS engine
-  const CommandResult r = run_vacuumatics(std::string("verify --fast --data ") + VACUUMATICS_DATA_DIR + " --out " + out.string());
+  fs::path data = VACUUMATICS_DATA_DIR;
+#ifdef VACUUMATICS_SANITIZED
+  data = copy_of_data("sanitized");
+  fs::remove(data / "bead_chain_bending_4x40.toml");
+#endif
+  const CommandResult r = run_vacuumatics("verify --fast --data " + data.string() + " --out " + out.string());
   EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
   EXPECT_NE(r.out.find("F_n @ R_s = 50 mm"), std::string::npos);
   EXPECT_NE(r.out.find("discrepancy"), std::string::npos);
@@ -60,6 +67,7 @@ TEST(VerifyCommand, ShippedDataPassesAndReportsTheKnownDiscrepancy) {
   for (const char* figure : {"table1_fit_residuals.svg", "dem_triangle_dem_convergence.svg", "dem_trade_triangle_trade_off.svg"})
     EXPECT_TRUE(fs::exists(out / figure)) << figure;
   fs::remove_all(out);
+  if (data != VACUUMATICS_DATA_DIR) fs::remove_all(data);
 }
 
 TEST(VerifyCommand, AChangedTabulatedCellFailsAndIsNamed) {

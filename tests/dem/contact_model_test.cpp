@@ -167,7 +167,9 @@ TEST(ContactModel, TheAvx2PathIsBitIdenticalToTheScalarOne) {
   // Without and with the dashpot (the two variants with a four-wide path), and with the last 1000 bodies
   // taken as a chain's beads, whose contacts have their own friction (selected lane by lane).
   for (const Path path : wide_paths)
-  for (const auto& [restitution, beads] : {std::pair{1.0, false}, std::pair{0.5, false}, std::pair{1.0, true}}) {
+  for (const auto& [restitution_case, beads_case] : {std::pair{1.0, false}, std::pair{0.5, false}, std::pair{1.0, true}}) {
+    const double restitution = restitution_case;  // (lambdas may not capture structured bindings before C++20's clang 16)
+    const bool beads = beads_case;
     auto run = [&](Path p) {
       ContactLawParameters law = frictional_law(NormalLaw::hertz);
       law.damping_ratio = damping_ratio_from_restitution(restitution);
