@@ -9,6 +9,7 @@
 #include "analytic/edge_particle.hpp"
 #include "core/input_error.hpp"
 #include "cli/commands.hpp"
+#include "core/plausibility.hpp"
 #include "core/number_format.hpp"
 #include "io/text_table.hpp"
 #include "io/json_writer.hpp"
@@ -49,6 +50,8 @@ void run_regular(const CalcOptions& o) {
                      " deg: must lie strictly between 0 and 180 (F_n = F_v / (2 cos(gamma/2)) needs gamma < 180)");
   }
   if (o.rs.empty()) throw InputError("--rs: give at least one skin radius in mm, e.g. --rs 5,50,250");
+  warn(degrees_look_like_radians_warning(o.gamma_deg, "--gamma"));
+  warn(vacuum_pressure_warning(o.pv, "--pv"));
   const double gamma = o.gamma_deg * std::numbers::pi / 180.0;
   std::vector<RegularEdgeForces> rows;
   for (double rs : o.rs) {
@@ -82,6 +85,7 @@ void run_general(const CalcOptions& o) {
   require_packing_overlap(o.ri, o.rj, o.dij, "--dij");
   require_packing_overlap(o.ri, o.rk, o.dik, "--dik");
   const EdgeParticleForces f = evaluate_edge_particle(g, o.pv);
+  warn(vacuum_pressure_warning(o.pv, "--pv"));
   if (o.json) {
     io::JsonWriter w(std::cout);
     w.begin_array();

@@ -50,6 +50,31 @@ void refuse_unknown_subcommand(const CLI::App& app, int argc, char** argv) {
                         " (see vacuumatics --help)");
 }
 
+// An option the subcommand does not have: name the nearest one it has (CLI11 says only that the argument
+// was not expected, and lists its value with it).
+std::string unexpected_option_hint(const CLI::App& app) {
+  const std::vector<const CLI::App*> given = app.get_subcommands([](const CLI::App* s) { return s->parsed(); });
+  const CLI::App& scope = given.empty() ? app : *given.front();
+  const std::string where = given.empty() ? "vacuumatics" : "vacuumatics " + scope.get_name();
+  for (const std::string& arg : app.remaining(true)) {
+    if (arg.size() < 2 || arg[0] != '-') continue;
+    const std::string name = arg.substr(0, arg.find('='));
+    std::string nearest;
+    std::size_t best = SIZE_MAX;
+    for (const CLI::Option* o : scope.get_options()) {
+      std::vector<std::string> names;
+      for (const std::string& l : o->get_lnames()) names.push_back("--" + l);
+      for (const std::string& n : o->get_snames()) names.push_back("-" + n);
+      for (const std::string& n : names)
+        if (const std::size_t d = edit_distance(name, n); d < best) best = d, nearest = n;
+    }
+    if (best <= std::max<std::size_t>(2, name.size() / 3))
+      return "'" + name + "' is not an option of " + where + ": did you mean '" + nearest + "'? (see " + where + " --help)";
+    return "'" + name + "' is not an option of " + where + " (see " + where + " --help)";
+  }
+  return "";
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -89,6 +114,18 @@ int main(int argc, char** argv) {
     return app.exit(e);
   } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
+  } catch (const CLI::ExtrasError& e) {
+    const std::string hint = unexpected_option_hint(app);
+    std::cerr << "vacuumatics: error: " << (hint.empty() ? std::string(e.what()) : hint) << '\n';
+    return 2;
+  } catch (const CLI::RequiredError& e) {
+    if (argc < 2) {  // no arguments at all: the usage, and where to read more
+      std::cerr << "vacuumatics: error: a subcommand is required; usage: vacuumatics calc|skin|packing|simulate|verify "
+                   "[options] (see vacuumatics --help, or vacuumatics SUBCOMMAND --help)\n";
+      return 2;
+    }
+    std::cerr << "vacuumatics: error: " << e.what() << '\n';
+    return 2;
   } catch (const CLI::ParseError& e) {
     std::cerr << "vacuumatics: error: " << e.what() << '\n';
     return 2;

@@ -9,6 +9,7 @@
 #include "analytic/packing_forces.hpp"
 #include "analytic/packing_generators.hpp"
 #include "cli/commands.hpp"
+#include "core/plausibility.hpp"
 #include "core/number_format.hpp"
 #include "io/atomic_file.hpp"
 #include "io/json_writer.hpp"
@@ -71,6 +72,7 @@ NetworkLawSpec network_law(const PackingOptions& o) {
 void run_packing(const PackingOptions& o) {
   require_positive_finite("--pv", o.pv, "MPa");
   require_positive_finite("--rs", o.rs, "mm");
+  warn(vacuum_pressure_warning(o.pv, "--pv"));
   const Packing p = generate_packing(packing_request(o), "--");
   if (!o.csv.empty()) io::write_file_atomically(o.csv, [&](std::ostream& out) { write_disks_csv(out, p); });
   const std::vector<Contact> contacts = find_contacts(p);

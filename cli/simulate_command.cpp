@@ -10,6 +10,7 @@
 #include <iostream>
 
 #include "cli/commands.hpp"
+#include "core/plausibility.hpp"
 #include "cli/interrupt.hpp"
 #include "core/number_format.hpp"
 #include "io/progress.hpp"
@@ -36,6 +37,8 @@ struct SimulateOptions {
 
 int run_bending(const SimulateOptions& o) {
   protocols::BendingScene scene = protocols::read_bending_scene(o.scene);
+  warn(vacuum_pressure_warning(scene.spec.bead_chain ? scene.spec.bead_chain->pressure_MPa : scene.spec.skin.pressure_MPa,
+                               o.scene + ": skin pressure_MPa"));
   if (o.threads >= 0) scene.spec.relax.threads = o.threads;
   if (!o.engine.empty()) scene.spec.engine = o.engine;
   const std::string out_dir = o.out.empty() ? output::file_name_of(scene.name) + "-out" : o.out;
@@ -107,6 +110,8 @@ int run_simulate(const SimulateOptions& o) {
     return run_bending(o);
   }
   dem::SceneSpec scene = dem::read_scene(o.scene);
+  for (const auto& m : scene.models)
+    if (const auto p = m->vacuum_pressure_MPa()) warn(vacuum_pressure_warning(*p, o.scene + ": " + m->type() + " pressure_MPa"));
   if (o.threads >= 0) scene.run.threads = o.threads;
   if (o.max_steps > 0) scene.run.max_steps = static_cast<std::uint64_t>(o.max_steps);
   const std::string out_dir = o.out.empty() ? output::file_name_of(scene.name) + "-out" : o.out;

@@ -9,6 +9,7 @@
 #include "analytic/skin.hpp"
 #include "analytic/skin_length_solve.hpp"
 #include "cli/commands.hpp"
+#include "core/plausibility.hpp"
 #include "core/number_format.hpp"
 #include "io/atomic_file.hpp"
 #include "io/json_writer.hpp"
@@ -40,6 +41,7 @@ void run_skin(const SkinOptions& o) {
   const int modes = std::isfinite(o.rs) + std::isfinite(o.length) + (std::isfinite(o.ea) || std::isfinite(o.rest_length));
   if (modes != 1) throw InputError("skin: give exactly one of --rs, --length, or --ea with --rest-length");
   require_positive_finite("--pv", o.pv, "MPa");
+  warn(vacuum_pressure_warning(o.pv, "--pv"));
   const Packing disks = read_disks_csv(o.disks_file);
   double rs = o.rs;
   std::string how = "given";

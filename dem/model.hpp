@@ -10,6 +10,7 @@
 // model_registry.cpp.
 #include <cmath>
 #include <memory>
+#include <optional>
 #include <string>
 #include <string_view>
 
@@ -63,6 +64,8 @@ public:
   virtual bool once_per_scene() const { return true; }
   virtual std::unique_ptr<Model> create(const SceneSpec& scene) const = 0;
   virtual void describe(SpecWriter& out) const = 0;
+  // The vacuum pressure this Model applies (MPa), for the plausibility warnings; none for most Models.
+  virtual std::optional<double> vacuum_pressure_MPa() const { return std::nullopt; }
 };
 
 }  // namespace vac::dem

@@ -18,6 +18,7 @@ add_subdirectory(fuzz)
 vacuumatics_test(test_cli
   SOURCES cli/calc_command_test.cpp cli/skin_command_test.cpp cli/packing_command_test.cpp cli/simulate_command_test.cpp
           cli/verify_command_test.cpp cli/reliability_test.cpp cli/lammps_command_test.cpp cli/bead_chain_command_test.cpp
+          cli/usability_test.cpp
   LIBS nlohmann_json::nlohmann_json vacuumatics_output
   LABELS cli)
 target_compile_definitions(test_cli PRIVATE

@@ -62,6 +62,27 @@ std::string anchor_of(const std::string& name) {
 
 std::string reference_of(const CheckResult& r) { return r.expected_text.empty() ? significant(r.expected, 8) : r.expected_text; }
 
+// A result's verdict in words, the same in every report: a threshold as "at least 0.8"; a measured
+// deviation (its reference is 0) as one, relative where its unit is a fraction ("of the largest force");
+// otherwise the value against its reference with the deviation and the tolerance.
+// The table cells of a result: a threshold check's reference reads "at least 0.8", with no deviation
+// and no tolerance (it has none).
+std::string reference_cell(const CheckResult& r) { return r.above ? "at least " + reference_of(r) : reference_of(r); }
+std::string deviation_cell(const CheckResult& r) { return r.above ? "–" : significant(r.deviation(), 3); }
+std::string tolerance_cell(const CheckResult& r) { return r.above ? "–" : significant(r.tolerance, 3) + (r.unit.empty() ? "" : " " + r.unit); }
+
+std::string verdict_of(const CheckResult& r, int digits = 6) {
+  const std::string unit = r.unit.empty() ? "" : " " + r.unit;
+  if (r.above) return significant(r.got, digits) + " (at least " + reference_of(r) + unit + ")";
+  if (r.expected == 0 && r.expected_text.empty()) {
+    const bool relative = r.unit.rfind("of ", 0) == 0;
+    return std::string(relative ? "relative deviation " : "deviation ") + significant(r.got, 3) + " (tolerance " +
+           significant(r.tolerance, 3) + unit + ")";
+  }
+  return significant(r.got, digits) + " against " + reference_of(r) + " (deviation " + significant(r.deviation(), 3) +
+         ", tolerance " + significant(r.tolerance, 3) + unit + ")";
+}
+
 // Where the time went: every scenario's checks with their wall times, the runs each made and the runs it
 // took from the cache (made, and paid for, by an earlier check). A scenario's checks add up to its own
 // time but for its validation; on several workers the scenarios' times add up to more than the wall time.
@@ -103,8 +124,8 @@ void write_markdown(const VerificationRun& run, std::ostream& out) {
     for (const auto& r : run.results)
       if (r.scenario == sc.name)
         out << "| " << cell(r.check) << " | " << cell(r.item) << " | " << outcome_name(r.outcome) << " | " << significant(r.got, 8)
-            << " | " << cell(reference_of(r)) << " | " << significant(r.deviation(), 3) << " | " << significant(r.tolerance, 3) << " "
-            << cell(r.unit) << " | " << cell(r.note) << " |\n";
+            << " | " << cell(reference_cell(r)) << " | " << deviation_cell(r) << " | " << cell(tolerance_cell(r)) << " | " << cell(r.note)
+            << " |\n";
     for (std::size_t k = sc.first_markdown; k < sc.first_markdown + sc.markdown_count; ++k) out << '\n' << run.markdown[k] << '\n';
     for (std::size_t k = sc.first_figure; k < sc.first_figure + sc.figure_count; ++k)
       out << "\n![" << run.figures[k].title << "](" << run.figures[k].name << ".svg)\n";
@@ -189,9 +210,7 @@ void write_html(const VerificationRun& run, const std::vector<std::string>& svgs
       if (r.outcome == o)
         out << "<div class=\"box" << (o == Outcome::known_discrepancy ? " known" : "") << "\"><p><span class=\"" << outcome_name(o)
             << "\">" << outcome_name(o) << "</span> <a href=\"#" << anchor_of(r.scenario) << "\">" << html_escape(r.scenario)
-            << "</a>: " << html_escape(r.item) << ": computed " << significant(r.got, 8) << " against " << html_escape(reference_of(r))
-            << " (deviation " << significant(r.deviation(), 3) << ", tolerance " << significant(r.tolerance, 3) << " "
-            << html_escape(r.unit) << ")</p><p>" << html_escape(r.note) << "</p></div>\n";
+            << "</a>: " << html_escape(r.item) << ": " << html_escape(verdict_of(r, 8)) << "</p><p>" << html_escape(r.note) << "</p></div>\n";
   if (!failures && count(run, Outcome::known_discrepancy) == 0) out << "<p>None.</p>\n";
   out << "<nav><h2>Contents</h2><ul>\n";
   for (const ScenarioSummary& sc : run.scenarios)
@@ -205,9 +224,8 @@ void write_html(const VerificationRun& run, const std::vector<std::string>& svgs
     for (const auto& r : run.results)
       if (r.scenario == sc.name)
         out << "<tr><td>" << html_escape(r.check) << "</td><td>" << html_escape(r.item) << "</td><td class=\"" << outcome_name(r.outcome)
-            << "\">" << outcome_name(r.outcome) << "</td><td>" << significant(r.got, 8) << "</td><td>" << html_escape(reference_of(r))
-            << "</td><td>" << significant(r.deviation(), 3) << "</td><td>" << significant(r.tolerance, 3) << " " << html_escape(r.unit)
-            << "</td><td>" << html_escape(r.note) << "</td></tr>\n";
+            << "\">" << outcome_name(r.outcome) << "</td><td>" << significant(r.got, 8) << "</td><td>" << html_escape(reference_cell(r))
+            << "</td><td>" << deviation_cell(r) << "</td><td>" << html_escape(tolerance_cell(r)) << "</td><td>" << html_escape(r.note) << "</td></tr>\n";
     out << "</table>\n";
     for (std::size_t k = sc.first_markdown; k < sc.first_markdown + sc.markdown_count; ++k) out << markdown_to_html(run.markdown[k]);
     for (std::size_t k = sc.first_figure; k < sc.first_figure + sc.figure_count; ++k) {
@@ -228,9 +246,8 @@ void print_table(const VerificationRun& run, std::ostream& out) {
                       {"reference", ""}, {"deviation", ""}, {"tolerance", ""}, {"unit", ""}})
     t.add_column(h, u);
   for (const auto& r : run.results) {
-    t.add_row({r.scenario, r.check, r.item, outcome_name(r.outcome), significant(r.got),
-               r.expected_text.empty() ? significant(r.expected) : r.expected_text, significant(r.deviation(), 3),
-               significant(r.tolerance, 3), r.unit});
+    t.add_row({r.scenario, r.check, r.item, outcome_name(r.outcome), significant(r.got), reference_cell(r), deviation_cell(r),
+               r.above ? "–" : significant(r.tolerance, 3), r.above ? "" : r.unit});
   }
   t.print(out);
 }
@@ -250,10 +267,7 @@ void print_summary(const VerificationRun& run, std::ostream& out) {
   t.print(out);
   for (const auto& r : run.results) {
     if (r.outcome == Outcome::pass) continue;
-    const std::string reference = r.expected_text.empty() ? significant(r.expected) : r.expected_text;
-    out << io::wrapped(std::string(outcome_name(r.outcome)) + ": " + r.scenario + ", " + r.item + ": " + significant(r.got) +
-                           " against " + reference + " (deviation " + significant(r.deviation(), 3) + ", tolerance " +
-                           significant(r.tolerance, 3) + (r.unit.empty() ? "" : " " + r.unit) + ")",
+    out << io::wrapped(std::string(outcome_name(r.outcome)) + ": " + r.scenario + ", " + r.item + ": " + verdict_of(r),
                        io::terminal_width, "    ", 2);
     if (!r.note.empty()) out << io::wrapped("    " + r.note, io::terminal_width, "    ", 2);
   }
@@ -334,10 +348,7 @@ void write_reports(const VerificationRun& run, output::OutputDirectory& director
       for (const auto* r : results) {
         out << "    <testcase classname=\"" << xml_escape(scenario + "." + r->check) << "\" name=\""
             << xml_escape(r->item) << "\" time=\"" << r->seconds << "\">";
-        const std::string detail = "computed " + significant(r->got, 10) + ", reference " +
-                                   (r->expected_text.empty() ? significant(r->expected, 10) : r->expected_text) +
-                                   ", deviation " + significant(r->deviation(), 3) + ", tolerance " + significant(r->tolerance, 3) +
-                                   " " + r->unit;
+        const std::string detail = verdict_of(*r, 10);
         if (r->outcome == Outcome::fail) {
           out << "<failure message=\"" << xml_escape(detail) << "\">" << xml_escape(r->note) << "</failure>";
         } else if (r->outcome == Outcome::known_discrepancy) {

@@ -49,6 +49,7 @@ struct BeadChainSpec final : ModelSpec {
   std::vector<std::size_t> members;       // the enclosed particles; empty: all
 
   const char* type() const override { return "bead_chain"; }
+  std::optional<double> vacuum_pressure_MPa() const override { return pressure_MPa; }
   std::unique_ptr<Model> create(const SceneSpec& scene) const override;
   void describe(SpecWriter& out) const override;
   double spacing() const { return bead_spacing_mm.value_or(2 * bead_radius_mm); }

@@ -20,6 +20,7 @@ struct PressureModelSpec final : ModelSpec {
   const char* type() const override { return "atmospheric_pressure"; }
   std::unique_ptr<Model> create(const SceneSpec& scene) const override;
   void describe(SpecWriter& out) const override;
+  std::optional<double> vacuum_pressure_MPa() const override { return skin.pressure_MPa; }
 };
 std::shared_ptr<const ModelSpec> read_pressure_model(const io::TomlTable& entry, const SceneSpec& scene);
 

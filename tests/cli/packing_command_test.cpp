@@ -59,7 +59,7 @@ TEST(PackingCommand, BadInputExitsTwo) {
   for (const Case& c : cases) {
     const CommandResult r = run_vacuumatics(c.arguments);
     EXPECT_EQ(r.exit_code, 2) << c.arguments;
-    EXPECT_EQ(line_count(r.err), 1) << r.err;
+    EXPECT_EQ(error_line_count(r.err), 1) << r.err;
     EXPECT_NE(r.err.find(c.names), std::string::npos) << c.arguments << " -> " << r.err;
   }
 }

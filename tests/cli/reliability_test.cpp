@@ -46,7 +46,7 @@ void expect_cases(const std::vector<Case>& cases) {
     const CommandResult r = run_vacuumatics(c.arguments, 60);
     EXPECT_EQ(r.exit_code, c.exit_code) << c.what << ": " << c.arguments << "\n" << r.err;
     if (c.exit_code == 2) {
-      EXPECT_EQ(line_count(r.err), 1) << c.what << ": " << r.err;
+      EXPECT_EQ(error_line_count(r.err), 1) << c.what << ": " << r.err;
     }
     EXPECT_NE((r.err + r.out).find(c.message), std::string::npos) << c.what << ": " << c.arguments << " -> " << r.err;
   }

@@ -73,4 +73,14 @@ inline int line_count(const std::string& s) {
   return n;
 }
 
+// The lines of stderr that are errors: all but the plausibility warnings ("vacuumatics: warning: ..."),
+// which may precede an error and never change the exit code.
+inline int error_line_count(const std::string& err) {
+  int n = 0;
+  std::size_t start = 0;
+  for (std::size_t end; (end = err.find('\n', start)) != std::string::npos; start = end + 1)
+    n += err.compare(start, 21, "vacuumatics: warning:") != 0;
+  return n;
+}
+
 }  // namespace vac::test

@@ -92,7 +92,7 @@ TEST(SimulateCommand, BadScenesNameTheKeyAndTheLine) {
     write(scene, c.scene);
     const CommandResult r = run_vacuumatics("simulate " + scene.string() + " --out " + (dir / "out").string());
     EXPECT_EQ(r.exit_code, 2) << c.scene;
-    EXPECT_EQ(line_count(r.err), 1) << r.err;
+    EXPECT_EQ(error_line_count(r.err), 1) << r.err;
     EXPECT_NE(r.err.find(c.names), std::string::npos) << c.scene << "\n -> " << r.err;
   }
   fs::remove_all(dir);

@@ -68,7 +68,7 @@ TEST(SkinCommand, BadInputExitsTwoNamingTheCause) {
     const fs::path csv = write_temp("bad" + std::to_string(k++) + ".csv", c.csv);
     const CommandResult r = run_vacuumatics("skin " + csv.string() + " --pv 0.1 " + c.arguments);
     EXPECT_EQ(r.exit_code, 2) << c.csv;
-    EXPECT_EQ(line_count(r.err), 1) << r.err;
+    EXPECT_EQ(error_line_count(r.err), 1) << r.err;
     EXPECT_NE(r.err.find(c.names), std::string::npos) << c.csv << " -> " << r.err;
     fs::remove(csv);
   }

@@ -180,3 +180,27 @@ TEST(VerifyCommand, TheReportIsTheSameOnOneWorkerAndOnSeveral) {
 
 }  // namespace
 }  // namespace vac::test::verify_cli
+
+namespace vac::test::verify_cli {
+namespace {
+
+// A deviation reads as one, a threshold as a threshold: never "against 0" or "tolerance 0".
+TEST(VerifyCommand, DeviationsAndThresholdsReadAsWhatTheyAre) {
+  const fs::path dir = fresh_directory("wording");
+  const CommandResult r = run_vacuumatics("verify --quiet --only dem_triangle --data " + std::string(VACUUMATICS_DATA_DIR) +
+                                          " --out " + (dir / "a").string());
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("scenes/triangle_rs5.toml: relative\n    deviation 0.00197 (tolerance 0.0001 of the largest force)"),
+            std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find("against 0 ("), std::string::npos) << r.out;
+  const CommandResult t = run_vacuumatics("verify --quiet --fast --only bead_chain_apm --data " + std::string(VACUUMATICS_DATA_DIR) +
+                                          " --out " + (dir / "b").string());
+  EXPECT_EQ(t.exit_code, 0) << t.err;
+  const std::string md = slurp(dir / "b" / "report.md");
+  EXPECT_NE(md.find("| order of convergence of F_n to the APM in r_b/R_p, apm_triangle | pass | "), std::string::npos);
+  EXPECT_NE(md.find(" | at least 0.8 | – | – | "), std::string::npos) << md.substr(0, 2000);
+  fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace vac::test::verify_cli

@@ -108,7 +108,8 @@ def run(program, args, timeout, work):
         return "signal %s" % signal.Signals(-p.returncode).name, err
     if p.returncode == 3:
         return "exit 3", err
-    if p.returncode == 2 and err.count("\n") != 1:
+    errors = [l for l in err.split("\n") if l and not l.startswith("vacuumatics: warning:")]
+    if p.returncode == 2 and len(errors) != 1:
         return "exit 2 without one line", err
     return "exit %d" % p.returncode, err
 
