@@ -33,6 +33,8 @@ Packing read_disks_csv(std::istream& in, const std::string& source) {
 }
 
 Packing read_disks_csv(const std::filesystem::path& file) {
+  std::error_code error;
+  if (!std::filesystem::exists(file, error)) throw MissingFileError(file.string() + ": no such file");
   std::ifstream in(file, std::ios::binary);
   if (!in) throw InputError(file.string() + ": cannot open for reading");
   return read_disks_csv(in, file.string());

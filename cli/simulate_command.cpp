@@ -35,6 +35,17 @@ struct SimulateOptions {
   long long max_steps = -1;
 };
 
+// The first opening as the summary states it: the bracket, the contact(s) and where.
+std::string opening_text(const protocols::BeamBendingResult& r, const protocols::BeamBendingSpec& spec) {
+  if (!r.first_opening_load) return "no contact opened";
+  std::string pairs;
+  for (const protocols::ContactOpening& o : r.first_openings)
+    pairs += (pairs.empty() ? "" : ", ") + std::to_string(o.i) + "-" + std::to_string(o.j) + " at (" + significant(o.midpoint.x, 4) +
+             ", " + significant(o.midpoint.y, 4) + ") mm" + (o.tensile_side ? " (tensile side)" : " (compressed side)");
+  return "first opening between F = " + significant(r.opening_lower) + " and " + significant(*r.first_opening_load) +
+         " N/mm (bisected to " + significant(100 * spec.opening_tolerance) + " %): " + pairs;
+}
+
 int run_bending(const SimulateOptions& o) {
   protocols::BendingScene scene = protocols::read_bending_scene(o.scene);
   warn(vacuum_pressure_warning(scene.spec.bead_chain ? scene.spec.bead_chain->pressure_MPa : scene.spec.skin.pressure_MPa,
@@ -59,6 +70,7 @@ int run_bending(const SimulateOptions& o) {
         [&] { return interrupt.requested(); });
   }
   protocols::write_bending_outputs(directory, scene, result);
+  const double skin_radius = scene.spec.bead_chain ? scene.spec.bead_chain->skin_radius_mm : scene.spec.skin.skin_radius_mm;
   if (result.interrupted) {
     std::fprintf(stderr, "vacuumatics: interrupted by %s after %zu of %zu levels; the levels done are in %s\n", interrupt.name(),
                  result.load.empty() ? 0 : result.load.size() - 1, scene.spec.levels.size(), out_dir.c_str());
@@ -71,8 +83,8 @@ int run_bending(const SimulateOptions& o) {
   std::fputs(io::wrapped(scene.name + ": " + count_of(result.load.size() - 1, "level", "levels") + " in " +
                          significant(result.seconds, 3) + " s; span " + significant(result.span_mm) + " mm; EI = " +
                          significant(result.flexural_rigidity) + " N mm^2/mm (Euler-Bernoulli, from the initial slope); linearity " +
-                         significant(result.linearity, 3) + "; first tensile-side opening " +
-                         (result.first_opening_load ? "at F = " + significant(*result.first_opening_load) + " N/mm" : "not reached") +
+                         significant(result.linearity, 3) + "; skin radius R_s = " + significant(skin_radius) + " mm (" +
+                         significant(skin_radius / scene.spec.radius_mm, 3) + " R_p); " + opening_text(result, scene.spec) +
                          "; outputs in " + out_dir)
                  .c_str(),
              stdout);

@@ -17,6 +17,12 @@ public:
   using std::invalid_argument::invalid_argument;
 };
 
+// An input file or directory that is not there (Python raises FileNotFoundError for it, the CLI exits 2).
+class MissingFileError : public InputError {
+public:
+  using InputError::InputError;
+};
+
 [[noreturn, gnu::cold, gnu::noinline]] inline void throw_not_positive_finite(std::string_view name, double value,
                                                                           const char* unit) {
   throw InputError(std::string(name) + " = " + format_number(value) + " " + unit + ": must be positive and finite");

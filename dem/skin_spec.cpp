@@ -29,10 +29,22 @@ void SkinSpec::describe(SpecWriter& out) const {
   out.value("record_history", record_history);
 }
 
-SkinSpec read_skin(const io::TomlTable& t, const SkinSpec& defaults) {
+double read_skin_radius(const io::TomlTable& t, double mean_particle_radius_mm, double default_fraction) {
+  if (t.has("skin_radius_mm") && t.has("skin_radius_fraction"))
+    t.fail("skin_radius_fraction", "give one of skin_radius_mm (mm) and skin_radius_fraction (of the mean particle radius)");
+  if (t.has("skin_radius_mm")) return t.positive("skin_radius_mm");
+  const double fraction = t.positive("skin_radius_fraction", default_fraction);
+  const double r = fraction * mean_particle_radius_mm;
+  if (!(r > 0) || !std::isfinite(r))
+    t.fail("skin_radius_fraction", format_number(fraction) + " of the mean particle radius " + format_number(mean_particle_radius_mm) +
+                                       " mm is not a positive, finite skin radius");
+  return r;
+}
+
+SkinSpec read_skin(const io::TomlTable& t, double mean_particle_radius_mm, const SkinSpec& defaults, double default_radius_fraction) {
   SkinSpec s = defaults;
   s.pressure_MPa = t.positive("pressure_MPa", s.pressure_MPa);
-  s.skin_radius_mm = t.positive("skin_radius_mm", s.skin_radius_mm);
+  s.skin_radius_mm = read_skin_radius(t, mean_particle_radius_mm, default_radius_fraction);
   if (t.has("skin_mode") && t.string("skin_mode") == "bead_chain")
     t.fail("skin_mode", "\"bead_chain\" is a Model of its own: [[models]] type = \"bead_chain\" (in a bending scene's [skin]: "
                         "skin_mode = \"bead_chain\")");

@@ -36,10 +36,18 @@ struct SkinSpec {
 };
 
 // The keys read_skin accepts, for the caller's only_keys.
-inline constexpr std::string_view skin_keys[] = {"pressure_MPa", "skin_radius_mm", "skin_mode", "axial_stiffness_N_per_mm",
-                                                 "rest_length_mm", "rest_length_fraction", "inflation_mm", "update_interval",
-                                                 "record_history"};
+inline constexpr std::string_view skin_keys[] = {"pressure_MPa", "skin_radius_mm", "skin_radius_fraction", "skin_mode",
+                                                 "axial_stiffness_N_per_mm", "rest_length_mm", "rest_length_fraction",
+                                                 "inflation_mm", "update_interval", "record_history"};
 
-SkinSpec read_skin(const io::TomlTable& table, const SkinSpec& defaults = {});
+// The skin radius a table gives: skin_radius_mm, or skin_radius_fraction times the mean radius of the
+// particles it encloses, or (neither given) `default_fraction` times that radius; both given is an error.
+// No absolute default: a skin radius is only meaningful against the particles' size.
+double read_skin_radius(const io::TomlTable& table, double mean_particle_radius_mm, double default_fraction);
+
+// `mean_particle_radius_mm`: of the particles the skin encloses, for the skin radius (read_skin_radius,
+// default R_s = R_p).
+SkinSpec read_skin(const io::TomlTable& table, double mean_particle_radius_mm, const SkinSpec& defaults = {},
+                   double default_radius_fraction = 1.0);
 
 }  // namespace vac::dem

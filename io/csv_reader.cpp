@@ -51,6 +51,8 @@ CsvTable read_csv(std::istream& in, const std::string& source) {
 }
 
 CsvTable read_csv(const std::filesystem::path& file) {
+  std::error_code error;
+  if (!std::filesystem::exists(file, error)) throw MissingFileError(file.string() + ": no such file");
   std::ifstream in(file, std::ios::binary);
   if (!in) throw InputError(file.string() + ": cannot open for reading");
   return read_csv(in, file.string());

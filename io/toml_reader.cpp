@@ -17,7 +17,7 @@ std::string list_of(std::initializer_list<const char*> names) {
 
 TomlReader::TomlReader(const std::filesystem::path& file) : file_(file) {
   std::error_code error;
-  if (!std::filesystem::is_regular_file(file, error)) throw TomlError(file.string() + ": no such file");
+  if (!std::filesystem::is_regular_file(file, error)) throw MissingFileError(file.string() + ": no such file");
   std::ifstream in(file, std::ios::binary);
   if (!in) throw TomlError(file.string() + ": cannot open for reading");
   std::stringstream text;

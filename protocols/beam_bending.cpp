@@ -194,6 +194,72 @@ BeamBendingResult run_beam_bending(const BeamBendingSpec& spec,
     for (std::size_t i : l.loaded) held_start.push_back(state.position[i]);
     engine->add_supports(l.loaded, dem::hold_y);
   }
+  // A level value applied (a load factor, or the loaded particles moved down by it), and the total load
+  // it carries once relaxed.
+  auto apply = [&](double value) {
+    if (spec.control == BeamControl::load) {
+      engine->set_control("load_factor", value);
+      return;
+    }
+    std::vector<Vec2> placed = held_start;
+    for (Vec2& p : placed) p.y -= value;
+    engine->place(l.loaded, placed);
+  };
+  auto carried_load = [&](const dem::Snapshot& s, double value) {
+    if (spec.control == BeamControl::load) return value;
+    double total = 0;
+    const std::vector<Vec2> reaction = s.reactions();
+    for (std::size_t i : l.loaded) total += reaction[i].y;  // the hold pushes down: reaction < 0
+    return -total;
+  };
+  auto openings_in = [&](const dem::Snapshot& s) {
+    std::set<std::pair<std::uint32_t, std::uint32_t>> now;
+    for (const dem::SnapshotContact& c : s.contacts) now.insert({c.i, c.j});
+    std::vector<ContactOpening> opened;
+    for (const auto& [i, j] : initial_contacts) {
+      if (now.count({i, j})) continue;
+      const Vec2 mid = 0.5 * (s.position[i] + s.position[j]);
+      opened.push_back({i, j, mid, mid.y < l.y_mid});
+    }
+    return opened;
+  };
+  // The first opening between level values lo (every contact closed; the engine's state `closed_at`) and
+  // hi (one open), bisected like the peak: ceil(log2(1 / opening_tolerance)) + 1 tries at most, each from
+  // the closed state. A try that finds no equilibrium counts as open (past the peak, past the opening).
+  // The engine is left where it was.
+  auto locate_opening = [&](const std::string& closed_at, double lo, double hi, double load_at_lo, double load_at_hi,
+                            std::vector<ContactOpening> opened_at_hi) {
+    const std::string resume = engine->checkpoint();
+    dem::RunObserver observer;
+    observer.stop_requested = stop_requested;
+    double load_lo = load_at_lo, load_hi = load_at_hi;
+    const int max_tries = static_cast<int>(std::ceil(std::log2(1.0 / spec.opening_tolerance))) + 1;
+    for (int tries = 0; tries < max_tries && hi - lo > spec.opening_tolerance * hi; ++tries) {
+      const double mid = 0.5 * (lo + hi);
+      engine->restore(closed_at);
+      apply(mid);
+      const dem::RunReport r = engine->run(observer);
+      if (r.interrupted) break;
+      const dem::Snapshot s = engine->snapshot();
+      std::vector<ContactOpening> opened = r.converged ? openings_in(s) : std::vector<ContactOpening>{};
+      if (r.converged && opened.empty()) {
+        lo = mid, load_lo = carried_load(s, mid);
+      } else if (r.converged) {
+        hi = mid, load_hi = carried_load(s, mid), opened_at_hi = std::move(opened);
+      } else {
+        hi = mid, load_hi = spec.control == BeamControl::load ? mid : load_hi;
+      }
+    }
+    engine->restore(resume);
+    result.first_opening_load = load_hi;
+    result.opening_lower = load_lo;
+    result.first_openings = std::move(opened_at_hi);
+  };
+  // The last relaxed state with every initial contact closed (an engine that cannot return to a state,
+  // LAMMPS, reports the levels' bracket unbisected).
+  const bool bisect = engine->restartable();
+  std::string last_closed = bisect ? engine->checkpoint() : std::string();
+  double last_closed_value = 0, last_closed_load = 0;
   for (std::size_t level = 0; level < spec.levels.size(); ++level) {
     double total_load = 0;
     if (spec.control == BeamControl::load) {
@@ -219,14 +285,16 @@ BeamBendingResult run_beam_bending(const BeamBendingSpec& spec,
     result.deflection.push_back(deflection(state) - deflection0);
     keep_snapshot(spec.levels[level]);
     if (!result.first_opening_load) {
-      std::set<std::pair<std::uint32_t, std::uint32_t>> now;
-      for (const dem::SnapshotContact& c : state.contacts) now.insert({c.i, c.j});
-      for (const auto& [i, j] : initial_contacts) {
-        if (now.count({i, j})) continue;
-        const Vec2 mid = 0.5 * (state.position[i] + state.position[j]);
-        result.first_openings.push_back({i, j, mid, mid.y < l.y_mid});
+      std::vector<ContactOpening> opened = openings_in(state);
+      if (opened.empty()) {
+        if (bisect) last_closed = engine->checkpoint();
+        last_closed_value = spec.levels[level], last_closed_load = total_load;
+      } else if (!bisect) {
+        result.first_opening_load = total_load, result.opening_lower = last_closed_load, result.first_openings = std::move(opened);
+      } else {
+        locate_opening(last_closed, last_closed_value, spec.levels[level], last_closed_load, total_load, std::move(opened));
+        if (result.interrupted) break;
       }
-      if (!result.first_openings.empty()) result.first_opening_load = total_load;
     }
   }
   // EI from the initial slope: the first two levels whose load the relaxation resolves, by least

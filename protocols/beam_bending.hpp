@@ -55,6 +55,9 @@ struct BeamBendingSpec {
   dem::RunControls relax;               // relaxation controls of every level
   double snapshot_magnification = 1;    // displacements from the vacuum state, drawn this many times larger
   double peak_tolerance = 0.01;         // load control: the peak's bracket is bisected to this fraction of it
+  // The first opening is bisected likewise, between the last level with every initial contact closed and
+  // the first with one open, to this fraction of the opening load (of the level value: load or displacement).
+  double opening_tolerance = 0.01;
   std::string engine = "native";
 };
 
@@ -77,8 +80,12 @@ struct BeamBendingResult {
   double linearity = 0;                  // (delta_2 / F_2) / (delta_1 / F_1) - 1 over the slope levels
   double resolved_load = 0;              // N/mm, the smallest load the relaxation measures to 1 %
   std::vector<std::size_t> slope_levels; // the levels (indices into load) EI and linearity come from
-  std::optional<double> first_opening_load;       // N/mm
-  std::vector<ContactOpening> first_openings;     // the contacts that opened at that level
+  // The first opening: the smallest load found with an initial contact of the beam open, bisected to
+  // opening_tolerance; every load below opening_lower kept every contact closed. With it, the contacts
+  // open at first_opening_load (where, and on which side).
+  std::optional<double> first_opening_load;       // N/mm (the bracket's upper end)
+  double opening_lower = NAN;                     // N/mm, the bracket's lower end
+  std::vector<ContactOpening> first_openings;     // the contacts open at first_opening_load
   std::vector<BeamSnapshot> snapshots;
   dem::Snapshot vacuum_state;  // under vacuum alone (level 0): the reference of displacements and openings
   std::vector<double> skin_lengths, skin_radii;   // at every prestress update (mm)

@@ -12,6 +12,13 @@
 #include "output/network_figure.hpp"
 
 namespace vac::protocols {
+namespace {
+
+// A bending scene's skin radius when it gives none: 0.8 R_p (40 mm for the paper's 50 mm disks, as
+// before the default followed the particles' size).
+constexpr double default_skin_radius_fraction = 0.8;
+
+}  // namespace
 
 bool is_bending_scene(const std::filesystem::path& file) {
   try {
@@ -55,18 +62,15 @@ BendingScene read_bending(const io::TomlReader& reader, const std::filesystem::p
     std::vector<std::string_view> keys(std::begin(dem::bead_chain_keys), std::end(dem::bead_chain_keys));
     keys.push_back("skin_mode");
     skin.only_keys(keys);
-    auto chain = dem::read_bead_chain(skin);
-    if (!skin.has("skin_radius_mm")) chain->skin_radius_mm = 40;  // the APM skins' default here
+    auto chain = dem::read_bead_chain(skin, b.radius_mm, default_skin_radius_fraction);
     b.skin.pressure_MPa = chain->pressure_MPa;
     b.bead_chain = chain;
   } else {
     skin.only_keys(std::vector<std::string_view>(std::begin(dem::skin_keys), std::end(dem::skin_keys)));
-    dem::SkinSpec skin_defaults;
-    skin_defaults.skin_radius_mm = 40;
-    b.skin = dem::read_skin(skin, skin_defaults);
+    b.skin = dem::read_skin(skin, b.radius_mm, {}, default_skin_radius_fraction);
   }
   const io::TomlTable bt = root.required_table("bending");
-  bt.only_keys({"loading", "control", "levels", "snapshot_levels", "snapshot_magnification", "peak_tolerance"});
+  bt.only_keys({"loading", "control", "levels", "snapshot_levels", "snapshot_magnification", "peak_tolerance", "opening_tolerance"});
   b.loading = bt.choice("loading", "three_point", {"three_point", "four_point"}) == "three_point" ? BeamLoading::three_point
                                                                                                   : BeamLoading::four_point;
   b.control = bt.choice("control", "load", {"load", "displacement"}) == "load" ? BeamControl::load : BeamControl::displacement;
@@ -82,6 +86,10 @@ BendingScene read_bending(const io::TomlReader& reader, const std::filesystem::p
   if (b.peak_tolerance >= 1 || b.peak_tolerance < 1e-6)
     bt.fail("peak_tolerance", format_number(b.peak_tolerance) + " must lie in [1e-6, 1): a fraction of the peak load (each "
                               "halving of the bracket costs a level's run; below 1e-6 the relaxations decide nothing finer)");
+  b.opening_tolerance = bt.positive("opening_tolerance", 0.01);
+  if (b.opening_tolerance >= 1 || b.opening_tolerance < 1e-6)
+    bt.fail("opening_tolerance", format_number(b.opening_tolerance) + " must lie in [1e-6, 1): a fraction of the first opening's "
+                                 "load (each halving of its bracket costs a level's run)");
   b.relax.relaxation = dem::Relaxation::fire;
   if (const auto run = root.table("run")) {
     run->only_keys({"tolerance", "max_steps_per_level", "threads", "time_step_safety", "engine"});
@@ -139,6 +147,8 @@ void write_bending_outputs(output::OutputDirectory& dir, const BendingScene& sce
     w.begin_object().field("scene", scene.name).field("span_mm", res.span_mm).field("height_mm", res.height_mm)
         .field("flexural_rigidity_N_mm2_per_mm", res.flexural_rigidity).field("linearity", res.linearity)
         .field("first_opening_load_N_per_mm", res.first_opening_load ? *res.first_opening_load : NAN)
+        .field("first_opening_lower_N_per_mm", res.opening_lower).field("opening_tolerance", scene.spec.opening_tolerance)
+        .field("skin_radius_mm", scene.spec.bead_chain ? scene.spec.bead_chain->skin_radius_mm : scene.spec.skin.skin_radius_mm)
         .field("unstable_level", res.unstable_level).field("peak_load_lower_N_per_mm", res.peak_lower)
         .field("peak_load_upper_N_per_mm", res.peak_upper).field("wall_seconds", res.seconds);
     w.key("first_openings").begin_array();

@@ -3,7 +3,8 @@
 // toolkit: mm, MPa, N/mm (per mm of depth), N mm/mm, rad, s.
 //
 // Bad input raises ValueError with the message the command line prints after "vacuumatics: error: "
-// (every reader's and solver's InputError); a file that cannot be written raises it too.
+// (every reader's and solver's InputError); a file that cannot be written raises it too. An input file
+// or directory that is not there raises FileNotFoundError (MissingFileError).
 #include <filesystem>
 
 #include "core/input_error.hpp"
@@ -18,6 +19,8 @@ PYBIND11_MODULE(vacuumatics, m) {
   py::register_exception_translator([](std::exception_ptr p) {
     try {
       if (p) std::rethrow_exception(p);
+    } catch (const vac::MissingFileError& e) {
+      PyErr_SetString(PyExc_FileNotFoundError, e.what());
     } catch (const vac::InputError& e) {
       PyErr_SetString(PyExc_ValueError, e.what());
     } catch (const std::filesystem::filesystem_error& e) {

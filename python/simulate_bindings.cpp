@@ -126,6 +126,20 @@ py::dict bending_dict(const protocols::BendingScene& scene, const protocols::Bea
   d["linearity"] = r.linearity;
   d["resolved_load_N_per_mm"] = r.resolved_load;
   d["first_opening_load_N_per_mm"] = r.first_opening_load ? py::cast(*r.first_opening_load) : py::none();
+  d["first_opening_lower_N_per_mm"] = r.first_opening_load ? py::cast(r.opening_lower) : py::none();
+  d["opening_tolerance"] = scene.spec.opening_tolerance;
+  py::list openings;
+  for (const protocols::ContactOpening& o : r.first_openings) {
+    py::dict od;
+    od["i"] = o.i;
+    od["j"] = o.j;
+    od["x_mm"] = o.midpoint.x;
+    od["y_mm"] = o.midpoint.y;
+    od["tensile_side"] = o.tensile_side;
+    openings.append(od);
+  }
+  d["first_openings"] = openings;
+  d["skin_radius_mm"] = scene.spec.bead_chain ? scene.spec.bead_chain->skin_radius_mm : scene.spec.skin.skin_radius_mm;
   d["unstable_level"] = r.unstable_level;
   d["peak_load_lower_N_per_mm"] = r.peak_lower;
   d["peak_load_upper_N_per_mm"] = r.peak_upper;
@@ -166,7 +180,7 @@ SceneSource scene_source(const py::object& scene) {
   } catch (const py::error_already_set&) {
     throw InputError("scene: give the path of a scene file (docs/scenes.md) or a dict of its keys");
   }
-  if (!std::filesystem::is_regular_file(s.name)) throw InputError("scene " + s.name.string() + ": no such file");
+  if (!std::filesystem::is_regular_file(s.name)) throw MissingFileError("scene " + s.name.string() + ": no such file");
   s.bending = protocols::is_bending_scene(s.name);
   return s;
 }

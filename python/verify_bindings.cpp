@@ -16,7 +16,7 @@ namespace {
 py::list verify(const std::filesystem::path& data_dir, const std::string& only, bool fast, bool long_tier, int jobs,
                 std::optional<std::filesystem::path> out, bool raise_on_input_error) {
   if (fast && long_tier) throw InputError("fast and long_tier: choose one (the cheapest settings, or the long tier)");
-  if (!std::filesystem::is_directory(data_dir)) throw InputError("data_dir " + data_dir.string() + ": no such directory");
+  if (!std::filesystem::is_directory(data_dir)) throw MissingFileError("data_dir " + data_dir.string() + ": no such directory");
   verify::VerifyOptions options;
   options.data_dir = data_dir;
   options.only = only;

@@ -29,7 +29,10 @@ std::vector<CheckResult> beam_linear_small_loads(const CheckContext& ctx) {
   md << "### Beam bending: " << scene.name << "\n\nSpan " << significant(r.span_mm) << " mm, height " << significant(r.height_mm)
      << " mm; EI = " << significant(r.flexural_rigidity)
      << " N·mm²/mm (Euler–Bernoulli, δ = F L³/(48 EI) from the first two levels, no shear term); "
-     << (r.first_opening_load ? "first contact opening at F = " + significant(*r.first_opening_load) + " N/mm" : "no contact opened")
+     << (r.first_opening_load ? "first contact opening between F = " + significant(r.opening_lower) + " and " +
+                                    significant(*r.first_opening_load) + " N/mm (bisected to " +
+                                    significant(100 * scene.spec.opening_tolerance) + " %)"
+                              : "no contact opened")
      << (r.unstable_level ? "; no equilibrium at level " + std::to_string(r.unstable_level) + " (past the peak)" : "")
      << ".\n\n| F (N/mm) | δ (mm) | steps |\n|---|---|---|\n";
   for (std::size_t k = 0; k < r.load.size(); ++k)
@@ -53,7 +56,8 @@ std::vector<CheckResult> beam_opening_tensile_midspan(const CheckContext& ctx) {
   }
   return {ctx.result("first opened contacts on the tensile side within the middle third of the span, " + scene.name, 1, ok ? 1 : 0,
                      0, "",
-                     r.first_opening_load ? "opened at F = " + significant(*r.first_opening_load) + " N/mm:" + where.str()
+                     r.first_opening_load ? "opened between F = " + significant(r.opening_lower) + " and " +
+                                                significant(*r.first_opening_load) + " N/mm:" + where.str()
                                           : "no contact opened within the load levels")};
 }
 

@@ -31,11 +31,6 @@ void require_relaxed(CheckResult& r, const SceneRun& run) {
   r.seconds = run.report.wall_seconds;
 }
 
-double mean_radius(const Packing& p) {
-  double r = 0;
-  for (const Disk& d : p) r += d.radius / static_cast<double>(p.size());
-  return r;
-}
 
 // Least-squares slope of log y against log x.
 double log_log_slope(const std::vector<double>& x, const std::vector<double>& y) {
@@ -264,7 +259,7 @@ std::vector<CheckResult> bead_chain_converges_to_apm(const CheckContext& ctx) {
         runs.push_back([&, name, chained, f = *fraction] {
           const dem::SceneSpec base = dem::read_scene(ctx.scenario.relative(name));
           const auto [apm, at] = elastic_apm_of(base, name);
-          const auto both = bead_chain_case(base, *apm, at, f, mean_radius(base.particles));
+          const auto both = bead_chain_case(base, *apm, at, f, mean_radius_of(base.particles));
           ctx.cache.scene(chained ? both.second : both.first);
         });
   for (const std::string& name : c.strings("scenes")) runs.push_back([&, name] { ctx.cache.scene(ctx.scenario.relative(name)); });
@@ -272,7 +267,7 @@ std::vector<CheckResult> bead_chain_converges_to_apm(const CheckContext& ctx) {
   for (const std::string& name : c.strings("scenes")) {
     const dem::SceneSpec base = dem::read_scene(ctx.scenario.relative(name));
     const auto [apm, at] = elastic_apm_of(base, name);
-    const double Rp = mean_radius(base.particles);
+    const double Rp = mean_radius_of(base.particles);
     md << "\n| scene | r_b/R_p | beads | steps | bead overlap δ (mm) | ΔF_n vs inflated APM | ΔF_n vs APM | R_s chain (mm) | R_s APM (mm) | "
           "ΔR_s/R_s vs APM |\n|---|---|---|---|---|---|---|---|---|---|\n";
     const SceneRun& plain = ctx.cache.scene(base);

@@ -36,12 +36,12 @@ std::vector<Vec2> read_beads_csv(const std::filesystem::path& file) {
 
 }  // namespace
 
-std::shared_ptr<BeadChainSpec> read_bead_chain(const io::TomlTable& t) {
+std::shared_ptr<BeadChainSpec> read_bead_chain(const io::TomlTable& t, double mean_particle_radius_mm, double default_radius_fraction) {
   auto s = std::make_shared<BeadChainSpec>();
   s->pressure_MPa = t.positive("pressure_MPa", s->pressure_MPa);
   s->bead_radius_mm = t.positive("bead_radius_mm");
   if (t.has("bead_spacing_mm")) s->bead_spacing_mm = t.positive("bead_spacing_mm");
-  s->skin_radius_mm = t.positive("skin_radius_mm", s->skin_radius_mm);
+  s->skin_radius_mm = read_skin_radius(t, mean_particle_radius_mm, default_radius_fraction);
   if (t.has("beads_csv")) {
     if (t.has("bead_spacing_mm")) t.fail("bead_spacing_mm", "belongs to a generated chain; beads_csv gives the beads themselves");
     const std::string file = t.string("beads_csv");
@@ -62,11 +62,11 @@ std::shared_ptr<BeadChainSpec> read_bead_chain(const io::TomlTable& t) {
   return s;
 }
 
-std::shared_ptr<const ModelSpec> read_bead_chain_model(const io::TomlTable& t, const SceneSpec&) {
+std::shared_ptr<const ModelSpec> read_bead_chain_model(const io::TomlTable& t, const SceneSpec& scene) {
   std::vector<std::string_view> known(std::begin(bead_chain_keys), std::end(bead_chain_keys));
   known.push_back("type");
   t.only_keys(known);
-  return read_bead_chain(t);
+  return read_bead_chain(t, mean_radius_of(scene.particles));
 }
 
 void BeadChainSpec::describe(SpecWriter& out) const {

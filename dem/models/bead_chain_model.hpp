@@ -57,10 +57,12 @@ struct BeadChainSpec final : ModelSpec {
 
 // The keys of a bead chain in a scene's [[models]] entry or a bending scene's [skin] table.
 inline constexpr std::string_view bead_chain_keys[] = {
-    "pressure_MPa", "bead_radius_mm", "bead_spacing_mm", "skin_radius_mm", "beads_csv", "axial_stiffness_N_per_mm",
+    "pressure_MPa", "bead_radius_mm", "bead_spacing_mm", "skin_radius_mm", "skin_radius_fraction", "beads_csv", "axial_stiffness_N_per_mm",
     "rest_length_fraction", "bending_stiffness_N_mm2_per_mm", "skin_friction", "areal_density_kg_per_m2", "bead_mass"};
 // Reads those keys (the caller checks which keys the table may hold).
-std::shared_ptr<BeadChainSpec> read_bead_chain(const io::TomlTable& table);
+// `mean_particle_radius_mm` and `default_radius_fraction`: the layout's skin radius, as read_skin_radius.
+std::shared_ptr<BeadChainSpec> read_bead_chain(const io::TomlTable& table, double mean_particle_radius_mm,
+                                               double default_radius_fraction = 1.0);
 std::shared_ptr<const ModelSpec> read_bead_chain_model(const io::TomlTable& entry, const SceneSpec& scene);
 
 // The chain as create() lays it out, before the run: bead centres and rest lengths.

@@ -29,12 +29,12 @@ void PressureModelSpec::describe(SpecWriter& out) const {
   out.indices("members", members);
 }
 
-std::shared_ptr<const ModelSpec> read_pressure_model(const io::TomlTable& t, const SceneSpec&) {
+std::shared_ptr<const ModelSpec> read_pressure_model(const io::TomlTable& t, const SceneSpec& scene) {
   std::vector<std::string_view> known(std::begin(skin_keys), std::end(skin_keys));
   known.push_back("type");
   t.only_keys(known);
   auto spec = std::make_shared<PressureModelSpec>();
-  spec->skin = read_skin(t);
+  spec->skin = read_skin(t, mean_radius_of(scene.particles));
   return spec;
 }
 

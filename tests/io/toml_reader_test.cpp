@@ -66,7 +66,12 @@ TEST(TomlReader, DefaultsApplyOnlyWhereTheKeyIsAbsent) {
 
 TEST(TomlReader, SyntaxErrorsAndMissingFilesNameTheirSource) {
   EXPECT_EQ(error_of([] { TomlReader("a = = 3\n", "bad.toml"); }).rfind("bad.toml:1: ", 0), 0u);
-  EXPECT_EQ(error_of([] { TomlReader(std::filesystem::path("/nonexistent/scene.toml")); }), "/nonexistent/scene.toml: no such file");
+  try {
+    TomlReader(std::filesystem::path("/nonexistent/scene.toml"));
+    ADD_FAILURE();
+  } catch (const MissingFileError& e) {  // an InputError: exit 2 in the CLI, FileNotFoundError in Python
+    EXPECT_EQ(std::string(e.what()), "/nonexistent/scene.toml: no such file");
+  }
 }
 
 TEST(TomlReader, ItsErrorIsAnInputError) {

@@ -24,6 +24,7 @@ BeamBendingSpec small_beam() {
   s.relax.tolerance = 1e-6;
   s.relax.max_steps = 20000;
   s.relax.threads = 1;
+  s.opening_tolerance = 0.1;  // the first opening's bisection to 10 %: four tries (one test asks for 2 %)
   return s;
 }
 
@@ -38,6 +39,37 @@ TEST(BeamBending, ContactsOpenFirstOnTheTensileSideAtMidspan) {
   EXPECT_LE(std::fabs(r.linearity), 0.01);  // delta proportional to F at small loads, to 1 %
   // Deflection grows with load.
   for (std::size_t k = 1; k < r.deflection.size(); ++k) EXPECT_GT(r.deflection[k], r.deflection[k - 1]);
+}
+
+// The first opening is bisected like the peak: its bracket is within opening_tolerance, the contacts named
+// are open at the upper end, and each end behaves as reported when the beam is loaded straight to it
+// (the lower end with every initial contact closed, the upper with the named one open).
+TEST(BeamBending, TheFirstOpeningIsBracketedToItsTolerance) {
+  BeamBendingSpec s = small_beam();
+  s.opening_tolerance = 0.02;
+  const BeamBendingResult r = run_beam_bending(s);
+  ASSERT_TRUE(r.first_opening_load.has_value());
+  const double lower = r.opening_lower, upper = *r.first_opening_load;
+  std::printf("first opening between %.6g and %.6g N/mm\n", lower, upper);
+  EXPECT_LT(lower, upper);
+  EXPECT_LE(upper - lower, s.opening_tolerance * upper);
+  // Not simply a level: the levels are 0.25 apart or more near the opening.
+  bool at_a_level = false;
+  for (double v : s.levels) at_a_level = at_a_level || v == upper;
+  EXPECT_FALSE(at_a_level) << upper;
+  auto opened_at = [&](double load) {
+    BeamBendingSpec one = s;
+    one.levels = {load};
+    return run_beam_bending(one);
+  };
+  const BeamBendingResult below = opened_at(lower), above = opened_at(upper);
+  EXPECT_FALSE(below.first_opening_load.has_value()) << "the lower end keeps every contact closed";
+  ASSERT_TRUE(above.first_opening_load.has_value()) << "the upper end opens";
+  ASSERT_FALSE(r.first_openings.empty());
+  bool named = false;
+  for (const ContactOpening& o : above.first_openings)
+    named = named || (o.i == r.first_openings.front().i && o.j == r.first_openings.front().j);
+  EXPECT_TRUE(named) << r.first_openings.front().i << "-" << r.first_openings.front().j;
 }
 
 // The small-load EI of a static solve of the same beam: the contact network of the relaxed vacuum state

@@ -89,7 +89,7 @@ class Simulate(unittest.TestCase):
         with self.assertRaises(ValueError) as e:
             vac.simulate(scene)
         self.assertIn("scene['run']['tolerance']", str(e.exception))
-        with self.assertRaises(ValueError) as e:
+        with self.assertRaises(FileNotFoundError) as e:
             vac.simulate(os.path.join(DATA, "scenes", "no_such_scene.toml"))
         self.assertIn("no such file", str(e.exception))
         with self.assertRaises(ValueError) as e:
@@ -165,6 +165,26 @@ class Simulate(unittest.TestCase):
         self.assertEqual(len(got["load_N_per_mm"]), 3)
         self.assertGreater(got["flexural_rigidity_N_mm2_per_mm"], 0)
         self.assertEqual(got["vacuum_state"]["position"].shape[1], 2)
+        self.assertEqual(got["skin_radius_mm"], 40.0)  # 0.8 R_p, the bending scenes' default
+
+    def test_a_bending_result_has_the_first_openings_bracket_and_place(self):
+        with open(os.path.join(DATA, "scenes", "beam_4x20_fixed.toml"), "rb") as f:
+            scene = tomllib.load(f)
+        scene["bending"]["opening_tolerance"] = 0.05
+        got = vac.simulate(scene)
+        lower, upper = got["first_opening_lower_N_per_mm"], got["first_opening_load_N_per_mm"]
+        self.assertLess(lower, upper)
+        self.assertLessEqual(upper - lower, 0.05 * upper)
+        self.assertEqual(got["opening_tolerance"], 0.05)
+        first = got["first_openings"][0]
+        self.assertTrue(first["tensile_side"])
+        self.assertLess(abs(first["x_mm"] - 950.0), 1900.0 / 6)
+        for key in ("i", "j", "y_mm"):
+            self.assertIn(key, first)
+
+    def test_a_missing_scene_raises_file_not_found(self):
+        with self.assertRaises(FileNotFoundError):
+            vac.simulate("/no/such/scene.toml")
 
 
 class Verify(unittest.TestCase):
@@ -183,7 +203,7 @@ class Verify(unittest.TestCase):
         self.assertIn("discrepancy", [r["outcome"] for r in got])  # F_n at R_s = 50: the paper prints 11.6
 
     def test_a_missing_directory_raises(self):
-        with self.assertRaises(ValueError):
+        with self.assertRaises(FileNotFoundError):
             vac.verify("/no/such/data")
 
 
