@@ -44,7 +44,8 @@ void write_disks_csv(std::ostream& out, const Packing& disks) {
   out << "x,y,r\n";
   char buffer[96];
   for (const Disk& d : disks) {
-    std::snprintf(buffer, sizeof buffer, "%.17g,%.17g,%.17g\n", d.centre.x, d.centre.y, d.radius);
+    std::snprintf(buffer, sizeof buffer, "%s,%s,%s\n", format_number(d.centre.x).c_str(), format_number(d.centre.y).c_str(),
+                  format_number(d.radius).c_str());  // shortest forms that read back the same
     out << buffer;
   }
 }

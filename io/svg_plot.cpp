@@ -41,6 +41,36 @@ struct Axis {
 
 bool drawable(double v, bool log) { return std::isfinite(v) && (!log || v > 0); }
 
+// A point's marker: one of six shapes, by the series' index among those with markers, so that series
+// that coincide (a closed form and the DEM on top of it) still show both.
+void marker(std::ostream& out, int shape, double x, double y, const char* colour) {
+  const double r = 3.6;
+  switch (shape % 6) {
+    case 0:
+      out << "<circle cx=\"" << x << "\" cy=\"" << y << "\" r=\"" << r << "\" fill=\"" << colour << "\"/>\n";
+      return;
+    case 1:
+      out << "<rect x=\"" << x - r << "\" y=\"" << y - r << "\" width=\"" << 2 * r << "\" height=\"" << 2 * r << "\" fill=\"none\" stroke=\""
+          << colour << "\" stroke-width=\"1.5\"/>\n";
+      return;
+    case 2:
+      out << "<polygon points=\"" << x << ',' << y - 1.2 * r << ' ' << x - 1.1 * r << ',' << y + 0.8 * r << ' ' << x + 1.1 * r << ','
+          << y + 0.8 * r << "\" fill=\"" << colour << "\"/>\n";
+      return;
+    case 3:
+      out << "<polygon points=\"" << x << ',' << y - 1.3 * r << ' ' << x + 1.3 * r << ',' << y << ' ' << x << ',' << y + 1.3 * r << ' '
+          << x - 1.3 * r << ',' << y << "\" fill=\"none\" stroke=\"" << colour << "\" stroke-width=\"1.5\"/>\n";
+      return;
+    case 4:
+      out << "<path d=\"M" << x - r << ',' << y - r << "L" << x + r << ',' << y + r << "M" << x - r << ',' << y + r << "L" << x + r << ','
+          << y - r << "\" stroke=\"" << colour << "\" stroke-width=\"1.6\"/>\n";
+      return;
+    default:
+      out << "<polygon points=\"" << x << ',' << y + 1.2 * r << ' ' << x - 1.1 * r << ',' << y - 0.8 * r << ' ' << x + 1.1 * r << ','
+          << y - 0.8 * r << "\" fill=\"none\" stroke=\"" << colour << "\" stroke-width=\"1.5\"/>\n";
+  }
+}
+
 Axis axis_of(double lo, double hi, bool log) {
   Axis a;
   a.log = log;
@@ -184,6 +214,9 @@ void render_svg_plot(const PlotFigure& f, std::ostream& out) {
   // Colours: one per group (a series without a group is a group of its own).
   std::map<std::string, const char*> colour_of;
   std::vector<const char*> series_colour;
+  std::vector<int> series_shape;
+  int shapes = 0;
+  for (const PlotSeries& ser : f.series) series_shape.push_back(ser.markers ? shapes++ : 0);
   for (std::size_t s = 0; s < f.series.size(); ++s) {
     const std::string key = f.series[s].group.empty() ? concat("#", s) : f.series[s].group;
     if (!colour_of.count(key)) colour_of[key] = colours[colour_of.size() % 8];
@@ -242,7 +275,7 @@ void render_svg_plot(const PlotFigure& f, std::ostream& out) {
       if (!drawable(ser.x[k], f.log_x) || !drawable(ser.y[k], log_y)) continue;
       const double px = X(ser.x[k]), py = ser.right_axis ? R(ser.y[k]) : Y(ser.y[k]);
       points << px << ',' << py << ' ';
-      if (ser.markers) out << "<circle cx=\"" << px << "\" cy=\"" << py << "\" r=\"3.5\" fill=\"" << series_colour[s] << "\"/>\n";
+      if (ser.markers) marker(out, series_shape[s], px, py, series_colour[s]);
     }
     if (ser.lines)
       out << "<polyline fill=\"none\" stroke=\"" << series_colour[s] << "\" stroke-width=\"1.6\"" << (ser.right_axis ? " stroke-dasharray=\"6 3\"" : "")
@@ -256,7 +289,7 @@ void render_svg_plot(const PlotFigure& f, std::ostream& out) {
       if (ser.lines)
         out << "<line x1=\"" << x << "\" y1=\"" << y - 4 << "\" x2=\"" << x + 16 << "\" y2=\"" << y - 4 << "\" stroke=\"" << series_colour[s]
             << "\" stroke-width=\"2\"" << (ser.right_axis ? " stroke-dasharray=\"4 2\"" : "") << "/>\n";
-      if (ser.markers) out << "<circle cx=\"" << x + 8 << "\" cy=\"" << y - 4 << "\" r=\"3.5\" fill=\"" << series_colour[s] << "\"/>\n";
+      if (ser.markers) marker(out, series_shape[s], x + 8, y - 4, series_colour[s]);
       const std::string label = ser.label + (ser.right_axis ? " (right axis)" : "");
       out << "<text x=\"" << x + 22 << "\" y=\"" << y << "\">" << escape(label) << "</text>\n";
       x += 22 + text_width(label, font) + 18;

@@ -55,7 +55,37 @@ void TomlReader::overlay(std::string_view name) {
   root_.erase(name);
 }
 
+namespace {
+
+// "models[1].pressure_MPa" as Python indexes it: "['models'][1]['pressure_MPa']".
+std::string python_path(const std::string& dotted_key) {
+  std::string out, part;
+  auto flush = [&] {
+    if (!part.empty()) out += "['" + part + "']";
+    part.clear();
+  };
+  for (char c : dotted_key) {
+    if (c == '.') {
+      flush();
+    } else if (c == '[') {
+      flush();
+      out += '[';
+    } else if (c == ']') {
+      out += part + ']';
+      part.clear();
+    } else {
+      part += c;
+    }
+  }
+  flush();
+  return out;
+}
+
+}  // namespace
+
 void TomlReader::fail(const toml::node& at, const std::string& dotted_key, const std::string& what) const {
+  // A scene given as a Python dict has no file and no lines: name the key as the dict is indexed.
+  if (file_.filename() == dict_source_name) throw TomlError("scene" + python_path(dotted_key) + ": " + what);
   const auto line = at.source().begin.line;
   throw TomlError(file_.string() + ":" + std::to_string(line > 0 ? line : 1) + ": key '" + dotted_key + "': " + what);
 }

@@ -23,6 +23,10 @@ public:
 
 class TomlReader;
 
+// The name a scene given as a Python dict (python/scene_dict.cpp) is read under: its errors name the key
+// as the dict is indexed, scene['particles']['radius_mm'], not a line of a file that does not exist.
+inline constexpr std::string_view dict_source_name = "<scene dict>";
+
 class TomlTable {
 public:
   TomlTable(const TomlReader& reader, const toml::table& table, std::string path);

@@ -18,11 +18,8 @@ std::string padded(std::uint64_t step) {
   return buffer;
 }
 
-std::string exact(double v) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%.17g", v);
-  return b;
-}
+// The shortest text that reads back as the same double: 0.05, not 0.050000000000000003.
+std::string exact(double v) { return format_number(v); }
 
 void write_membrane_frame(OutputDirectory& dir, const dem::MembraneView& m, const std::string& tag, bool csv, bool vtk) {
   const std::size_t n = m.beads.size();

@@ -118,7 +118,7 @@ void write_bending_outputs(output::OutputDirectory& dir, const BendingScene& sce
         << "load_N_per_mm,deflection_mm,relaxation_steps\n";
     char line[96];
     for (std::size_t k = 0; k < res.load.size(); ++k) {
-      std::snprintf(line, sizeof line, "%.17g,%.17g,%llu\n", res.load[k], res.deflection[k],
+      std::snprintf(line, sizeof line, "%s,%s,%llu\n", format_number(res.load[k]).c_str(), format_number(res.deflection[k]).c_str(),
                     static_cast<unsigned long long>(k < res.steps.size() ? res.steps[k] : 0));
       out << line;
     }

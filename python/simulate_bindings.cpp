@@ -10,6 +10,7 @@
 #include "core/input_error.hpp"
 #include "dem/engine.hpp"
 #include "dem/scene_reader.hpp"
+#include "io/toml_reader.hpp"
 #include "output/output_directory.hpp"
 #include "output/run_output.hpp"
 #include "protocols/bending_scene.hpp"
@@ -170,7 +171,7 @@ SceneSource scene_source(const py::object& scene) {
   if (py::isinstance<py::dict>(scene)) {
     const py::dict d = scene.cast<py::dict>();
     s.text = scene_dict_to_toml(d);
-    s.name = std::filesystem::current_path() / "<scene dict>";
+    s.name = std::filesystem::current_path() / io::dict_source_name;  // relative paths in it from here
     s.bending = d.contains("bending");
     return s;
   }

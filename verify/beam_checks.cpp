@@ -138,7 +138,13 @@ std::vector<CheckResult> beam_sweep(const CheckContext& ctx) {
       open.x.push_back(v), open.y.push_back(r.first_opening_load ? *r.first_opening_load : NAN);  // NaN: no opening, noted
       eis.push_back(r.flexural_rigidity);
     }
-    io::PlotFigure figure{ctx.scenario.name + "_sweep_" + name, base.name + ": EI and first opening load against " + name, name,
+    // The axis's words for the swept key (the figure's file keeps the key).
+    const std::string label = name == "pressure_MPa"               ? "vacuum pressure P_v (MPa)"
+                              : name == "radius_mm"                ? "particle radius R_p (mm)"
+                              : name == "axial_stiffness_N_per_mm" ? "skin stiffness EA (N/mm)"
+                              : name == "friction"                 ? "particle friction coefficient μ"
+                                                                   : name;
+    io::PlotFigure figure{ctx.scenario.name + "_sweep_" + name, base.name + ": EI and first opening load against " + label, label,
                           "EI (N mm^2/mm)", false, false, {ei, open}};
     figure.y2_label = "first opening load (N/mm)";
     ctx.extras.figures.push_back(figure);

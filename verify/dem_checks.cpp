@@ -118,7 +118,7 @@ std::vector<CheckResult> dem_matches_closed_form(const CheckContext& ctx) {
   const std::string reason = ctx.spec.string("reason");
   std::vector<CheckResult> results;
   io::PlotFigure convergence{ctx.scenario.name + "_dem_convergence", "DEM relaxation: largest unbalanced force / mean contact force",
-                             "step", "residual", false, true, {}};
+                             "step", "largest unbalanced force / mean contact force", false, true, {}};
   std::ostringstream md;
   md << "### DEM against the truss solve: " << ctx.scenario.name << "\n\n| scene | R_s (mm) | steps | wall (s) | DEM F_n (N/mm) | "
         "rigid truss F_n (N/mm) | max rel. deviation from rigid | max rel. deviation from Newton |\n|---|---|---|---|---|---|---|---|\n";

@@ -2,8 +2,12 @@
 // most likely not meant (a vacuum above one atmosphere, an angle in radians where degrees are asked).
 #include <gtest/gtest.h>
 
+#include <cstdlib>
+#include <filesystem>
+#include <sstream>
 #include <string>
 
+#include "core/number_format.hpp"
 #include "tests/cli/run_command.hpp"
 
 namespace vac::test::usability_cli {
@@ -62,6 +66,39 @@ TEST(Usability, ImplausibleValuesAreWarnedAboutAndStillComputed) {
           (fresh_directory("usability_scene") / "o").string(),
       20);
   EXPECT_EQ(scene.err.find("warning"), std::string::npos) << scene.err;
+}
+
+}  // namespace
+}  // namespace vac::test::usability_cli
+
+namespace vac::test::usability_cli {
+namespace {
+
+// Every number a run writes as CSV is in the shortest form that reads back as the same double: 0.05,
+// not 0.050000000000000003.
+TEST(Usability, CsvNumbersAreInTheirShortestExactForm) {
+  const std::filesystem::path out = fresh_directory("shortest") / "o";
+  const CommandResult r =
+      run_vacuumatics("simulate " + std::string(VACUUMATICS_DATA_DIR) + "/scenes/triangle_rs50.toml --out " + out.string(), 60);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::size_t checked = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(out)) {
+    if (entry.path().extension() != ".csv") continue;
+    std::istringstream in(slurp(entry.path()));
+    std::string line;
+    std::getline(in, line);  // the header
+    while (std::getline(in, line)) {
+      std::istringstream fields(line);
+      for (std::string field; std::getline(fields, field, ',');) {
+        char* end = nullptr;
+        const double v = std::strtod(field.c_str(), &end);
+        if (end == field.c_str() || *end != '\0') continue;  // not a number
+        EXPECT_EQ(format_number(v), field) << entry.path().filename() << ": " << line;
+        ++checked;
+      }
+    }
+  }
+  EXPECT_GT(checked, 20u);
 }
 
 }  // namespace

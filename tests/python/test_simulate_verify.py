@@ -84,6 +84,14 @@ class Simulate(unittest.TestCase):
         with self.assertRaises(ValueError) as e:
             vac.simulate(scene)
         self.assertIn("tolerence", str(e.exception))
+        self.assertNotIn("<scene dict>", str(e.exception))  # no line of a file that is not there
+        scene["run"].pop("tolerence")
+        scene["particles"]["radius_mm"] = -3.0
+        with self.assertRaises(ValueError) as e:
+            vac.simulate(scene)
+        self.assertTrue(str(e.exception).startswith("scene['particles']['radius_mm']: must be positive"), str(e.exception))
+        scene["particles"].pop("radius_mm")
+        scene["run"]["tolerence"] = 1e-9
         scene["run"].pop("tolerence")
         scene["run"]["tolerance"] = None
         with self.assertRaises(ValueError) as e:
