@@ -12,6 +12,11 @@ namespace vac::cli {
 
 void install_signal_handlers();
 
+// What the program is setting up (a string literal, or nullptr once it runs): a signal during set-up, when
+// nothing stops gracefully, says what it stopped.
+void set_phase(const char* phase);
+const char* current_phase();
+
 class InterruptGuard {
 public:
   InterruptGuard();   // the first signal from now on asks for a graceful stop

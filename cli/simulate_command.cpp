@@ -7,6 +7,8 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
+#include <optional>
 #include <iostream>
 
 #include "cli/commands.hpp"
@@ -121,15 +123,33 @@ int run_simulate(const SimulateOptions& o) {
       throw InputError(o.scene + ": a bending test runs on one process (its levels write as they go); run it without mpirun");
     return run_bending(o);
   }
+  // Set-up (generating the particles, the neighbour lists, the first skin trace) reports its phase after
+  // 2 s, and a signal during it says what it stopped (cli/interrupt.hpp).
+  std::optional<io::PhaseProgress> setup;
+  if (dem::mpi_rank() == 0) setup.emplace("simulate " + std::filesystem::path(o.scene).filename().string(), o.quiet);
+  auto phase = [&](const char* what) {
+    set_phase(what);
+    if (setup && what) setup->phase(what);
+  };
+  phase("reading the scene and generating its particles");
   dem::SceneSpec scene = dem::read_scene(o.scene);
   for (const auto& m : scene.models)
     if (const auto p = m->vacuum_pressure_MPa()) warn(vacuum_pressure_warning(*p, o.scene + ": " + m->type() + " pressure_MPa"));
   if (o.threads >= 0) scene.run.threads = o.threads;
   if (o.max_steps > 0) scene.run.max_steps = static_cast<std::uint64_t>(o.max_steps);
   const std::string out_dir = o.out.empty() ? output::file_name_of(scene.name) + "-out" : o.out;
-  if (dem::mpi_rank() != 0) return run_simulate_worker(scene, o, out_dir);
+  if (dem::mpi_rank() != 0) {
+    phase(nullptr);
+    return run_simulate_worker(scene, o, out_dir);
+  }
+  phase("building the engine: the neighbour lists, the Models, the first skin trace");
   const std::unique_ptr<dem::Engine> engine = dem::make_engine(scene, o.engine);
-  if (!o.restart.empty()) engine->read_restart(o.restart);
+  if (!o.restart.empty()) {
+    phase("reading the restart state");
+    engine->read_restart(o.restart);
+  }
+  setup.reset();
+  phase(nullptr);
   output::OutputDirectory directory(out_dir);
   if (const char* log = engine->log_file_name()) engine->set_log_file(directory.file(log));
   output::RunOutput output(directory, scene.output);

@@ -10,6 +10,7 @@
 #include "dem/membrane_view.hpp"
 #include "io/atomic_file.hpp"
 #include "io/svg_plot.hpp"
+#include "output/network_raster.hpp"
 
 namespace vac::output {
 namespace {
@@ -209,99 +210,117 @@ void render_network_svg(const NetworkFigure& f, std::ostream& out) {
   const std::size_t not_drawn = f.particles.size() - drawn_particles;
   const int keys = 2 * (p_mm > 0) + !f.loads.empty() + !f.reactions.empty() + !f.membrane.empty() + !f.opened.empty() + any_tension +
                    any_support + any_roller_x + any_roller_y + any_rotation + (f.bead_count > 0) + (forces.not_finite > 0);
-  const double legend_h = std::max(110.0, 52.0 + 18.0 * std::ceil(keys / 2.0)) + (not_drawn ? 16 : 0), H = drawing_h + legend_h;
+  const double legend_h = std::max(110.0, 52.0 + 18.0 * std::ceil(keys / 2.0)) + (not_drawn ? 16 : 0) +
+                          (drawn_particles > max_vector_particles ? 16 : 0),
+               H = drawing_h + legend_h;
   out << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << width << "\" height=\"" << H
       << "\" viewBox=\"0 0 " << width << ' ' << H << "\" font-family=\"sans-serif\" font-size=\"12\">\n"
       << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
 
-  // Particles: a support (x and y held) dark with a ground triangle under it, a roller (one direction
-  // held) with its guide on the held side, a rotation lock as a small square at the centre; a bead
-  // chain's beads in the membrane's colour, whatever they hold.
-  for (std::size_t i = 0; i < f.particles.size(); ++i) {
-    const Disk& d = f.particles[i];
-    if (!drawable(d)) continue;
-    const std::uint8_t h = i < f.held.size() && !is_bead(i) ? f.held[i] : 0;
-    const double cx = c.px(d.centre), cy = c.py(d.centre), r = d.radius * c.scale;
-    const bool support = (h & 3) == 3;
-    out << "<circle cx=\"" << cx << "\" cy=\"" << cy << "\" r=\"" << r << "\" fill=\""
-        << (is_bead(i) ? "#fde3c8" : support ? "#9a9a9a" : "#f2f2f2") << "\" stroke=\"" << (is_bead(i) ? "#e6770b" : "#999")
-        << "\" stroke-width=\"0.7\"/>\n";
-    const double g = std::max(4.0, 0.6 * r);  // the symbols' size (px)
-    if (support)
-      out << "<polygon points=\"" << cx << ',' << cy + r << ' ' << cx - g << ',' << cy + r + g << ' ' << cx + g << ',' << cy + r + g
-          << "\" fill=\"#555\"/>\n";
-    else if ((h & 3) == 1)  // x held: a vertical guide left of the disk
-      out << "<line x1=\"" << cx - r - 2 << "\" y1=\"" << cy - g << "\" x2=\"" << cx - r - 2 << "\" y2=\"" << cy + g
-          << "\" stroke=\"#555\" stroke-width=\"2.5\"/>\n";
-    else if ((h & 3) == 2)  // y held: a horizontal guide under it
-      out << "<line x1=\"" << cx - g << "\" y1=\"" << cy + r + 2 << "\" x2=\"" << cx + g << "\" y2=\"" << cy + r + 2
-          << "\" stroke=\"#555\" stroke-width=\"2.5\"/>\n";
-    if (h & 4) {
-      const double q = std::clamp(0.25 * r, 1.5, 5.0);
-      out << "<rect x=\"" << cx - q << "\" y=\"" << cy - q << "\" width=\"" << 2 * q << "\" height=\"" << 2 * q << "\" fill=\"#555\"/>\n";
-    }
-  }
-  // Contacts: width and colour by F_n on one scale.
-  const double max_px = std::clamp(0.35 * r_mean * c.scale, 2.0, 12.0);
   auto both_drawable = [&](const NetworkContact& k) {
     return k.i < f.particles.size() && k.j < f.particles.size() && drawable(f.particles[k.i]) && drawable(f.particles[k.j]);
   };
-  for (const NetworkContact& k : f.contacts) {
-    if (!both_drawable(k)) continue;
-    const Vec2 a = f.particles[k.i].centre, b = f.particles[k.j].centre;
-    const std::string line = "<line x1=\"" + std::to_string(c.px(a)) + "\" y1=\"" + std::to_string(c.py(a)) + "\" x2=\"" +
-                             std::to_string(c.px(b)) + "\" y2=\"" + std::to_string(c.py(b)) + "\"";
-    if (k.tension) {
-      out << line << " stroke=\"#d62728\" stroke-width=\"2\" stroke-dasharray=\"5 3\"/>\n";
-    } else if (!std::isfinite(k.force)) {
-      out << line << " stroke=\"#000\" stroke-width=\"1.5\" stroke-dasharray=\"1 2\"/>\n";
-    } else if (k.force > 0) {
-      const double t = forces.t(k.force);
-      out << line << " stroke=\"" << colour_at(t) << "\" stroke-width=\"" << 0.8 + (max_px - 0.8) * t << "\" stroke-linecap=\"round\"/>\n";
-    }
-  }
-  for (const auto& [i, j] : f.opened) {
-    if (i >= f.particles.size() || j >= f.particles.size() || !drawable(f.particles[i]) || !drawable(f.particles[j])) continue;
-    const Vec2 a = f.particles[i].centre, b = f.particles[j].centre, m = 0.5 * (a + b);
-    out << "<line x1=\"" << c.px(a) << "\" y1=\"" << c.py(a) << "\" x2=\"" << c.px(b) << "\" y2=\"" << c.py(b)
-        << "\" stroke=\"#d62728\" stroke-width=\"1.2\" stroke-dasharray=\"2 3\"/>\n<text x=\"" << c.px(m) << "\" y=\"" << c.py(m) + 5
-        << "\" text-anchor=\"middle\" fill=\"#d62728\" font-size=\"14\" font-weight=\"bold\">×</text>\n";
-  }
-  for (const auto& line : f.outline) {
-    out << "<polyline fill=\"none\" stroke=\"black\" stroke-width=\"1.4\" points=\"";
-    for (Vec2 p : line)
-      if (finite(p)) out << c.px(p) << ',' << c.py(p) << ' ';
-    out << "\"/>\n";
-  }
-  // The membrane: each segment's width by its tension, on a scale of its own.
-  double t_max = 0;
+  double t_max = 0;  // the membrane's largest tension (N/mm): its scale of widths
   for (double t : f.membrane_tension)
     if (std::isfinite(t)) t_max = std::max(t_max, t);
-  for (std::size_t k = 0; k < f.membrane.size(); ++k) {
-    const Vec2 a = f.membrane[k], b = f.membrane[(k + 1) % f.membrane.size()];
-    if (!finite(a) || !finite(b)) continue;
-    const double tension = k < f.membrane_tension.size() ? f.membrane_tension[k] : 0.0;
-    const double t = t_max > 0 && tension > 0 ? std::min(tension / t_max, 1.0) : 0.0;
-    out << "<line x1=\"" << c.px(a) << "\" y1=\"" << c.py(a) << "\" x2=\"" << c.px(b) << "\" y2=\"" << c.py(b)
-        << "\" stroke=\"#e6770b\" stroke-width=\"" << 0.6 + 3.4 * t << "\" stroke-linecap=\"round\"/>\n";
+  // Above max_vector_particles the drawing is pixels (output/network_raster.hpp), the legend vectors.
+  const bool raster = drawn_particles > max_vector_particles;
+  if (raster) {
+    std::vector<RasterLine> lines;
+    for (const NetworkContact& k : f.contacts)
+      if (both_drawable(k) && !k.tension && std::isfinite(k.force) && k.force > 0) {
+        const Vec2 a = f.particles[k.i].centre, b = f.particles[k.j].centre;
+        lines.push_back({{c.px(a), c.py(a)}, {c.px(b), c.py(b)}, forces.t(k.force)});
+      }
+    for (const auto& line : f.outline)
+      for (std::size_t k = 0; k + 1 < line.size(); ++k)
+        if (finite(line[k]) && finite(line[k + 1])) lines.push_back({{c.px(line[k]), c.py(line[k])}, {c.px(line[k + 1]), c.py(line[k + 1])}, -1});
+    out << "<image x=\"0\" y=\"0\" width=\"" << width << "\" height=\"" << std::ceil(drawing_h) << "\" href=\""
+        << network_png_data_uri(static_cast<int>(width), static_cast<int>(std::ceil(drawing_h)), lines, colour_at) << "\"/>\n";
+  } else {
+    // Particles: a support (x and y held) dark with a ground triangle under it, a roller (one direction
+    // held) with its guide on the held side, a rotation lock as a small square at the centre; a bead
+    // chain's beads in the membrane's colour, whatever they hold.
+    for (std::size_t i = 0; i < f.particles.size(); ++i) {
+      const Disk& d = f.particles[i];
+      if (!drawable(d)) continue;
+      const std::uint8_t h = i < f.held.size() && !is_bead(i) ? f.held[i] : 0;
+      const double cx = c.px(d.centre), cy = c.py(d.centre), r = d.radius * c.scale;
+      const bool support = (h & 3) == 3;
+      out << "<circle cx=\"" << cx << "\" cy=\"" << cy << "\" r=\"" << r << "\" fill=\""
+          << (is_bead(i) ? "#fde3c8" : support ? "#9a9a9a" : "#f2f2f2") << "\" stroke=\"" << (is_bead(i) ? "#e6770b" : "#999")
+          << "\" stroke-width=\"0.7\"/>\n";
+      const double g = std::max(4.0, 0.6 * r);  // the symbols' size (px)
+      if (support)
+        out << "<polygon points=\"" << cx << ',' << cy + r << ' ' << cx - g << ',' << cy + r + g << ' ' << cx + g << ',' << cy + r + g
+            << "\" fill=\"#555\"/>\n";
+      else if ((h & 3) == 1)  // x held: a vertical guide left of the disk
+        out << "<line x1=\"" << cx - r - 2 << "\" y1=\"" << cy - g << "\" x2=\"" << cx - r - 2 << "\" y2=\"" << cy + g
+            << "\" stroke=\"#555\" stroke-width=\"2.5\"/>\n";
+      else if ((h & 3) == 2)  // y held: a horizontal guide under it
+        out << "<line x1=\"" << cx - g << "\" y1=\"" << cy + r + 2 << "\" x2=\"" << cx + g << "\" y2=\"" << cy + r + 2
+            << "\" stroke=\"#555\" stroke-width=\"2.5\"/>\n";
+      if (h & 4) {
+        const double q = std::clamp(0.25 * r, 1.5, 5.0);
+        out << "<rect x=\"" << cx - q << "\" y=\"" << cy - q << "\" width=\"" << 2 * q << "\" height=\"" << 2 * q << "\" fill=\"#555\"/>\n";
+      }
+    }
+    // Contacts: width and colour by F_n on one scale.
+    const double max_px = std::clamp(0.35 * r_mean * c.scale, 2.0, 12.0);
+    for (const NetworkContact& k : f.contacts) {
+      if (!both_drawable(k)) continue;
+      const Vec2 a = f.particles[k.i].centre, b = f.particles[k.j].centre;
+      const std::string line = "<line x1=\"" + std::to_string(c.px(a)) + "\" y1=\"" + std::to_string(c.py(a)) + "\" x2=\"" +
+                               std::to_string(c.px(b)) + "\" y2=\"" + std::to_string(c.py(b)) + "\"";
+      if (k.tension) {
+        out << line << " stroke=\"#d62728\" stroke-width=\"2\" stroke-dasharray=\"5 3\"/>\n";
+      } else if (!std::isfinite(k.force)) {
+        out << line << " stroke=\"#000\" stroke-width=\"1.5\" stroke-dasharray=\"1 2\"/>\n";
+      } else if (k.force > 0) {
+        const double t = forces.t(k.force);
+        out << line << " stroke=\"" << colour_at(t) << "\" stroke-width=\"" << 0.8 + (max_px - 0.8) * t << "\" stroke-linecap=\"round\"/>\n";
+      }
+    }
+    for (const auto& [i, j] : f.opened) {
+      if (i >= f.particles.size() || j >= f.particles.size() || !drawable(f.particles[i]) || !drawable(f.particles[j])) continue;
+      const Vec2 a = f.particles[i].centre, b = f.particles[j].centre, m = 0.5 * (a + b);
+      out << "<line x1=\"" << c.px(a) << "\" y1=\"" << c.py(a) << "\" x2=\"" << c.px(b) << "\" y2=\"" << c.py(b)
+          << "\" stroke=\"#d62728\" stroke-width=\"1.2\" stroke-dasharray=\"2 3\"/>\n<text x=\"" << c.px(m) << "\" y=\"" << c.py(m) + 5
+          << "\" text-anchor=\"middle\" fill=\"#d62728\" font-size=\"14\" font-weight=\"bold\">×</text>\n";
+    }
+    for (const auto& line : f.outline) {
+      out << "<polyline fill=\"none\" stroke=\"black\" stroke-width=\"1.4\" points=\"";
+      for (Vec2 p : line)
+        if (finite(p)) out << c.px(p) << ',' << c.py(p) << ' ';
+      out << "\"/>\n";
+    }
+    // The membrane: each segment's width by its tension, on a scale of its own.
+    for (std::size_t k = 0; k < f.membrane.size(); ++k) {
+      const Vec2 a = f.membrane[k], b = f.membrane[(k + 1) % f.membrane.size()];
+      if (!finite(a) || !finite(b)) continue;
+      const double tension = k < f.membrane_tension.size() ? f.membrane_tension[k] : 0.0;
+      const double t = t_max > 0 && tension > 0 ? std::min(tension / t_max, 1.0) : 0.0;
+      out << "<line x1=\"" << c.px(a) << "\" y1=\"" << c.py(a) << "\" x2=\"" << c.px(b) << "\" y2=\"" << c.py(b)
+          << "\" stroke=\"#e6770b\" stroke-width=\"" << 0.6 + 3.4 * t << "\" stroke-linecap=\"round\"/>\n";
+    }
+    // Arrows: prestress on one scale (the largest 1.5 mean radii long), loads and reactions on another.
+    auto arrows = [&](const std::vector<NetworkArrow>& list, double mm, const char* colour, double w, bool ending_at) {
+      for (const NetworkArrow& a : list)
+        if (finite(a.at) && finite(a.force) && std::isfinite(norm(a.force)))
+          arrow(out, c, ending_at ? a.at - mm * a.force : a.at, a.force, mm, colour, w);
+    };
+    arrows(f.direct, p_mm, "#d62728", 1.6, false);
+    arrows(f.skin, p_mm, "#1f77b4", 1.6, false);
+    arrows(f.loads, l_mm, "#2ca02c", 2.4, true);
+    arrows(f.reactions, l_mm, "#9467bd", 2.4, true);
+    // Particle numbers on top of everything, with a white halo so lines do not hide them.
+    if (f.numbers)
+      for (std::size_t i = 0; i < f.particles.size(); ++i)
+        if (drawable(f.particles[i]))
+          out << "<text x=\"" << c.px(f.particles[i].centre) << "\" y=\"" << c.py(f.particles[i].centre) + 5
+              << "\" text-anchor=\"middle\" font-size=\"" << std::clamp(0.6 * f.particles[i].radius * c.scale, 8.0, 15.0)
+              << "\" font-weight=\"bold\" fill=\"#111\" stroke=\"white\" stroke-width=\"3\" paint-order=\"stroke\">" << i << "</text>\n";
   }
-  // Arrows: prestress on one scale (the largest 1.5 mean radii long), loads and reactions on another.
-  auto arrows = [&](const std::vector<NetworkArrow>& list, double mm, const char* colour, double w, bool ending_at) {
-    for (const NetworkArrow& a : list)
-      if (finite(a.at) && finite(a.force) && std::isfinite(norm(a.force)))
-        arrow(out, c, ending_at ? a.at - mm * a.force : a.at, a.force, mm, colour, w);
-  };
-  arrows(f.direct, p_mm, "#d62728", 1.6, false);
-  arrows(f.skin, p_mm, "#1f77b4", 1.6, false);
-  arrows(f.loads, l_mm, "#2ca02c", 2.4, true);
-  arrows(f.reactions, l_mm, "#9467bd", 2.4, true);
-  // Particle numbers on top of everything, with a white halo so lines do not hide them.
-  if (f.numbers)
-    for (std::size_t i = 0; i < f.particles.size(); ++i)
-      if (drawable(f.particles[i]))
-        out << "<text x=\"" << c.px(f.particles[i].centre) << "\" y=\"" << c.py(f.particles[i].centre) + 5
-            << "\" text-anchor=\"middle\" font-size=\"" << std::clamp(0.6 * f.particles[i].radius * c.scale, 8.0, 15.0)
-            << "\" font-weight=\"bold\" fill=\"#111\" stroke=\"white\" stroke-width=\"3\" paint-order=\"stroke\">" << i << "</text>\n";
   // The length scale bar, bottom left of the drawing: a round length near a fifth of the width.
   {
     const double bar_mm = round_length(0.2 * 2 * half_w), bar_px = bar_mm * c.scale, bx = margin, by = drawing_h - 8;
@@ -345,7 +364,8 @@ void render_network_svg(const NetworkFigure& f, std::ostream& out) {
       out << "<line x1=\"" << x << "\" y1=\"" << bar_y + bar_h << "\" x2=\"" << x << "\" y2=\"" << bar_y + bar_h + 4
           << "\" stroke=\"#333\"/>\n<text x=\"" << x << "\" y=\"" << bar_y + bar_h + 16 << "\" text-anchor=\"middle\">" << text << "</text>\n";
     }
-    out << "<text x=\"" << bar_x << "\" y=\"" << bar_y - 4 << "\">contact force F_n (N/mm): line width and colour</text>\n";
+    out << "<text x=\"" << bar_x << "\" y=\"" << bar_y - 4 << "\">contact force F_n (N/mm): " << (raster ? "colour" : "line width and colour")
+        << "</text>\n";
   }
   // Keys: a sample and its text, in two columns right of the colour bar; an arrow key carries its scale.
   int placed = 0;
@@ -377,12 +397,12 @@ void render_network_svg(const NetworkFigure& f, std::ostream& out) {
         shape.replace(at, 2, std::to_string(xy[1] == 'X' ? kx + 11 : ky - 4));
     out << shape << "<text x=\"" << kx + 28 << "\" y=\"" << ky << "\">" << text << "</text>\n";
   };
-  if (p_mm > 0) {
+  if (p_mm > 0 && !raster) {
     arrow_key("#d62728", "direct force (eq. 2)", p_max, p_mm, 1.6);
     arrow_key("#1f77b4", "skin force (eq. 1)", p_max, p_mm, 1.6);
   }
-  if (!f.loads.empty() && l_mm > 0) arrow_key("#2ca02c", "point load", l_max, l_mm, 2.4);
-  if (!f.reactions.empty() && l_mm > 0) arrow_key("#9467bd", "support reaction", l_max, l_mm, 2.4);
+  if (!f.loads.empty() && l_mm > 0 && !raster) arrow_key("#2ca02c", "point load", l_max, l_mm, 2.4);
+  if (!f.reactions.empty() && l_mm > 0 && !raster) arrow_key("#9467bd", "support reaction", l_max, l_mm, 2.4);
   if (!f.membrane.empty()) key("#e6770b", "membrane, width by tension (max " + significant(t_max, 3) + " N/mm)", nullptr);
   if (f.bead_count > 0)
     symbol_key("<circle cx=\"@X\" cy=\"@Y\" r=\"5\" fill=\"#fde3c8\" stroke=\"#e6770b\"/>\n", "membrane bead");
@@ -396,6 +416,10 @@ void render_network_svg(const NetworkFigure& f, std::ostream& out) {
   if (any_roller_y)
     symbol_key("<circle cx=\"@X\" cy=\"@Y\" r=\"6\" fill=\"#f2f2f2\" stroke=\"#999\"/>\n", "roller (y held, x free): guide under it");
   if (any_rotation) symbol_key("<rect x=\"@X\" y=\"@Y\" width=\"6\" height=\"6\" fill=\"#555\"/>\n", "rotation held (square)");
+  if (raster)
+    out << "<text x=\"" << margin << "\" y=\"" << H - (not_drawn ? 24 : 8) << "\" font-size=\"11\" fill=\"#555\">" << drawn_particles
+        << " particles (over " << max_vector_particles
+        << "): drawn as pixels, each contact one pixel in its force's colour; particles and arrows left out</text>\n";
   if (not_drawn)
     out << "<text x=\"" << margin << "\" y=\"" << H - 8 << "\" font-size=\"11\" fill=\"#555\">not drawn: " << not_drawn
         << " particle(s) whose position or radius is not finite</text>\n";

@@ -32,6 +32,9 @@ namespace vac::output {
 // Contact forces whose spread is within this fraction of the largest are drawn alike: a colour bar
 // cannot show less (8 stops over 260 px), and differences of round-off would read as real ones.
 constexpr double uniform_force_width = 1e-3;
+// Above this many particles the network is drawn as pixels (output/network_raster.hpp), the legend as
+// vectors, and the figure says so: a vector drawing grows 134 bytes a particle (134 MB for 1e6).
+constexpr std::size_t max_vector_particles = 20000;
 
 struct NetworkArrow {
   Vec2 at;     // mm

@@ -6,6 +6,7 @@ set -euo pipefail
 packages=(cmake make g++ libeigen3-dev libgsl-dev libnlopt-cxx-dev libgtest-dev libgmock-dev
           libbenchmark-dev libcli11-dev libtomlplusplus-dev nlohmann-json3-dev
           libboost-dev   # Boost.Multiprecision for the 50-digit reference tests
+          libpng-dev     # the PNG of a contact network too large to draw as vectors
           python3-dev python3-numpy pybind11-dev  # the Python module
           liblammps-dev openmpi-bin lammps       # the LAMMPS engine (MPI: Open MPI); lmp for tests/lammps/
           clang-14 libclang-rt-14-dev libomp-14-dev)  # the sanitizer build (clang: 40 % less compile time than GCC)

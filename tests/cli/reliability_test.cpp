@@ -359,5 +359,25 @@ TEST(NoHang, ASecondSignalEndsTheProcessAtOnce) {
   fs::remove_all(d);
 }
 
+// A signal during set-up (here the generation of a 40,000-disk grown cluster, about a second), when no run
+// can stop gracefully yet, ends the program at once and says what it stopped; nothing is written.
+TEST(NoHang, ASignalDuringSetUpSaysWhatItStopped) {
+  const fs::path d = scratch("setup_signal");
+  write(d / "grow.toml", "[particles]\nsource = \"generator\"\ngenerator = \"cluster\"\ncount = 40000\nradius_min_mm = 4.0\n"
+                         "radius_max_mm = 5.0\n[[models]]\ntype = \"contact\"\n[run]\nrelaxation = \"none\"\nmax_steps = 1\n");
+  const fs::path out = d / "out";
+  const std::string command = "sh -c '" + std::string(VACUUMATICS_CLI) + " simulate " + (d / "grow.toml").string() + " --out " +
+                              out.string() + " 2>" + (d / "err").string() + " & p=$!; sleep 0.3; kill -INT $p; wait $p; echo $? > " +
+                              (d / "status").string() + "'";
+  ASSERT_EQ(std::system(command.c_str()), 0);
+  EXPECT_EQ(std::stoi(slurp(d / "status")), 130);
+  EXPECT_NE(slurp(d / "err").find("vacuumatics: interrupted during set-up (reading the scene and generating its particles): stopped "
+                                  "there; no output was written"),
+            std::string::npos)
+      << slurp(d / "err");
+  EXPECT_FALSE(fs::exists(out));
+  fs::remove_all(d);
+}
+
 }  // namespace
 }  // namespace vac::test::reliability_cli

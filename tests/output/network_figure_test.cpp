@@ -132,3 +132,31 @@ TEST(NetworkFigure, EveryFigureHasALengthScaleBarOfARoundLength) {
 
 }  // namespace
 }  // namespace vac::output
+
+namespace vac::output {
+namespace {
+
+// Above max_vector_particles the network is pixels: the SVG stays small (a PNG and the legend), and says so.
+TEST(NetworkFigure, ANetworkTooLargeForVectorsIsDrawnAsPixelsAndSaysSo) {
+  NetworkFigure f;
+  f.title = "large";
+  const std::size_t side = 150;  // 22,500 particles
+  for (std::size_t r = 0; r < side; ++r)
+    for (std::size_t c = 0; c < side; ++c) f.particles.push_back({{2.0 * static_cast<double>(c), 2.0 * static_cast<double>(r)}, 1.0});
+  for (std::size_t k = 0; k + 1 < f.particles.size(); ++k)
+    if ((k + 1) % side != 0) f.contacts.push_back({k, k + 1, 1.0 + static_cast<double>(k % 7), false});
+  ASSERT_GT(f.particles.size(), max_vector_particles);
+  const std::string svg = svg_of(f);
+  EXPECT_NE(svg.find("<image x=\"0\" y=\"0\""), std::string::npos);
+  EXPECT_NE(svg.find("href=\"data:image/png;base64,iVBORw0KGgo"), std::string::npos);  // the PNG signature
+  EXPECT_NE(svg.find("22500 particles (over 20000): drawn as pixels"), std::string::npos);
+  EXPECT_EQ(svg.find("<circle"), std::string::npos) << "no particle drawn as a vector";
+  EXPECT_LT(svg.size(), 2'000'000u);  // the vector drawing would be about 134 bytes a particle and contact
+  // One fewer particle than the limit's worth stays vectors.
+  f.particles.resize(max_vector_particles);
+  f.contacts.clear();
+  EXPECT_EQ(svg_of(f).find("<image"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace vac::output
