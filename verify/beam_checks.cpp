@@ -66,6 +66,8 @@ std::vector<CheckResult> beam_skin_modes(const CheckContext& ctx) {
   const double tol = ctx.spec.positive("tolerance_relative");
   const protocols::BendingScene inextensible = scene_of(ctx, "inextensible_scene");
   const protocols::BendingScene elastic = scene_of(ctx, "elastic_scene");
+  // The two skins' runs are independent: side by side where the driver has a core spare.
+  ctx.cache.in_parallel({[&] { ctx.cache.bending(inextensible.spec); }, [&] { ctx.cache.bending(elastic.spec); }});
   const auto& a = ctx.cache.bending(inextensible.spec);
   const auto& b = ctx.cache.bending(elastic.spec);
   double drift = 0;

@@ -178,12 +178,12 @@ class Simulate(unittest.TestCase):
     def test_a_bending_result_has_the_first_openings_bracket_and_place(self):
         with open(os.path.join(DATA, "scenes", "beam_4x20_fixed.toml"), "rb") as f:
             scene = tomllib.load(f)
-        scene["bending"]["opening_tolerance"] = 0.05
+        scene["bending"]["opening_tolerance"] = 0.1  # not the file's 0.05: the setting reaches the protocol
         got = vac.simulate(scene)
         lower, upper = got["first_opening_lower_N_per_mm"], got["first_opening_load_N_per_mm"]
         self.assertLess(lower, upper)
-        self.assertLessEqual(upper - lower, 0.05 * upper)
-        self.assertEqual(got["opening_tolerance"], 0.05)
+        self.assertLessEqual(upper - lower, 0.1 * upper)
+        self.assertEqual(got["opening_tolerance"], 0.1)
         first = got["first_openings"][0]
         self.assertTrue(first["tensile_side"])
         self.assertLess(abs(first["x_mm"] - 950.0), 1900.0 / 6)
