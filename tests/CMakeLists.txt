@@ -38,3 +38,14 @@ endif()
 # LAMMPS' examples and takes a few seconds).
 add_executable(pour_release_native lammps/pour_release/pour_release_native.cpp)
 target_link_libraries(pour_release_native PRIVATE vacuumatics_dem)
+
+# The README and docs/ tested: every command of their shell and Python blocks is run and, where a block
+# shows its output, compared to it (tests/docs/check_docs.py). Release build only: the sanitizer build's
+# program prints the same and runs the same commands ten times slower.
+if(NOT VACUUMATICS_SANITIZE AND VACUUMATICS_PYTHON)
+  add_test(NAME docs.readme_and_docs_commands
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_docs.py
+      --cli $<TARGET_FILE:vacuumatics> --python-path ${PROJECT_BINARY_DIR}/python --repo ${PROJECT_SOURCE_DIR}
+      $<$<BOOL:${VACUUMATICS_LAMMPS}>:--lammps> --mpiexec "${MPIEXEC_EXECUTABLE}")
+  set_tests_properties(docs.readme_and_docs_commands PROPERTIES LABELS docs TIMEOUT 600)
+endif()
