@@ -4,7 +4,7 @@
 #include <cmath>
 #include <string>
 
-#include "analytic/cell_grid.hpp"
+#include "core/cell_grid.hpp"
 #include "core/input_error.hpp"
 
 namespace vac {

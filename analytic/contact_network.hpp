@@ -3,7 +3,7 @@
 #include <cstddef>
 #include <vector>
 
-#include "analytic/disk.hpp"
+#include "core/disk.hpp"
 
 namespace vac {
 
@@ -18,7 +18,7 @@ std::vector<Contact> find_contacts(const Packing& disks, double relative_gap_tol
 
 // The network solves (contacts, truss, Hertz, supported) work in mm with plain sums of squares: radii
 // and coordinates from 1e-100 to 1e100 mm keep every square in range. Throws InputError outside it,
-// naming the disk. (The skin, analytic/skin.hpp, is scale-free and takes any finite size.)
+// naming the disk. (The skin, skin/skin.hpp, is scale-free and takes any finite size.)
 void require_network_range(const Packing& disks);
 
 }  // namespace vac

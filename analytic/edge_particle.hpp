@@ -14,7 +14,7 @@
 
 #include <string_view>
 
-#include "analytic/vec2.hpp"
+#include "core/vec2.hpp"
 
 namespace vac {
 

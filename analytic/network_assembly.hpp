@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "analytic/contact_network.hpp"
-#include "analytic/disk.hpp"
+#include "core/disk.hpp"
 
 namespace vac {
 

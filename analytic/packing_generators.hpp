@@ -5,7 +5,7 @@
 #include <string>
 #include <string_view>
 
-#include "analytic/disk.hpp"
+#include "core/disk.hpp"
 
 namespace vac {
 

@@ -7,7 +7,7 @@
 #include <cmath>
 
 #include "analytic/fast_sin.hpp"
-#include "analytic/vec2.hpp"
+#include "core/vec2.hpp"
 
 namespace vac {
 

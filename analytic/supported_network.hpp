@@ -3,7 +3,7 @@
 // K = sum_c k_c (e_j - e_i)(e_j - e_i)^T (x) n n^T over the contacts (axial springs of stiffness k_c along
 // the line of centres), the held degrees of freedom removed. Only the contacts' material stiffness
 // enters: their geometric stiffness -(F/d)(I - n n^T) and the follower stiffness of a skin load nearly
-// cancel (analytic/truss_solve.hpp, solve_hertz_network), and either alone is worse than neither.
+// cancel (skin/hertz_network.hpp, solve_hertz_network), and either alone is worse than neither.
 //
 // Used as the static reference of a DEM experiment at small loads: from a relaxed state, with k_c the
 // tangent stiffness of each contact at its force, the increment of the displacements under a load
@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "analytic/contact_network.hpp"
-#include "analytic/disk.hpp"
+#include "core/disk.hpp"
 
 namespace vac {
 

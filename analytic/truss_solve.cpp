@@ -7,15 +7,8 @@
 
 #include "core/input_error.hpp"
 #include "analytic/network_assembly.hpp"
-#include "analytic/skin.hpp"
 
 namespace vac {
-
-std::vector<Vec2> skin_prestress_loads(const Packing& disks, double skin_radius, double pressure) {
-  std::vector<Vec2> loads(disks.size());
-  for (const ParticlePrestress& p : compute_skin(disks, skin_radius, pressure).edge_particles) loads[p.particle] = p.total;
-  return loads;
-}
 
 NetworkSolution solve_linear_network(const Packing& disks, const std::vector<Contact>& contacts,
                                      const std::vector<Vec2>& prestress, const std::vector<double>& stiffness) {

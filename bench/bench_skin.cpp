@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "analytic/packing_generators.hpp"
-#include "analytic/skin.hpp"
+#include "skin/compute.hpp"
 #include "tests/support/random_packing.hpp"
 
 static const vac::Packing& packing(std::size_t n) {
@@ -69,6 +69,6 @@ static void BM_CarriedSkinUpdate(benchmark::State& state) {
     step = -step;
     benchmark::DoNotOptimize(vac::compute_skin_prestress(view, 40, 0.1, carried, length).edge_particles.data());
   }
-  state.counters["fresh_walks"] = static_cast<double>(carried.fresh_walks);
+  state.counters["fresh_walks"] = static_cast<double>(carried.fresh_walks());
 }
 BENCHMARK(BM_CarriedSkinUpdate)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);

@@ -4,6 +4,8 @@
 
 #include "analytic/packing_generators.hpp"
 #include "analytic/truss_solve.hpp"
+#include "skin/hertz_network.hpp"
+#include "skin/prestress_loads.hpp"
 
 static void BM_RigidBeam(benchmark::State& state) {
   const vac::Packing p = vac::beam_packing(static_cast<std::size_t>(state.range(0)), static_cast<std::size_t>(state.range(1)), 50);

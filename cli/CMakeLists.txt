@@ -9,4 +9,4 @@ add_custom_target(vacuumatics_commit
 add_dependencies(vacuumatics vacuumatics_commit)
 target_include_directories(vacuumatics PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
 target_compile_definitions(vacuumatics PRIVATE VACUUMATICS_VERSION="${PROJECT_VERSION}")
-target_link_libraries(vacuumatics PRIVATE vacuumatics_analytic vacuumatics_dem vacuumatics_output vacuumatics_protocols vacuumatics_verify vacuumatics_io CLI11::CLI11)
+target_link_libraries(vacuumatics PRIVATE vacuumatics_skin vacuumatics_dem vacuumatics_output vacuumatics_protocols vacuumatics_verify vacuumatics_io CLI11::CLI11)

@@ -4,16 +4,16 @@
 #include <cstdlib>
 #include <iostream>
 
-#include "analytic/disk_csv.hpp"
+#include "io/disk_csv.hpp"
 #include "core/input_error.hpp"
-#include "analytic/packing_forces.hpp"
+#include "skin/packing_forces.hpp"
 #include "analytic/packing_generators.hpp"
 #include "cli/commands.hpp"
 #include "core/plausibility.hpp"
 #include "core/number_format.hpp"
 #include "io/atomic_file.hpp"
 #include "io/json_writer.hpp"
-#include "analytic/skin.hpp"
+#include "skin/compute.hpp"
 #include "output/network_figure.hpp"
 #include "io/text_table.hpp"
 #include "io/text_wrap.hpp"

@@ -4,10 +4,10 @@
 #include <cmath>
 #include <iostream>
 
-#include "analytic/disk_csv.hpp"
+#include "io/disk_csv.hpp"
 #include "core/input_error.hpp"
-#include "analytic/skin.hpp"
-#include "analytic/skin_length_solve.hpp"
+#include "skin/compute.hpp"
+#include "skin/length_solve.hpp"
 #include "cli/commands.hpp"
 #include "core/plausibility.hpp"
 #include "core/number_format.hpp"

@@ -20,7 +20,7 @@ add_library(vacuumatics_dem
   native_engine.cpp
   lammps/lammps_mapping.cpp
   lammps/mpi_context.cpp)
-target_link_libraries(vacuumatics_dem PUBLIC vacuumatics_analytic vacuumatics_io OpenMP::OpenMP_CXX)
+target_link_libraries(vacuumatics_dem PUBLIC vacuumatics_skin vacuumatics_io OpenMP::OpenMP_CXX)
 # The LAMMPS engine, when Debian's liblammps-dev is installed (CMake package LAMMPS, with Open MPI).
 if(VACUUMATICS_LAMMPS)
   target_sources(vacuumatics_dem PRIVATE lammps/lammps_engine.cpp)

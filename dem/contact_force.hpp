@@ -25,7 +25,7 @@
 #include <cmath>
 
 #include "analytic/contact_laws.hpp"
-#include "analytic/vec2.hpp"
+#include "core/vec2.hpp"
 
 namespace vac::dem {
 

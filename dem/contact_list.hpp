@@ -21,8 +21,8 @@
 #include <cstdint>
 #include <vector>
 
-#include "analytic/cell_grid.hpp"
-#include "analytic/vec2.hpp"
+#include "core/cell_grid.hpp"
+#include "core/vec2.hpp"
 #include "dem/chain_bodies.hpp"
 #include "dem/particle_state.hpp"
 

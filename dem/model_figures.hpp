@@ -9,7 +9,7 @@
 #include <utility>
 #include <vector>
 
-#include "analytic/vec2.hpp"
+#include "core/vec2.hpp"
 
 namespace vac::dem {
 

@@ -3,7 +3,7 @@
 #include <string_view>
 #include <vector>
 
-#include "analytic/vec2.hpp"
+#include "core/vec2.hpp"
 #include "io/toml_reader.hpp"
 
 namespace vac::dem {

@@ -6,7 +6,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "analytic/vec2.hpp"
+#include "core/vec2.hpp"
 
 namespace vac::dem {
 

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "analytic/disk_csv.hpp"
+#include "io/disk_csv.hpp"
 #include "analytic/packing_generators.hpp"
 #include "dem/contact_list.hpp"
 #include "dem/model_registry.hpp"

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "analytic/disk.hpp"
+#include "core/disk.hpp"
 #include "dem/material.hpp"
 #include "dem/model.hpp"
 #include "dem/run_controls.hpp"

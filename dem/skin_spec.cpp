@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "analytic/skin.hpp"
+#include "skin/compute.hpp"
 
 namespace vac::dem {
 

@@ -7,7 +7,7 @@
 #include <string_view>
 #include <vector>
 
-#include "analytic/disk.hpp"
+#include "core/disk.hpp"
 #include "dem/spec_writer.hpp"
 #include "io/toml_reader.hpp"
 

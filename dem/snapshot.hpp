@@ -8,7 +8,7 @@
 #include <string_view>
 #include <vector>
 
-#include "analytic/vec2.hpp"
+#include "core/vec2.hpp"
 #include "dem/model_figures.hpp"
 #include "dem/run_controls.hpp"
 

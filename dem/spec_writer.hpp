@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "analytic/vec2.hpp"
+#include "core/vec2.hpp"
 
 namespace vac::dem {
 

@@ -11,6 +11,7 @@
 #include "io/atomic_file.hpp"
 #include "io/svg_plot.hpp"
 #include "output/network_raster.hpp"
+#include "skin/outline.hpp"
 
 namespace vac::output {
 namespace {

@@ -23,8 +23,8 @@
 #include <string>
 #include <vector>
 
-#include "analytic/disk.hpp"
-#include "analytic/skin.hpp"
+#include "core/disk.hpp"
+#include "skin/compute.hpp"
 #include "dem/snapshot.hpp"
 
 namespace vac::output {

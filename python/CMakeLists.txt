@@ -12,7 +12,7 @@ pybind11_add_module(vacuumatics_python MODULE NO_EXTRAS
   verify_bindings.cpp)
 set_target_properties(vacuumatics_python PROPERTIES OUTPUT_NAME vacuumatics)
 target_link_libraries(vacuumatics_python PRIVATE vacuumatics_options vacuumatics_verify vacuumatics_protocols
-                      vacuumatics_output vacuumatics_dem vacuumatics_analytic tomlplusplus::tomlplusplus)
+                      vacuumatics_output vacuumatics_dem vacuumatics_skin tomlplusplus::tomlplusplus)
 target_compile_definitions(vacuumatics_python PRIVATE VACUUMATICS_VERSION="${PROJECT_VERSION}")
 
 set(VACUUMATICS_PYTHON_INSTALL_DIR "lib/python${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}/dist-packages"

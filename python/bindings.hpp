@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
-#include "analytic/disk.hpp"
-#include "analytic/vec2.hpp"
+#include "core/disk.hpp"
+#include "core/vec2.hpp"
 
 namespace vac::python {
 namespace py = pybind11;

@@ -4,7 +4,7 @@
 #include <vector>
 
 #include "analytic/contact_network.hpp"
-#include "analytic/packing_forces.hpp"
+#include "skin/packing_forces.hpp"
 #include "analytic/packing_generators.hpp"
 #include "core/input_error.hpp"
 #include "python/bindings.hpp"

@@ -5,8 +5,8 @@
 #include <string>
 #include <vector>
 
-#include "analytic/skin.hpp"
-#include "analytic/skin_length_solve.hpp"
+#include "skin/compute.hpp"
+#include "skin/length_solve.hpp"
 #include "core/input_error.hpp"
 #include "python/bindings.hpp"
 

@@ -8,6 +8,7 @@ endfunction()
 
 add_subdirectory(io)
 add_subdirectory(analytic)
+add_subdirectory(skin)
 add_subdirectory(verify)
 add_subdirectory(dem)
 add_subdirectory(protocols)

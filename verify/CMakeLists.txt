@@ -19,4 +19,4 @@ add_library(vacuumatics_verify
   reports.cpp
   baseline.cpp)
 find_package(Threads REQUIRED)
-target_link_libraries(vacuumatics_verify PUBLIC Threads::Threads vacuumatics_analytic vacuumatics_dem vacuumatics_protocols vacuumatics_output vacuumatics_io tomlplusplus::tomlplusplus NLopt::nlopt nlohmann_json::nlohmann_json)
+target_link_libraries(vacuumatics_verify PUBLIC Threads::Threads vacuumatics_skin vacuumatics_dem vacuumatics_protocols vacuumatics_output vacuumatics_io tomlplusplus::tomlplusplus NLopt::nlopt nlohmann_json::nlohmann_json)

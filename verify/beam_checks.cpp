@@ -4,7 +4,7 @@
 #include <cmath>
 #include <sstream>
 
-#include "analytic/skin.hpp"
+#include "skin/compute.hpp"
 #include "protocols/bending_scene.hpp"
 #include "verify/check_functions.hpp"
 #include "verify/check_helpers.hpp"

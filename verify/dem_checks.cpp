@@ -9,6 +9,8 @@
 
 #include "analytic/packing_generators.hpp"
 #include "analytic/truss_solve.hpp"
+#include "skin/hertz_network.hpp"
+#include "skin/prestress_loads.hpp"
 #include "dem/models/contact_model.hpp"
 #include "dem/models/pressure_model.hpp"
 #include "verify/check_functions.hpp"

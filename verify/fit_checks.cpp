@@ -5,9 +5,9 @@
 #include <numbers>
 #include <sstream>
 
-#include "analytic/disk_csv.hpp"
-#include "analytic/skin.hpp"
-#include "analytic/skin_length_solve.hpp"
+#include "io/disk_csv.hpp"
+#include "skin/compute.hpp"
+#include "skin/length_solve.hpp"
 #include "verify/check_functions.hpp"
 #include "verify/check_helpers.hpp"
 #include "verify/fits.hpp"

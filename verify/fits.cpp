@@ -11,7 +11,9 @@
 
 #include "analytic/edge_particle.hpp"
 #include "core/input_error.hpp"
-#include "analytic/skin.hpp"
+#include "skin/compute.hpp"
+#include "skin/hertz_network.hpp"
+#include "skin/prestress_loads.hpp"
 
 namespace vac::verify {
 namespace {

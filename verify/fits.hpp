@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "analytic/disk.hpp"
+#include "core/disk.hpp"
 #include "analytic/truss_solve.hpp"
 #include "verify/printed_value.hpp"
 

@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "analytic/skin.hpp"
-#include "analytic/skin_sampling.hpp"
+#include "skin/compute.hpp"
+#include "skin/sampling.hpp"
 
 namespace vac::dem {
 

@@ -16,7 +16,7 @@
 #include <span>
 #include <vector>
 
-#include "analytic/disk.hpp"
+#include "core/disk.hpp"
 
 namespace vac::dem {
 

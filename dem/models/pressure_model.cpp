@@ -3,8 +3,9 @@
 #include <chrono>
 #include <cmath>
 
-#include "analytic/skin.hpp"
-#include "analytic/skin_length_solve.hpp"
+#include "skin/compute.hpp"
+#include "skin/outline.hpp"
+#include "skin/length_solve.hpp"
 #include "dem/scene_spec.hpp"
 
 namespace vac::dem {
@@ -69,10 +70,8 @@ void PressureModel::update(World& w) {
   const bool fixed = skin_.mode == SkinMode::fixed_radius;
   // The first trace's connectivity search spared by a spanning forest of the contact candidates, where
   // they join every particle (the trace checks each edge at its inflation before it trusts them).
-  if (fixed && members_.empty() && carried_.connectivity.edges.empty() && w.contacts.candidate_count() > 0 &&
-      w.contacts.searched_at().size() == s.size())
-    carried_.connectivity = connectivity_certificate_from_pairs(s.size(), w.contacts.first().data(), w.contacts.second().data(),
-                                                                w.contacts.candidate_count());
+  if (fixed && members_.empty() && w.contacts.candidate_count() > 0 && w.contacts.searched_at().size() == s.size())
+    carried_.seed_connectivity(s.size(), w.contacts.first().data(), w.contacts.second().data(), w.contacts.candidate_count());
   const SkinLength length = fixed && !skin_.record_history ? SkinLength::on_demand : SkinLength::with_prestress;
   const SkinPrestress skin = fixed ? compute_skin_prestress(view, radius_, skin_.pressure_MPa, carried_, length)
                                    : compute_skin_prestress(disks_, radius_, skin_.pressure_MPa, carried_, length);
@@ -97,16 +96,16 @@ void PressureModel::update(World& w) {
   }
   ++update_stats_.updates;
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-  if (carried_.fresh_walks != update_stats_.fresh_walks) update_stats_.fresh_seconds += seconds;
-  update_stats_.fresh_walks = carried_.fresh_walks, update_stats_.carried_walks = carried_.carried_walks;
-  update_stats_.connectivity_searches = carried_.connectivity.searches;
+  if (carried_.fresh_walks() != update_stats_.fresh_walks) update_stats_.fresh_seconds += seconds;
+  update_stats_.fresh_walks = carried_.fresh_walks(), update_stats_.carried_walks = carried_.carried_walks();
+  update_stats_.connectivity_searches = carried_.connectivity_searches();
   update_stats_.seconds += seconds;
 }
 
 // NaN after an update that failed (the skin no longer closes), whose disks the next evaluation had
 // already begun to overwrite.
 double PressureModel::length() const {
-  if (!length_known_) length_ = carried_.has_evaluated ? skin_length_of_last(carried_) : NAN, length_known_ = true;
+  if (!length_known_) length_ = carried_.has_evaluated() ? skin_length_of_last(carried_) : NAN, length_known_ = true;
   return length_;
 }
 

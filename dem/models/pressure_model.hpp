@@ -1,5 +1,5 @@
 #pragma once
-// The atmospheric pressure Model: the prestress of the skin (analytic/skin.hpp) on the edge particles,
+// The atmospheric pressure Model: the prestress of the skin (skin/skin.hpp) on the edge particles,
 // recomputed every `update_interval` steps and held in between. The skin is dem/skin_spec.hpp's.
 //
 // Scene entry: type = "atmospheric_pressure" with the keys of read_skin. Figures: the prestress force and
@@ -7,7 +7,7 @@
 // length and radius at every update.
 #include <vector>
 
-#include "analytic/skin.hpp"
+#include "skin/compute.hpp"
 #include "dem/model.hpp"
 #include "dem/skin_spec.hpp"
 #include "io/toml_reader.hpp"

@@ -6,7 +6,7 @@
 #include <random>
 #include <set>
 
-#include "analytic/cell_grid.hpp"
+#include "core/cell_grid.hpp"
 
 namespace vac {
 namespace {

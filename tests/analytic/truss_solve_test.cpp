@@ -10,6 +10,8 @@
 #include "core/input_error.hpp"
 #include "analytic/packing_generators.hpp"
 #include "analytic/truss_solve.hpp"
+#include "skin/hertz_network.hpp"
+#include "skin/prestress_loads.hpp"
 
 namespace vac {
 namespace {

@@ -13,8 +13,10 @@
 
 #include "analytic/edge_particle.hpp"
 #include "analytic/packing_generators.hpp"
-#include "analytic/skin.hpp"
+#include "skin/compute.hpp"
 #include "analytic/truss_solve.hpp"
+#include "skin/hertz_network.hpp"
+#include "skin/prestress_loads.hpp"
 #include "dem/models/contact_model.hpp"
 #include "dem/models/damping_model.hpp"
 #include "dem/models/pressure_model.hpp"
@@ -320,7 +322,7 @@ TEST(DemUnderVacuum, TheSkinUpdatedEveryStepIsAFreshTraceThroughoutALongRun) {
     for (std::size_t i = 0; i < s.size(); ++i) moved = std::max(moved, norm(s.position[i] - p[i].centre));
   }
   EXPECT_GT(moved, 1e-3);  // mm: the packing moved, so the trace had something to follow
-  // Most updates carried the walk over (analytic/skin_walk_certificate.hpp), and some walked afresh.
+  // Most updates carried the walk over (skin/walk_certificate.hpp), and some walked afresh.
   const auto& stats = dynamic_cast<const PressureModel&>(*sim.models()[1]).update_stats();
   EXPECT_GT(stats.carried_walks, stats.updates / 2);
   EXPECT_GE(stats.fresh_walks, 1u);

@@ -12,7 +12,7 @@
 
 #include "analytic/contact_laws.hpp"
 #include "analytic/packing_generators.hpp"
-#include "analytic/skin.hpp"
+#include "skin/compute.hpp"
 #include "dem/models/contact_model.hpp"
 #include "dem/models/point_load_model.hpp"
 #include "dem/models/pressure_model.hpp"

@@ -3,7 +3,7 @@
 # VACUUMATICS_FUZZ=ON under clang, as a libFuzzer program that `make fuzz` runs for a set time.
 set(FUZZ_HARNESSES scene_reader disk_csv scenario restart cli_numbers figures)
 set(FUZZ_LIBS_scene_reader vacuumatics_dem)
-set(FUZZ_LIBS_disk_csv vacuumatics_analytic)
+set(FUZZ_LIBS_disk_csv vacuumatics_skin vacuumatics_io)
 set(FUZZ_LIBS_scenario vacuumatics_verify)
 set(FUZZ_LIBS_restart vacuumatics_dem)
 set(FUZZ_LIBS_figures vacuumatics_output)

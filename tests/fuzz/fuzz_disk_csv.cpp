@@ -6,9 +6,9 @@
 #include <sstream>
 #include <string>
 
-#include "analytic/disk_csv.hpp"
-#include "analytic/skin.hpp"
-#include "analytic/skin_length_solve.hpp"
+#include "io/disk_csv.hpp"
+#include "skin/compute.hpp"
+#include "skin/length_solve.hpp"
 #include "core/input_error.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

@@ -8,7 +8,7 @@
 #include <random>
 #include <vector>
 
-#include "analytic/disk.hpp"
+#include "core/disk.hpp"
 #include "analytic/packing_generators.hpp"
 
 namespace vac::test {

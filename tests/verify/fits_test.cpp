@@ -8,9 +8,11 @@
 #include "analytic/edge_particle.hpp"
 #include "core/input_error.hpp"
 #include "analytic/packing_generators.hpp"
-#include "analytic/skin.hpp"
-#include "analytic/skin_length_solve.hpp"
+#include "skin/compute.hpp"
+#include "skin/length_solve.hpp"
 #include "analytic/truss_solve.hpp"
+#include "skin/hertz_network.hpp"
+#include "skin/prestress_loads.hpp"
 #include "tests/support/random_packing.hpp"
 #include "verify/fits.hpp"
 

@@ -16,9 +16,9 @@
 #include "analytic/edge_particle.hpp"
 #include "core/input_error.hpp"
 #include "analytic/packing_generators.hpp"
-#include "analytic/skin.hpp"
-#include "analytic/skin_length_solve.hpp"
-#include "analytic/skin_walk_screen.hpp"
+#include "skin/compute.hpp"
+#include "skin/length_solve.hpp"
+#include "skin/walk_screen.hpp"
 #include "tests/support/random_packing.hpp"
 
 namespace vac {

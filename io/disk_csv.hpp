@@ -5,7 +5,7 @@
 #include <istream>
 #include <ostream>
 
-#include "analytic/disk.hpp"
+#include "core/disk.hpp"
 
 namespace vac {
 

@@ -1,4 +1,4 @@
-#include "analytic/skin_walk_certificate.hpp"
+#include "skin/walk_certificate.hpp"
 
 #include <algorithm>
 #include <cmath>

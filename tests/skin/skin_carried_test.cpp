@@ -1,4 +1,4 @@
-// The skin walk carried between updates (analytic/skin_walk_certificate.hpp, skin.hpp's CarriedSkin):
+// The skin walk carried between updates (skin/walk_certificate.hpp, skin.hpp's CarriedSkin):
 // its bound against a long-double evaluation, and the carried skin against a fresh trace, bit for bit,
 // through packings that move by amounts from far inside the bound to far beyond it.
 #include <gtest/gtest.h>
@@ -10,9 +10,9 @@
 #include <string>
 
 #include "analytic/packing_generators.hpp"
-#include "analytic/skin.hpp"
-#include "analytic/skin_unscaled.hpp"
-#include "analytic/skin_walk_certificate.hpp"
+#include "skin/compute.hpp"
+#include "skin/unscaled.hpp"
+#include "skin/walk_certificate.hpp"
 #include "core/input_error.hpp"
 #include "tests/support/random_packing.hpp"
 
@@ -184,8 +184,8 @@ CarriedRun run_moving(Packing p, double skin_radius, std::uint64_t seed) {
     const double size = r_mean * std::pow(10.0, -7.0 + 6.0 * unit(random));
     for (Disk& d : p) d.centre = d.centre + size * Vec2{side(random), side(random)};
   }
-  run.carried = carried.carried_walks;
-  run.fresh = carried.fresh_walks;
+  run.carried = carried.carried_walks();
+  run.fresh = carried.fresh_walks();
   return run;
 }
 
@@ -230,7 +230,7 @@ TEST(CarriedSkin, ADiskThatComesWithinReachEndsTheCarriedWalk) {
     p[3].centre.x -= 1e-3;
   }
   EXPECT_EQ(changes, 1u);
-  EXPECT_GT(carried.carried_walks, 1000u);
+  EXPECT_GT(carried.carried_walks(), 1000u);
 }
 
 // Another skin radius, another radius of any disk, or another number of disks: the walk runs afresh
@@ -240,17 +240,17 @@ TEST(CarriedSkin, AnotherRadiusOrSkinRadiusOrPackingWalksAfresh) {
   CarriedSkin carried;
   compute_skin(p, 1.0, 0.1, carried);
   compute_skin(p, 1.0, 0.1, carried);
-  EXPECT_EQ(carried.fresh_walks, 1u);
-  EXPECT_EQ(carried.carried_walks, 1u);
+  EXPECT_EQ(carried.fresh_walks(), 1u);
+  EXPECT_EQ(carried.carried_walks(), 1u);
   expect_same_skin(compute_skin(p, 1.1, 0.1, carried), compute_skin(p, 1.1, 0.1), 0);
-  EXPECT_EQ(carried.fresh_walks, 2u);
+  EXPECT_EQ(carried.fresh_walks(), 2u);
   p[17].radius *= 1.0 + 1e-15;
   expect_same_skin(compute_skin(p, 1.1, 0.1, carried), compute_skin(p, 1.1, 0.1), 1);
-  EXPECT_EQ(carried.fresh_walks, 3u);
+  EXPECT_EQ(carried.fresh_walks(), 3u);
   p.pop_back();
   expect_same_skin(compute_skin(p, 1.1, 0.1, carried), compute_skin(p, 1.1, 0.1), 2);
-  EXPECT_EQ(carried.fresh_walks, 4u);
-  EXPECT_EQ(carried.carried_walks, 1u);
+  EXPECT_EQ(carried.fresh_walks(), 4u);
+  EXPECT_EQ(carried.carried_walks(), 1u);
 }
 
 // A packing that moves further than any bound between updates (every disk by up to 0.1 r), or an exact
@@ -268,10 +268,10 @@ TEST(CarriedSkin, RecordsBackOffWhereTheyAreNeverCarried) {
       if (!exact)
         for (Disk& d : p) d.centre = d.centre + 0.1 * Vec2{side(random), side(random)};
     }
-    EXPECT_EQ(carried.carried_walks, 0u);
-    EXPECT_EQ(carried.fresh_walks, 100u);
-    EXPECT_LE(carried.recorded_walks, 7u);  // 1 + 1 + 2 + 4 + 8 + 16 + 32 > 63 walks, then every 33rd
-    EXPECT_GE(carried.recorded_walks, 4u);
+    EXPECT_EQ(carried.carried_walks(), 0u);
+    EXPECT_EQ(carried.fresh_walks(), 100u);
+    EXPECT_LE(carried.recorded_walks(), 7u);  // 1 + 1 + 2 + 4 + 8 + 16 + 32 > 63 walks, then every 33rd
+    EXPECT_GE(carried.recorded_walks(), 4u);
   }
 }
 
@@ -281,7 +281,7 @@ TEST(CarriedSkin, ABadDiskIsNamedAsAFreshTraceNamesIt) {
   Packing p = test::jittered_lattice(200, 1.0, 0.02, 0.02, 8);
   CarriedSkin carried;
   compute_skin(p, 1.0, 0.1, carried);
-  ASSERT_EQ(carried.seen.size(), p.size());  // a walk to carry, so the updates below take the carried pass
+  ASSERT_EQ(detail::CarriedSkinAccess::of(carried).seen.size(), p.size());  // a walk to carry, so the updates below take the carried pass
   auto message = [&](const Packing& q) {
     try {
       compute_skin(q, 1.0, 0.1, carried);
@@ -401,8 +401,8 @@ TEST(CarriedSkin, TheParticlesReadInPlaceGiveTheCopiedPackingsSkin) {
     const double size = std::pow(10.0, -7.0 + 5.0 * unit(random));  // up to 1e-2 r: most updates carry
     for (std::size_t i : members) centre[i] = centre[i] + size * Vec2{side(random), side(random)};
   }
-  EXPECT_GT(carried.carried_walks, 100u);  // coverage of both paths, not a tolerance
-  EXPECT_GT(carried.fresh_walks, 5u);
+  EXPECT_GT(carried.carried_walks(), 100u);  // coverage of both paths, not a tolerance
+  EXPECT_GT(carried.fresh_walks(), 5u);
   radius[members[7]] = -1.0;
   try {
     compute_skin_prestress(view, 0.8, 0.1, carried);

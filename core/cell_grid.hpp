@@ -6,7 +6,7 @@
 #include <cstddef>
 #include <vector>
 
-#include "analytic/vec2.hpp"
+#include "core/vec2.hpp"
 #include "core/input_error.hpp"
 
 namespace vac {

@@ -3,7 +3,7 @@
 // counter-clockwise from the first covered arc's start): the layout of a bead chain that follows it.
 #include <vector>
 
-#include "analytic/skin.hpp"
+#include "skin/skin.hpp"
 
 namespace vac {
 

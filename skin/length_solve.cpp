@@ -1,4 +1,4 @@
-#include "analytic/skin_length_solve.hpp"
+#include "skin/length_solve.hpp"
 
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_roots.h>
@@ -12,8 +12,8 @@
 #include <string>
 
 #include "core/input_error.hpp"
-#include "analytic/skin.hpp"
-#include "analytic/skin_unscaled.hpp"
+#include "skin/skin.hpp"
+#include "skin/unscaled.hpp"
 
 namespace vac {
 namespace {

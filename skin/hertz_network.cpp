@@ -1,3 +1,5 @@
+#include "skin/hertz_network.hpp"
+
 #include <Eigen/SparseCholesky>
 #include <Eigen/SparseCore>
 #include <algorithm>
@@ -7,6 +9,7 @@
 #include "core/input_error.hpp"
 #include "analytic/network_assembly.hpp"
 #include "analytic/truss_solve.hpp"
+#include "skin/prestress_loads.hpp"
 
 namespace vac {
 

@@ -1,4 +1,4 @@
-// The four-wide gap ends (analytic/skin_gap_turns.cpp) against the scalar evaluation they stand for:
+// The four-wide gap ends (skin/gap_turns.cpp) against the scalar evaluation they stand for:
 // the gap's direction v / |v| and skin_contact_turns, bit for bit, lane by lane; and a group refused
 // (nothing written) wherever one lane needs the scalar path.
 #include <gtest/gtest.h>
@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "analytic/edge_particle.hpp"
-#include "analytic/skin_gap_turns.hpp"
+#include "skin/gap_turns.hpp"
 
 namespace vac {
 namespace {
@@ -22,7 +22,7 @@ struct Group {
   double x[5], y[5], r[5], rs[4];
 };
 
-// The scalar evaluation of gap q, as skin_evaluate.cpp's gap_ends does it.
+// The scalar evaluation of gap q, as skin/evaluate.cpp's gap_ends does it.
 detail::GapTurns scalar_gap(const Group& g, int q) {
   const Vec2 v{g.x[q + 1] - g.x[q], g.y[q + 1] - g.y[q]};
   const double d = norm(v);

@@ -1,12 +1,13 @@
 #pragma once
-// The skin's computation on a packing already brought to unit scale (analytic/skin_scale.cpp does that);
+// The skin's computation on a packing already brought to unit scale (skin/compute.cpp does that);
 // skin.hpp's functions are the public entry points.
 #include <cmath>
 #include <limits>
 #include <vector>
 
-#include "analytic/skin.hpp"
-#include "analytic/skin_walk_certificate.hpp"
+#include "skin/carried_skin.hpp"
+#include "skin/compute.hpp"
+#include "skin/walk_certificate.hpp"
 
 namespace vac::detail {
 
@@ -27,7 +28,7 @@ void scale_into(const Packing& disks, double factor, Packing& out);  // out: dis
 
 // The smallest radius the skin resolves, as a fraction of the packing's extent E = max |x|, |y| of a
 // centre + the largest radius. Coordinates carry a rounding of up to eps E / 2 (eps = 2^-52); the skin's
-// floor for R_s is 1024 such ulps (skin_scale.cpp), and a disk below it is as unresolved: which disks
+// floor for R_s is 1024 such ulps (skin/compute.cpp), and a disk below it is as unresolved: which disks
 // its inflated circle meets, and where, is decided by noise. At the floor a covered angle holds to about
 // eps E / r = 1e-3 rad, at r = 1e-6 E to 2e-10 rad.
 constexpr double smallest_resolved_fraction = 1024 * std::numeric_limits<double>::epsilon();
@@ -38,17 +39,17 @@ double validate_packing(const Packing& disks, double skin_radius);
 // the length solve asks this while it searches). Disks of one centre are refused (InputError).
 bool inflated_disks_connected(const Packing& disks, double inflation);
 // The smallest R_s the skin of `disks` resolves (mm): 1e-12 of the smallest radius, or
-// smallest_resolved_fraction of the extent, whichever is larger (skin_scale.cpp refuses a smaller one).
+// smallest_resolved_fraction of the extent, whichever is larger (skin/compute.cpp refuses a smaller one).
 double smallest_resolved_skin_radius(const Packing& disks);
 // `unit` (mm): what one length of `disks` stands for, for the numbers in error messages.
-// `record`, when given, receives the bounds of the walk's choices (skin_walk_certificate.hpp).
+// `record`, when given, receives the bounds of the walk's choices (skin/walk_certificate.hpp).
 SkinTopology trace_skin_unscaled(const Packing& disks, double skin_radius, double unit,
                                  ConnectivityCertificate* certificate = nullptr, WalkRecord* record = nullptr);
 // How far the certificate's tree is from breaking at `inflation`: the least, over its edges, of the
 // overlap of the inflated disks and of the distance of their centres (0 for a tree of another packing).
 // While no two centres move apart or together by more than that, the tree holds and refuses no disk.
 double connectivity_slack(const Packing& disks, const ConnectivityCertificate& certificate, double inflation);
-// A carried update's one pass over the packing (skin_scale.cpp): whether every disk is valid, the
+// A carried update's one pass over the packing (skin/compute.cpp): whether every disk is valid, the
 // largest radius, the scaled packing's smallest radius and reach (max |centre|), the largest squared
 // displacement from `seen` (scaled), whether the radii are seen's, and the fresh walk's start disk (the
 // first of those reaching furthest in +x, at `furthest`). Particles read in place without a member list
@@ -60,15 +61,15 @@ struct CarriedPass {
 };
 CarriedPass carried_pass(const Packing& disks, const Disk* seen, double inverse);
 CarriedPass carried_pass(const DiskView& disks, const Disk* seen, double inverse, bool four_wide);
-// How a packing moved from the one a carried walk saw (measured in skin_scale.cpp's scaling pass).
+// How a packing moved from the one a carried walk saw (measured in skin/compute.cpp's scaling pass).
 struct CarriedMotion {
   double moved = INFINITY;  // the largest displacement of a centre, in scaled lengths
   bool same_radii = false;
   std::size_t start = 0;    // the disk reaching furthest in +x (the first of equals): a fresh walk's start
 };
 // The topology of a fresh trace_skin_unscaled(disks, skin_radius), from `carried` without a walk, when its
-// bound holds (skin.hpp's CarriedSkin); false when a fresh walk is needed.
-bool carry_walk(const Packing& disks, double factor, double skin_radius, const CarriedMotion& motion, CarriedSkin& carried,
+// bound holds (skin/carried_skin.hpp); false when a fresh walk is needed.
+bool carry_walk(const Packing& disks, double factor, double skin_radius, const CarriedMotion& motion, CarriedSkinAccess::State& carried,
                 SkinTopology& topology);
 // What an evaluation computes: everything; the prestress and the perimeter (the same bits, without the
 // points, skin arcs and area); or the prestress alone (without the perimeter and the covered angles alpha:

@@ -2,8 +2,8 @@
 #include <cmath>
 
 #include "analytic/edge_particle.hpp"
-#include "analytic/skin.hpp"
-#include "analytic/skin_unscaled.hpp"
+#include "skin/carried_skin.hpp"
+#include "skin/unscaled.hpp"
 
 namespace vac::detail {
 namespace {
@@ -16,7 +16,7 @@ constexpr double start_margin = 1e-9;
 
 }  // namespace
 
-bool carry_walk(const Packing& disks, double factor, double skin_radius, const CarriedMotion& motion, CarriedSkin& carried,
+bool carry_walk(const Packing& disks, double factor, double skin_radius, const CarriedMotion& motion, CarriedSkinAccess::State& carried,
                 SkinTopology& topology) {
   if (carried.seen.size() != disks.size() || factor != carried.factor || skin_radius != carried.skin_radius) return false;
   // (holds_within is also below half the connectivity certificate's slack: its tree still joins them.)
@@ -50,3 +50,13 @@ bool carry_walk(const Packing& disks, double factor, double skin_radius, const C
 }
 
 }  // namespace vac::detail
+
+namespace vac {
+
+bool CarriedSkin::seed_connectivity(std::size_t n, const std::uint32_t* first, const std::uint32_t* second, std::size_t pairs) {
+  if (!state_.connectivity.edges.empty()) return false;
+  state_.connectivity = connectivity_certificate_from_pairs(n, first, second, pairs);
+  return true;
+}
+
+}  // namespace vac

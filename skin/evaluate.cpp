@@ -12,9 +12,9 @@
 #include "analytic/fast_atan.hpp"
 #include "analytic/prestress_kernels.hpp"
 #include "core/input_error.hpp"
-#include "analytic/skin.hpp"
-#include "analytic/skin_gap_turns.hpp"
-#include "analytic/skin_unscaled.hpp"
+#include "skin/skin.hpp"
+#include "skin/gap_turns.hpp"
+#include "skin/unscaled.hpp"
 
 namespace vac {
 namespace {

@@ -1,10 +1,11 @@
-#include "analytic/skin_sampling.hpp"
+#include "skin/sampling.hpp"
 
 #include <cmath>
 #include <string>
 
 #include "core/input_error.hpp"
 #include "core/number_format.hpp"
+#include "skin/outline.hpp"
 
 namespace vac {
 

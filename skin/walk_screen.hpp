@@ -1,5 +1,5 @@
 #pragma once
-// A cheap screen for the skin walk's choice of the next disk (skin_trace.cpp). From angle theta on the
+// A cheap screen for the skin walk's choice of the next disk (skin/trace.cpp). From angle theta on the
 // inflated circle of disk i, the walk goes on to the disk j whose inflated disk the circle enters first:
 // the smallest turn wrap(phi_ij - beta_ij - theta), each with an atan2 and the compensated law of cosines
 // of skin_contact_angle(). Most neighbours are nowhere near the smallest turn, so each is first screened
@@ -19,7 +19,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "analytic/vec2.hpp"
+#include "core/vec2.hpp"
 
 namespace vac {
 

@@ -18,9 +18,10 @@
 #include <string>
 #include <type_traits>
 
-#include "analytic/skin.hpp"
-#include "analytic/skin_unscaled.hpp"
+#include "skin/compute.hpp"
+
 #include "core/input_error.hpp"
+#include "skin/unscaled.hpp"
 
 namespace vac {
 namespace {
@@ -199,7 +200,8 @@ CarriedPass pass_over(const Disks& disks, const Disk* seen, double inverse) {
 // nothing decided, where the packing is not the carried one's size or another scale is due (then the
 // caller takes the passes one by one); a disk that is not valid is named by the validation's own error.
 template <class Disks>
-bool scaled_as_carried(const Disks& disks, double skin_radius, CarriedSkin& carried, Scaled& s, detail::CarriedMotion& motion) {
+bool scaled_as_carried(const Disks& disks, double skin_radius, CarriedSkin& carried_skin, Scaled& s, detail::CarriedMotion& motion) {
+  detail::CarriedSkinAccess::State& carried = detail::CarriedSkinAccess::of(carried_skin);
   const Packing& seen = carried.seen;
   if (disks.size() == 0 || seen.size() != disks.size() || !(carried.factor >= 0x1p-1022) || !std::isfinite(skin_radius) ||
       !(skin_radius > 0.0))
@@ -380,11 +382,12 @@ Skin compute_skin(const Packing& disks, double skin_radius, double pressure, Con
 namespace {
 
 template <class Disks>
-Skin compute_carried(const Disks& disks, double skin_radius, double pressure, CarriedSkin& carried, detail::SkinOutput output) {
+Skin compute_carried(const Disks& disks, double skin_radius, double pressure, CarriedSkin& carried_skin, detail::SkinOutput output) {
+  detail::CarriedSkinAccess::State& carried = detail::CarriedSkinAccess::of(carried_skin);
   carried.has_evaluated = false;  // (its disks leave scratch below)
   detail::CarriedMotion motion;
   Scaled s;
-  const bool partial = scaled_as_carried(disks, skin_radius, carried, s, motion);
+  const bool partial = scaled_as_carried(disks, skin_radius, carried_skin, s, motion);
   if (!partial) {  // nothing to carry
     Packing copy;
     const Packing& all = as_packing(disks, copy);
@@ -456,7 +459,8 @@ SkinPrestress compute_skin_prestress(const DiskView& disks, double skin_radius, 
 
 // The evaluation's own perimeter, on the same scaled disks, topology and R_s: the same operations, so
 // the same bits (the pressure enters only the forces, which are dropped).
-double skin_length_of_last(const CarriedSkin& carried) {
+double skin_length_of_last(const CarriedSkin& carried_skin) {
+  const detail::CarriedSkinAccess::State& carried = detail::CarriedSkinAccess::of(carried_skin);
   if (!carried.has_evaluated) throw std::logic_error("skin_length_of_last: no skin evaluation has finished with this CarriedSkin");
   const double perimeter = detail::evaluate_skin_unscaled(carried.scratch, carried.evaluated, carried.evaluated_radius, 1.0, {},
                                                           carried.evaluated_factor, detail::SkinOutput::prestress_and_length)
@@ -476,36 +480,6 @@ Packing DiskView::packing() const {
 
 double skin_length(const Packing& disks, double skin_radius) {
   return evaluate_skin(disks, trace_skin(disks, skin_radius), skin_radius, 1.0).perimeter;
-}
-
-std::vector<OutlineArc> skin_outline_arcs(const Skin& skin, const Packing& disks) {
-  std::vector<OutlineArc> arcs;
-  for (std::size_t k = 0; k < skin.covered.size(); ++k) {
-    const CoveredArc& a = skin.covered[k];
-    const Disk& d = disks[a.particle];
-    arcs.push_back({d.centre, d.radius, a.theta_start, a.alpha});
-    if (k < skin.arcs.size()) {
-      const SkinArc& s = skin.arcs[k];
-      // The skin arc turns clockwise around its probe centre from this arc's end to the next's start.
-      const Vec2 from = a.end_point - s.centre;
-      arcs.push_back({s.centre, s.radius, std::atan2(from.y, from.x), -s.angle});
-    }
-  }
-  return arcs;
-}
-
-std::vector<Vec2> skin_outline(const Skin& skin, const Packing& disks) {
-  std::vector<Vec2> points;
-  if (skin.covered.empty()) return points;
-  double r_mean = 0;
-  for (const Disk& d : disks) r_mean += d.radius / static_cast<double>(disks.size());
-  for (const OutlineArc& a : skin_outline_arcs(skin, disks)) {
-    if (a.sweep < 0 && a.radius >= 1e6 * r_mean) continue;  // drawn as its chord
-    const int n = std::max(2, static_cast<int>(std::ceil(std::fabs(a.sweep) / (3.0 * 3.14159265358979323846 / 180.0))));
-    for (int k = 0; k <= n; ++k) points.push_back(a.centre + a.radius * unit_at_angle(a.from + a.sweep * k / n));
-  }
-  points.push_back(points.front());
-  return points;
 }
 
 }  // namespace vac

@@ -2,7 +2,7 @@
 // The ends of a skin's gaps for its prestress alone, four gaps at a time where the processor has AVX2.
 // A gap needs two square roots and five divisions (its direction, both ends' half-angle legs and their
 // turns), which in one lane at a time kept the divider busy for most of a DEM's skin update.
-#include "analytic/vec2.hpp"
+#include "core/vec2.hpp"
 
 namespace vac::detail {
 

@@ -2,7 +2,7 @@
 // A disk of the packing: centre and radius in mm. Its index in the packing's vector is its identity.
 #include <vector>
 
-#include "analytic/vec2.hpp"
+#include "core/vec2.hpp"
 
 namespace vac {
 

@@ -1,9 +1,11 @@
-#include "analytic/packing_forces.hpp"
+#include "skin/packing_forces.hpp"
 
 #include <string>
 
 #include "core/concat.hpp"
 #include "core/input_error.hpp"
+#include "skin/hertz_network.hpp"
+#include "skin/prestress_loads.hpp"
 
 namespace vac {
 

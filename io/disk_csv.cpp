@@ -1,4 +1,4 @@
-#include "analytic/disk_csv.hpp"
+#include "io/disk_csv.hpp"
 
 #include <cmath>
 #include <cstdio>

@@ -2,7 +2,7 @@
 // Skin radii from the skin's length: an inextensible skin of given length L (HADES keeps L fixed), and
 // an elastic skin of axial stiffness EA and rest length L0 (the loop the paper called too complex).
 // Both are 1D root finds of the decreasing function L(R_s), by GSL's Brent solver on log R_s.
-#include "analytic/disk.hpp"
+#include "core/disk.hpp"
 
 namespace vac {
 

@@ -7,13 +7,13 @@
 #include <numeric>
 #include <string>
 
-#include "analytic/cell_grid.hpp"
+#include "core/cell_grid.hpp"
 #include "analytic/edge_particle.hpp"
 #include "core/input_error.hpp"
-#include "analytic/skin.hpp"
-#include "analytic/skin_unscaled.hpp"
-#include "analytic/skin_walk_certificate.hpp"
-#include "analytic/skin_walk_screen.hpp"
+#include "skin/skin.hpp"
+#include "skin/unscaled.hpp"
+#include "skin/walk_certificate.hpp"
+#include "skin/walk_screen.hpp"
 
 namespace vac {
 namespace {
@@ -51,7 +51,7 @@ struct UnionFind {
 
 using TreeEdges = std::vector<std::pair<std::uint32_t, std::uint32_t>>;
 
-// The smallest disk the coordinates resolve (analytic/skin_unscaled.hpp): named with its ratio to the
+// The smallest disk the coordinates resolve (skin/unscaled.hpp): named with its ratio to the
 // packing's extent and the limit.
 [[noreturn]] void throw_unresolved_radius(const Packing& disks, double extent) {
   std::size_t smallest = 0;
@@ -450,7 +450,7 @@ SkinTopology trace_skin_unscaled(const Packing& disks, double skin_radius, doubl
     double d = 0;
   };
   std::vector<Screened> screened;
-  // With a record: the bounds of the last call's choice (skin_walk_certificate.hpp), for the loop to keep
+  // With a record: the bounds of the last call's choice (skin/walk_certificate.hpp), for the loop to keep
   // with its visit. The screen's error taken for the margins (rad), and the turns' own rounding.
   constexpr double screen_error = 1e-6, turn_rounding = 1e-13;
   WalkVisitBound pending;

@@ -1,5 +1,5 @@
 #pragma once
-// When a packing moves a little, the skin walk (skin_trace.cpp) makes every choice again: a bound that
+// When a packing moves a little, the skin walk (skin/trace.cpp) makes every choice again: a bound that
 // lets a DEM carry the skin's topology from one update to the next instead of walking it afresh.
 //
 // At a visit to disk i, entered at theta = phi_ip + beta_ip from the previous disk p, the walk goes on
@@ -26,7 +26,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "analytic/disk.hpp"
+#include "core/disk.hpp"
 
 namespace vac {
 
