@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
@@ -29,8 +30,26 @@ TEST(PackingCommand, HertzReportsTheLinearisedNetworkToo) {
   for (const auto& c : j["contacts"]) {
     // Determinate: the linearised network equals the rigid F_v / sqrt(3) = 32.4672 N/mm.
     EXPECT_NEAR(c["F_n_linearized"].get<double>(), 32.46717, 1e-4);
-    EXPECT_NEAR(c["F_n"].get<double>(), 32.46717, 0.05);  // the deformed state: overlaps of ~0.3 mm
   }
+  // The deformed state stays an equilateral triangle (symmetry), closer by the Hertz overlaps. Its
+  // contact force is then the closed form's at the deformed spacing: F_n = F_v(d) / (2 cos 30 deg), F_v
+  // from `calc` (eqs. 1-5) at d. The Newton solve stops at a residual of 1e-11 of the largest force, so
+  // 1e-10 of F_n is what it earns (the rigid value differs by 3e-4 of it).
+  const auto& p = j["particles"];
+  auto spacing = [&](int a, int b) {
+    return std::hypot(p[a]["x"].get<double>() - p[b]["x"].get<double>(), p[a]["y"].get<double>() - p[b]["y"].get<double>());
+  };
+  const double d = spacing(0, 1);
+  EXPECT_NEAR(spacing(0, 2), d, 1e-12 * d);
+  EXPECT_NEAR(spacing(1, 2), d, 1e-12 * d);
+  char args[160];
+  std::snprintf(args, sizeof args, "calc --ri 50 --rj 50 --rk 50 --dij %.17g --dik %.17g --djk %.17g --rs-ij 250 --rs-ik 250 --pv 0.1 --json", d,
+                d, d);
+  const CommandResult closed = run_vacuumatics(args);
+  ASSERT_EQ(closed.exit_code, 0) << closed.err;
+  const double fv = nlohmann::json::parse(closed.out)[0]["F_v"].get<double>();
+  EXPECT_NEAR(-p[2]["fy"].get<double>(), fv, 1e-12 * fv) << "the prestress on the deformed packing";
+  for (const auto& c : j["contacts"]) EXPECT_NEAR(c["F_n"].get<double>(), fv / std::sqrt(3.0), 1e-10 * fv);
 }
 
 TEST(PackingCommand, CsvFeedsTheSkinCommand) {

@@ -35,8 +35,15 @@ TEST(SkinCommand, JsonHasTheEdgesAndBalances) {
     fy += e["fy"].get<double>();
   }
   EXPECT_LT(std::hypot(fx, fy), 1e-12);
-  EXPECT_GT(j["perimeter"].get<double>(), 0);
-  EXPECT_GT(j["area"].get<double>(), 0);
+  // R_s = R_p: each probe centre makes an equilateral triangle with its two disks (sides 100 mm), so
+  // every covered arc spans 120 deg and every skin arc 60 deg: L = 6 (50 * 2 pi / 3 + 50 * pi / 3) =
+  // 300 pi mm. The area is the star of the six outer centres (at 100 mm) and the six probe centres (at
+  // 100 sqrt 3 mm), twelve triangles of 2500 sqrt 3 mm^2, plus the six covered sectors (120 deg, r = 50)
+  // less the six skin sectors (60 deg): 30000 sqrt 3 + 2500 pi mm^2. The skin's angles hold to 1e-14
+  // rad (skin/compute.hpp); 1e-12 leaves the sums' rounding room.
+  const double pi = 3.14159265358979323846;
+  EXPECT_NEAR(j["perimeter"].get<double>(), 300 * pi, 1e-12 * 300 * pi);
+  EXPECT_NEAR(j["area"].get<double>(), 30000 * std::sqrt(3.0) + 2500 * pi, 1e-12 * 6e4);
 }
 
 TEST(SkinCommand, SolvesTheRadiusFromALengthAndWritesAnSvg) {

@@ -150,7 +150,7 @@ TEST(ContactModel, RunsOnOneAndTwoThreadsAreBitIdenticalAcrossBlocks) {
     return sim.world();
   };
   const World one = run(1);
-  for (int threads : {2}) {
+  for (int threads : {2, 3, 4}) {  // two, three and four blocks of threads over the same fixed blocks
     const World other = run(threads);
     EXPECT_EQ(differing_bodies(one.particles, other.particles), 0u) << threads << " threads";
     EXPECT_EQ(one.contacts.mean_normal_force(), other.contacts.mean_normal_force()) << threads << " threads";
@@ -200,6 +200,15 @@ TEST(ContactModel, TheAvx2PathIsBitIdenticalToTheScalarOne) {
     EXPECT_EQ(s.contacts.normal_force(), v.contacts.normal_force());
     EXPECT_EQ(s.contacts.tangential_force(), v.contacts.tangential_force());
     EXPECT_EQ(scalar.contacts.mean_normal_force(), wide.contacts.mean_normal_force());
+    // The comparison covers the Coulomb branch: pairs sliding at the cap |f_t| = mu f_n (to round-off)
+    // in the last evaluation, where the lanes select the capped spring (the beads' own mu is 0.1).
+    const double mu = frictional_law(NormalLaw::hertz).friction;
+    std::size_t sliding = 0;
+    for (std::size_t c = 0; c < v.contacts.candidate_count(); ++c) {
+      const double fn = v.contacts.normal_force()[c], ft = v.contacts.tangential_force()[c];
+      sliding += fn > 0 && std::fabs(ft) >= (1 - 1e-12) * mu * fn;
+    }
+    EXPECT_GT(sliding, 100u) << "no lane reached the Coulomb cap: the test would not see its branch";  // 998-1480 measured
   }
 }
 

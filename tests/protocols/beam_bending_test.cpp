@@ -2,6 +2,7 @@
 // linear, and the skin modes keep their laws at every update.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -145,9 +146,15 @@ TEST(BeamBending, LoadControlBracketsThePeakLoad) {
   const BeamBendingResult r = run_beam_bending(s);
   ASSERT_EQ(r.unstable_level, 2u) << "12 N/mm is expected past the peak of the 3 x 12 beam";
   std::printf("peak load between %.6g and %.6g N/mm\n", r.peak_lower, r.peak_upper);
-  EXPECT_GE(r.peak_lower, 1.0);
-  EXPECT_LE(r.peak_upper, 12.0);
   EXPECT_LT(r.peak_lower, r.peak_upper);
+  // A bisection from another starting bracket halves other intervals; both brackets hold the one peak,
+  // so they overlap (the bracket's own ends, 1 and 12, prove nothing).
+  BeamBendingSpec other = s;
+  other.levels = {2, 20};
+  const BeamBendingResult q = run_beam_bending(other);
+  ASSERT_EQ(q.unstable_level, 2u);
+  std::printf("from [2, 20]: between %.6g and %.6g N/mm\n", q.peak_lower, q.peak_upper);
+  EXPECT_LE(std::max(r.peak_lower, q.peak_lower), std::min(r.peak_upper, q.peak_upper)) << "the two brackets do not overlap";
   EXPECT_LE(r.peak_upper - r.peak_lower, s.peak_tolerance * r.peak_upper);
   s.levels = {r.peak_lower};
   EXPECT_EQ(run_beam_bending(s).unstable_level, 0u) << "the lower end must relax";
