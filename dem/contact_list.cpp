@@ -68,8 +68,7 @@ void ContactList::rebuild(const ParticleState& s, const ChainBodies& chain, int 
   // its particles' partners j > i, sorted, into its own buffer (in (i, j) order, its slice of the new
   // list), and after the counts' prefix sum merges that slice with the old candidates, from the first
   // old pair of its first particle (a binary search): a persisting pair keeps its spring and its cached
-  // value. (The merge was most of what the second thread waited for at a rebuild; one search a particle
-  // made a rebuild on one thread a third slower.)
+  // value. (A serial merge would leave the second thread waiting at every rebuild.)
 #pragma omp parallel num_threads(threads) if (threads > 1)
   {
     const std::size_t team = static_cast<std::size_t>(omp_get_num_threads()), me = static_cast<std::size_t>(omp_get_thread_num());
@@ -139,8 +138,7 @@ void ContactList::rebuild_blocks(std::size_t n) {
   block_start_.assign(blocks + 1, 0);
   cross_.clear();
   // The pairs are sorted by i, so i's block only grows along them, and j > i is in a later block exactly
-  // when it is at least the end of i's: no division a pair (three integer divisions a pair were a fifth
-  // of a rebuild).
+  // when it is at least the end of i's: no integer division a pair.
   std::size_t block = 0, block_end = block_size_;
   for (std::uint32_t c = 0; c < first_.size(); ++c) {
     while (first_[c] >= block_end) block_start_[++block] = c, block_end += block_size_;

@@ -26,11 +26,9 @@
 
 namespace vac::dem {
 
-// threads = 0 in a scene: one thread per `particles_per_thread` particles, at most the cores. Measured on
-// 2 cores (bench_dem BM_ContactStep: a dense frictional packing with a dashpot, ns per particle-step, 1
-// thread against 2): 17 against 44 at 300 disks, 32 against 50 at 1000, 40 against 35 at 3000, 43 against
-// 24 at 10000, 42 against 22 at 1e5. Below 2048 disks the pairs are one or two blocks of the contact list
-// (dem/contact_list.hpp), which one thread sums; a second thread pays from about 3000 disks.
+// threads = 0 in a scene: one thread per `particles_per_thread` particles, at most the cores. Below 2048
+// disks the pairs are one or two blocks of the contact list (dem/contact_list.hpp), which one thread sums,
+// so a second thread only pays from a few thousand disks (docs/performance.md, "Threads").
 inline constexpr std::size_t particles_per_thread = 2000;
 int automatic_threads(std::size_t particles, int cores);
 

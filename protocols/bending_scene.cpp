@@ -50,10 +50,9 @@ BendingScene read_bending(const io::TomlReader& reader, const std::filesystem::p
                    std::to_string(max_packing_particles) + " particles");
   b.radius_mm = beam.positive("radius_mm", 50);
   b.offset = beam.choice("row_offset", "odd", {"odd", "even"}) == "odd" ? RowOffset::shift_odd_rows : RowOffset::shift_even_rows;
-  // No contact dashpot by default: FIRE does the dissipating, and a dashpot only slows it (the 4 x 40
-  // beam's first two levels: 0.45 s with e = 0.5, 0.33 s without). A dashpot once stalled FIRE at a
-  // residual of 1e-3: it lowers velocity Verlet's stability limit, which FIRE's growing step crossed;
-  // the contact Model's time-step bound now includes it (dem/models/contact_model.hpp).
+  // No contact dashpot by default: FIRE does the dissipating, and a dashpot only slows it (it also
+  // lowers velocity Verlet's stability limit, which the contact Model's time-step bound includes:
+  // dem/models/contact_model.hpp).
   dem::MaterialSpec material_defaults;
   material_defaults.restitution = 1.0;
   b.material = dem::read_material(root.table("material"), material_defaults);

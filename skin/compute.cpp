@@ -107,8 +107,8 @@ using v4l = long long __attribute__((vector_size(32)));
 // The same pass over particles read in place (no member list), four disks at a time: each lane keeps the
 // scalar pass's running values over the disks k, k + 4, ... with its comparisons and selects (so NaN
 // is treated alike), and the lanes are combined in the same way; the start disk, the first of the
-// furthest, is the smallest index among the lanes whose furthest is the largest. A pass over 1e4 disks
-// was as much of a carried update as all its gaps' angles (perf).
+// furthest, is the smallest index among the lanes whose furthest is the largest. (Scalar, this pass
+// costs a carried update as much as all its gaps' angles.)
 __attribute__((target("avx2"))) CarriedPass pass_over_view_avx2(const DiskView& disks, const Disk* seen, double inverse) {
   const std::size_t n = disks.size(), groups = n / 4;
   const v4d zero{0, 0, 0, 0}, largest_double{DBL_MAX, DBL_MAX, DBL_MAX, DBL_MAX}, sign{-0.0, -0.0, -0.0, -0.0};

@@ -21,7 +21,7 @@ struct ConnectivityCertificate {
 // A certificate to try, from pairs of disks the caller already knows to be near (a DEM's contact
 // candidates, disk indices < n): a spanning forest of them. A trace trusts it only where every edge is an
 // overlap at its own inflation and there are n - 1 of them, else it searches; so the first trace of a DEM
-// packing in contact spares its search too (at 1e4 disks, 1 ms of a 1.9 ms first update).
+// packing in contact spares its search too (about half of a first update).
 ConnectivityCertificate connectivity_certificate_from_pairs(std::size_t n, const std::uint32_t* first, const std::uint32_t* second,
                                                             std::size_t pairs);
 

@@ -2,7 +2,7 @@
 // The skin of any disk packing (the paper's Atmospheric Pressure Model): what a skin is. The functions
 // that find it are skin/compute.hpp's; the outline for drawing, skin/outline.hpp's.
 //
-// Geometry (PHYSICS.md): inflate every disk by R_s; the outer boundary of the union of the inflated
+// Geometry (docs/physics.md): inflate every disk by R_s; the outer boundary of the union of the inflated
 // disks is the path of a rolling probe of radius R_s. Its vertices are the centres of the skin arcs,
 // its arcs map back to the covered arcs of the edge particles. The boundary is traced counter-clockwise
 // (packing on the left). Internal voids are never reached. A particle may be visited several times

@@ -176,11 +176,10 @@ __attribute__((target("avx2"), always_inline)) inline v4l at_least(const std::ui
 }
 
 // A group's geometry: the first half of the four lanes' dependency chain (the distance's root, the
-// overlap, the overlap's root), and the relative velocity its friction reads. A group's chain, root after root and then the sliding spring's division,
-// is about as long as the time its 300 instructions take to issue, and the reorder buffer holds less
-// than two groups: the loop below takes the next group's geometry one iteration early, so that its roots
-// run beside this group's friction. (Reading only positions, radii and coefficients, which the loop does
-// not write, it computes what it would have.)
+// overlap, the overlap's root), and the relative velocity its friction reads. The loop below takes the
+// next group's geometry one iteration early, so that its roots run beside this group's friction: the
+// loop is bound by that chain's latency, not by its instruction count (docs/performance.md). It reads
+// only positions, radii and coefficients, which the loop does not write, so the bits are the same.
 struct GroupGeometry {
   v4d ri, rj, nx, ny, overlap, ov, root, K, rvx, rvy;
 };
@@ -276,8 +275,7 @@ __attribute__((target("avx2"), always_inline)) inline void sum_block_four_wide(c
     const v4d moment_i = -(ri - 0.5 * overlap) * ft, moment_j = -(rj - 0.5 * overlap) * ft;
     stiffest4 = stiffest4 < stiffness ? stiffness : stiffest4;
     // max(1/r_i, 1/r_j) is 1/min(r_i, r_j) to the bit (rounding is monotone): one division for four
-    // pairs instead of two gathers of the inverse radii (measured faster: the shuffles that build
-    // gathered vectors, not the divider, bound this loop).
+    // pairs instead of two gathers of the inverse radii (gathers, not the divider, bound this loop).
     const v4d depth = overlap * (1.0 / (ri < rj ? ri : rj));
     deepest4 = deepest4 < depth ? depth : deepest4;
     for (int q = 0; q < 4; ++q) {
@@ -356,9 +354,8 @@ void ContactModel::sum_pairs(World& w) {
   PairEffect* effects = cross_effects_.data();
   // Each thread takes a contiguous run of blocks holding an equal share of the pairs. The particles its
   // blocks touch are then about those its share of the integrator's static loop moves, and they stay in
-  // its core's cache from step to step; blocks handed to whichever thread came free moved them between
-  // the cores' caches every step (1e4 disks on 2 threads: 15.5-16.0 against 14.6-14.8 ns a
-  // particle-step, interleaved). The sums do not depend on which thread does a block.
+  // its core's cache from step to step (blocks handed to whichever thread came free would move them
+  // between the caches every step). The sums do not depend on which thread does a block.
   const std::size_t pairs = blocks > 0 ? block_start.back() : 0;
   std::vector<ContactList::NormalForceSum>& normal_sums = list.block_normal_sums();
   if (w.sum_normal_forces) normal_sums.assign(static_cast<std::size_t>(std::max(blocks, 0L)), {});

@@ -1,4 +1,4 @@
-// Closed forms of one edge particle: Table 1 of the paper, the limits of PHYSICS.md, the vector
+// Closed forms of one edge particle: Table 1 of the paper, the limits of docs/physics.md, the vector
 // kernel, and the refusal of bad input.
 #include <gtest/gtest.h>
 
@@ -20,7 +20,7 @@ constexpr double R_p = 50.0;  // mm, Table 1
 constexpr double P_v = 0.1;   // MPa, Table 1
 
 // Table 1, as printed. Each printed value is known to within half a unit of its last digit
-// (PHYSICS.md); a computed value outside that band is a discrepancy, shown with its size.
+// (docs/physics.md); a computed value outside that band is a discrepancy, shown with its size.
 struct PrintedCell {
   const char* quantity;
   double R_s;
