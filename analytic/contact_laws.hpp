@@ -25,7 +25,7 @@ constexpr ElasticResponse linear_response(double k_n, double overlap) {
 struct HertzContactLaw {
   double young_modulus_MPa = 3000.0;  // a stiff polymer bead (PP/ABS), as in vacuumatic formwork tests
   double poisson_ratio = 0.35;
-  double depth_mm = 0;                // 0: use 2 R* x 2 = the mean diameter of the pair
+  double depth_mm = 0;  // 0: use 2 R* x 2 = the mean diameter of the pair
 };
 
 inline double hertz_coefficient(const HertzContactLaw& law, double r_i, double r_j) {
@@ -43,6 +43,8 @@ inline ElasticResponse hertz_response(double K, double overlap) {
 inline double hertz_force(double K, double overlap) { return hertz_response(K, overlap).force; }
 inline double hertz_tangent_stiffness(double K, double overlap) { return hertz_response(K, overlap).stiffness; }
 // The overlap that carries F: delta = (F/K)^(2/3).
-inline double hertz_overlap_for_force(double K, double force) { return force > 0 ? std::cbrt((force / K) * (force / K)) : 0.0; }
+inline double hertz_overlap_for_force(double K, double force) {
+  return force > 0 ? std::cbrt((force / K) * (force / K)) : 0.0;
+}
 
 }  // namespace vac

@@ -14,9 +14,10 @@ void require_network_range(const Packing& disks) {
     const Disk& d = disks[i];
     const double size = std::max({d.radius, std::fabs(d.centre.x), std::fabs(d.centre.y)});
     if (!(d.radius >= 1e-100) || !(size <= 1e100))
-      throw InputError("disk " + std::to_string(i) + " (radius " + format_number(d.radius) + " mm, centre (" +
-                       format_number(d.centre.x) + ", " + format_number(d.centre.y) +
-                       ") mm) is outside the range of the network solves: radii and coordinates from 1e-100 to 1e100 mm");
+      throw InputError(
+          "disk " + std::to_string(i) + " (radius " + format_number(d.radius) + " mm, centre (" +
+          format_number(d.centre.x) + ", " + format_number(d.centre.y) +
+          ") mm) is outside the range of the network solves: radii and coordinates from 1e-100 to 1e100 mm");
   }
 }
 
@@ -34,7 +35,8 @@ std::vector<Contact> find_contacts(const Packing& disks, double tolerance) {
       if (norm(disks[j].centre - disks[i].centre) <= (disks[i].radius + disks[j].radius) * (1 + tolerance))
         contacts.push_back({i, j});
     });
-  std::sort(contacts.begin(), contacts.end(), [](const Contact& a, const Contact& b) { return a.i != b.i ? a.i < b.i : a.j < b.j; });
+  std::sort(contacts.begin(), contacts.end(),
+            [](const Contact& a, const Contact& b) { return a.i != b.i ? a.i < b.i : a.j < b.j; });
   return contacts;
 }
 

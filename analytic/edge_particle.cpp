@@ -2,33 +2,34 @@
 
 #include <algorithm>
 #include <bit>
-#include <cstdint>
 #include <cfloat>
 #include <cmath>
+#include <cstdint>
 #include <numbers>
 #include <string>
 
 #include "analytic/compensated.hpp"
-#include "core/concat.hpp"
-#include "core/input_error.hpp"
 #include "analytic/prestress_kernels.hpp"
 #include "analytic/triangle_angle.hpp"
+#include "core/concat.hpp"
+#include "core/input_error.hpp"
 
 namespace vac {
 namespace {
 
 [[noreturn, gnu::cold, gnu::noinline]] void throw_gap_wider_than_skin(double R_i, double R_j, double d, double R_s,
-                                                                     const char* pair, double unit) {
+                                                                      const char* pair, double unit) {
   const std::string p(pair);
   throw InputError("gap " + p + " = " + format_number((d - R_i - R_j) * unit) + " mm is wider than 2 R_s;" + p + " = " +
                    format_number(2.0 * R_s * unit) + " mm: no skin arc of that radius touches both particles");
 }
 
-[[noreturn, gnu::cold, gnu::noinline]] void throw_one_inside_the_other(double R_i, double R_j, double d, const char* pair,
-                                                                      double unit) {
+[[noreturn, gnu::cold, gnu::noinline]] void throw_one_inside_the_other(double R_i, double R_j, double d,
+                                                                       const char* pair, double unit) {
   const std::string p(pair);
-  throw InputError("centre distance " + p + " = " + format_number(d * unit) + " mm is less than the difference of the radii (" +
-                   format_number(std::fabs(R_i - R_j) * unit) + " mm): one particle lies inside the other");
+  throw InputError("centre distance " + p + " = " + format_number(d * unit) +
+                   " mm is less than the difference of the radii (" + format_number(std::fabs(R_i - R_j) * unit) +
+                   " mm): one particle lies inside the other");
 }
 
 [[noreturn, gnu::cold, gnu::noinline]] void throw_skin_misses_particle(double uncovered) {
@@ -43,8 +44,8 @@ namespace {
 
 // Triangle i, j, c: sides a = |ic| = R_i + R_s and b = |ij| = d enclose beta; c = |jc| = R_j + R_s.
 // The factors use the exact differences a - c = R_i - R_j and a + c - b = 2 R_s + (R_i + R_j - d).
-[[gnu::always_inline]] inline HalfAngleFactors skin_contact_factors(double R_i, double R_j, double d, double R_s, const char* pair,
-                                                                  double unit) {
+[[gnu::always_inline]] inline HalfAngleFactors skin_contact_factors(double R_i, double R_j, double d, double R_s,
+                                                                    const char* pair, double unit) {
   HalfAngleFactors f;
   f.c_minus_a_plus_b = accurate_sum(d, -R_i, R_j);
   f.c_plus_a_minus_b = accurate_sum(2.0 * R_s, R_i, R_j, -d);
@@ -80,8 +81,8 @@ struct SkinContactLegs {
 inline constexpr double tan_half_subtract_above = 0.25534192122103627;  // tan(subtract_above_rad / 2)
 
 // R_i, R_j, d and R_s in the units of the legs.
-[[gnu::always_inline]] inline SkinContactLegs skin_contact_legs(const HalfAngleLegs& legs, double R_i, double R_j, double d,
-                                                                double R_s) {
+[[gnu::always_inline]] inline SkinContactLegs skin_contact_legs(const HalfAngleLegs& legs, double R_i, double R_j,
+                                                                double d, double R_s) {
   SkinContactLegs t{legs, legs.adjacent - legs.opposite, 0.0, false};
   const double sum = legs.adjacent + legs.opposite;
   if (std::fabs(t.legs_difference) >= tan_half_subtract_above * sum) return t;
@@ -101,18 +102,20 @@ inline constexpr double tan_half_subtract_above = 0.25534192122103627;  // tan(s
   return {beta, t.near_right ? complement_from_legs(t.legs, t.x2_minus_y2) : complement_by_subtraction(beta)};
 }
 
-[[gnu::always_inline]] inline SkinContactLegs skin_contact_legs_inline(double R_i, double R_j, double d, double R_s, const char* pair,
-                                                                       double unit) {
+[[gnu::always_inline]] inline SkinContactLegs skin_contact_legs_inline(double R_i, double R_j, double d, double R_s,
+                                                                       const char* pair, double unit) {
   const double up = tiny_triangle_up(R_i + R_j + 2.0 * R_s);  // at least d, or the gap is wider than the skin
   if (up != 1.0) R_i *= up, R_j *= up, d *= up, R_s *= up, unit /= up;
   return skin_contact_legs(half_angle_legs(skin_contact_factors(R_i, R_j, d, R_s, pair, unit)), R_i, R_j, d, R_s);
 }
 
-[[gnu::always_inline]] inline AngleAndComplement skin_contact_angle_inline(double R_i, double R_j, double d, double R_s, const char* pair, double unit) {
+[[gnu::always_inline]] inline AngleAndComplement skin_contact_angle_inline(double R_i, double R_j, double d, double R_s,
+                                                                           const char* pair, double unit) {
   return skin_contact_angle_of(skin_contact_legs_inline(R_i, R_j, d, R_s, pair, unit));
 }
 
-[[gnu::always_inline]] inline HalfAngleLegs configuration_legs_inline(double d_ij, double d_ik, double d_jk, double unit) {
+[[gnu::always_inline]] inline HalfAngleLegs configuration_legs_inline(double d_ij, double d_ik, double d_jk,
+                                                                      double unit) {
   const double up = tiny_triangle_up(d_ij + d_ik + d_jk);
   if (up != 1.0) d_ij *= up, d_ik *= up, d_jk *= up, unit /= up;
   HalfAngleFactors f;
@@ -129,12 +132,14 @@ inline constexpr double tan_half_subtract_above = 0.25534192122103627;  // tan(s
   return {gamma, supplement_from_legs(legs, gamma)};
 }
 
-[[gnu::always_inline]] inline AngleAndComplement configuration_angle_inline(double d_ij, double d_ik, double d_jk, double unit) {
+[[gnu::always_inline]] inline AngleAndComplement configuration_angle_inline(double d_ij, double d_ik, double d_jk,
+                                                                            double unit) {
   return configuration_angle_from_legs(configuration_legs_inline(d_ij, d_ik, d_jk, unit));
 }
 
-[[gnu::always_inline]] inline CoveredAngle covered_angle_inline(const AngleAndComplement& gamma, const AngleAndComplement& beta_ij,
-                           const AngleAndComplement& beta_ik) {
+[[gnu::always_inline]] inline CoveredAngle covered_angle_inline(const AngleAndComplement& gamma,
+                                                                const AngleAndComplement& beta_ij,
+                                                                const AngleAndComplement& beta_ik) {
   CoveredAngle a;
   a.gamma = gamma.angle;
   a.beta_ij = beta_ij.angle;
@@ -142,15 +147,17 @@ inline constexpr double tan_half_subtract_above = 0.25534192122103627;  // tan(s
   a.alpha = accurate_sum(gamma.complement, beta_ij.complement, beta_ik.complement);
   a.uncovered = accurate_sum(gamma.angle, beta_ij.angle, beta_ik.angle);
   // gamma itself is the better-known term when it is small, pi - (pi - gamma) when it is close to pi.
-  a.pi_minus_alpha = gamma.angle <= 0.5 * std::numbers::pi
-                         ? accurate_sum(gamma.angle, -beta_ij.complement, -beta_ik.complement)
-                         : accurate_sum(std::numbers::pi, -gamma.complement, -beta_ij.complement, -beta_ik.complement) + pi_lo;
+  a.pi_minus_alpha =
+      gamma.angle <= 0.5 * std::numbers::pi
+          ? accurate_sum(gamma.angle, -beta_ij.complement, -beta_ik.complement)
+          : accurate_sum(std::numbers::pi, -gamma.complement, -beta_ij.complement, -beta_ik.complement) + pi_lo;
   if (!(a.alpha > 0.0)) throw_skin_misses_particle(gamma.angle + beta_ij.angle + beta_ik.angle);
   return a;
 }
 
-[[gnu::always_inline]] inline EdgeParticleForces forces_from_half_angle(const CoveredAngle& angles, HalfAngle half, double R_i,
-                                                                         double Rs_ij, double Rs_ik, double P_v) {
+[[gnu::always_inline]] inline EdgeParticleForces forces_from_half_angle(const CoveredAngle& angles, HalfAngle half,
+                                                                        double R_i, double Rs_ij, double Rs_ik,
+                                                                        double P_v) {
   EdgeParticleForces f;
   f.angles = angles;
   f.F_dir = direct_force(R_i, half, P_v);
@@ -164,9 +171,10 @@ inline constexpr double tan_half_subtract_above = 0.25534192122103627;  // tan(s
   return f;
 }
 
-[[gnu::always_inline]] inline EdgeParticleForces forces_from_angles_inline(const CoveredAngle& angles, double R_i, double Rs_ij, double Rs_ik,
-                                      double P_v) {
-  return forces_from_half_angle(angles, half_angle(angles.alpha, angles.pi_minus_alpha, angles.uncovered), R_i, Rs_ij, Rs_ik, P_v);
+[[gnu::always_inline]] inline EdgeParticleForces forces_from_angles_inline(const CoveredAngle& angles, double R_i,
+                                                                           double Rs_ij, double Rs_ik, double P_v) {
+  return forces_from_half_angle(angles, half_angle(angles.alpha, angles.pi_minus_alpha, angles.uncovered), R_i, Rs_ij,
+                                Rs_ik, P_v);
 }
 
 // (cos, sin) of theta/2 from tan(theta/2) = opposite / adjacent: the legs over their hypotenuse.
@@ -196,7 +204,8 @@ struct HalfTurn {
 // Each sine is taken from the sum whose terms are small where the sine is (the forms the covered angle's
 // alpha, uncovered and pi_minus_alpha use): pi - alpha/2 beyond alpha = pi, where all three terms are
 // positive; (pi - alpha)/2 from beta/2 - A for gamma > pi/2 and from gamma/2 - B - C below.
-[[gnu::always_inline]] inline HalfAngle covered_half_angle(const HalfAngleLegs& gamma_legs, const SkinContactLegs& ij_contact,
+[[gnu::always_inline]] inline HalfAngle covered_half_angle(const HalfAngleLegs& gamma_legs,
+                                                           const SkinContactLegs& ij_contact,
                                                            const SkinContactLegs& ik_contact) {
   constexpr double sqrt_half = 0.70710678118654752440;
   const HalfTurn g = half_turn(gamma_legs), ij = half_turn(ij_contact.legs), ik = half_turn(ik_contact.legs);
@@ -206,10 +215,11 @@ struct HalfTurn {
     return Vec2{sqrt_half * (half.turn.x + half.turn.y), sqrt_half * (difference * half.per_leg_length)};
   };
   const Vec2 A{g.turn.y, g.turn.x}, B = quarter_minus(ij, ij_contact.legs_difference),
-             C = quarter_minus(ik, ik_contact.legs_difference);
+                                    C = quarter_minus(ik, ik_contact.legs_difference);
   const double cos_half = g.turn.x < g.turn.y ? sine_of_sum(compose(reverse(A), ij.turn), ik.turn)
                                               : sine_of_sum(compose(g.turn, reverse(B)), reverse(C));
-  const double sin_half = cos_half >= 0.0 ? sine_of_sum(compose(A, B), C) : sine_of_sum(compose(g.turn, ij.turn), ik.turn);
+  const double sin_half =
+      cos_half >= 0.0 ? sine_of_sum(compose(A, B), C) : sine_of_sum(compose(g.turn, ij.turn), ik.turn);
   return {sin_half, cos_half};
 }
 
@@ -240,7 +250,8 @@ struct GapLegs {
   HalfAngleLegs at_i, at_j;
   double R_i, R_j, d, R_s;
 };
-[[gnu::always_inline]] inline GapLegs gap_legs(double R_i, double R_j, double d, double R_s, const char* pair, double unit) {
+[[gnu::always_inline]] inline GapLegs gap_legs(double R_i, double R_j, double d, double R_s, const char* pair,
+                                               double unit) {
   const double up = tiny_triangle_up(R_i + R_j + 2.0 * R_s);
   if (up != 1.0) R_i *= up, R_j *= up, d *= up, R_s *= up, unit /= up;
   const HalfAngleFactors at_i = skin_contact_factors(R_i, R_j, d, R_s, pair, unit);
@@ -273,8 +284,7 @@ CoveredAngle covered_angle(const AngleAndComplement& gamma, const AngleAndComple
   return covered_angle_inline(gamma, beta_ij, beta_ik);
 }
 
-EdgeParticleForces forces_from_angles(const CoveredAngle& angles, double R_i, double Rs_ij, double Rs_ik,
-                                      double P_v) {
+EdgeParticleForces forces_from_angles(const CoveredAngle& angles, double R_i, double Rs_ij, double Rs_ik, double P_v) {
   return forces_from_angles_inline(angles, R_i, Rs_ij, Rs_ik, P_v);
 }
 
@@ -325,8 +335,9 @@ void scale_forces(EdgeParticleForces& f, const LengthScale& s, double P_v) {
   const double m = std::max(4.0, s.largest);
   if (16.0 * P_v * m * m < DBL_MAX) return;
   // Integer ands: every test evaluated, no branch each.
-  const bool finite = int{std::isfinite(f.F_dir)} & int{std::isfinite(f.F_s_ij)} & int{std::isfinite(f.F_s_ik)} & int{std::isfinite(f.F_indir)} &
-                      int{std::isfinite(f.F_v)} & int{std::isfinite(f.F_across)} & int{std::isfinite(f.M)};
+  const bool finite = int{std::isfinite(f.F_dir)} & int{std::isfinite(f.F_s_ij)} & int{std::isfinite(f.F_s_ik)} &
+                      int{std::isfinite(f.F_indir)} & int{std::isfinite(f.F_v)} & int{std::isfinite(f.F_across)} &
+                      int{std::isfinite(f.M)};
   if (!finite)
     throw InputError("P_v = " + format_number(P_v) + " MPa on lengths of up to " + format_number(s.largest) +
                      " mm gives forces or a torque beyond the range of a double (1.8e308)");
@@ -354,7 +365,8 @@ EdgeParticleForces evaluate_edge_particle(const EdgeParticleGeometry& geometry, 
   const SkinContactLegs ik = skin_contact_legs_inline(R_i, R_k, d_ik, Rs_ik, "i-k", f);
   // The forces' half-angle first: its chain is the longer one, and it needs none of the angles.
   const HalfAngle half = covered_half_angle(gamma_legs, ij, ik);
-  const CoveredAngle a = covered_angle_inline(configuration_angle_from_legs(gamma_legs), skin_contact_angle_of(ij), skin_contact_angle_of(ik));
+  const CoveredAngle a = covered_angle_inline(configuration_angle_from_legs(gamma_legs), skin_contact_angle_of(ij),
+                                              skin_contact_angle_of(ik));
   EdgeParticleForces forces = forces_from_half_angle(a, half, R_i, Rs_ij, Rs_ik, P_v);
   scale_forces(forces, s, P_v);
   return forces;

@@ -19,24 +19,24 @@
 namespace vac {
 
 struct EdgeParticleGeometry {
-  double R_i = 0, R_j = 0, R_k = 0;        // particle radii R_p;i, R_p;j, R_p;k [mm]
-  double d_ij = 0, d_ik = 0, d_jk = 0;     // centre distances [mm]
-  double Rs_ij = 0, Rs_ik = 0;             // skin radii R_s;i-j and R_s;i-k [mm]
+  double R_i = 0, R_j = 0, R_k = 0;     // particle radii R_p;i, R_p;j, R_p;k [mm]
+  double d_ij = 0, d_ik = 0, d_jk = 0;  // centre distances [mm]
+  double Rs_ij = 0, Rs_ik = 0;          // skin radii R_s;i-j and R_s;i-k [mm]
 };
 
 struct CoveredAngle {
   double gamma = 0;    // configuration angle at i between i->j and i->k [rad]
   double beta_ij = 0;  // angle at i between i->j and i->(centre of skin arc i-j) [rad]
   double beta_ik = 0;
-  double alpha = 0;    // covered angle, eq. 6 [rad]
+  double alpha = 0;           // covered angle, eq. 6 [rad]
   double uncovered = 0;       // 2 pi - alpha = gamma + beta_ij + beta_ik, accurate near alpha = 2 pi [rad]
   double pi_minus_alpha = 0;  // gamma - (pi/2 - beta_ij) - (pi/2 - beta_ik), accurate near alpha = pi [rad]
 };
 
 struct EdgeParticleForces {
   CoveredAngle angles;
-  double F_dir = 0;       // eq. 2 [N/mm]
-  double F_s_ij = 0;      // eq. 1 [N/mm]
+  double F_dir = 0;   // eq. 2 [N/mm]
+  double F_s_ij = 0;  // eq. 1 [N/mm]
   double F_s_ik = 0;
   double F_indir = 0;     // eq. 5 [N/mm]
   double F_v = 0;         // eq. 4 [N/mm], magnitude of the bisector component
@@ -78,7 +78,8 @@ GapContactAngles skin_contact_angles(double R_i, double R_j, double d, double R_
 struct GapContactTurns {
   Vec2 turn_at_i, turn_at_j;
 };
-GapContactTurns skin_contact_turns(double R_i, double R_j, double d, double R_s, const char* pair = "i-j", double unit = 1.0);
+GapContactTurns skin_contact_turns(double R_i, double R_j, double d, double R_s, const char* pair = "i-j",
+                                   double unit = 1.0);
 
 // gamma: the angle at i of the triangle of centres. Throws InputError on the triangle inequality.
 AngleAndComplement configuration_angle(double d_ij, double d_ik, double d_jk, double unit = 1.0);
@@ -92,8 +93,7 @@ CoveredAngle covered_angle(const AngleAndComplement& gamma, const AngleAndComple
 EdgeParticleForces evaluate_edge_particle(const EdgeParticleGeometry& geometry, double P_v);
 
 // The same forces from a covered angle already known (used by the skin of any packing).
-EdgeParticleForces forces_from_angles(const CoveredAngle& angles, double R_i, double Rs_ij, double Rs_ik,
-                                      double P_v);
+EdgeParticleForces forces_from_angles(const CoveredAngle& angles, double R_i, double Rs_ij, double Rs_ik, double P_v);
 
 // Regular form: equal particles of radius R_p, touching both neighbours, at configuration angle gamma
 // (0 < gamma < 2 pi), one skin radius. Adds the contact force of the paper's triangle,

@@ -24,9 +24,8 @@ inline double fast_sin_of_half_angle(double x) {
     return x + v * (S1 + z * r);
   }
   if (!(a <= pio2_hi)) return std::sin(x);
-  constexpr double C1 = 4.16666666666666019037e-02, C2 = -1.38888888888741095749e-03,
-                   C3 = 2.48015872894767294178e-05, C4 = -2.75573143513906633035e-07,
-                   C5 = 2.08757232129817482790e-09, C6 = -1.13596475577881948265e-11;
+  constexpr double C1 = 4.16666666666666019037e-02, C2 = -1.38888888888741095749e-03, C3 = 2.48015872894767294178e-05,
+                   C4 = -2.75573143513906633035e-07, C5 = 2.08757232129817482790e-09, C6 = -1.13596475577881948265e-11;
   const double y = pio2_hi - a, tail = pio2_lo;  // cos(y + tail) = sin a
   const double z = y * y, w = z * z;
   const double r = z * (C1 + z * (C2 + z * C3)) + w * w * (C4 + z * (C5 + z * C6));

@@ -17,7 +17,9 @@ namespace vac {
 struct FreeDofs {
   std::vector<long> index;
   long count = 0;
-  long of(std::size_t particle, int component) const { return index[2 * particle + static_cast<std::size_t>(component)]; }
+  long of(std::size_t particle, int component) const {
+    return index[2 * particle + static_cast<std::size_t>(component)];
+  }
 };
 
 inline FreeDofs free_dofs_without_rigid_modes(const Packing& disks, const std::vector<Contact>& contacts) {

@@ -3,8 +3,8 @@
 #include <cmath>
 #include <random>
 #include <string>
-#include <utility>
 #include <unordered_map>
+#include <utility>
 #include <vector>
 
 #include "core/concat.hpp"
@@ -67,7 +67,8 @@ Packing beam_packing(std::size_t rows, std::size_t columns, double r, RowOffset 
   for (std::size_t row = 0; row < rows; ++row) {
     const bool shifted = (row % 2 == 1) == (offset == RowOffset::shift_odd_rows);
     for (std::size_t col = 0; col < columns; ++col)
-      p.push_back({{2 * r * static_cast<double>(col) + (shifted ? r : 0.0), std::sqrt(3.0) * r * static_cast<double>(row)}, r});
+      p.push_back(
+          {{2 * r * static_cast<double>(col) + (shifted ? r : 0.0), std::sqrt(3.0) * r * static_cast<double>(row)}, r});
   }
   return finite_or_refused(std::move(p), r);
 }
@@ -86,14 +87,17 @@ Packing grown_cluster(std::size_t count, double r_min, double r_max, std::uint64
   require_count("count", count);
   require_positive_finite("r_min", r_min, "mm");
   require_positive_finite("r_max", r_max, "mm");
-  if (r_max < r_min) throw InputError("r_max = " + format_number(r_max) + " mm is below r_min = " + format_number(r_min) + " mm");
+  if (r_max < r_min)
+    throw InputError("r_max = " + format_number(r_max) + " mm is below r_min = " + format_number(r_min) + " mm");
   if (count > max_packing_particles)
-    throw InputError("count = " + std::to_string(count) + " is more than " + std::to_string(max_packing_particles) + " particles");
+    throw InputError("count = " + std::to_string(count) + " is more than " + std::to_string(max_packing_particles) +
+                     " particles");
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> uniform(0.0, 1.0);
   const double cell = 2.0 * r_max;
   auto key = [&](double x, double y) {
-    return (static_cast<std::int64_t>(std::floor(x / cell)) << 32) ^ (static_cast<std::int64_t>(std::floor(y / cell)) & 0xffffffff);
+    return (static_cast<std::int64_t>(std::floor(x / cell)) << 32) ^
+           (static_cast<std::int64_t>(std::floor(y / cell)) & 0xffffffff);
   };
   std::unordered_map<std::int64_t, std::vector<std::size_t>> cells;
   Packing disks{{{0, 0}, r_min + (r_max - r_min) * uniform(rng)}};
@@ -103,9 +107,10 @@ Packing grown_cluster(std::size_t count, double r_min, double r_max, std::uint64
   const std::size_t max_tries = 1000 * count + 1000;
   for (std::size_t tries = 0; disks.size() < count; ++tries) {
     if (tries == max_tries)
-      throw InputError("the grown cluster placed only " + std::to_string(disks.size()) + " of " + std::to_string(count) +
-                       " disks in " + std::to_string(max_tries) + " tries");
-    const Disk& parent = disks[static_cast<std::size_t>(uniform(rng) * static_cast<double>(disks.size())) % disks.size()];
+      throw InputError("the grown cluster placed only " + std::to_string(disks.size()) + " of " +
+                       std::to_string(count) + " disks in " + std::to_string(max_tries) + " tries");
+    const Disk& parent =
+        disks[static_cast<std::size_t>(uniform(rng) * static_cast<double>(disks.size())) % disks.size()];
     const double r = r_min + (r_max - r_min) * uniform(rng);
     const double theta = 2 * M_PI * uniform(rng);
     const Vec2 c = parent.centre + (parent.radius + r) * unit_at_angle(theta);
@@ -143,17 +148,20 @@ Packing generate_packing(const PackingRequest& q, std::string_view prefix) {
   if (q.kind == "hexagon") return hexagon_packing(count_option(prefix, "rings", q.rings), q.radius_mm);
   if (q.kind == "cluster") {
     if (q.seed < 0) throw InputError(concat(prefix, "seed = ", std::to_string(q.seed), ": must not be negative"));
-    return grown_cluster(count_option(prefix, "count", q.count), q.r_min_mm, q.r_max_mm, static_cast<std::uint64_t>(q.seed));
+    return grown_cluster(count_option(prefix, "count", q.count), q.r_min_mm, q.r_max_mm,
+                         static_cast<std::uint64_t>(q.seed));
   }
   if (q.kind == "beam" || q.kind == "square") {
     const std::size_t rows = count_option(prefix, "rows", q.rows);
     const std::size_t columns = count_option(prefix, "cols", q.columns);
     if (q.kind == "beam")
-      return beam_packing(rows, columns, q.radius_mm, q.shift_even_rows ? RowOffset::shift_even_rows : RowOffset::shift_odd_rows);
+      return beam_packing(rows, columns, q.radius_mm,
+                          q.shift_even_rows ? RowOffset::shift_even_rows : RowOffset::shift_odd_rows);
     if (!q.allow_square)
-      throw InputError(concat("square packing: it is not triangulated, so the truss solve cannot give its forces; it is "
-                              "built only when asked for explicitly with ",
-                              prefix, prefix == "--" ? "allow-square" : "allow_square"));
+      throw InputError(
+          concat("square packing: it is not triangulated, so the truss solve cannot give its forces; it is "
+                 "built only when asked for explicitly with ",
+                 prefix, prefix == "--" ? "allow-square" : "allow_square"));
     return square_packing(rows, columns, q.radius_mm);
   }
   throw InputError(concat("packing kind '", q.kind, "': use triangle, hexagon, beam, cluster or square"));

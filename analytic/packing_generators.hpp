@@ -23,7 +23,8 @@ Packing hexagon_packing(std::size_t rings, double radius);
 // A hex-packed beam of rows x columns along x. Odd rows are shifted by +r (offset = shift_odd_rows) or
 // even rows are (shift_even_rows): the two ways to start the stacking.
 enum class RowOffset { shift_odd_rows, shift_even_rows };
-Packing beam_packing(std::size_t rows, std::size_t columns, double radius, RowOffset offset = RowOffset::shift_odd_rows);
+Packing beam_packing(std::size_t rows, std::size_t columns, double radius,
+                     RowOffset offset = RowOffset::shift_odd_rows);
 
 // A polydisperse cluster grown disk by disk (Eden-like): each new disk, of radius uniform in
 // [r_min, r_max], touches a randomly chosen earlier disk at a random angle and overlaps none, so the
@@ -39,8 +40,8 @@ Packing square_packing(std::size_t rows, std::size_t columns, double radius);
 // command line, "rows" in Python); the square packing, a mechanism, only with allow_square.
 struct PackingRequest {
   std::string kind;
-  double radius_mm = 50;          // triangle, hexagon, beam, square
-  long long rings = 1;            // hexagon
+  double radius_mm = 50;            // triangle, hexagon, beam, square
+  long long rings = 1;              // hexagon
   long long rows = 0, columns = 0;  // beam, square
   bool shift_even_rows = false;     // beam
   long long count = 50;             // cluster

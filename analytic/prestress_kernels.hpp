@@ -24,7 +24,8 @@ struct HalfAngle {
 };
 // Every argument here is a half-angle in [-pi/2, pi/2], so fast_sin_of_half_angle serves.
 inline HalfAngle half_angle(double alpha_rad, double pi_minus_alpha_rad, double two_pi_minus_alpha_rad) {
-  const double s = fast_sin_of_half_angle(0.5 * (alpha_rad <= two_pi_minus_alpha_rad ? alpha_rad : two_pi_minus_alpha_rad));
+  const double s =
+      fast_sin_of_half_angle(0.5 * (alpha_rad <= two_pi_minus_alpha_rad ? alpha_rad : two_pi_minus_alpha_rad));
   return {s, fast_sin_of_half_angle(0.5 * pi_minus_alpha_rad)};
 }
 

@@ -39,7 +39,8 @@ inline double root_of_product(double p, double q) {
   return product >= 0x1p-1000 && product <= 0x1p1000 ? std::sqrt(product) : std::sqrt(p) * std::sqrt(q);
 }
 inline HalfAngleLegs half_angle_legs(const HalfAngleFactors& f) {
-  return {root_of_product(f.c_minus_a_plus_b, f.c_plus_a_minus_b), root_of_product(f.a_plus_b_minus_c, f.a_plus_b_plus_c)};
+  return {root_of_product(f.c_minus_a_plus_b, f.c_plus_a_minus_b),
+          root_of_product(f.a_plus_b_minus_c, f.a_plus_b_plus_c)};
 }
 
 // Angle in [0, pi] rad.

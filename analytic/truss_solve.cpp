@@ -5,8 +5,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "core/input_error.hpp"
 #include "analytic/network_assembly.hpp"
+#include "core/input_error.hpp"
 
 namespace vac {
 
@@ -45,8 +45,9 @@ NetworkSolution solve_linear_network(const Packing& disks, const std::vector<Con
   const Eigen::VectorXd D = ldlt.vectorD();
   const double d_max = D.cwiseAbs().maxCoeff();
   if (ldlt.info() != Eigen::Success || D.minCoeff() <= 1e-10 * d_max)
-    throw InputError("the packing is a mechanism: its contact network is not triangulated (the stiffness matrix "
-                     "is singular), so its contact forces are not determined by equilibrium");
+    throw InputError(
+        "the packing is a mechanism: its contact network is not triangulated (the stiffness matrix "
+        "is singular), so its contact forces are not determined by equilibrium");
   const Eigen::VectorXd u_free = ldlt.solve(f);
   auto u = [&](std::size_t i) {
     const long x = dof_index[2 * i], y = dof_index[2 * i + 1];

@@ -28,9 +28,9 @@ struct ContactForce {
 
 struct NetworkSolution {
   std::vector<ContactForce> contacts;
-  std::vector<Vec2> prestress;    // N/mm on every particle (zero off the skin)
-  double max_residual = 0;        // N/mm, the largest per-particle force imbalance
-  double max_contact_force = 0;   // N/mm
+  std::vector<Vec2> prestress;   // N/mm on every particle (zero off the skin)
+  double max_residual = 0;       // N/mm, the largest per-particle force imbalance
+  double max_contact_force = 0;  // N/mm
   bool has_tension = false;
   // 2N - 3 contacts and no mechanism: equilibrium alone fixes the forces, whatever the stiffness.
   bool statically_determinate = false;

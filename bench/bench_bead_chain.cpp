@@ -24,7 +24,8 @@ void BM_BeadChainForces(benchmark::State& state) {
   spec.axial_stiffness_N_per_mm = 500;
   spec.bending_stiffness_N_mm2_per_mm = bending ? 10.0 : 0.0;
   for (std::size_t k = 0; k < n; ++k)
-    spec.explicit_beads.push_back(a * vac::unit_at_angle(2 * 3.14159265358979323846 * static_cast<double>(k) / static_cast<double>(n)));
+    spec.explicit_beads.push_back(
+        a * vac::unit_at_angle(2 * 3.14159265358979323846 * static_cast<double>(k) / static_cast<double>(n)));
   auto chain = spec.create(scene);
   vac::dem::World w;
   w.particles.add({0, 0}, a - 1, 1e-9);
@@ -34,8 +35,8 @@ void BM_BeadChainForces(benchmark::State& state) {
     chain->add_forces(w);
     chain->check_health(w, controls);
   }
-  state.counters["ns_per_bead_step"] = benchmark::Counter(static_cast<double>(n) * 1e-9,
-                                                          benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+  state.counters["ns_per_bead_step"] = benchmark::Counter(
+      static_cast<double>(n) * 1e-9, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
 BENCHMARK(BM_BeadChainForces)->ArgsProduct({{1000, 10000, 100000}, {0, 1}})->UseRealTime();
 
@@ -63,8 +64,8 @@ void BM_BeamRelax(benchmark::State& state) {
   }
   state.counters["steps"] = steps;
   state.counters["bodies"] = bodies;
-  state.counters["ns_per_body_step"] =
-      benchmark::Counter(steps * bodies * 1e-9, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+  state.counters["ns_per_body_step"] = benchmark::Counter(
+      steps * bodies * 1e-9, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
 BENCHMARK(BM_BeamRelax)->Arg(0)->Arg(5)->Arg(10)->Arg(20)->Unit(benchmark::kMillisecond)->UseRealTime();
 

@@ -20,7 +20,8 @@ namespace {
 vac::dem::World dense_world(std::size_t n) {
   // A jittered lattice pressed together: spacing 2 r (1 - 0.5 %), so every disk has ~6 contacts.
   vac::dem::World w;
-  for (const vac::Disk& d : vac::test::jittered_lattice(n, 1.0, -0.005, 0.001, 7)) w.particles.add(d.centre, d.radius, 1e-9);
+  for (const vac::Disk& d : vac::test::jittered_lattice(n, 1.0, -0.005, 0.001, 7))
+    w.particles.add(d.centre, d.radius, 1e-9);
   return w;
 }
 
@@ -85,7 +86,8 @@ void BM_SideBySideWorkload(benchmark::State& state) {
   const double before = heap_bytes();
   vac::dem::World w;
   {
-    const std::size_t columns = static_cast<std::size_t>(std::ceil(std::sqrt(static_cast<double>(n) * 2 / std::sqrt(3.0))));
+    const std::size_t columns =
+        static_cast<std::size_t>(std::ceil(std::sqrt(static_cast<double>(n) * 2 / std::sqrt(3.0))));
     std::mt19937_64 rng(2026);
     std::uniform_real_distribution<double> diameter(1.95, 2.05);
     for (std::size_t k = 0; k < n; ++k) {
@@ -111,8 +113,10 @@ void BM_SideBySideWorkload(benchmark::State& state) {
   const auto stats_before = sim.world().contacts.rebuild_stats();
   const auto start = std::chrono::steady_clock::now();
   for (auto _ : state) {
-    if (run_steps > 0) sim.run();
-    else sim.step();
+    if (run_steps > 0)
+      sim.run();
+    else
+      sim.step();
   }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   const auto& stats = sim.world().contacts.rebuild_stats();
@@ -121,12 +125,18 @@ void BM_SideBySideWorkload(benchmark::State& state) {
   state.counters["bytes_per_particle"] = (heap_bytes() - before) / static_cast<double>(n);
   const auto& list = sim.world().contacts;
   state.counters["candidates_per_disk"] = static_cast<double>(list.candidate_count()) / static_cast<double>(n);
-  state.counters["cross_share"] = static_cast<double>(list.cross().size()) / static_cast<double>(list.candidate_count());
-  state.counters["contacts_per_disk"] = 2.0 * static_cast<double>(sim.world().contact_pairs().size()) / static_cast<double>(n);
-  state.counters["ns_per_particle_step"] = benchmark::Counter(static_cast<double>(n) * static_cast<double>(std::max(run_steps, 1L)) * 1e-9,
-                                                               benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+  state.counters["cross_share"] =
+      static_cast<double>(list.cross().size()) / static_cast<double>(list.candidate_count());
+  state.counters["contacts_per_disk"] =
+      2.0 * static_cast<double>(sim.world().contact_pairs().size()) / static_cast<double>(n);
+  state.counters["ns_per_particle_step"] =
+      benchmark::Counter(static_cast<double>(n) * static_cast<double>(std::max(run_steps, 1L)) * 1e-9,
+                         benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
-BENCHMARK(BM_SideBySideWorkload)->ArgsProduct({{10000, 100000, 1000000}, {1, 2}, {0, 20}})->UseRealTime()->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SideBySideWorkload)
+    ->ArgsProduct({{10000, 100000, 1000000}, {1, 2}, {0, 20}})
+    ->UseRealTime()
+    ->Unit(benchmark::kMillisecond);
 
 // A packing that moves: the dense lattice, pressed 0.5 % together, springs apart for 4000 steps at a
 // time step of 1e-6 s (its free edges expand at the packing's sound speed), so the Verlet list is

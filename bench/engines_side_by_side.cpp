@@ -30,13 +30,18 @@ int main(int argc, char** argv) {
   const int skin_interval = argc > 6 ? std::atoi(argv[6]) : 1;  // steps between skin updates
   if (started_by_mpirun() || engine == "lammps") start_mpi();
   try {
-    SceneSpec spec = read_scene_text(
-        "[scene]\nname = \"bench\"\n[particles]\ngenerator = \"beam\"\nrows = " + std::to_string(rows) + "\ncolumns = " +
-            std::to_string(columns) + "\nradius_mm = 1.0\n[material]\ndepth_mm = 2.0\n[[models]]\ntype = \"contact\"\n"
-            "law = \"hertz\"\n[[models]]\ntype = \"atmospheric_pressure\"\npressure_MPa = 0.1\nskin_radius_mm = 1.0\nupdate_interval = " + std::to_string(skin_interval) + "\n"
-            "[[models]]\ntype = \"damping\"\nkind = \"cundall\"\ncoefficient = 0.7\n[run]\nrelaxation = \"none\"\nmax_steps = " +
-            std::to_string(steps) + "\nthreads = " + std::to_string(threads) + "\n",
-        "bench.toml");
+    SceneSpec spec =
+        read_scene_text("[scene]\nname = \"bench\"\n[particles]\ngenerator = \"beam\"\nrows = " + std::to_string(rows) +
+                            "\ncolumns = " + std::to_string(columns) +
+                            "\nradius_mm = 1.0\n[material]\ndepth_mm = 2.0\n[[models]]\ntype = \"contact\"\n"
+                            "law = \"hertz\"\n[[models]]\ntype = \"atmospheric_pressure\"\npressure_MPa = "
+                            "0.1\nskin_radius_mm = 1.0\nupdate_interval = " +
+                            std::to_string(skin_interval) +
+                            "\n"
+                            "[[models]]\ntype = \"damping\"\nkind = \"cundall\"\ncoefficient = 0.7\n[run]\nrelaxation "
+                            "= \"none\"\nmax_steps = " +
+                            std::to_string(steps) + "\nthreads = " + std::to_string(threads) + "\n",
+                        "bench.toml");
     auto e = make_engine(spec, engine);
     e->snapshot();  // setup outside the timing (LAMMPS: neighbour lists, the first forces)
     const vac::dem::RunReport report = e->run();
@@ -48,10 +53,11 @@ int main(int argc, char** argv) {
       callback = std::to_string(static_cast<int>(100.0 * l->callback_seconds() / report.wall_seconds + 0.5)) + " %";
     }
     if (mpi_rank() == 0)
-      std::printf("%-7s %s=%d  %8.0f particles  skin every %d  %4llu steps  %8.3f s  %7.1f ns/particle-step  callback %s\n",
-                  engine.c_str(),
-                  engine == "lammps" ? "ranks" : "threads", engine == "lammps" ? mpi_size() : threads, particles, skin_interval,
-                  static_cast<unsigned long long>(report.steps), report.wall_seconds, per_step, callback.c_str());
+      std::printf(
+          "%-7s %s=%d  %8.0f particles  skin every %d  %4llu steps  %8.3f s  %7.1f ns/particle-step  callback %s\n",
+          engine.c_str(), engine == "lammps" ? "ranks" : "threads", engine == "lammps" ? mpi_size() : threads,
+          particles, skin_interval, static_cast<unsigned long long>(report.steps), report.wall_seconds, per_step,
+          callback.c_str());
   } catch (const vac::InputError& error) {
     std::fprintf(stderr, "engines_side_by_side: %s\n", error.what());
     return 2;

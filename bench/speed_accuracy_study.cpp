@@ -38,11 +38,11 @@ struct Setting {
 
 struct Outcome {
   Setting setting;
-  double seconds = 0;             // median wall time
-  std::uint64_t steps = 0;        // of one run
-  double particle_steps = 0;      // steps x bodies
-  double error = 0;               // against the reference setting
-  std::string figures;            // what was measured, for the table
+  double seconds = 0;         // median wall time
+  std::uint64_t steps = 0;    // of one run
+  double particle_steps = 0;  // steps x bodies
+  double error = 0;           // against the reference setting
+  std::string figures;        // what was measured, for the table
 };
 
 double median(std::vector<double> v) {
@@ -95,7 +95,8 @@ BeamFigures bend(const protocols::BendingScene& scene, const Setting& s) {
 // is the missing piece.
 Packing lattice_patch(std::size_t n) {
   const double R = 50;
-  const std::size_t columns = static_cast<std::size_t>(std::ceil(std::sqrt(static_cast<double>(n) * 2 / std::sqrt(3.0))));
+  const std::size_t columns =
+      static_cast<std::size_t>(std::ceil(std::sqrt(static_cast<double>(n) * 2 / std::sqrt(3.0))));
   Packing p;
   for (std::size_t k = 0; k < n; ++k) {
     const double row = static_cast<double>(k / columns), col = static_cast<double>(k % columns);
@@ -115,7 +116,7 @@ Packing polydisperse_gas(std::size_t n) {
 }
 
 struct PackingFigures {
-  Packing final;  // the relaxed packing
+  Packing final;                                                 // the relaxed packing
   std::map<std::pair<std::size_t, std::size_t>, double> forces;  // N/mm by (i, j)
   double seconds = 0;
   std::uint64_t steps = 0;
@@ -166,14 +167,17 @@ double force_error(const PackingFigures& f, const PackingFigures& reference) {
 
 void report(const std::string& title, const std::string& error_meaning, std::vector<Outcome> rows) {
   std::printf("\n## %s\n\nError: %s\n\n", title.c_str(), error_meaning.c_str());
-  std::printf("| E (MPa) | tolerance | APM every k steps | dt safety | steps | particle-steps | median wall (s) | error | figures |\n");
+  std::printf(
+      "| E (MPa) | tolerance | APM every k steps | dt safety | steps | particle-steps | median wall (s) | error | "
+      "figures |\n");
   std::printf("|---|---|---|---|---|---|---|---|---|\n");
   std::sort(rows.begin(), rows.end(), [](const Outcome& a, const Outcome& b) { return a.seconds < b.seconds; });
   for (const Outcome& o : rows)
     std::printf("| %s | %s | %d | %s | %llu | %s | %s | %s | %s |\n", format(o.setting.young_modulus_MPa).c_str(),
-                format(o.setting.tolerance).c_str(), o.setting.update_interval, format(o.setting.time_step_safety).c_str(),
-                static_cast<unsigned long long>(o.steps), format(o.particle_steps).c_str(), format(o.seconds).c_str(),
-                format(o.error).c_str(), o.figures.c_str());
+                format(o.setting.tolerance).c_str(), o.setting.update_interval,
+                format(o.setting.time_step_safety).c_str(), static_cast<unsigned long long>(o.steps),
+                format(o.particle_steps).c_str(), format(o.seconds).c_str(), format(o.error).c_str(),
+                o.figures.c_str());
   // The Pareto front: in order of cost, each setting more accurate than every cheaper one.
   std::printf("\nPareto front (cost, error):");
   double best = INFINITY;
@@ -182,7 +186,8 @@ void report(const std::string& title, const std::string& error_meaning, std::vec
       best = o.error;
       std::printf(" (%s s, %s)", format(o.seconds).c_str(), format(o.error).c_str());
     }
-  std::printf("\n\n| target accuracy | cheapest setting that meets it | median wall (s) | error |\n|---|---|---|---|\n");
+  std::printf(
+      "\n\n| target accuracy | cheapest setting that meets it | median wall (s) | error |\n|---|---|---|---|\n");
   for (double target : {1e-2, 1e-3, 1e-4, 1e-6}) {
     const Outcome* pick = nullptr;
     for (const Outcome& o : rows)
@@ -190,10 +195,11 @@ void report(const std::string& title, const std::string& error_meaning, std::vec
     if (pick)
       std::printf("| %s | E %s MPa, tolerance %s, APM every %d, dt safety %s | %s | %s |\n", format(target).c_str(),
                   format(pick->setting.young_modulus_MPa).c_str(), format(pick->setting.tolerance).c_str(),
-                  pick->setting.update_interval, format(pick->setting.time_step_safety).c_str(), format(pick->seconds).c_str(),
-                  format(pick->error).c_str());
+                  pick->setting.update_interval, format(pick->setting.time_step_safety).c_str(),
+                  format(pick->seconds).c_str(), format(pick->error).c_str());
     else
-      std::printf("| %s | none of these settings (the reference's own accuracy bounds it) | | |\n", format(target).c_str());
+      std::printf("| %s | none of these settings (the reference's own accuracy bounds it) | | |\n",
+                  format(target).c_str());
   }
 }
 
@@ -227,20 +233,27 @@ int main(int argc, char** argv) {
   std::string only;
   for (int a = 1; a < argc; ++a) {
     const std::string arg = argv[a];
-    if (arg == "--repeats" && a + 1 < argc) repeats = std::max(1, std::atoi(argv[++a]));
-    else if (arg == "--disks" && a + 1 < argc) disks = static_cast<std::size_t>(std::max(3, std::atoi(argv[++a])));
-    else if (arg == "--only" && a + 1 < argc) only = argv[++a];
+    if (arg == "--repeats" && a + 1 < argc)
+      repeats = std::max(1, std::atoi(argv[++a]));
+    else if (arg == "--disks" && a + 1 < argc)
+      disks = static_cast<std::size_t>(std::max(3, std::atoi(argv[++a])));
+    else if (arg == "--only" && a + 1 < argc)
+      only = argv[++a];
     else {
       std::fprintf(stderr, "usage: %s [--repeats 3] [--disks 10000] [--only beam|packing]\n", argv[0]);
       return 2;
     }
   }
   try {
-    std::printf("# Speed against accuracy (issue 16)\n\nMedians of %d runs each; 1 thread unless the thread table says otherwise.\n", repeats);
+    std::printf(
+        "# Speed against accuracy (issue 16)\n\nMedians of %d runs each; 1 thread unless the thread table says "
+        "otherwise.\n",
+        repeats);
     if (only.empty() || only == "beam") {
       const protocols::BendingScene scene = protocols::read_bending_scene_text(
           "[scene]\nname = \"beam_bending_4x40\"\n[beam]\nrows = 4\ncolumns = 40\nradius_mm = 50.0\n[material]\n"
-          "young_modulus_MPa = 3000.0\n[skin]\npressure_MPa = 0.1\nskin_radius_mm = 40.0\n[bending]\nloading = \"three_point\"\n"
+          "young_modulus_MPa = 3000.0\n[skin]\npressure_MPa = 0.1\nskin_radius_mm = 40.0\n[bending]\nloading = "
+          "\"three_point\"\n"
           "control = \"load\"\nlevels = [0.5]\n[run]\ntolerance = 1e-6\nmax_steps_per_level = 200000\n",
           "beam_bending_4x40.toml");
       const Setting reference_setting{3000, 1e-9, 0.1, 1, 1};
@@ -249,10 +262,11 @@ int main(int argc, char** argv) {
         std::fprintf(stderr, "speed_accuracy_study: the beam's reference setting measured no EI or no first opening\n");
         return 1;
       }
-      std::printf("\nBeam reference (E 3000 MPa, tolerance 1e-9, APM every step, dt safety 0.1): EI %s N mm^2/mm, first "
-                  "opening %s N/mm, %llu steps, %s s\n",
-                  format(reference.ei, 8).c_str(), format(reference.first_opening).c_str(),
-                  static_cast<unsigned long long>(reference.steps), format(reference.seconds).c_str());
+      std::printf(
+          "\nBeam reference (E 3000 MPa, tolerance 1e-9, APM every step, dt safety 0.1): EI %s N mm^2/mm, first "
+          "opening %s N/mm, %llu steps, %s s\n",
+          format(reference.ei, 8).c_str(), format(reference.first_opening).c_str(),
+          static_cast<unsigned long long>(reference.steps), format(reference.seconds).c_str());
       std::vector<Outcome> rows;
       for (double tolerance : {1e-3, 1e-4, 1e-5, 1e-6, 1e-7, 1e-8})
         for (int interval : {1, 10, 100})
@@ -262,18 +276,21 @@ int main(int argc, char** argv) {
               const BeamFigures f = bend(scene, s);
               o.steps = f.steps;
               o.particle_steps = static_cast<double>(f.steps) * static_cast<double>(f.bodies);
-              const double opening = f.first_opening == reference.first_opening ? 0.0
-                                     : std::isnan(f.first_opening)                ? INFINITY
-                                                                                  : std::fabs(f.first_opening - reference.first_opening) / reference.first_opening;
+              const double opening =
+                  f.first_opening == reference.first_opening ? 0.0
+                  : std::isnan(f.first_opening)
+                      ? INFINITY
+                      : std::fabs(f.first_opening - reference.first_opening) / reference.first_opening;
               o.error = std::max(std::fabs(f.ei - reference.ei) / reference.ei, opening);
               o.figures = "EI " + format(f.ei, 6) + ", opens at " + format(f.first_opening);
               return f.seconds;
             }));
           }
-      report("The 4 x 40 beam, three-point bending to 3.5 N/mm",
-             "the larger of |EI - EI_ref| / EI_ref and the first opening load's relative change (0 when it opens at the "
-             "reference's level; the levels are 0.5 N/mm apart there, so a changed level is an error of at least 0.17)",
-             rows);
+      report(
+          "The 4 x 40 beam, three-point bending to 3.5 N/mm",
+          "the larger of |EI - EI_ref| / EI_ref and the first opening load's relative change (0 when it opens at the "
+          "reference's level; the levels are 0.5 N/mm apart there, so a changed level is an error of at least 0.17)",
+          rows);
     }
     if (only.empty() || only == "packing") {
       const Packing packing = lattice_patch(disks);
@@ -283,10 +300,11 @@ int main(int argc, char** argv) {
         std::fprintf(stderr, "speed_accuracy_study: the packing's reference setting did not relax\n");
         return 1;
       }
-      std::printf("\nPacking reference (%zu disks, E 3e4 MPa, tolerance 1e-9, APM every step, dt safety 0.1): %zu contacts, "
-                  "%llu steps, %s s, %s\n",
-                  disks, reference.forces.size(), static_cast<unsigned long long>(reference.steps), format(reference.seconds).c_str(),
-                  reference.converged ? "relaxed" : "NOT relaxed");
+      std::printf(
+          "\nPacking reference (%zu disks, E 3e4 MPa, tolerance 1e-9, APM every step, dt safety 0.1): %zu contacts, "
+          "%llu steps, %s s, %s\n",
+          disks, reference.forces.size(), static_cast<unsigned long long>(reference.steps),
+          format(reference.seconds).c_str(), reference.converged ? "relaxed" : "NOT relaxed");
       std::vector<Outcome> rows;
       for (double E : {3000.0, 30000.0})
         for (double tolerance : {1e-3, 1e-4, 1e-6, 1e-8})
@@ -295,10 +313,11 @@ int main(int argc, char** argv) {
               const Setting s{E, tolerance, safety, interval, 1};
               rows.push_back(measure_pressing(packing, s, 0.1, reference, repeats));
             }
-      report("A hexagonal patch under the APM (" + std::to_string(disks) + " disks of 50 mm, R_s 40 mm)",
-             "the largest |F_n - F_n,ref| over the contacts, over the largest reference force; the reference has the "
-             "stiffer contact (E 3e4 MPa), so at E 3000 MPa the error holds the compliance error as well as the solver's",
-             rows);
+      report(
+          "A hexagonal patch under the APM (" + std::to_string(disks) + " disks of 50 mm, R_s 40 mm)",
+          "the largest |F_n - F_n,ref| over the contacts, over the largest reference force; the reference has the "
+          "stiffer contact (E 3e4 MPa), so at E 3000 MPa the error holds the compliance error as well as the solver's",
+          rows);
       // A polydisperse packing, settled once under 0.1 MPa, then loaded to 0.12 MPa by every setting: the
       // settings start from one state and end near one equilibrium (on a packing that had to rearrange
       // to jam, their different paths would end in different jammed states).
@@ -310,11 +329,13 @@ int main(int argc, char** argv) {
       // The APM every 10 steps even here: at 1e-9 the packing moves nothing in 10 steps, and every step
       // would cost 4 times as much over the ~1e5 steps this tolerance takes.
       const PackingFigures loaded = press(settled.final, {30000, 1e-9, 0.1, 10, 1}, 0.12);
-      std::printf("\nPolydisperse reference (%zu disks, radii 49.5-50.5 mm, settled under 0.1 MPa in %llu steps, %s s: %zu "
-                  "contacts; loaded to 0.12 MPa with E 3e4 MPa, tolerance 1e-9, APM every 10 steps: %zu contacts, %llu steps, %s s, %s)\n",
-                  disks, static_cast<unsigned long long>(settled.steps), format(settled.seconds).c_str(), settled.forces.size(),
-                  loaded.forces.size(), static_cast<unsigned long long>(loaded.steps), format(loaded.seconds).c_str(),
-                  loaded.converged ? "relaxed" : "NOT relaxed");
+      std::printf(
+          "\nPolydisperse reference (%zu disks, radii 49.5-50.5 mm, settled under 0.1 MPa in %llu steps, %s s: %zu "
+          "contacts; loaded to 0.12 MPa with E 3e4 MPa, tolerance 1e-9, APM every 10 steps: %zu contacts, %llu steps, "
+          "%s s, %s)\n",
+          disks, static_cast<unsigned long long>(settled.steps), format(settled.seconds).c_str(), settled.forces.size(),
+          loaded.forces.size(), static_cast<unsigned long long>(loaded.steps), format(loaded.seconds).c_str(),
+          loaded.converged ? "relaxed" : "NOT relaxed");
       std::vector<Outcome> loading;
       for (double tolerance : {1e-3, 1e-4, 1e-6, 1e-8})
         for (int interval : {1, 10})
@@ -324,12 +345,15 @@ int main(int argc, char** argv) {
             const Setting s{30000, tolerance, safety, interval, 1};
             loading.push_back(measure_pressing(settled.final, s, 0.12, loaded, repeats));
           }
-      report("A polydisperse packing loaded from 0.1 to 0.12 MPa (" + std::to_string(disks) + " disks, R_s 40 mm, E 3e4 MPa)",
-             "the largest |F_n - F_n,ref| over the contacts, over the largest reference force (the solver's error alone: "
-             "every setting has the reference's stiffness)",
-             loading);
+      report(
+          "A polydisperse packing loaded from 0.1 to 0.12 MPa (" + std::to_string(disks) +
+              " disks, R_s 40 mm, E 3e4 MPa)",
+          "the largest |F_n - F_n,ref| over the contacts, over the largest reference force (the solver's error alone: "
+          "every setting has the reference's stiffness)",
+          loading);
       // Threads: the same result (bit-identical), another cost.
-      std::printf("\n| threads | median wall (s), E 30000 MPa, tolerance 1e-4, APM every 10, dt safety 0.3 |\n|---|---|\n");
+      std::printf(
+          "\n| threads | median wall (s), E 30000 MPa, tolerance 1e-4, APM every 10, dt safety 0.3 |\n|---|---|\n");
       for (int threads : {1, 2}) {
         const Setting s{30000, 1e-4, 0.3, 10, threads};
         const Outcome o = measure(s, repeats, [&](Outcome&) { return press(packing, s).seconds; });

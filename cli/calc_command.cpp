@@ -7,12 +7,12 @@
 #include <vector>
 
 #include "analytic/edge_particle.hpp"
-#include "core/input_error.hpp"
 #include "cli/commands.hpp"
-#include "core/plausibility.hpp"
+#include "core/input_error.hpp"
 #include "core/number_format.hpp"
-#include "io/text_table.hpp"
+#include "core/plausibility.hpp"
 #include "io/json_writer.hpp"
+#include "io/text_table.hpp"
 
 namespace vac::cli {
 using io::TextTable;
@@ -32,13 +32,20 @@ struct CalcOptions {
 // script reads from --json. Angles in rad, and gamma in degrees too, as --gamma takes it.
 void write_json_row(io::JsonWriter& w, const EdgeParticleForces& f, double Rs_ij, double Rs_ik, const double* F_n) {
   w.begin_object()
-      .field("R_s_ij", Rs_ij).field("R_s_ik", Rs_ik)
-      .field("gamma", f.angles.gamma).field("gamma_deg", f.angles.gamma * 180 / std::numbers::pi)
-      .field("beta_ij", f.angles.beta_ij).field("beta_ik", f.angles.beta_ik)
+      .field("R_s_ij", Rs_ij)
+      .field("R_s_ik", Rs_ik)
+      .field("gamma", f.angles.gamma)
+      .field("gamma_deg", f.angles.gamma * 180 / std::numbers::pi)
+      .field("beta_ij", f.angles.beta_ij)
+      .field("beta_ik", f.angles.beta_ik)
       .field("alpha", f.angles.alpha)
-      .field("F_dir", f.F_dir).field("F_s_ij", f.F_s_ij).field("F_s_ik", f.F_s_ik)
-      .field("F_indir", f.F_indir).field("F_v", f.F_v)
-      .field("F_bisector", f.F_bisector).field("F_across", f.F_across)
+      .field("F_dir", f.F_dir)
+      .field("F_s_ij", f.F_s_ij)
+      .field("F_s_ik", f.F_s_ik)
+      .field("F_indir", f.F_indir)
+      .field("F_v", f.F_v)
+      .field("F_bisector", f.F_bisector)
+      .field("F_across", f.F_across)
       .field("M", f.M);
   if (F_n) w.field("F_n", *F_n);
   w.end_object();
@@ -69,13 +76,18 @@ void run_regular(const CalcOptions& o) {
   std::cout << "Regular edge particle: R_p = " << significant(o.rp) << " mm, P_v = " << significant(o.pv)
             << " MPa, gamma = " << significant(o.gamma_deg) << " deg\n";
   TextTable t;
-  for (auto [h, u] : {std::pair{"R_s_ij", "[mm]"}, {"alpha", "[rad]"}, {"F_dir", "[N/mm]"}, {"F_s_ij", "[N/mm]"},
-                      {"F_indir", "[N/mm]"}, {"F_v", "[N/mm]"}, {"F_n", "[N/mm]"}})
+  for (auto [h, u] : {std::pair{"R_s_ij", "[mm]"},
+                      {"alpha", "[rad]"},
+                      {"F_dir", "[N/mm]"},
+                      {"F_s_ij", "[N/mm]"},
+                      {"F_indir", "[N/mm]"},
+                      {"F_v", "[N/mm]"},
+                      {"F_n", "[N/mm]"}})
     t.add_column(h, u);
   for (std::size_t r = 0; r < rows.size(); ++r) {
     const auto& f = rows[r].forces;
-    t.add_row({significant(o.rs[r]), significant(f.angles.alpha), significant(f.F_dir), significant(f.F_s_ij), significant(f.F_indir),
-               significant(f.F_v), significant(rows[r].F_n)});
+    t.add_row({significant(o.rs[r]), significant(f.angles.alpha), significant(f.F_dir), significant(f.F_s_ij),
+               significant(f.F_indir), significant(f.F_v), significant(rows[r].F_n)});
   }
   t.print(std::cout);
 }
@@ -138,19 +150,24 @@ void add_calc_command(CLI::App& app, int& exit_code) {
   calc->add_option("--rs-ik", options->rs_ik, "general form: skin radius R_s;i-k [mm]");
   calc->add_flag("--json", options->json, "print a JSON array, numbers with 17 significant digits");
   calc->callback([options, calc, rp, ri, &exit_code] {
-    if (rp->count() > 0 && ri->count() > 0) throw InputError("--rp and --ri: give the regular form or the general form, not both");
+    if (rp->count() > 0 && ri->count() > 0)
+      throw InputError("--rp and --ri: give the regular form or the general form, not both");
     if (rp->count() == 0 && ri->count() == 0) throw InputError("calc: give --rp (regular form) or --ri (general form)");
     const char* regular[] = {"--rs", "--gamma"};
     const char* general[] = {"--rj", "--rk", "--dij", "--dik", "--djk", "--rs-ij", "--rs-ik"};
     if (rp->count() > 0) {
       for (const char* name : general)
-        if (calc->count(name)) throw InputError(std::string(name) + " belongs to the general form (--ri ...), not the regular one (--rp)");
+        if (calc->count(name))
+          throw InputError(std::string(name) + " belongs to the general form (--ri ...), not the regular one (--rp)");
       run_regular(*options);
     } else {
       for (const char* name : regular)
-        if (calc->count(name)) throw InputError(std::string(name) + " belongs to the regular form (--rp), not the general one (--ri)");
+        if (calc->count(name))
+          throw InputError(std::string(name) + " belongs to the regular form (--rp), not the general one (--ri)");
       for (const char* name : general)
-        if (!calc->count(name)) throw InputError(std::string(name) + " is missing: the general form needs --ri --rj --rk --dij --dik --djk --rs-ij --rs-ik");
+        if (!calc->count(name))
+          throw InputError(std::string(name) +
+                           " is missing: the general form needs --ri --rj --rk --dij --dik --djk --rs-ij --rs-ik");
       run_general(*options);
     }
     exit_code = 0;

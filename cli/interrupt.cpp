@@ -10,7 +10,7 @@ namespace vac::cli {
 namespace {
 
 volatile std::sig_atomic_t received = 0;        // the first signal a guard recorded
-std::atomic<const char*> setup_phase{nullptr};        // set-up under way (a string literal), for the message
+std::atomic<const char*> setup_phase{nullptr};  // set-up under way (a string literal), for the message
 volatile std::sig_atomic_t graceful_stop = 0;   // a guard lives
 
 void say(const char* text) {
@@ -40,7 +40,7 @@ extern "C" void on_signal(int signo) {
   sigemptyset(&just_this);
   sigaddset(&just_this, signo);
   sigprocmask(SIG_UNBLOCK, &just_this, nullptr);
-  std::raise(signo);  // delivered here, with the default action: the process ends
+  std::raise(signo);   // delivered here, with the default action: the process ends
   _exit(128 + signo);  // (not reached)
 }
 
@@ -68,6 +68,8 @@ InterruptGuard::~InterruptGuard() { graceful_stop = 0; }
 
 bool InterruptGuard::requested() const { return received != 0; }
 int InterruptGuard::signal() const { return received; }
-const char* InterruptGuard::name() const { return received == SIGINT ? "SIGINT" : received == SIGTERM ? "SIGTERM" : "no signal"; }
+const char* InterruptGuard::name() const {
+  return received == SIGINT ? "SIGINT" : received == SIGTERM ? "SIGTERM" : "no signal";
+}
 
 }  // namespace vac::cli

@@ -2,21 +2,21 @@
 // relaxed; 2 bad input (one line on stderr naming the input, its value and the rule); 3 a bug (reported
 // with a request to report it); 130 and 143 interrupted by SIGINT and SIGTERM (what was done is kept).
 #include <CLI/CLI.hpp>
-#include <exception>
-#include <filesystem>
 #include <algorithm>
 #include <cstdint>
+#include <exception>
+#include <filesystem>
 #include <iostream>
 #include <string>
 #include <vector>
 
 #include <cstdio>
 
-#include "core/input_error.hpp"
-#include "dem/lammps/mpi_context.hpp"
 #include "cli/commands.hpp"
 #include "cli/interrupt.hpp"
 #include "commit.hpp"  // generated: VACUUMATICS_COMMIT
+#include "core/input_error.hpp"
+#include "dem/lammps/mpi_context.hpp"
 
 namespace {
 
@@ -69,7 +69,8 @@ std::string unexpected_option_hint(const CLI::App& app) {
         if (const std::size_t d = edit_distance(name, n); d < best) best = d, nearest = n;
     }
     if (best <= std::max<std::size_t>(2, name.size() / 3))
-      return "'" + name + "' is not an option of " + where + ": did you mean '" + nearest + "'? (see " + where + " --help)";
+      return "'" + name + "' is not an option of " + where + ": did you mean '" + nearest + "'? (see " + where +
+             " --help)";
     return "'" + name + "' is not an option of " + where + " (see " + where + " --help)";
   }
   return "";
@@ -96,9 +97,10 @@ int main(int argc, char** argv) {
   CLI::App app{"vacuumatics: mechanics of vacuumatic structures (closed forms, skin, packings, DEM, verification)"};
   app.require_subcommand(1);
   app.set_version_flag("--version", "vacuumatics " VACUUMATICS_VERSION " (commit " VACUUMATICS_COMMIT ")");
-  app.footer("Exit codes: 0 done; 1 a check failed, or the run was not relaxed; 2 bad input (one line on stderr naming "
-             "the input, its value and the rule); 3 a bug in vacuumatics (please report it); 130, 143 interrupted by "
-             "SIGINT, SIGTERM (the run's summary and restart state are kept).");
+  app.footer(
+      "Exit codes: 0 done; 1 a check failed, or the run was not relaxed; 2 bad input (one line on stderr naming "
+      "the input, its value and the rule); 3 a bug in vacuumatics (please report it); 130, 143 interrupted by "
+      "SIGINT, SIGTERM (the run's summary and restart state are kept).");
   int exit_code = 0;
   vac::cli::add_calc_command(app, exit_code);
   vac::cli::add_skin_command(app, exit_code);
@@ -136,8 +138,10 @@ int main(int argc, char** argv) {
     std::cerr << "vacuumatics: error: " << e.what() << '\n';
     return 2;
   } catch (const std::exception& e) {
-    std::cerr << "vacuumatics: internal error (a bug in vacuumatics; please report it with the command line and its input "
-                 "files): " << e.what() << '\n';
+    std::cerr
+        << "vacuumatics: internal error (a bug in vacuumatics; please report it with the command line and its input "
+           "files): "
+        << e.what() << '\n';
     return 3;
   }
   return exit_code;

@@ -4,19 +4,19 @@
 #include <cstdlib>
 #include <iostream>
 
-#include "io/disk_csv.hpp"
-#include "core/input_error.hpp"
-#include "skin/packing_forces.hpp"
 #include "analytic/packing_generators.hpp"
 #include "cli/commands.hpp"
-#include "core/plausibility.hpp"
+#include "core/input_error.hpp"
 #include "core/number_format.hpp"
+#include "core/plausibility.hpp"
 #include "io/atomic_file.hpp"
+#include "io/disk_csv.hpp"
 #include "io/json_writer.hpp"
-#include "skin/compute.hpp"
-#include "output/network_figure.hpp"
 #include "io/text_table.hpp"
 #include "io/text_wrap.hpp"
+#include "output/network_figure.hpp"
+#include "skin/compute.hpp"
+#include "skin/packing_forces.hpp"
 
 namespace vac::cli {
 namespace {
@@ -83,28 +83,39 @@ void run_packing(const PackingOptions& o) {
     io::JsonWriter w(std::cout);
     w.begin_object().field("law", o.law).key("particles").begin_array();
     for (std::size_t i = 0; i < p.size(); ++i)
-      w.begin_object().field("i", i).field("x", solved.geometry[i].centre.x).field("y", solved.geometry[i].centre.y)
-          .field("r", p[i].radius).field("fx", s.prestress[i].x).field("fy", s.prestress[i].y).end_object();
+      w.begin_object()
+          .field("i", i)
+          .field("x", solved.geometry[i].centre.x)
+          .field("y", solved.geometry[i].centre.y)
+          .field("r", p[i].radius)
+          .field("fx", s.prestress[i].x)
+          .field("fy", s.prestress[i].y)
+          .end_object();
     w.end_array().key("contacts").begin_array();
     for (std::size_t c = 0; c < s.contacts.size(); ++c) {
       w.begin_object().field("i", s.contacts[c].i).field("j", s.contacts[c].j).field("F_n", s.contacts[c].normal_force);
       if (!solved.linearized.empty()) w.field("F_n_linearized", solved.linearized[c]);
       w.field("tension", s.contacts[c].tension).end_object();
     }
-    w.end_array().field("max_residual", s.max_residual).field("statically_determinate", s.statically_determinate).end_object();
+    w.end_array()
+        .field("max_residual", s.max_residual)
+        .field("statically_determinate", s.statically_determinate)
+        .end_object();
     std::cout << '\n';
     return;
   }
   std::cout << o.kind << ": " << count_of(p.size(), "particle", "particles") << ", "
-            << count_of(s.contacts.size(), "contact", "contacts") << "; R_p = " << significant(o.rp) << " mm, R_s = "
-            << significant(o.rs) << " mm, P_v = " << significant(o.pv) << " MPa\n"
+            << count_of(s.contacts.size(), "contact", "contacts") << "; R_p = " << significant(o.rp)
+            << " mm, R_s = " << significant(o.rs) << " mm, P_v = " << significant(o.pv) << " MPa\n"
             << io::wrapped("law " + o.law +
                            (o.law == "hertz" ? ": the static state on the deformed geometry (" +
-                                                   count_of(static_cast<std::size_t>(solved.iterations), "Newton step", "Newton steps") +
+                                                   count_of(static_cast<std::size_t>(solved.iterations), "Newton step",
+                                                            "Newton steps") +
                                                    "), and the linearised network on the undeformed geometry"
                                              : ": a linear network on the undeformed geometry"))
-            << (s.statically_determinate ? "statically determinate (2N - 3 contacts): equilibrium alone fixes the forces\n"
-                                         : "hyperstatic: the forces depend on the contact stiffnesses\n");
+            << (s.statically_determinate
+                    ? "statically determinate (2N - 3 contacts): equilibrium alone fixes the forces\n"
+                    : "hyperstatic: the forces depend on the contact stiffnesses\n");
   io::TextTable t;
   t.add_column("i", "");
   t.add_column("j", "");
@@ -122,7 +133,8 @@ void run_packing(const PackingOptions& o) {
   io::TextTable q;
   for (auto [h, u] : {std::pair{"i", ""}, {"fx", "[N/mm]"}, {"fy", "[N/mm]"}}) q.add_column(h, u);
   for (std::size_t i = 0; i < p.size(); ++i)
-    if (norm(s.prestress[i]) > 0) q.add_row({std::to_string(i), significant(s.prestress[i].x), significant(s.prestress[i].y)});
+    if (norm(s.prestress[i]) > 0)
+      q.add_row({std::to_string(i), significant(s.prestress[i].x), significant(s.prestress[i].y)});
   std::cout << "prestress on the edge particles:\n";
   q.print(std::cout);
   std::cout << "largest force residual " << significant(s.max_residual, 3) << " N/mm ("
@@ -138,8 +150,10 @@ void run_packing(const PackingOptions& o) {
 void add_packing_command(CLI::App& app, int& exit_code) {
   auto o = std::make_shared<PackingOptions>();
   CLI::App* cmd = app.add_subcommand("packing", "A regular packing and its contact forces by truss equilibrium");
-  cmd->add_option("kind", o->kind, "triangle, hexagon, beam, cluster, or square (a mechanism: reported, not solved)")->required();
-  cmd->add_option("--count", o->count, "cluster: disks")->check(CLI::Range(1LL, static_cast<long long>(max_packing_particles)));
+  cmd->add_option("kind", o->kind, "triangle, hexagon, beam, cluster, or square (a mechanism: reported, not solved)")
+      ->required();
+  cmd->add_option("--count", o->count, "cluster: disks")
+      ->check(CLI::Range(1LL, static_cast<long long>(max_packing_particles)));
   cmd->add_option("--rmin", o->rmin, "cluster: smallest radius [mm]")->capture_default_str();
   cmd->add_option("--rmax", o->rmax, "cluster: largest radius [mm]")->capture_default_str();
   cmd->add_option("--seed", o->seed, "cluster: random seed")->check(CLI::Range(0LL, 1LL << 62));
@@ -152,10 +166,13 @@ void add_packing_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--rp", o->rp, "particle radius R_p [mm]")->capture_default_str();
   cmd->add_option("--pv", o->pv, "vacuum pressure P_v [MPa]")->capture_default_str();
   cmd->add_option("--rs", o->rs, "skin radius R_s [mm]")->capture_default_str();
-  cmd->add_option("--law", o->law,
-                  "rigid (equal axial stiffness), linear (spring k_n), or hertz (static state on the deformed geometry)")
-      ->check(CLI::IsMember({"rigid", "linear", "hertz"}))->capture_default_str();
-  cmd->add_option("--kn", o->kn, "linear law: normal stiffness k_n [N/mm per mm of overlap = MPa]")->capture_default_str();
+  cmd->add_option(
+         "--law", o->law,
+         "rigid (equal axial stiffness), linear (spring k_n), or hertz (static state on the deformed geometry)")
+      ->check(CLI::IsMember({"rigid", "linear", "hertz"}))
+      ->capture_default_str();
+  cmd->add_option("--kn", o->kn, "linear law: normal stiffness k_n [N/mm per mm of overlap = MPa]")
+      ->capture_default_str();
   cmd->add_option("--young", o->young, "hertz: Young's modulus E [MPa]")->capture_default_str();
   cmd->add_option("--poisson", o->poisson, "hertz: Poisson's ratio")->capture_default_str();
   cmd->add_option("--depth", o->depth, "hertz: layer depth [mm] (0: the pair's mean diameter)")
@@ -164,7 +181,9 @@ void add_packing_command(CLI::App& app, int& exit_code) {
           [](std::string& v) {
             char* end = nullptr;
             const double x = std::strtod(v.c_str(), &end);
-            return end == v.c_str() || *end != 0 ? "'" + v + "' is not a number" : x >= 0 ? std::string() : "must not be negative";
+            return end == v.c_str() || *end != 0 ? "'" + v + "' is not a number"
+                   : x >= 0                      ? std::string()
+                                                 : "must not be negative";
           },
           "NONNEGATIVE"));
   cmd->add_flag("--allow-square", o->allow_square, "build the square packing (a mechanism: the solver says so)");

@@ -4,18 +4,18 @@
 #include <cmath>
 #include <iostream>
 
-#include "io/disk_csv.hpp"
-#include "core/input_error.hpp"
-#include "skin/compute.hpp"
-#include "skin/length_solve.hpp"
 #include "cli/commands.hpp"
-#include "core/plausibility.hpp"
+#include "core/input_error.hpp"
 #include "core/number_format.hpp"
+#include "core/plausibility.hpp"
 #include "io/atomic_file.hpp"
+#include "io/disk_csv.hpp"
 #include "io/json_writer.hpp"
-#include "output/network_figure.hpp"
 #include "io/text_table.hpp"
 #include "io/text_wrap.hpp"
+#include "output/network_figure.hpp"
+#include "skin/compute.hpp"
+#include "skin/length_solve.hpp"
 
 namespace vac::cli {
 namespace {
@@ -30,7 +30,8 @@ struct SkinOptions {
 void write_svg(const std::string& file, const Packing& disks, const Skin& skin, bool numbers) {
   output::NetworkFigure f;
   f.numbers = numbers;
-  f.title = "skin at R_s = " + significant(skin.arcs.empty() ? 0 : skin.arcs[0].radius) + " mm, P_v = " + significant(skin.pressure) +
+  f.title = "skin at R_s = " + significant(skin.arcs.empty() ? 0 : skin.arcs[0].radius) +
+            " mm, P_v = " + significant(skin.pressure) +
             " MPa: " + count_of(skin.edge_particles.size(), "edge particle", "edge particles");
   f.particles = disks;
   output::add_skin(f, skin, disks);
@@ -38,7 +39,8 @@ void write_svg(const std::string& file, const Packing& disks, const Skin& skin, 
 }
 
 void run_skin(const SkinOptions& o) {
-  const int modes = std::isfinite(o.rs) + std::isfinite(o.length) + (std::isfinite(o.ea) || std::isfinite(o.rest_length));
+  const int modes =
+      std::isfinite(o.rs) + std::isfinite(o.length) + (std::isfinite(o.ea) || std::isfinite(o.rest_length));
   if (modes != 1) throw InputError("skin: give exactly one of --rs, --length, or --ea with --rest-length");
   require_positive_finite("--pv", o.pv, "MPa");
   warn(vacuum_pressure_warning(o.pv, "--pv"));
@@ -65,19 +67,28 @@ void run_skin(const SkinOptions& o) {
     w.begin_object().field("R_s", rs).field("perimeter", skin.perimeter).field("area", skin.area);
     w.key("edges").begin_array();
     for (const ParticlePrestress& p : skin.edge_particles)
-      w.begin_object().field("i", p.particle).field("alpha", p.alpha).field("fx", p.total.x).field("fy", p.total.y)
-          .field("torque", p.torque).end_object();
+      w.begin_object()
+          .field("i", p.particle)
+          .field("alpha", p.alpha)
+          .field("fx", p.total.x)
+          .field("fy", p.total.y)
+          .field("torque", p.torque)
+          .end_object();
     w.end_array().end_object();
     std::cout << '\n';
     return;
   }
   std::cout << io::wrapped(count_of(disks.size(), "disk", "disks") + ", " +
-                              count_of(skin.edge_particles.size(), "edge particle", "edge particles") + ", " +
-                              count_of(skin.covered.size(), "covered arc", "covered arcs") + "; R_s = " + significant(rs, 10) +
-                              " mm (" + how + "), P_v = " + significant(o.pv) + " MPa");
+                           count_of(skin.edge_particles.size(), "edge particle", "edge particles") + ", " +
+                           count_of(skin.covered.size(), "covered arc", "covered arcs") +
+                           "; R_s = " + significant(rs, 10) + " mm (" + how + "), P_v = " + significant(o.pv) + " MPa");
   io::TextTable t;
-  for (auto [h, u] : {std::pair{"i", ""}, {"α", "[rad]"}, {"F_v;dir", "[N/mm]"}, {"F_v;indir", "[N/mm]"},
-                      {"|F|", "[N/mm]"}, {"M_s", "[N·mm/mm]"}})
+  for (auto [h, u] : {std::pair{"i", ""},
+                      {"α", "[rad]"},
+                      {"F_v;dir", "[N/mm]"},
+                      {"F_v;indir", "[N/mm]"},
+                      {"|F|", "[N/mm]"},
+                      {"M_s", "[N·mm/mm]"}})
     t.add_column(h, u);
   Vec2 sum;
   double magnitude = 0;
@@ -88,8 +99,8 @@ void run_skin(const SkinOptions& o) {
     magnitude += norm(p.total);
   }
   t.print(std::cout);
-  std::cout << "totals: sum F = (" << significant(sum.x, 3) << ", " << significant(sum.y, 3) << ") N/mm, sum |F| = "
-            << significant(magnitude) << " N/mm\n"
+  std::cout << "totals: sum F = (" << significant(sum.x, 3) << ", " << significant(sum.y, 3)
+            << ") N/mm, sum |F| = " << significant(magnitude) << " N/mm\n"
             << "skin: length " << significant(skin.perimeter, 10) << " mm, enclosed area " << significant(skin.area, 10)
             << " mm^2\n";
 }

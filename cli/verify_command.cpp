@@ -3,9 +3,9 @@
 #include <iostream>
 
 #include "cli/commands.hpp"
+#include "core/input_error.hpp"
 #include "io/progress.hpp"
 #include "output/output_directory.hpp"
-#include "core/input_error.hpp"
 #include "verify/baseline.hpp"
 #include "verify/driver.hpp"
 #include "verify/reports.hpp"
@@ -23,22 +23,26 @@ void add_verify_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--only", options->only, "run only the scenario of this name");
   cmd->add_flag("--fast", options->fast, "skip the expensive settings of DEM studies");
   cmd->add_flag("--long", options->long_tier,
-                "the long tier: each scenario's [long] settings (the finest bead sizes, the stiffest membranes) over its defaults");
-  cmd->add_option("--jobs", options->jobs, "scenarios run at once (0: one per core); the report is the same for any number")
+                "the long tier: each scenario's [long] settings (the finest bead sizes, the stiffest membranes) over "
+                "its defaults");
+  cmd->add_option("--jobs", options->jobs,
+                  "scenarios run at once (0: one per core); the report is the same for any number")
       ->capture_default_str();
   cmd->add_flag("--verbose", *verbose, "also print every result in one wide table");
   cmd->add_flag("--quiet", *quiet, "no progress lines on stderr");
   cmd->add_option("--baseline", *baseline,
                   "an earlier report.json: list every result and figure that drifted from it (exit 1 on drift)");
   cmd->callback([options, out_dir, verbose, quiet, baseline, &exit_code] {
-    if (options->fast && options->long_tier) throw InputError("--fast and --long: choose one (the cheapest settings, or the long tier)");
+    if (options->fast && options->long_tier)
+      throw InputError("--fast and --long: choose one (the cheapest settings, or the long tier)");
     output::OutputDirectory reports(*out_dir);  // before any check runs: a bad --out fails at once
     if (!baseline->empty() && !std::filesystem::is_regular_file(*baseline))
       throw InputError("--baseline " + *baseline + ": no such file (give the report.json of an earlier run)");
     verify::VerificationRun run;
     {
       io::Progress progress("verify", *quiet);
-      run = verify::run_verification(*options, [&](double done, const std::string& what) { progress.update(done, what); });
+      run = verify::run_verification(*options,
+                                     [&](double done, const std::string& what) { progress.update(done, what); });
     }
     if (*verbose) verify::print_table(run, std::cout);
     verify::print_summary(run, std::cout);

@@ -6,8 +6,8 @@
 #include <cstddef>
 #include <vector>
 
-#include "core/vec2.hpp"
 #include "core/input_error.hpp"
+#include "core/vec2.hpp"
 
 namespace vac {
 
@@ -91,9 +91,11 @@ public:
     const long x0 = cx(p.x), y0 = cy(p.y);
     double clearance = INFINITY;
     if (x0 - ring > 0) clearance = std::min(clearance, p.x - (origin_.x + static_cast<double>(x0 - ring) * cell_));
-    if (x0 + ring + 1 < nx_) clearance = std::min(clearance, origin_.x + static_cast<double>(x0 + ring + 1) * cell_ - p.x);
+    if (x0 + ring + 1 < nx_)
+      clearance = std::min(clearance, origin_.x + static_cast<double>(x0 + ring + 1) * cell_ - p.x);
     if (y0 - ring > 0) clearance = std::min(clearance, p.y - (origin_.y + static_cast<double>(y0 - ring) * cell_));
-    if (y0 + ring + 1 < ny_) clearance = std::min(clearance, origin_.y + static_cast<double>(y0 + ring + 1) * cell_ - p.y);
+    if (y0 + ring + 1 < ny_)
+      clearance = std::min(clearance, origin_.y + static_cast<double>(y0 + ring + 1) * cell_ - p.y);
     return clearance - 1e-9 * cell_;
   }
 
@@ -101,7 +103,9 @@ private:
   // Clamped in floating point, then truncated: the same cell as floor-then-clamp (below 0 both give 0),
   // without a call to floor (no rounding instruction in the x86-64 baseline), and no cast of a value out
   // of a long's range.
-  static long clamped_cell(double t, long n) { return static_cast<long>(std::clamp(t, 0.0, static_cast<double>(n - 1))); }
+  static long clamped_cell(double t, long n) {
+    return static_cast<long>(std::clamp(t, 0.0, static_cast<double>(n - 1)));
+  }
   long cx(double x) const { return clamped_cell((x - origin_.x) / cell_, nx_); }
   long cy(double y) const { return clamped_cell((y - origin_.y) / cell_, ny_); }
   std::size_t index(long x, long y) const { return static_cast<std::size_t>(y * nx_ + x); }

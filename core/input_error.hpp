@@ -24,7 +24,7 @@ public:
 };
 
 [[noreturn, gnu::cold, gnu::noinline]] inline void throw_not_positive_finite(std::string_view name, double value,
-                                                                          const char* unit) {
+                                                                             const char* unit) {
   throw InputError(std::string(name) + " = " + format_number(value) + " " + unit + ": must be positive and finite");
 }
 

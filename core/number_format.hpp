@@ -6,7 +6,7 @@
 
 namespace vac {
 
-std::string format_number(double value);  // shortest form that round-trips, e.g. "-1", "1e-300", "nan"
+std::string format_number(double value);                // shortest form that round-trips, e.g. "-1", "1e-300", "nan"
 std::string significant(double value, int digits = 6);  // printf's %.<digits>g
 
 }  // namespace vac

@@ -35,8 +35,8 @@ struct ContactLawParameters {
   NormalLaw law = NormalLaw::hertz;
   double linear_stiffness_MPa = 1e4;  // k_n of the linear law [N/mm per mm of overlap]
   HertzContactLaw hertz;
-  double damping_ratio = 0;            // zeta, from the restitution coefficient
-  double friction = 0;                 // mu
+  double damping_ratio = 0;                  // zeta, from the restitution coefficient
+  double friction = 0;                       // mu
   double tangential_stiffness_ratio = 0.79;  // k_t / k_n; Mindlin's 2(1 - nu)/(2 - nu) for nu = 0.35
 };
 
@@ -47,13 +47,13 @@ inline double damping_ratio_from_restitution(double e) {
 }
 
 struct PairInput {
-  Vec2 normal;        // unit, i -> j
-  double overlap;     // mm; <= 0 for a candidate out of contact (zero forces)
+  Vec2 normal;     // unit, i -> j
+  double overlap;  // mm; <= 0 for a candidate out of contact (zero forces)
   double radius_i, radius_j, reduced_mass;
   double hertz_coefficient;  // K of the pair (hertz_coefficient(law, r_i, r_j)), cached by the caller
-  Vec2 relative_velocity;   // v_j - v_i at the centres, mm/s
-  double omega_i, omega_j;  // rad/s
-  double time_step;         // s, over which the tangential spring advances (World::elapsed)
+  Vec2 relative_velocity;    // v_j - v_i at the centres, mm/s
+  double omega_i, omega_j;   // rad/s
+  double time_step;          // s, over which the tangential spring advances (World::elapsed)
 };
 
 // The force on j is normal_force n + tangential_force t (i gets the opposite); the torques follow from
@@ -93,7 +93,8 @@ inline PairOutput contact_force(const ContactLawParameters& p, double friction, 
     elastic = k * overlap;
   }
   double fn = elastic;
-  if constexpr (Damped) fn -= 2.0 * p.damping_ratio * std::sqrt(in.reduced_mass * k) * dot(in.relative_velocity, in.normal);
+  if constexpr (Damped)
+    fn -= 2.0 * p.damping_ratio * std::sqrt(in.reduced_mass * k) * dot(in.relative_velocity, in.normal);
   fn = fn > 0 ? fn : 0.0;
   PairOutput out{fn, 0.0, k};
   if constexpr (Friction) {

@@ -1,9 +1,9 @@
 #include "dem/contact_list.hpp"
 
+#include <omp.h>
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <omp.h>
 #include <stdexcept>
 
 #include "dem/contact_force.hpp"
@@ -71,7 +71,8 @@ void ContactList::rebuild(const ParticleState& s, const ChainBodies& chain, int 
   // value. (A serial merge would leave the second thread waiting at every rebuild.)
 #pragma omp parallel num_threads(threads) if (threads > 1)
   {
-    const std::size_t team = static_cast<std::size_t>(omp_get_num_threads()), me = static_cast<std::size_t>(omp_get_thread_num());
+    const std::size_t team = static_cast<std::size_t>(omp_get_num_threads()),
+                      me = static_cast<std::size_t>(omp_get_thread_num());
     const auto from = static_cast<std::uint32_t>(n * me / team), to = static_cast<std::uint32_t>(n * (me + 1) / team);
     std::vector<std::uint32_t>& mine = partners_[me].partners;
     mine.clear();
@@ -167,8 +168,9 @@ void ContactList::rebuild_blocks(std::size_t n) {
 
 namespace {
 [[noreturn]] void throw_not_recorded() {
-  throw std::logic_error("the contact pairs' forces were not recorded at the last evaluation (World::record_pair_forces was "
-                         "false): the integrator must be told which steps are read");
+  throw std::logic_error(
+      "the contact pairs' forces were not recorded at the last evaluation (World::record_pair_forces was "
+      "false): the integrator must be told which steps are read");
 }
 }  // namespace
 
@@ -179,8 +181,9 @@ const std::vector<double>& ContactList::normal_force() const {
 
 double ContactList::mean_normal_force() const {
   if (!normal_sums_valid_)
-    throw std::logic_error("the contact pairs' normal forces were not summed at the last evaluation (World::sum_normal_forces "
-                           "was false)");
+    throw std::logic_error(
+        "the contact pairs' normal forces were not summed at the last evaluation (World::sum_normal_forces "
+        "was false)");
   double sum = 0;
   std::uint64_t count = 0;
   for (const NormalForceSum& b : block_normal_sums_) sum += b.sum, count += b.count;

@@ -63,14 +63,14 @@ public:
   std::size_t candidate_count() const { return first_.size(); }
   const std::vector<std::uint32_t>& first() const { return first_; }    // i
   const std::vector<std::uint32_t>& second() const { return second_; }  // j > i
-  std::vector<double>& spring() { return spring_; }  // mm along t; 0 for a pair not in contact
+  std::vector<double>& spring() { return spring_; }                     // mm along t; 0 for a pair not in contact
   // One value a candidate that the contact Model derives from the pair's two bodies alone (its Hertz
   // coefficient; the radii do not change during a run): carried across a rebuild for a pair that
   // persists, NaN for a new pair, which the Model fills in.
   std::vector<double>& pair_cache() { return cache_; }
-  std::vector<double>& normal_force() { return normal_force_; }            // N/mm of the last evaluation
-  std::vector<double>& tangential_force() { return tangential_force_; }    // N/mm along t
-  const std::vector<double>& normal_force() const;  // throws as pairs() does when not recorded
+  std::vector<double>& normal_force() { return normal_force_; }          // N/mm of the last evaluation
+  std::vector<double>& tangential_force() { return tangential_force_; }  // N/mm along t
+  const std::vector<double>& normal_force() const;                       // throws as pairs() does when not recorded
 
   // The blocks (see above): the pairs whose i lies in block b are [block_start()[b], block_start()[b + 1]).
   std::size_t block_size() const { return block_size_; }

@@ -28,9 +28,11 @@ MaterialSpec read_material(const std::optional<io::TomlTable>& table, const Mate
   if (!(m.depth_mm >= 0) || !std::isfinite(m.depth_mm))
     t.fail("depth_mm", format_number(m.depth_mm) + " mm must be positive (or 0: the pair's mean diameter)");
   m.restitution = t.number("restitution", m.restitution);
-  if (!(m.restitution > 0 && m.restitution <= 1)) t.fail("restitution", format_number(m.restitution) + " must lie in (0, 1]");
+  if (!(m.restitution > 0 && m.restitution <= 1))
+    t.fail("restitution", format_number(m.restitution) + " must lie in (0, 1]");
   m.friction = t.number("friction", m.friction);
-  if (!(m.friction >= 0) || !std::isfinite(m.friction)) t.fail("friction", format_number(m.friction) + " must not be negative");
+  if (!(m.friction >= 0) || !std::isfinite(m.friction))
+    t.fail("friction", format_number(m.friction) + " must not be negative");
   m.tangential_stiffness_ratio = t.positive("tangential_stiffness_ratio", m.tangential_stiffness_ratio);
   return m;
 }

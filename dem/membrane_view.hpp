@@ -10,11 +10,11 @@
 namespace vac::dem {
 
 struct MembraneView {
-  std::vector<Vec2> beads;                        // mm, counter-clockwise
+  std::vector<Vec2> beads;                           // mm, counter-clockwise
   std::vector<double> tension, length, rest_length;  // per segment k (bead k to k+1): N/mm, mm, mm
-  std::size_t first = 0;                          // the body index of bead 0
-  double pressure = 0, bead_radius = 0;           // MPa, mm
-  double total_length = 0;                        // mm
+  std::size_t first = 0;                             // the body index of bead 0
+  double pressure = 0, bead_radius = 0;              // MPa, mm
+  double total_length = 0;                           // mm
 };
 
 // nullopt: the Snapshot has no bead chain.

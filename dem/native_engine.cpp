@@ -38,7 +38,9 @@ NativeEngine::NativeEngine(const SceneSpec& spec)
 
 RunReport NativeEngine::run(const RunObserver& o) {
   const std::uint64_t first = sim_.world().step;
-  const auto frame_after = [&](std::uint64_t step) { return o.on_frame && o.frame_interval > 0 && step % o.frame_interval == 0; };
+  const auto frame_after = [&](std::uint64_t step) {
+    return o.on_frame && o.frame_interval > 0 && step % o.frame_interval == 0;
+  };
   // Progress reads the step and the residual only, so only a frame needs the velocities in step.
   return sim_.run(
       [&](const Simulation& s) {
@@ -62,7 +64,8 @@ Snapshot NativeEngine::snapshot() const {
   s.held = p.constraint;
   s.force = p.force;
   s.torque = p.torque;
-  for (const ContactPair& c : w.contact_pairs()) s.contacts.push_back({c.i, c.j, c.normal_force, c.force_on_j, c.overlap});
+  for (const ContactPair& c : w.contact_pairs())
+    s.contacts.push_back({c.i, c.j, c.normal_force, c.force_on_j, c.overlap});
   for (const auto& m : sim_.models()) {
     ModelFigures f;
     f.model = m->name();
@@ -84,7 +87,8 @@ bool NativeEngine::set_control(std::string_view name, double value) {
 
 void NativeEngine::add_supports(const std::vector<std::size_t>& particles, std::uint8_t hold) {
   for (std::size_t i : particles)
-    if (i >= sim_.world().particles.size()) throw InputError("add_supports: particle " + std::to_string(i) + " does not exist");
+    if (i >= sim_.world().particles.size())
+      throw InputError("add_supports: particle " + std::to_string(i) + " does not exist");
   sim_.add_model(std::make_unique<SupportModel>(particles, hold));
 }
 
@@ -109,10 +113,20 @@ std::string NativeEngine::checkpoint() const {
     out.record("clock").count(w.step).real(w.time).real(w.time_step).real(sim_.initial_time_step());
     out.record("fire").real(sim_.fire().time_step).real(sim_.fire().alpha).count(sim_.fire().positive_steps);
     const Residual& res = sim_.residual();
-    out.record("residual").real(res.max_relative).real(res.mean_relative).real(res.max_torque_relative).real(res.mean_torque_relative)
+    out.record("residual")
+        .real(res.max_relative)
+        .real(res.mean_relative)
+        .real(res.max_torque_relative)
+        .real(res.mean_torque_relative)
         .real(res.mean_contact_force);
     for (std::size_t i = 0; i < s.size(); ++i)
-      out.record("p").vec(s.position[i]).vec(s.velocity[i]).real(s.angle[i]).real(s.angular_velocity[i]).vec(s.force[i]).real(s.torque[i]);
+      out.record("p")
+          .vec(s.position[i])
+          .vec(s.velocity[i])
+          .real(s.angle[i])
+          .real(s.angular_velocity[i])
+          .vec(s.force[i])
+          .real(s.torque[i]);
     out.record("contacts").count(w.contact_pairs().size());
     for (const ContactPair& c : w.contact_pairs())
       out.record("c").count(c.i).count(c.j).real(c.tangential_spring).real(c.normal_force).real(c.tangential_force);
@@ -140,7 +154,8 @@ void NativeEngine::read_restart_content(const std::string& content, const std::f
   // The checksum line ends the file; everything before it is what it sums.
   const std::size_t at = content.rfind("checksum ");
   if (at == std::string::npos || (at > 0 && content[at - 1] != '\n'))
-    throw InputError(file.string() + ": not a complete restart file (no checksum line: truncated, or not a restart file)");
+    throw InputError(file.string() +
+                     ": not a complete restart file (no checksum line: truncated, or not a restart file)");
   std::string stored = content.substr(at + 9);
   while (!stored.empty() && (stored.back() == '\n' || stored.back() == '\r')) stored.pop_back();
   const std::string body = content.substr(0, at);
@@ -250,8 +265,9 @@ std::unique_ptr<Engine> make_engine(const SceneSpec& spec, std::string_view engi
     return std::make_unique<LammpsEngine>(spec);
 #else
     check_lammps_can_run(spec);  // a scene LAMMPS could not run is told so, with or without LAMMPS
-    throw InputError("engine \"lammps\": this build of vacuumatics has no LAMMPS engine: Debian's liblammps-dev was not "
-                     "found when it was configured (install it, as scripts/install-deps.sh does, and rebuild)");
+    throw InputError(
+        "engine \"lammps\": this build of vacuumatics has no LAMMPS engine: Debian's liblammps-dev was not "
+        "found when it was configured (install it, as scripts/install-deps.sh does, and rebuild)");
 #endif
   }
   throw InputError("engine \"" + std::string(chosen) + "\" is not one of " +

@@ -20,15 +20,15 @@ enum Constraint : std::uint8_t {
 };
 
 struct ParticleState {
-  std::vector<Vec2> position;          // mm
-  std::vector<Vec2> velocity;          // mm/s
-  std::vector<double> angle;           // rad
+  std::vector<Vec2> position;            // mm
+  std::vector<Vec2> velocity;            // mm/s
+  std::vector<double> angle;             // rad
   std::vector<double> angular_velocity;  // rad/s
-  std::vector<Vec2> force;             // N/mm, sum of every Model this step
-  std::vector<double> torque;          // N mm/mm
-  std::vector<double> radius;          // mm
-  std::vector<double> mass;            // t per mm of depth
-  std::vector<double> inertia;         // t mm^2 per mm of depth
+  std::vector<Vec2> force;               // N/mm, sum of every Model this step
+  std::vector<double> torque;            // N mm/mm
+  std::vector<double> radius;            // mm
+  std::vector<double> mass;              // t per mm of depth
+  std::vector<double> inertia;           // t mm^2 per mm of depth
   std::vector<std::uint8_t> constraint;
 
   std::size_t size() const { return position.size(); }

@@ -14,14 +14,14 @@ enum class Relaxation { none, damped, fire };
 
 struct RunControls {
   std::uint64_t max_steps = 200000;
-  double time_step_s = 0;            // 0: automatic
-  double time_step_safety = 0.1;     // fraction of the stability limit
-  bool force_time_step = false;      // run a scene's time step even above the stability limit
+  double time_step_s = 0;         // 0: automatic
+  double time_step_safety = 0.1;  // fraction of the stability limit
+  bool force_time_step = false;   // run a scene's time step even above the stability limit
   Relaxation relaxation = Relaxation::fire;
-  double tolerance = 1e-6;           // on max and mean unbalanced force / mean contact force
-  std::uint64_t residual_interval = 10;  // steps between residual checks
+  double tolerance = 1e-6;                // on max and mean unbalanced force / mean contact force
+  std::uint64_t residual_interval = 10;   // steps between residual checks
   double runaway_overlap_fraction = 0.5;  // of the smaller radius
-  int threads = 0;                   // 0: all cores
+  int threads = 0;                        // 0: all cores
 };
 
 // The unbalanced force over the free degrees of freedom, relative to the mean contact force; and the

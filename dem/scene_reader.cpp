@@ -3,10 +3,10 @@
 #include <algorithm>
 #include <cmath>
 
-#include "io/disk_csv.hpp"
 #include "analytic/packing_generators.hpp"
 #include "dem/contact_list.hpp"
 #include "dem/model_registry.hpp"
+#include "io/disk_csv.hpp"
 
 namespace vac::dem {
 namespace {
@@ -20,9 +20,10 @@ Packing read_particles(const TomlTable& t) {
     if (g == "cluster") {
       t.only_keys({"source", "generator", "count", "radius_min_mm", "radius_max_mm", "seed", "max_initial_overlap"});
       try {
-        return grown_cluster(static_cast<std::size_t>(t.integer_in("count", 1, static_cast<long long>(max_packing_particles))),
-                             t.positive("radius_min_mm"), t.positive("radius_max_mm"),
-                             static_cast<std::uint64_t>(t.integer_in("seed", 1, 0, 1LL << 62)));
+        return grown_cluster(
+            static_cast<std::size_t>(t.integer_in("count", 1, static_cast<long long>(max_packing_particles))),
+            t.positive("radius_min_mm"), t.positive("radius_max_mm"),
+            static_cast<std::uint64_t>(t.integer_in("seed", 1, 0, 1LL << 62)));
       } catch (const io::TomlError&) {
         throw;
       } catch (const InputError& e) {
@@ -31,11 +32,14 @@ Packing read_particles(const TomlTable& t) {
     }
     if (g == "triangle") t.only_keys({"source", "generator", "radius_mm", "max_initial_overlap"});
     if (g == "hexagon") t.only_keys({"source", "generator", "radius_mm", "rings", "max_initial_overlap"});
-    if (g == "beam") t.only_keys({"source", "generator", "radius_mm", "rows", "columns", "row_offset", "max_initial_overlap"});
+    if (g == "beam")
+      t.only_keys({"source", "generator", "radius_mm", "rows", "columns", "row_offset", "max_initial_overlap"});
     const double radius = t.positive("radius_mm", 50);
     try {
       if (g == "triangle") return triangle_packing(radius);
-      if (g == "hexagon") return hexagon_packing(static_cast<std::size_t>(t.integer_in("rings", 1, 1, static_cast<long long>(max_hexagon_rings))), radius);
+      if (g == "hexagon")
+        return hexagon_packing(
+            static_cast<std::size_t>(t.integer_in("rings", 1, 1, static_cast<long long>(max_hexagon_rings))), radius);
       const long long rows = t.integer_in("rows", 1, static_cast<long long>(max_packing_particles));
       const long long columns = t.integer_in("columns", 1, static_cast<long long>(max_packing_particles));
       if (rows * columns > static_cast<long long>(max_packing_particles))
@@ -114,9 +118,11 @@ void read_models(const TomlTable& root, SceneSpec& scene) {
     // Two models of one skin: the APM would trace the beads as particles, and the vacuum would act twice.
     for (const auto& earlier : scene.models) {
       const std::string_view other = earlier->type();
-      if ((type == "bead_chain" && other == "atmospheric_pressure") || (type == "atmospheric_pressure" && other == "bead_chain"))
-        entry.fail("type", "'" + type + "' after '" + std::string(other) + "': the bead chain and the atmospheric pressure Model "
-                           "are two models of the same skin; a scene takes one");
+      if ((type == "bead_chain" && other == "atmospheric_pressure") ||
+          (type == "atmospheric_pressure" && other == "bead_chain"))
+        entry.fail("type", "'" + type + "' after '" + std::string(other) +
+                               "': the bead chain and the atmospheric pressure Model "
+                               "are two models of the same skin; a scene takes one");
     }
     scene.models.push_back(std::move(spec));
   }
@@ -130,8 +136,9 @@ RunControls read_run(const std::optional<TomlTable>& table, const SceneSpec& sce
                  "residual_interval", "threads", "runaway_overlap_fraction", "engine"});
   const std::string relax = run.choice("relaxation", "fire", {"fire", "damped", "none"});
   c.relaxation = relax == "fire" ? Relaxation::fire : relax == "damped" ? Relaxation::damped : Relaxation::none;
-  if (c.relaxation == Relaxation::damped &&
-      std::none_of(scene.models.begin(), scene.models.end(), [](const auto& m) { return std::string_view(m->type()) == "damping"; }))
+  if (c.relaxation == Relaxation::damped && std::none_of(scene.models.begin(), scene.models.end(), [](const auto& m) {
+        return std::string_view(m->type()) == "damping";
+      }))
     run.fail("relaxation", "'damped' needs a damping Model in [[models]]");
   c.max_steps = static_cast<std::uint64_t>(run.integer_in("max_steps", 200000, 1, max_run_steps));
   c.time_step_s = run.number("time_step_s", 0);
@@ -140,8 +147,9 @@ RunControls read_run(const std::optional<TomlTable>& table, const SceneSpec& sce
   c.force_time_step = run.boolean("force_time_step", false);
   c.time_step_safety = run.positive("time_step_safety", 0.1);
   if (c.time_step_safety > 1 && !c.force_time_step)
-    run.fail("time_step_safety", format_number(c.time_step_safety) +
-                                     " is above 1, beyond the stability limit (set force_time_step = true to run it anyway)");
+    run.fail("time_step_safety",
+             format_number(c.time_step_safety) +
+                 " is above 1, beyond the stability limit (set force_time_step = true to run it anyway)");
   c.tolerance = run.positive("tolerance", 1e-6);
   c.residual_interval = static_cast<std::uint64_t>(run.integer_in("residual_interval", 10, 1, 1000000000));
   c.threads = static_cast<int>(run.integer_in("threads", 0, 0, max_threads));

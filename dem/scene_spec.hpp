@@ -23,7 +23,7 @@ struct OutputOptions {
 struct SceneSpec {
   std::filesystem::path file;  // where it was read from (empty: built in code)
   std::string name;
-  Packing particles;           // mm; the index is the particle's identity
+  Packing particles;                  // mm; the index is the particle's identity
   double max_initial_overlap = 0.01;  // fraction of the smaller radius
   MaterialSpec material;
   std::vector<std::shared_ptr<const ModelSpec>> models;  // in scene order

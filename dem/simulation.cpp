@@ -17,13 +17,15 @@ constexpr std::uint64_t fire_n_min = 5;
 }  // namespace
 
 int automatic_threads(std::size_t particles, int cores) {
-  return static_cast<int>(std::clamp<std::size_t>(particles / particles_per_thread, 1, static_cast<std::size_t>(std::max(cores, 1))));
+  return static_cast<int>(
+      std::clamp<std::size_t>(particles / particles_per_thread, 1, static_cast<std::size_t>(std::max(cores, 1))));
 }
 
 Simulation::Simulation(World world, std::vector<std::unique_ptr<Model>> models, RunControls controls)
     : world_(std::move(world)), models_(std::move(models)), controls_(controls) {
   for (auto& m : models_) m->add_bodies(world_);
-  world_.threads = controls_.threads > 0 ? controls_.threads : automatic_threads(world_.particles.size(), omp_get_num_procs());
+  world_.threads =
+      controls_.threads > 0 ? controls_.threads : automatic_threads(world_.particles.size(), omp_get_num_procs());
   for (auto& m : models_) m->initialise(world_);
   take_inverse_masses();
   double scale = 0;
@@ -52,7 +54,8 @@ void Simulation::take_inverse_masses() {
   const ParticleState& s = world_.particles;
   inverse_mass_.resize(s.size());
   inverse_inertia_.resize(s.size());
-  for (std::size_t i = 0; i < s.size(); ++i) inverse_mass_[i] = 1.0 / s.mass[i], inverse_inertia_[i] = 1.0 / s.inertia[i];
+  for (std::size_t i = 0; i < s.size(); ++i)
+    inverse_mass_[i] = 1.0 / s.mass[i], inverse_inertia_[i] = 1.0 / s.inertia[i];
 }
 
 void Simulation::add_model(std::unique_ptr<Model> model) {
@@ -83,7 +86,8 @@ void Simulation::compute_forces(bool zeroed) {
             cause = "particle " + std::to_string(i) + " has a non-finite position";
         const double critical = std::min(current_critical_time_step(), expected_critical_);
         if (cause.empty() && world_.time_step > critical)
-          cause = "the time step " + format_number(world_.time_step) + " s is above the stable " + format_number(critical) + " s";
+          cause = "the time step " + format_number(world_.time_step) + " s is above the stable " +
+                  format_number(critical) + " s";
         throw SimulationError("step " + std::to_string(world_.step) + ": " +
                               (cause.empty() ? "" : "the run blew up (" + cause + "), and ") + "the " + m->name() +
                               " Model failed: " + e.what());
@@ -236,7 +240,12 @@ struct FirstPass {
     const double* const inverse_inertia = k.inverse_inertia;
     const std::uint8_t* const constraint = k.constraint;
     const double h = k.h;
-#pragma omp parallel for schedule(static) num_threads(threads) if (threads > 1) reduction(|| : moved) reduction(min : first_non_finite)
+// clang-format off (it breaks an OpenMP clause list at its colons)
+#pragma omp parallel for schedule(static) num_threads(threads) if (threads > 1) reduction(||       \
+                                                                                          : moved) \
+    reduction(min                                                                                  \
+              : first_non_finite)
+    // clang-format on
     for (long i = 0; i < n; ++i) {
       // The kicks on locals: through HalfKick, every store to a velocity made the compiler reload the
       // kick's members, and the two kicks went through memory in between.
@@ -279,7 +288,8 @@ void Simulation::check_models_health() const {
   const double critical = current_critical_time_step();
   if (!controls_.force_time_step && world_.time_step > critical)
     throw SimulationError("step " + std::to_string(world_.step) + ": time step " + format_number(world_.time_step) +
-                          " s is too large for the contacts: the stiffest needs at most " + format_number(critical) + " s");
+                          " s is too large for the contacts: the stiffest needs at most " + format_number(critical) +
+                          " s");
 }
 
 void Simulation::fire_mix() {
@@ -342,12 +352,18 @@ void Simulation::advance(bool record_pair_forces) {
   const double dt = world_.time_step;
   const long n = static_cast<long>(s.size());
   if (inverse_mass_.size() != s.size()) take_inverse_masses();
-  const HalfKick kick{s.velocity.data(), s.angular_velocity.data(), s.force.data(), s.torque.data(), inverse_mass_.data(),
-                      inverse_inertia_.data(), s.constraint.data(), 0.5 * dt};
+  const HalfKick kick{s.velocity.data(),    s.angular_velocity.data(), s.force.data(),      s.torque.data(),
+                      inverse_mass_.data(), inverse_inertia_.data(),   s.constraint.data(), 0.5 * dt};
   // The contact list's displacement check rides in this pass too (dem/contact_list.hpp).
   const std::vector<Vec2>& searched = world_.contacts.searched_at();
-  const FirstPass pass{kick, s.position.data(), s.angle.data(), searched.size() == s.size() ? searched.data() : nullptr,
-                       world_.contacts.half_skin_squared(), dt, n, world_.threads};
+  const FirstPass pass{kick,
+                       s.position.data(),
+                       s.angle.data(),
+                       searched.size() == s.size() ? searched.data() : nullptr,
+                       world_.contacts.half_skin_squared(),
+                       dt,
+                       n,
+                       world_.threads};
   const FirstPassResult result = kick_pending_ ? pass.run<true>() : pass.run<false>();
   kick_pending_ = false;
   if (result.first_non_finite < n) throw_non_finite(result.first_non_finite);  // the previous step's state
@@ -368,10 +384,14 @@ void Simulation::finish_kick() {
   const double h = 0.5 * world_.time_step;
   const long n = static_cast<long>(s.size());
   const Vec2* x = s.position.data();
-  const HalfKick kick{s.velocity.data(), s.angular_velocity.data(), s.force.data(), s.torque.data(), inverse_mass_.data(),
-                      inverse_inertia_.data(), s.constraint.data(), h};
+  const HalfKick kick{s.velocity.data(),    s.angular_velocity.data(), s.force.data(),      s.torque.data(),
+                      inverse_mass_.data(), inverse_inertia_.data(),   s.constraint.data(), h};
   long first_non_finite = n;
-#pragma omp parallel for schedule(static) num_threads(world_.threads) if (world_.threads > 1) reduction(min : first_non_finite)
+// clang-format off (it breaks an OpenMP clause list at its colons)
+#pragma omp parallel for schedule(static) num_threads(world_.threads) if (world_.threads > 1) \
+    reduction(min                                                                             \
+              : first_non_finite)
+  // clang-format on
   for (long i = 0; i < n; ++i) {
     kick(i);
     if (!finite_state(x[i], kick.f[i])) first_non_finite = std::min(first_non_finite, i);

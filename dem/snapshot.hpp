@@ -23,19 +23,19 @@ struct SnapshotContact {
 
 struct Snapshot {
   std::string engine;
-  std::vector<Vec2> position;           // mm
-  std::vector<Vec2> velocity;           // mm/s
-  std::vector<double> radius;           // mm
-  std::vector<double> angle;            // rad
-  std::vector<double> angular_velocity; // rad/s
-  std::vector<std::uint8_t> held;       // Constraint flags (supports)
-  std::vector<Vec2> force;              // N/mm, the net force of the last evaluation (after supports, damping)
-  std::vector<double> torque;           // N mm/mm, likewise
+  std::vector<Vec2> position;             // mm
+  std::vector<Vec2> velocity;             // mm/s
+  std::vector<double> radius;             // mm
+  std::vector<double> angle;              // rad
+  std::vector<double> angular_velocity;   // rad/s
+  std::vector<std::uint8_t> held;         // Constraint flags (supports)
+  std::vector<Vec2> force;                // N/mm, the net force of the last evaluation (after supports, damping)
+  std::vector<double> torque;             // N mm/mm, likewise
   std::vector<SnapshotContact> contacts;  // in contact (overlap > 0), in (i, j) order
-  std::vector<ModelFigures> models;     // in scene order
+  std::vector<ModelFigures> models;       // in scene order
   std::uint64_t step = 0;
   double time_s = 0, time_step_s = 0;
-  Residual residual;                    // of the last residual check
+  Residual residual;  // of the last residual check
 
   std::size_t size() const { return position.size(); }
   // The first Model of that type, or nullptr.

@@ -36,7 +36,10 @@ public:
   StateReader& record(const std::string& tag);  // reads the next line, which must start with `tag`
   double real();
   double finite();  // a real that must be finite (a position, a velocity, a force)
-  Vec2 vec() { const double x = finite(); return {x, finite()}; }
+  Vec2 vec() {
+    const double x = finite();
+    return {x, finite()};
+  }
   std::uint64_t count();
   std::string word();
   std::vector<double> reals(const std::string& tag);

@@ -23,7 +23,8 @@ Packing read_disks_csv(std::istream& in, const std::string& source) {
     const char* names[3] = {"x", "y", "r"};
     for (std::size_t k = 0; k < 3; ++k) {
       v[k] = io::csv_number(table, row, k, names[k]);
-      if (!std::isfinite(v[k])) throw InputError(table.where(row) + names[k] + " = " + format_number(v[k]) + ": must be finite");
+      if (!std::isfinite(v[k]))
+        throw InputError(table.where(row) + names[k] + " = " + format_number(v[k]) + ": must be finite");
     }
     if (!(v[2] > 0)) throw InputError(table.where(row) + "r = " + format_number(v[2]) + " mm: must be positive");
     disks.push_back({{v[0], v[1]}, v[2]});
@@ -44,7 +45,8 @@ void write_disks_csv(std::ostream& out, const Packing& disks) {
   out << "x,y,r\n";
   char buffer[96];
   for (const Disk& d : disks) {
-    std::snprintf(buffer, sizeof buffer, "%s,%s,%s\n", format_number(d.centre.x).c_str(), format_number(d.centre.y).c_str(),
+    std::snprintf(buffer, sizeof buffer, "%s,%s,%s\n", format_number(d.centre.x).c_str(),
+                  format_number(d.centre.y).c_str(),
                   format_number(d.radius).c_str());  // shortest forms that read back the same
     out << buffer;
   }

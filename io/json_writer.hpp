@@ -15,10 +15,26 @@ class JsonWriter {
 public:
   explicit JsonWriter(std::ostream& out) : out_(out) {}
 
-  JsonWriter& begin_object() { value_prefix(); out_ << '{'; stack_.push_back(true); return *this; }
-  JsonWriter& end_object() { close('}'); return *this; }
-  JsonWriter& begin_array() { value_prefix(); out_ << '['; stack_.push_back(true); return *this; }
-  JsonWriter& end_array() { close(']'); return *this; }
+  JsonWriter& begin_object() {
+    value_prefix();
+    out_ << '{';
+    stack_.push_back(true);
+    return *this;
+  }
+  JsonWriter& end_object() {
+    close('}');
+    return *this;
+  }
+  JsonWriter& begin_array() {
+    value_prefix();
+    out_ << '[';
+    stack_.push_back(true);
+    return *this;
+  }
+  JsonWriter& end_array() {
+    close(']');
+    return *this;
+  }
 
   JsonWriter& key(std::string_view name) {
     separator();
@@ -29,20 +45,42 @@ public:
   }
   JsonWriter& value(double v) {
     value_prefix();
-    if (!std::isfinite(v)) { out_ << "null"; return *this; }
+    if (!std::isfinite(v)) {
+      out_ << "null";
+      return *this;
+    }
     char buffer[32];
     std::snprintf(buffer, sizeof buffer, "%.17g", v);
     out_ << buffer;
     return *this;
   }
-  JsonWriter& value(long long v) { value_prefix(); out_ << v; return *this; }
+  JsonWriter& value(long long v) {
+    value_prefix();
+    out_ << v;
+    return *this;
+  }
   JsonWriter& value(int v) { return value(static_cast<long long>(v)); }
-  JsonWriter& value(std::size_t v) { value_prefix(); out_ << v; return *this; }
-  JsonWriter& value(bool v) { value_prefix(); out_ << (v ? "true" : "false"); return *this; }
-  JsonWriter& value(std::string_view v) { value_prefix(); write_string(v); return *this; }
+  JsonWriter& value(std::size_t v) {
+    value_prefix();
+    out_ << v;
+    return *this;
+  }
+  JsonWriter& value(bool v) {
+    value_prefix();
+    out_ << (v ? "true" : "false");
+    return *this;
+  }
+  JsonWriter& value(std::string_view v) {
+    value_prefix();
+    write_string(v);
+    return *this;
+  }
   JsonWriter& value(const char* v) { return value(std::string_view(v)); }
   template <class T>
-  JsonWriter& field(std::string_view name, const T& v) { key(name); return value(v); }
+  JsonWriter& field(std::string_view name, const T& v) {
+    key(name);
+    return value(v);
+  }
 
 private:
   void separator() {
@@ -51,18 +89,32 @@ private:
     stack_.back() = false;
   }
   void value_prefix() {
-    if (after_key_) { after_key_ = false; return; }
+    if (after_key_) {
+      after_key_ = false;
+      return;
+    }
     separator();
   }
-  void close(char c) { out_ << c; stack_.pop_back(); }
+  void close(char c) {
+    out_ << c;
+    stack_.pop_back();
+  }
   void write_string(std::string_view s) {
     out_ << '"';
     for (char c : s) {
       switch (c) {
-        case '"': out_ << "\\\""; break;
-        case '\\': out_ << "\\\\"; break;
-        case '\n': out_ << "\\n"; break;
-        case '\t': out_ << "\\t"; break;
+        case '"':
+          out_ << "\\\"";
+          break;
+        case '\\':
+          out_ << "\\\\";
+          break;
+        case '\n':
+          out_ << "\\n";
+          break;
+        case '\t':
+          out_ << "\\t";
+          break;
         default:
           if (static_cast<unsigned char>(c) < 0x20) {
             char buffer[8];

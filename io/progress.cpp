@@ -12,7 +12,10 @@
 namespace vac::io {
 
 Progress::Progress(std::string label, bool quiet)
-    : label_(std::move(label)), quiet_(quiet), terminal_(::isatty(STDERR_FILENO) != 0), start_(std::chrono::steady_clock::now()),
+    : label_(std::move(label)),
+      quiet_(quiet),
+      terminal_(::isatty(STDERR_FILENO) != 0),
+      start_(std::chrono::steady_clock::now()),
       last_(start_) {}
 
 Progress::~Progress() {
@@ -28,12 +31,16 @@ void Progress::update(double done, const std::string& detail) {
   if (since < (terminal_ ? 0.2 : 10.0)) return;
   last_ = now;
   std::string line = label_ + ": ";
-  if (done >= 0) line += significant(100 * done, 3) + " %" + (done > 0 && done < 1 ? ", about " + significant(elapsed * (1 - done) / done, 2) + " s left" : "") + " ";
+  if (done >= 0)
+    line += significant(100 * done, 3) + " %" +
+            (done > 0 && done < 1 ? ", about " + significant(elapsed * (1 - done) / done, 2) + " s left" : "") + " ";
   line += "(" + significant(elapsed, 3) + " s)";
   if (!detail.empty()) line += "; " + detail;
   if (display_width(line) > terminal_width - 1) line = wrap(line, terminal_width - 4, "", 1)[0] + "...";
-  if (terminal_) std::fprintf(stderr, "\r%-*s", static_cast<int>(terminal_width - 1), line.c_str());
-  else std::fprintf(stderr, "%s\n", line.c_str());
+  if (terminal_)
+    std::fprintf(stderr, "\r%-*s", static_cast<int>(terminal_width - 1), line.c_str());
+  else
+    std::fprintf(stderr, "%s\n", line.c_str());
   std::fflush(stderr);
   shown_ = true;
 }

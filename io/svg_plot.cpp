@@ -50,24 +50,26 @@ void marker(std::ostream& out, int shape, double x, double y, const char* colour
       out << "<circle cx=\"" << x << "\" cy=\"" << y << "\" r=\"" << r << "\" fill=\"" << colour << "\"/>\n";
       return;
     case 1:
-      out << "<rect x=\"" << x - r << "\" y=\"" << y - r << "\" width=\"" << 2 * r << "\" height=\"" << 2 * r << "\" fill=\"none\" stroke=\""
-          << colour << "\" stroke-width=\"1.5\"/>\n";
+      out << "<rect x=\"" << x - r << "\" y=\"" << y - r << "\" width=\"" << 2 * r << "\" height=\"" << 2 * r
+          << "\" fill=\"none\" stroke=\"" << colour << "\" stroke-width=\"1.5\"/>\n";
       return;
     case 2:
-      out << "<polygon points=\"" << x << ',' << y - 1.2 * r << ' ' << x - 1.1 * r << ',' << y + 0.8 * r << ' ' << x + 1.1 * r << ','
-          << y + 0.8 * r << "\" fill=\"" << colour << "\"/>\n";
+      out << "<polygon points=\"" << x << ',' << y - 1.2 * r << ' ' << x - 1.1 * r << ',' << y + 0.8 * r << ' '
+          << x + 1.1 * r << ',' << y + 0.8 * r << "\" fill=\"" << colour << "\"/>\n";
       return;
     case 3:
-      out << "<polygon points=\"" << x << ',' << y - 1.3 * r << ' ' << x + 1.3 * r << ',' << y << ' ' << x << ',' << y + 1.3 * r << ' '
-          << x - 1.3 * r << ',' << y << "\" fill=\"none\" stroke=\"" << colour << "\" stroke-width=\"1.5\"/>\n";
+      out << "<polygon points=\"" << x << ',' << y - 1.3 * r << ' ' << x + 1.3 * r << ',' << y << ' ' << x << ','
+          << y + 1.3 * r << ' ' << x - 1.3 * r << ',' << y << "\" fill=\"none\" stroke=\"" << colour
+          << "\" stroke-width=\"1.5\"/>\n";
       return;
     case 4:
-      out << "<path d=\"M" << x - r << ',' << y - r << "L" << x + r << ',' << y + r << "M" << x - r << ',' << y + r << "L" << x + r << ','
-          << y - r << "\" stroke=\"" << colour << "\" stroke-width=\"1.6\"/>\n";
+      out << "<path d=\"M" << x - r << ',' << y - r << "L" << x + r << ',' << y + r << "M" << x - r << ',' << y + r
+          << "L" << x + r << ',' << y - r << "\" stroke=\"" << colour << "\" stroke-width=\"1.6\"/>\n";
       return;
     default:
-      out << "<polygon points=\"" << x << ',' << y + 1.2 * r << ' ' << x - 1.1 * r << ',' << y - 0.8 * r << ' ' << x + 1.1 * r << ','
-          << y - 0.8 * r << "\" fill=\"none\" stroke=\"" << colour << "\" stroke-width=\"1.5\"/>\n";
+      out << "<polygon points=\"" << x << ',' << y + 1.2 * r << ' ' << x - 1.1 * r << ',' << y - 0.8 * r << ' '
+          << x + 1.1 * r << ',' << y - 0.8 * r << "\" fill=\"none\" stroke=\"" << colour
+          << "\" stroke-width=\"1.5\"/>\n";
   }
 }
 
@@ -81,7 +83,8 @@ Axis axis_of(double lo, double hi, bool log) {
     a.ticks = log_ticks(lo, hi);
   } else {
     if (hi == lo)
-      lo = std::max(lo - std::max(0.5, 0.1 * std::fabs(lo)), -DBL_MAX), hi = std::min(hi + std::max(0.5, 0.1 * std::fabs(hi)), DBL_MAX);
+      lo = std::max(lo - std::max(0.5, 0.1 * std::fabs(lo)), -DBL_MAX),
+      hi = std::min(hi + std::max(0.5, 0.1 * std::fabs(hi)), DBL_MAX);
     a.ticks = nice_ticks(lo, hi);
   }
   a.lo = std::min(lo, a.ticks.front());
@@ -101,7 +104,8 @@ std::string tick_label(double v, double step) {
   const double a = std::fabs(v);
   // Significant digits the step leaves: its decade against the value's (at most 17, a double's).
   const int value_decade = static_cast<int>(std::floor(std::log10(a) + 1e-12));
-  const int step_decade = step > 0 && std::isfinite(step) ? static_cast<int>(std::floor(std::log10(step) + 1e-9)) : value_decade;
+  const int step_decade =
+      step > 0 && std::isfinite(step) ? static_cast<int>(std::floor(std::log10(step) + 1e-9)) : value_decade;
   char b[64];
   if (a >= 1e-4 && a < 1e6) {
     std::snprintf(b, sizeof b, "%.*f", std::clamp(-step_decade, 0, 16), v);
@@ -206,9 +210,11 @@ void render_svg_plot(const PlotFigure& f, std::ostream& out) {
   }
   const Axis ax = axis_of(x0, x1, f.log_x), ay = axis_of(y0, y1, f.log_y), ar = axis_of(r0, r1, false);
   double tick_w = 0, right_tick_w = 0;
-  for (double t : ay.ticks) tick_w = std::max(tick_w, text_width(tick_label(t, f.log_y ? t : ay.ticks[1] - ay.ticks[0]), font));
+  for (double t : ay.ticks)
+    tick_w = std::max(tick_w, text_width(tick_label(t, f.log_y ? t : ay.ticks[1] - ay.ticks[0]), font));
   if (has_right)
-    for (double t : ar.ticks) right_tick_w = std::max(right_tick_w, text_width(tick_label(t, ar.ticks[1] - ar.ticks[0]), font));
+    for (double t : ar.ticks)
+      right_tick_w = std::max(right_tick_w, text_width(tick_label(t, ar.ticks[1] - ar.ticks[0]), font));
   const double left = tick_w + 40, right = has_right ? right_tick_w + 40 : 24;
   const double plot_w = W - left - right;
   // Colours: one per group (a series without a group is a group of its own).
@@ -237,35 +243,38 @@ void render_svg_plot(const PlotFigure& f, std::ostream& out) {
   auto X = [&](double v) { return ax.map(v, left, left + plot_w); };
   auto Y = [&](double v) { return ay.map(v, top + plot_h, top); };
   auto R = [&](double v) { return ar.map(v, top + plot_h, top); };
-  out << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << W << "\" height=\"" << H
-      << "\" viewBox=\"0 0 " << W << ' ' << H << "\" font-family=\"sans-serif\" font-size=\"" << font
-      << "\">\n<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n<text x=\"" << W / 2
+  out << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << W
+      << "\" height=\"" << H << "\" viewBox=\"0 0 " << W << ' ' << H << "\" font-family=\"sans-serif\" font-size=\""
+      << font << "\">\n<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n<text x=\"" << W / 2
       << "\" y=\"24\" text-anchor=\"middle\" font-size=\"14\">" << escape(f.title) << "</text>\n";
   for (double t : ax.ticks) {
     const double sx = X(t);
-    out << "<line x1=\"" << sx << "\" y1=\"" << top << "\" x2=\"" << sx << "\" y2=\"" << top + plot_h << "\" stroke=\"#e4e4e4\"/>\n"
+    out << "<line x1=\"" << sx << "\" y1=\"" << top << "\" x2=\"" << sx << "\" y2=\"" << top + plot_h
+        << "\" stroke=\"#e4e4e4\"/>\n"
         << "<text x=\"" << sx << "\" y=\"" << top + plot_h + 16 << "\" text-anchor=\"middle\">"
         << tick_label(t, f.log_x ? t : ax.ticks[1] - ax.ticks[0]) << "</text>\n";
   }
   for (double t : ay.ticks) {
     const double sy = Y(t);
-    out << "<line x1=\"" << left << "\" y1=\"" << sy << "\" x2=\"" << left + plot_w << "\" y2=\"" << sy << "\" stroke=\"#e4e4e4\"/>\n"
+    out << "<line x1=\"" << left << "\" y1=\"" << sy << "\" x2=\"" << left + plot_w << "\" y2=\"" << sy
+        << "\" stroke=\"#e4e4e4\"/>\n"
         << "<text x=\"" << left - 6 << "\" y=\"" << sy + 4 << "\" text-anchor=\"end\">"
         << tick_label(t, f.log_y ? t : ay.ticks[1] - ay.ticks[0]) << "</text>\n";
   }
   if (has_right)
     for (double t : ar.ticks)
-      out << "<text x=\"" << left + plot_w + 6 << "\" y=\"" << R(t) + 4 << "\">" << tick_label(t, ar.ticks[1] - ar.ticks[0]) << "</text>\n";
+      out << "<text x=\"" << left + plot_w + 6 << "\" y=\"" << R(t) + 4 << "\">"
+          << tick_label(t, ar.ticks[1] - ar.ticks[0]) << "</text>\n";
   out << "<rect x=\"" << left << "\" y=\"" << top << "\" width=\"" << plot_w << "\" height=\"" << plot_h
       << "\" fill=\"none\" stroke=\"black\"/>\n<text x=\"" << left + plot_w / 2 << "\" y=\"" << top + plot_h + 36
       << "\" text-anchor=\"middle\">" << escape(f.x_label) << "</text>\n";
   const double label_x = left - tick_w - 20, mid_y = top + plot_h / 2;
-  out << "<text x=\"" << label_x << "\" y=\"" << mid_y << "\" text-anchor=\"middle\" transform=\"rotate(-90 " << label_x << ' '
-      << mid_y << ")\">" << escape(f.y_label) << "</text>\n";
+  out << "<text x=\"" << label_x << "\" y=\"" << mid_y << "\" text-anchor=\"middle\" transform=\"rotate(-90 " << label_x
+      << ' ' << mid_y << ")\">" << escape(f.y_label) << "</text>\n";
   if (has_right) {
     const double rx = left + plot_w + right_tick_w + 26;
-    out << "<text x=\"" << rx << "\" y=\"" << mid_y << "\" text-anchor=\"middle\" transform=\"rotate(90 " << rx << ' ' << mid_y
-        << ")\">" << escape(f.y2_label) << "</text>\n";
+    out << "<text x=\"" << rx << "\" y=\"" << mid_y << "\" text-anchor=\"middle\" transform=\"rotate(90 " << rx << ' '
+        << mid_y << ")\">" << escape(f.y2_label) << "</text>\n";
   }
   for (std::size_t s = 0; s < f.series.size(); ++s) {
     const PlotSeries& ser = f.series[s];
@@ -278,8 +287,8 @@ void render_svg_plot(const PlotFigure& f, std::ostream& out) {
       if (ser.markers) marker(out, series_shape[s], px, py, series_colour[s]);
     }
     if (ser.lines)
-      out << "<polyline fill=\"none\" stroke=\"" << series_colour[s] << "\" stroke-width=\"1.6\"" << (ser.right_axis ? " stroke-dasharray=\"6 3\"" : "")
-          << " points=\"" << points.str() << "\"/>\n";
+      out << "<polyline fill=\"none\" stroke=\"" << series_colour[s] << "\" stroke-width=\"1.6\""
+          << (ser.right_axis ? " stroke-dasharray=\"6 3\"" : "") << " points=\"" << points.str() << "\"/>\n";
   }
   for (std::size_t row = 0; row < legend_rows.size(); ++row) {
     double x = 20;
@@ -287,8 +296,9 @@ void render_svg_plot(const PlotFigure& f, std::ostream& out) {
     for (std::size_t s : legend_rows[row]) {
       const PlotSeries& ser = f.series[s];
       if (ser.lines)
-        out << "<line x1=\"" << x << "\" y1=\"" << y - 4 << "\" x2=\"" << x + 16 << "\" y2=\"" << y - 4 << "\" stroke=\"" << series_colour[s]
-            << "\" stroke-width=\"2\"" << (ser.right_axis ? " stroke-dasharray=\"4 2\"" : "") << "/>\n";
+        out << "<line x1=\"" << x << "\" y1=\"" << y - 4 << "\" x2=\"" << x + 16 << "\" y2=\"" << y - 4
+            << "\" stroke=\"" << series_colour[s] << "\" stroke-width=\"2\""
+            << (ser.right_axis ? " stroke-dasharray=\"4 2\"" : "") << "/>\n";
       if (ser.markers) marker(out, series_shape[s], x + 8, y - 4, series_colour[s]);
       const std::string label = ser.label + (ser.right_axis ? " (right axis)" : "");
       out << "<text x=\"" << x + 22 << "\" y=\"" << y << "\">" << escape(label) << "</text>\n";
@@ -296,8 +306,8 @@ void render_svg_plot(const PlotFigure& f, std::ostream& out) {
     }
   }
   for (std::size_t k = 0; k < missing.size(); ++k)
-    out << "<text x=\"20\" y=\"" << notes_top + 16.0 * static_cast<double>(k) + 4 << "\" font-size=\"11\" fill=\"#555\">not drawn: "
-        << escape(missing[k]) << "</text>\n";
+    out << "<text x=\"20\" y=\"" << notes_top + 16.0 * static_cast<double>(k) + 4
+        << "\" font-size=\"11\" fill=\"#555\">not drawn: " << escape(missing[k]) << "</text>\n";
   out << "</svg>\n";
 }
 

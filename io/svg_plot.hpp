@@ -15,29 +15,39 @@ namespace vac::io {
 
 struct PlotSeries {
   PlotSeries() = default;
-  PlotSeries(std::string label_, std::vector<double> x_, std::vector<double> y_, bool lines_ = true, bool markers_ = true,
-             std::string group_ = {}, bool right_axis_ = false)
-      : label(std::move(label_)), x(std::move(x_)), y(std::move(y_)), lines(lines_), markers(markers_), group(std::move(group_)),
+  PlotSeries(std::string label_, std::vector<double> x_, std::vector<double> y_, bool lines_ = true,
+             bool markers_ = true, std::string group_ = {}, bool right_axis_ = false)
+      : label(std::move(label_)),
+        x(std::move(x_)),
+        y(std::move(y_)),
+        lines(lines_),
+        markers(markers_),
+        group(std::move(group_)),
         right_axis(right_axis_) {}
   std::string label;
   std::vector<double> x, y;
-  bool lines = true;    // join the points
-  bool markers = true;  // draw the points
-  std::string group;    // series of one group share a colour (empty: a colour of its own)
+  bool lines = true;        // join the points
+  bool markers = true;      // draw the points
+  std::string group;        // series of one group share a colour (empty: a colour of its own)
   bool right_axis = false;  // against the second y axis (the figure's y2_label)
 };
 
 struct PlotFigure {
   PlotFigure() = default;
-  PlotFigure(std::string name_, std::string title_, std::string x_label_, std::string y_label_, bool log_x_, bool log_y_,
-             std::vector<PlotSeries> series_)
-      : name(std::move(name_)), title(std::move(title_)), x_label(std::move(x_label_)), y_label(std::move(y_label_)),
-        log_x(log_x_), log_y(log_y_), series(std::move(series_)) {}
+  PlotFigure(std::string name_, std::string title_, std::string x_label_, std::string y_label_, bool log_x_,
+             bool log_y_, std::vector<PlotSeries> series_)
+      : name(std::move(name_)),
+        title(std::move(title_)),
+        x_label(std::move(x_label_)),
+        y_label(std::move(y_label_)),
+        log_x(log_x_),
+        log_y(log_y_),
+        series(std::move(series_)) {}
   std::string name;  // file stem, e.g. "table1_fit_residuals"
   std::string title, x_label, y_label;
   bool log_x = false, log_y = false;
   std::vector<PlotSeries> series;
-  bool timing = false;  // its values are wall times, or chosen by them: a baseline reports them, never fails on them
+  bool timing = false;   // its values are wall times, or chosen by them: a baseline reports them, never fails on them
   std::string y2_label;  // the second y axis, for right_axis series (linear)
 };
 

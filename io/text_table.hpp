@@ -39,5 +39,4 @@ private:
   std::vector<std::vector<std::string>> rows_;
 };
 
-
 }  // namespace vac::io

@@ -26,7 +26,8 @@ std::size_t display_width(const std::string& s) {
   return static_cast<std::size_t>(std::count_if(s.begin(), s.end(), [](char c) { return !continuation(c); }));
 }
 
-std::vector<std::string> wrap(const std::string& text, std::size_t width, const std::string& indent, std::size_t max_lines) {
+std::vector<std::string> wrap(const std::string& text, std::size_t width, const std::string& indent,
+                              std::size_t max_lines) {
   std::vector<std::string> lines;
   std::size_t pos = 0;
   while (pos < text.size() && lines.size() < max_lines) {

@@ -12,8 +12,8 @@ inline constexpr std::size_t terminal_width = 100;
 std::size_t display_width(const std::string& s);
 // `text` broken into lines of at most `width` columns at spaces (a word longer than a line is cut),
 // every line after the first prefixed by `indent`. At most `max_lines` lines; a cut last line ends in "...".
-std::vector<std::string> wrap(const std::string& text, std::size_t width = terminal_width, const std::string& indent = "    ",
-                              std::size_t max_lines = 1000);
+std::vector<std::string> wrap(const std::string& text, std::size_t width = terminal_width,
+                              const std::string& indent = "    ", std::size_t max_lines = 1000);
 std::string wrapped(const std::string& text, std::size_t width = terminal_width, const std::string& indent = "    ",
                     std::size_t max_lines = 1000);  // the lines joined, each ending in '\n'
 

@@ -41,7 +41,8 @@ TomlReader::TomlReader(std::string_view text, const std::filesystem::path& name)
 void TomlReader::overlay(std::string_view name) {
   toml::table* over = root_[name].as_table();
   if (!over) {
-    if (const toml::node* n = root_.get(name)) fail(*n, std::string(name), "must be a table of tables ([" + std::string(name) + ".case], ...)");
+    if (const toml::node* n = root_.get(name))
+      fail(*n, std::string(name), "must be a table of tables ([" + std::string(name) + ".case], ...)");
     return;
   }
   for (auto& [key, sub] : *over) {
@@ -188,12 +189,14 @@ long long TomlTable::integer(std::string_view key) const {
 long long TomlTable::integer_in(std::string_view key, long long fallback, long long lo, long long hi) const {
   const long long v = integer(key, fallback);
   if (v < lo || v > hi)
-    fail(key, std::to_string(v) + " is out of range: it must lie in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+    fail(key, std::to_string(v) + " is out of range: it must lie in [" + std::to_string(lo) + ", " +
+                  std::to_string(hi) + "]");
   return v;
 }
 
 long long TomlTable::integer_in(std::string_view key, long long lo, long long hi) const {
-  if (!has(key)) fail(key, "missing (an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "] is required)");
+  if (!has(key))
+    fail(key, "missing (an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "] is required)");
   return integer_in(key, 0, lo, hi);
 }
 

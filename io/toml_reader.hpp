@@ -4,12 +4,12 @@
 // that knows its dotted path, so a caller names a key once. A missing required key is reported at the
 // line of the table that lacks it. Unknown keys are errors too (only_keys), so a key with the wrong unit
 // in its name (radius_m for radius_mm) is caught, not ignored.
+#include <toml++/toml.h>
 #include <filesystem>
 #include <initializer_list>
 #include <optional>
 #include <string>
 #include <string_view>
-#include <toml++/toml.h>
 #include <vector>
 
 #include "core/input_error.hpp"
@@ -42,7 +42,9 @@ public:
   [[noreturn]] void fail(std::string_view key, const std::string& what) const;
   [[noreturn]] void fail_here(const std::string& what) const;  // the table itself
   [[noreturn]] void fail_at(const toml::node& at, const std::string& dotted_key, const std::string& what) const;
-  void only_keys(std::initializer_list<std::string_view> known) const { only_keys(std::vector<std::string_view>(known)); }
+  void only_keys(std::initializer_list<std::string_view> known) const {
+    only_keys(std::vector<std::string_view>(known));
+  }
   void only_keys(const std::vector<std::string_view>& known) const;
 
   std::optional<TomlTable> table(std::string_view key) const;  // absent: nullopt; not a table: error
@@ -64,7 +66,8 @@ public:
   std::string string(std::string_view key, const std::string& fallback) const;
   std::string string(std::string_view key) const;  // required
   // A string that must be one of `allowed`.
-  std::string choice(std::string_view key, const std::string& fallback, std::initializer_list<const char*> allowed) const;
+  std::string choice(std::string_view key, const std::string& fallback,
+                     std::initializer_list<const char*> allowed) const;
   std::string choice(std::string_view key, std::initializer_list<const char*> allowed) const;  // required
   // An array of finite numbers; absent: nullopt.
   std::optional<std::vector<double>> numbers(std::string_view key) const;

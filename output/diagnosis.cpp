@@ -11,21 +11,25 @@ namespace vac::output {
 namespace {
 
 bool has_model(const dem::SceneSpec& spec, std::string_view type) {
-  return std::any_of(spec.models.begin(), spec.models.end(), [&](const auto& m) { return std::string_view(m->type()) == type; });
+  return std::any_of(spec.models.begin(), spec.models.end(),
+                     [&](const auto& m) { return std::string_view(m->type()) == type; });
 }
 
 }  // namespace
 
 std::string run_summary(const std::string& scene_name, const dem::SceneSpec& spec, const dem::Snapshot& s,
                         const dem::RunReport& report, const std::string& out_dir) {
-  const std::string how = report.converged ? "relaxed in" : spec.run.relaxation == dem::Relaxation::none ? "ran" : "NOT relaxed in";
-  std::string text = io::wrapped(scene_name + ": " + how + " " + count_of(report.steps, "step", "steps") + " (to step " +
-                                 std::to_string(s.step) + "), " + significant(report.wall_seconds, 3) + " s; " +
-                                 count_of(s.size(), "particle", "particles") + ", " +
+  const std::string how = report.converged                               ? "relaxed in"
+                          : spec.run.relaxation == dem::Relaxation::none ? "ran"
+                                                                         : "NOT relaxed in";
+  std::string text = io::wrapped(scene_name + ": " + how + " " + count_of(report.steps, "step", "steps") +
+                                 " (to step " + std::to_string(s.step) + "), " + significant(report.wall_seconds, 3) +
+                                 " s; " + count_of(s.size(), "particle", "particles") + ", " +
                                  count_of(s.contacts.size(), "contact", "contacts"));
-  text += io::wrapped("residual, of the mean contact force " + significant(report.residual.mean_contact_force) + " N/mm: force " +
-                      significant(report.residual.max_relative, 3) + " max, " + significant(report.residual.mean_relative, 3) +
-                      " mean; torque/r " + significant(report.residual.max_torque_relative, 3) + " max, " +
+  text += io::wrapped("residual, of the mean contact force " + significant(report.residual.mean_contact_force) +
+                      " N/mm: force " + significant(report.residual.max_relative, 3) + " max, " +
+                      significant(report.residual.mean_relative, 3) + " mean; torque/r " +
+                      significant(report.residual.max_torque_relative, 3) + " max, " +
                       significant(report.residual.mean_torque_relative, 3) + " mean (tolerance " +
                       significant(spec.run.tolerance, 3) + ")");
   for (const dem::ModelFigures& m : s.models) {
@@ -58,8 +62,8 @@ std::string diagnose_unrelaxed(const dem::SceneSpec& spec, const dem::Snapshot& 
     trend = end > mid ? "; the residual grew over the second half of the run" : "; the residual was still falling";
   }
   std::string text = io::wrapped("the largest unbalanced force is on particle " + std::to_string(worst) + " at (" +
-                                 significant(s.position[worst].x) + ", " + significant(s.position[worst].y) + ") mm: " +
-                                 significant(worst_force / F, 3) + " of the mean contact force, with " +
+                                 significant(s.position[worst].x) + ", " + significant(s.position[worst].y) +
+                                 ") mm: " + significant(worst_force / F, 3) + " of the mean contact force, with " +
                                  count_of(contacts_of_worst, "contact", "contacts") + trend);
   std::string hint;
   if (!has_model(spec, "contact"))
@@ -68,10 +72,14 @@ std::string diagnose_unrelaxed(const dem::SceneSpec& spec, const dem::Snapshot& 
     hint = "the scene has gravity and no supports: the packing falls; hold some particles with a supports Model";
   else if (contacts_of_worst == 0)
     hint = "particle " + std::to_string(worst) + " touches nothing and is still loaded" +
-           (has_model(spec, "gravity") && !has_model(spec, "supports") ? ": under gravity with no supports it keeps falling" : "");
+           (has_model(spec, "gravity") && !has_model(spec, "supports")
+                ? ": under gravity with no supports it keeps falling"
+                : "");
   else if (trend.find("grew") != std::string::npos)
-    hint = "a residual that grows means a mechanism (a particle or a group free to move: add supports or more contacts) or "
-           "an unstable state";
+    hint =
+        "a residual that grows means a mechanism (a particle or a group free to move: add supports or more contacts) "
+        "or "
+        "an unstable state";
   else
     hint = "the relaxation is slow rather than stuck: raise run.max_steps or run.tolerance";
   return text + io::wrapped("hint: " + hint);
@@ -80,8 +88,9 @@ std::string diagnose_unrelaxed(const dem::SceneSpec& spec, const dem::Snapshot& 
 std::vector<std::string> scene_warnings(const dem::SceneSpec& spec) {
   std::vector<std::string> w;
   if (!has_model(spec, "contact"))
-    w.push_back("the scene has no contact Model: the particles will pass through each other (did you mean to add "
-                "[[models]] type = \"contact\"?)");
+    w.push_back(
+        "the scene has no contact Model: the particles will pass through each other (did you mean to add "
+        "[[models]] type = \"contact\"?)");
   if (has_model(spec, "gravity") && !has_model(spec, "supports"))
     w.push_back("the scene has gravity but no supports: nothing holds the packing up, so it falls and cannot relax");
   return w;

@@ -16,7 +16,8 @@ std::string run_summary(const std::string& scene_name, const dem::SceneSpec& spe
 // For a run that did not reach its tolerance: the particle with the largest unbalanced force (its index,
 // position and force over the mean contact force), whether the residual was still falling over the
 // second half of the run (`residual_history`, the residual at every check), and a hint.
-std::string diagnose_unrelaxed(const dem::SceneSpec& spec, const dem::Snapshot& s, const std::vector<double>& residual_history);
+std::string diagnose_unrelaxed(const dem::SceneSpec& spec, const dem::Snapshot& s,
+                               const std::vector<double>& residual_history);
 
 // Warnings before a run: a scene the user most likely did not mean (no contact Model: nothing keeps the
 // particles apart; gravity with no supports: nothing holds the packing up).

@@ -46,7 +46,8 @@ struct Canvas {
   double py(Vec2 p) const { return margin + (0.5 * y_max - 0.5 * p.y) * (2 * scale); }
 };
 
-void arrow(std::ostream& out, const Canvas& c, Vec2 at, Vec2 v, double mm_per_unit, const std::string& colour, double width) {
+void arrow(std::ostream& out, const Canvas& c, Vec2 at, Vec2 v, double mm_per_unit, const std::string& colour,
+           double width) {
   const Vec2 tip = at + mm_per_unit * v;
   const double x0 = c.px(at), y0 = c.py(at), x1 = c.px(tip), y1 = c.py(tip);
   const double len = std::hypot(x1 - x0, y1 - y0);
@@ -54,8 +55,8 @@ void arrow(std::ostream& out, const Canvas& c, Vec2 at, Vec2 v, double mm_per_un
   const double ux = (x1 - x0) / len, uy = (y1 - y0) / len, head = std::min(7.0, 0.4 * len);
   out << "<line x1=\"" << x0 << "\" y1=\"" << y0 << "\" x2=\"" << x1 << "\" y2=\"" << y1 << "\" stroke=\"" << colour
       << "\" stroke-width=\"" << width << "\"/>\n<polygon fill=\"" << colour << "\" points=\"" << x1 << ',' << y1 << ' '
-      << x1 - head * ux + 0.5 * head * uy << ',' << y1 - head * uy - 0.5 * head * ux << ' ' << x1 - head * ux - 0.5 * head * uy
-      << ',' << y1 - head * uy + 0.5 * head * ux << "\"/>\n";
+      << x1 - head * ux + 0.5 * head * uy << ',' << y1 - head * uy - 0.5 * head * ux << ' '
+      << x1 - head * ux - 0.5 * head * uy << ',' << y1 - head * uy + 0.5 * head * ux << "\"/>\n";
 }
 
 }  // namespace
@@ -70,12 +71,14 @@ void add_skin(NetworkFigure& f, const Skin& skin, const Packing& disks) {
   }
 }
 
-NetworkFigure network_of(const dem::Snapshot& s, const std::string& title, const dem::Snapshot* reference, double magnification) {
+NetworkFigure network_of(const dem::Snapshot& s, const std::string& title, const dem::Snapshot* reference,
+                         double magnification) {
   NetworkFigure f;
   f.title = title;
   auto shown = [&](std::size_t i) {
-    return reference && i < reference->size() ? reference->position[i] + magnification * (s.position[i] - reference->position[i])
-                                              : s.position[i];
+    return reference && i < reference->size()
+               ? reference->position[i] + magnification * (s.position[i] - reference->position[i])
+               : s.position[i];
   };
   auto moved = [&](Vec2 p) {  // a point near particle i moves with it: done by the nearest particle (cheap enough)
     if (!reference || magnification == 1.0) return p;
@@ -102,7 +105,9 @@ NetworkFigure network_of(const dem::Snapshot& s, const std::string& title, const
         f.outline.push_back(points);
       }
     for (const auto& [name, arrows] : m.arrows) {
-      std::vector<NetworkArrow>* to = name == "direct_force_N_per_mm" ? &f.direct : name == "skin_force_N_per_mm" ? &f.skin : nullptr;
+      std::vector<NetworkArrow>* to = name == "direct_force_N_per_mm" ? &f.direct
+                                      : name == "skin_force_N_per_mm" ? &f.skin
+                                                                      : nullptr;
       if (to)
         for (const dem::FigureArrow& a : arrows) to->push_back({moved(a.at), a.vector});
     }
@@ -192,34 +197,40 @@ void render_network_svg(const NetworkFigure& f, std::ostream& out) {
   x0 -= 2 * r_mean, x1 += 2 * r_mean, y0 -= 2 * r_mean, y1 += 2 * r_mean;
   const double width = 960, margin = 20, max_height = 1600;
   const double half_w = 0.5 * x1 - 0.5 * x0, half_h = 0.5 * y1 - 0.5 * y0;
-  const double scale = std::min((width - 2 * margin) / (2 * half_w), (max_height - 2 * margin) / (2 * half_h));  // px per mm
+  const double scale =
+      std::min((width - 2 * margin) / (2 * half_w), (max_height - 2 * margin) / (2 * half_h));  // px per mm
   const Canvas c{x0, y1, scale, margin};
   const double drawing_h = 2 * half_h * scale + 2 * margin;
   const ForceScale forces = force_scale(f);
 
   // Which keys the legend needs.
-  const bool any_tension = std::any_of(f.contacts.begin(), f.contacts.end(), [](const NetworkContact& k) { return k.tension; });
+  const bool any_tension =
+      std::any_of(f.contacts.begin(), f.contacts.end(), [](const NetworkContact& k) { return k.tension; });
   bool any_support = false, any_roller_x = false, any_roller_y = false, any_rotation = false;
   auto is_bead = [&](std::size_t i) { return i >= f.bead_first && i < f.bead_first + f.bead_count; };
   for (std::size_t i = 0; i < f.held.size() && i < f.particles.size(); ++i) {
     if (is_bead(i)) continue;
     const std::uint8_t h = f.held[i];
-    any_support |= (h & 3) == 3, any_roller_x |= (h & 3) == 1, any_roller_y |= (h & 3) == 2, any_rotation |= (h & 4) != 0;
+    any_support |= (h & 3) == 3, any_roller_x |= (h & 3) == 1, any_roller_y |= (h & 3) == 2,
+        any_rotation |= (h & 4) != 0;
   }
   const double p_max = largest_arrow({&f.direct, &f.skin}), l_max = largest_arrow({&f.loads, &f.reactions});
   const double p_mm = p_max > 0 ? 1.5 * r_mean / p_max : 0, l_mm = l_max > 0 ? 3 * r_mean / l_max : 0;  // mm per N/mm
   const std::size_t not_drawn = f.particles.size() - drawn_particles;
-  const int keys = 2 * (p_mm > 0) + !f.loads.empty() + !f.reactions.empty() + !f.membrane.empty() + !f.opened.empty() + any_tension +
-                   any_support + any_roller_x + any_roller_y + any_rotation + (f.bead_count > 0) + (forces.not_finite > 0);
+  const int keys = 2 * (p_mm > 0) + !f.loads.empty() + !f.reactions.empty() + !f.membrane.empty() + !f.opened.empty() +
+                   any_tension + any_support + any_roller_x + any_roller_y + any_rotation + (f.bead_count > 0) +
+                   (forces.not_finite > 0);
   const double legend_h = std::max(110.0, 52.0 + 18.0 * std::ceil(keys / 2.0)) + (not_drawn ? 16 : 0) +
                           (drawn_particles > max_vector_particles ? 16 : 0),
                H = drawing_h + legend_h;
-  out << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << width << "\" height=\"" << H
-      << "\" viewBox=\"0 0 " << width << ' ' << H << "\" font-family=\"sans-serif\" font-size=\"12\">\n"
+  out << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << width
+      << "\" height=\"" << H << "\" viewBox=\"0 0 " << width << ' ' << H
+      << "\" font-family=\"sans-serif\" font-size=\"12\">\n"
       << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
 
   auto both_drawable = [&](const NetworkContact& k) {
-    return k.i < f.particles.size() && k.j < f.particles.size() && drawable(f.particles[k.i]) && drawable(f.particles[k.j]);
+    return k.i < f.particles.size() && k.j < f.particles.size() && drawable(f.particles[k.i]) &&
+           drawable(f.particles[k.j]);
   };
   double t_max = 0;  // the membrane's largest tension (N/mm): its scale of widths
   for (double t : f.membrane_tension)
@@ -235,9 +246,11 @@ void render_network_svg(const NetworkFigure& f, std::ostream& out) {
       }
     for (const auto& line : f.outline)
       for (std::size_t k = 0; k + 1 < line.size(); ++k)
-        if (finite(line[k]) && finite(line[k + 1])) lines.push_back({{c.px(line[k]), c.py(line[k])}, {c.px(line[k + 1]), c.py(line[k + 1])}, -1});
+        if (finite(line[k]) && finite(line[k + 1]))
+          lines.push_back({{c.px(line[k]), c.py(line[k])}, {c.px(line[k + 1]), c.py(line[k + 1])}, -1});
     out << "<image x=\"0\" y=\"0\" width=\"" << width << "\" height=\"" << std::ceil(drawing_h) << "\" href=\""
-        << network_png_data_uri(static_cast<int>(width), static_cast<int>(std::ceil(drawing_h)), lines, colour_at) << "\"/>\n";
+        << network_png_data_uri(static_cast<int>(width), static_cast<int>(std::ceil(drawing_h)), lines, colour_at)
+        << "\"/>\n";
   } else {
     // Particles: a support (x and y held) dark with a ground triangle under it, a roller (one direction
     // held) with its guide on the held side, a rotation lock as a small square at the centre; a bead
@@ -249,12 +262,14 @@ void render_network_svg(const NetworkFigure& f, std::ostream& out) {
       const double cx = c.px(d.centre), cy = c.py(d.centre), r = d.radius * c.scale;
       const bool support = (h & 3) == 3;
       out << "<circle cx=\"" << cx << "\" cy=\"" << cy << "\" r=\"" << r << "\" fill=\""
-          << (is_bead(i) ? "#fde3c8" : support ? "#9a9a9a" : "#f2f2f2") << "\" stroke=\"" << (is_bead(i) ? "#e6770b" : "#999")
-          << "\" stroke-width=\"0.7\"/>\n";
+          << (is_bead(i) ? "#fde3c8"
+              : support  ? "#9a9a9a"
+                         : "#f2f2f2")
+          << "\" stroke=\"" << (is_bead(i) ? "#e6770b" : "#999") << "\" stroke-width=\"0.7\"/>\n";
       const double g = std::max(4.0, 0.6 * r);  // the symbols' size (px)
       if (support)
-        out << "<polygon points=\"" << cx << ',' << cy + r << ' ' << cx - g << ',' << cy + r + g << ' ' << cx + g << ',' << cy + r + g
-            << "\" fill=\"#555\"/>\n";
+        out << "<polygon points=\"" << cx << ',' << cy + r << ' ' << cx - g << ',' << cy + r + g << ' ' << cx + g << ','
+            << cy + r + g << "\" fill=\"#555\"/>\n";
       else if ((h & 3) == 1)  // x held: a vertical guide left of the disk
         out << "<line x1=\"" << cx - r - 2 << "\" y1=\"" << cy - g << "\" x2=\"" << cx - r - 2 << "\" y2=\"" << cy + g
             << "\" stroke=\"#555\" stroke-width=\"2.5\"/>\n";
@@ -263,7 +278,8 @@ void render_network_svg(const NetworkFigure& f, std::ostream& out) {
             << "\" stroke=\"#555\" stroke-width=\"2.5\"/>\n";
       if (h & 4) {
         const double q = std::clamp(0.25 * r, 1.5, 5.0);
-        out << "<rect x=\"" << cx - q << "\" y=\"" << cy - q << "\" width=\"" << 2 * q << "\" height=\"" << 2 * q << "\" fill=\"#555\"/>\n";
+        out << "<rect x=\"" << cx - q << "\" y=\"" << cy - q << "\" width=\"" << 2 * q << "\" height=\"" << 2 * q
+            << "\" fill=\"#555\"/>\n";
       }
     }
     // Contacts: width and colour by F_n on one scale.
@@ -271,22 +287,25 @@ void render_network_svg(const NetworkFigure& f, std::ostream& out) {
     for (const NetworkContact& k : f.contacts) {
       if (!both_drawable(k)) continue;
       const Vec2 a = f.particles[k.i].centre, b = f.particles[k.j].centre;
-      const std::string line = "<line x1=\"" + std::to_string(c.px(a)) + "\" y1=\"" + std::to_string(c.py(a)) + "\" x2=\"" +
-                               std::to_string(c.px(b)) + "\" y2=\"" + std::to_string(c.py(b)) + "\"";
+      const std::string line = "<line x1=\"" + std::to_string(c.px(a)) + "\" y1=\"" + std::to_string(c.py(a)) +
+                               "\" x2=\"" + std::to_string(c.px(b)) + "\" y2=\"" + std::to_string(c.py(b)) + "\"";
       if (k.tension) {
         out << line << " stroke=\"#d62728\" stroke-width=\"2\" stroke-dasharray=\"5 3\"/>\n";
       } else if (!std::isfinite(k.force)) {
         out << line << " stroke=\"#000\" stroke-width=\"1.5\" stroke-dasharray=\"1 2\"/>\n";
       } else if (k.force > 0) {
         const double t = forces.t(k.force);
-        out << line << " stroke=\"" << colour_at(t) << "\" stroke-width=\"" << 0.8 + (max_px - 0.8) * t << "\" stroke-linecap=\"round\"/>\n";
+        out << line << " stroke=\"" << colour_at(t) << "\" stroke-width=\"" << 0.8 + (max_px - 0.8) * t
+            << "\" stroke-linecap=\"round\"/>\n";
       }
     }
     for (const auto& [i, j] : f.opened) {
-      if (i >= f.particles.size() || j >= f.particles.size() || !drawable(f.particles[i]) || !drawable(f.particles[j])) continue;
+      if (i >= f.particles.size() || j >= f.particles.size() || !drawable(f.particles[i]) || !drawable(f.particles[j]))
+        continue;
       const Vec2 a = f.particles[i].centre, b = f.particles[j].centre, m = 0.5 * (a + b);
       out << "<line x1=\"" << c.px(a) << "\" y1=\"" << c.py(a) << "\" x2=\"" << c.px(b) << "\" y2=\"" << c.py(b)
-          << "\" stroke=\"#d62728\" stroke-width=\"1.2\" stroke-dasharray=\"2 3\"/>\n<text x=\"" << c.px(m) << "\" y=\"" << c.py(m) + 5
+          << "\" stroke=\"#d62728\" stroke-width=\"1.2\" stroke-dasharray=\"2 3\"/>\n<text x=\"" << c.px(m) << "\" y=\""
+          << c.py(m) + 5
           << "\" text-anchor=\"middle\" fill=\"#d62728\" font-size=\"14\" font-weight=\"bold\">×</text>\n";
     }
     for (const auto& line : f.outline) {
@@ -319,16 +338,19 @@ void render_network_svg(const NetworkFigure& f, std::ostream& out) {
       for (std::size_t i = 0; i < f.particles.size(); ++i)
         if (drawable(f.particles[i]))
           out << "<text x=\"" << c.px(f.particles[i].centre) << "\" y=\"" << c.py(f.particles[i].centre) + 5
-              << "\" text-anchor=\"middle\" font-size=\"" << std::clamp(0.6 * f.particles[i].radius * c.scale, 8.0, 15.0)
-              << "\" font-weight=\"bold\" fill=\"#111\" stroke=\"white\" stroke-width=\"3\" paint-order=\"stroke\">" << i << "</text>\n";
+              << "\" text-anchor=\"middle\" font-size=\""
+              << std::clamp(0.6 * f.particles[i].radius * c.scale, 8.0, 15.0)
+              << "\" font-weight=\"bold\" fill=\"#111\" stroke=\"white\" stroke-width=\"3\" paint-order=\"stroke\">"
+              << i << "</text>\n";
   }
   // The length scale bar, bottom left of the drawing: a round length near a fifth of the width.
   {
     const double bar_mm = round_length(0.2 * 2 * half_w), bar_px = bar_mm * c.scale, bx = margin, by = drawing_h - 8;
     out << "<line x1=\"" << bx << "\" y1=\"" << by << "\" x2=\"" << bx + bar_px << "\" y2=\"" << by
-        << "\" stroke=\"#222\" stroke-width=\"2\"/>\n<line x1=\"" << bx << "\" y1=\"" << by - 4 << "\" x2=\"" << bx << "\" y2=\"" << by + 4
-        << "\" stroke=\"#222\"/>\n<line x1=\"" << bx + bar_px << "\" y1=\"" << by - 4 << "\" x2=\"" << bx + bar_px << "\" y2=\"" << by + 4
-        << "\" stroke=\"#222\"/>\n<text x=\"" << bx + bar_px + 6 << "\" y=\"" << by + 4 << "\">" << significant(bar_mm) << " mm</text>\n";
+        << "\" stroke=\"#222\" stroke-width=\"2\"/>\n<line x1=\"" << bx << "\" y1=\"" << by - 4 << "\" x2=\"" << bx
+        << "\" y2=\"" << by + 4 << "\" stroke=\"#222\"/>\n<line x1=\"" << bx + bar_px << "\" y1=\"" << by - 4
+        << "\" x2=\"" << bx + bar_px << "\" y2=\"" << by + 4 << "\" stroke=\"#222\"/>\n<text x=\"" << bx + bar_px + 6
+        << "\" y=\"" << by + 4 << "\">" << significant(bar_mm) << " mm</text>\n";
   }
 
   // Legend: the title, the colour bar of F_n with its ticks, then the keys in two columns.
@@ -337,16 +359,18 @@ void render_network_svg(const NetworkFigure& f, std::ostream& out) {
   const double bar_x = margin, bar_y = ly + 34, bar_w = 260, bar_h = 10;
   if (forces.drawn > 0 && forces.uniform()) {
     // Forces equal to within uniform_force_width: one colour and one width, said so.
-    out << "<rect x=\"" << bar_x << "\" y=\"" << bar_y << "\" width=\"" << 40 << "\" height=\"" << bar_h << "\" fill=\"" << colour_at(0.5)
-        << "\" stroke=\"#666\" stroke-width=\"0.5\"/>\n<text x=\"" << bar_x << "\" y=\"" << bar_y - 4 << "\">contact force F_n (N/mm)</text>\n"
-        << "<text x=\"" << bar_x + 48 << "\" y=\"" << bar_y + 9 << "\">all " << count_of(forces.drawn, "contact", "contacts") << ": "
-        << significant(0.5 * forces.lo + 0.5 * forces.hi, 6) << " N/mm (equal to within " << significant(100 * uniform_force_width)
-        << " %: one colour)</text>\n";
+    out << "<rect x=\"" << bar_x << "\" y=\"" << bar_y << "\" width=\"" << 40 << "\" height=\"" << bar_h << "\" fill=\""
+        << colour_at(0.5) << "\" stroke=\"#666\" stroke-width=\"0.5\"/>\n<text x=\"" << bar_x << "\" y=\"" << bar_y - 4
+        << "\">contact force F_n (N/mm)</text>\n"
+        << "<text x=\"" << bar_x + 48 << "\" y=\"" << bar_y + 9 << "\">all "
+        << count_of(forces.drawn, "contact", "contacts") << ": " << significant(0.5 * forces.lo + 0.5 * forces.hi, 6)
+        << " N/mm (equal to within " << significant(100 * uniform_force_width) << " %: one colour)</text>\n";
   } else if (forces.drawn > 0) {
     out << "<defs><linearGradient id=\"fn\">";
-    for (int k = 0; k <= 8; ++k) out << "<stop offset=\"" << k / 8.0 << "\" stop-color=\"" << colour_at(k / 8.0) << "\"/>";
-    out << "</linearGradient></defs>\n<rect x=\"" << bar_x << "\" y=\"" << bar_y << "\" width=\"" << bar_w << "\" height=\"" << bar_h
-        << "\" fill=\"url(#fn)\" stroke=\"#666\" stroke-width=\"0.5\"/>\n";
+    for (int k = 0; k <= 8; ++k)
+      out << "<stop offset=\"" << k / 8.0 << "\" stop-color=\"" << colour_at(k / 8.0) << "\"/>";
+    out << "</linearGradient></defs>\n<rect x=\"" << bar_x << "\" y=\"" << bar_y << "\" width=\"" << bar_w
+        << "\" height=\"" << bar_h << "\" fill=\"url(#fn)\" stroke=\"#666\" stroke-width=\"0.5\"/>\n";
     // The ends labelled with the smallest and largest force, the nice ticks between them where they do
     // not crowd an end or each other; every label with the digits its neighbours need to differ.
     const std::vector<double> ticks = io::nice_ticks(forces.lo, forces.hi, 4);
@@ -363,10 +387,11 @@ void render_network_svg(const NetworkFigure& f, std::ostream& out) {
     for (const auto& [t, text] : labels) {
       const double x = bar_x + bar_w * forces.t(t);
       out << "<line x1=\"" << x << "\" y1=\"" << bar_y + bar_h << "\" x2=\"" << x << "\" y2=\"" << bar_y + bar_h + 4
-          << "\" stroke=\"#333\"/>\n<text x=\"" << x << "\" y=\"" << bar_y + bar_h + 16 << "\" text-anchor=\"middle\">" << text << "</text>\n";
+          << "\" stroke=\"#333\"/>\n<text x=\"" << x << "\" y=\"" << bar_y + bar_h + 16 << "\" text-anchor=\"middle\">"
+          << text << "</text>\n";
     }
-    out << "<text x=\"" << bar_x << "\" y=\"" << bar_y - 4 << "\">contact force F_n (N/mm): " << (raster ? "colour" : "line width and colour")
-        << "</text>\n";
+    out << "<text x=\"" << bar_x << "\" y=\"" << bar_y - 4
+        << "\">contact force F_n (N/mm): " << (raster ? "colour" : "line width and colour") << "</text>\n";
   }
   // Keys: a sample and its text, in two columns right of the colour bar; an arrow key carries its scale.
   int placed = 0;
@@ -377,17 +402,18 @@ void render_network_svg(const NetworkFigure& f, std::ostream& out) {
   auto key = [&](const std::string& colour, const std::string& text, const char* dash) {
     double kx, ky;
     next_key(kx, ky);
-    out << "<line x1=\"" << kx << "\" y1=\"" << ky - 4 << "\" x2=\"" << kx + 22 << "\" y2=\"" << ky - 4 << "\" stroke=\"" << colour
-        << "\" stroke-width=\"2\"" << (dash ? std::string(" stroke-dasharray=\"") + dash + "\"" : "") << "/>\n<text x=\"" << kx + 28
-        << "\" y=\"" << ky << "\">" << text << "</text>\n";
+    out << "<line x1=\"" << kx << "\" y1=\"" << ky - 4 << "\" x2=\"" << kx + 22 << "\" y2=\"" << ky - 4
+        << "\" stroke=\"" << colour << "\" stroke-width=\"2\""
+        << (dash ? std::string(" stroke-dasharray=\"") + dash + "\"" : "") << "/>\n<text x=\"" << kx + 28 << "\" y=\""
+        << ky << "\">" << text << "</text>\n";
   };
   auto arrow_key = [&](const char* colour, const std::string& text, double largest, double mm, double w) {
     double kx, ky;
     next_key(kx, ky);
     const double value = round_down(largest), length_px = std::min(value * mm * c.scale, 90.0);
     arrow(out, Canvas{0, 0, 1, 0}, {kx, -(ky - 4)}, {1, 0}, length_px, colour, w);
-    out << "<text x=\"" << kx + length_px + 6 << "\" y=\"" << ky << "\">" << text << ": " << significant(length_px / (mm * c.scale))
-        << " N/mm</text>\n";
+    out << "<text x=\"" << kx + length_px + 6 << "\" y=\"" << ky << "\">" << text << ": "
+        << significant(length_px / (mm * c.scale)) << " N/mm</text>\n";
   };
   auto symbol_key = [&](const std::string& svg, const std::string& text) {
     double kx, ky;
@@ -404,7 +430,8 @@ void render_network_svg(const NetworkFigure& f, std::ostream& out) {
   }
   if (!f.loads.empty() && l_mm > 0 && !raster) arrow_key("#2ca02c", "point load", l_max, l_mm, 2.4);
   if (!f.reactions.empty() && l_mm > 0 && !raster) arrow_key("#9467bd", "support reaction", l_max, l_mm, 2.4);
-  if (!f.membrane.empty()) key("#e6770b", "membrane, width by tension (max " + significant(t_max, 3) + " N/mm)", nullptr);
+  if (!f.membrane.empty())
+    key("#e6770b", "membrane, width by tension (max " + significant(t_max, 3) + " N/mm)", nullptr);
   if (f.bead_count > 0)
     symbol_key("<circle cx=\"@X\" cy=\"@Y\" r=\"5\" fill=\"#fde3c8\" stroke=\"#e6770b\"/>\n", "membrane bead");
   if (!f.opened.empty()) key("#d62728", "opened contact (×)", "4 2");
@@ -413,13 +440,16 @@ void render_network_svg(const NetworkFigure& f, std::ostream& out) {
   if (any_support)
     symbol_key("<circle cx=\"@X\" cy=\"@Y\" r=\"6\" fill=\"#9a9a9a\" stroke=\"#999\"/>\n", "support (x and y held)");
   if (any_roller_x)
-    symbol_key("<circle cx=\"@X\" cy=\"@Y\" r=\"6\" fill=\"#f2f2f2\" stroke=\"#999\"/>\n", "roller (x held, y free): guide at its side");
+    symbol_key("<circle cx=\"@X\" cy=\"@Y\" r=\"6\" fill=\"#f2f2f2\" stroke=\"#999\"/>\n",
+               "roller (x held, y free): guide at its side");
   if (any_roller_y)
-    symbol_key("<circle cx=\"@X\" cy=\"@Y\" r=\"6\" fill=\"#f2f2f2\" stroke=\"#999\"/>\n", "roller (y held, x free): guide under it");
-  if (any_rotation) symbol_key("<rect x=\"@X\" y=\"@Y\" width=\"6\" height=\"6\" fill=\"#555\"/>\n", "rotation held (square)");
+    symbol_key("<circle cx=\"@X\" cy=\"@Y\" r=\"6\" fill=\"#f2f2f2\" stroke=\"#999\"/>\n",
+               "roller (y held, x free): guide under it");
+  if (any_rotation)
+    symbol_key("<rect x=\"@X\" y=\"@Y\" width=\"6\" height=\"6\" fill=\"#555\"/>\n", "rotation held (square)");
   if (raster)
-    out << "<text x=\"" << margin << "\" y=\"" << H - (not_drawn ? 24 : 8) << "\" font-size=\"11\" fill=\"#555\">" << drawn_particles
-        << " particles (over " << max_vector_particles
+    out << "<text x=\"" << margin << "\" y=\"" << H - (not_drawn ? 24 : 8) << "\" font-size=\"11\" fill=\"#555\">"
+        << drawn_particles << " particles (over " << max_vector_particles
         << "): drawn as pixels, each contact one pixel in its force's colour; particles and arrows left out</text>\n";
   if (not_drawn)
     out << "<text x=\"" << margin << "\" y=\"" << H - 8 << "\" font-size=\"11\" fill=\"#555\">not drawn: " << not_drawn

@@ -24,8 +24,8 @@
 #include <vector>
 
 #include "core/disk.hpp"
-#include "skin/compute.hpp"
 #include "dem/snapshot.hpp"
+#include "skin/compute.hpp"
 
 namespace vac::output {
 
@@ -56,9 +56,9 @@ struct NetworkFigure {
   std::vector<Vec2> membrane;              // a bead chain's bead centres (mm), closed ...
   std::vector<double> membrane_tension;    // ... and the tension of each segment k -> k+1 (N/mm)
   std::vector<NetworkArrow> direct, skin, loads, reactions;
-  std::vector<std::uint8_t> held;  // per particle: dem::Constraint flags (1 x, 2 y, 4 rotation)
+  std::vector<std::uint8_t> held;              // per particle: dem::Constraint flags (1 x, 2 y, 4 rotation)
   std::size_t bead_first = 0, bead_count = 0;  // a bead chain's beads among the particles
-  bool numbers = false;  // label every particle with its index (the generators' numbering)
+  bool numbers = false;                        // label every particle with its index (the generators' numbering)
 };
 
 void render_network_svg(const NetworkFigure& figure, std::ostream& out);

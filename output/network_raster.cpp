@@ -61,7 +61,9 @@ std::string network_png_data_uri(int width, int height, const std::vector<Raster
       continue;
     }
     const std::string c = colour_at(level[i]);  // "#rrggbb"
-    for (int k = 0; k < 3; ++k) rgb[3 * i + static_cast<std::size_t>(k)] = static_cast<unsigned char>(std::stoi(c.substr(1 + 2 * static_cast<std::size_t>(k), 2), nullptr, 16));
+    for (int k = 0; k < 3; ++k)
+      rgb[3 * i + static_cast<std::size_t>(k)] =
+          static_cast<unsigned char>(std::stoi(c.substr(1 + 2 * static_cast<std::size_t>(k), 2), nullptr, 16));
   }
   std::vector<unsigned char> bytes;
   png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
@@ -78,7 +80,8 @@ std::string network_png_data_uri(int width, int height, const std::vector<Raster
   png_set_IHDR(png, info, static_cast<png_uint_32>(width), static_cast<png_uint_32>(height), 8, PNG_COLOR_TYPE_RGB,
                PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
   png_write_info(png, info);
-  for (int y = 0; y < height; ++y) png_write_row(png, rgb.data() + static_cast<std::size_t>(y) * static_cast<std::size_t>(width) * 3);
+  for (int y = 0; y < height; ++y)
+    png_write_row(png, rgb.data() + static_cast<std::size_t>(y) * static_cast<std::size_t>(width) * 3);
   png_write_end(png, nullptr);
   png_destroy_write_struct(&png, &info);
   return "data:image/png;base64," + base64(bytes);

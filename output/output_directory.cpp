@@ -19,12 +19,14 @@ constexpr const char* lock_name = ".vacuumatics.lock";
 constexpr const char* manifest_name = ".vacuumatics-manifest";
 
 bool plain_name(const std::string& n) {
-  return !n.empty() && n.find('/') == std::string::npos && n != "." && n != ".." && n != lock_name && n != manifest_name;
+  return !n.empty() && n.find('/') == std::string::npos && n != "." && n != ".." && n != lock_name &&
+         n != manifest_name;
 }
 
 }  // namespace
 
-OutputDirectory::OutputDirectory(std::filesystem::path directory, const std::string& option) : dir_(std::move(directory)) {
+OutputDirectory::OutputDirectory(std::filesystem::path directory, const std::string& option)
+    : dir_(std::move(directory)) {
   std::error_code error;
   std::filesystem::create_directories(dir_, error);
   if (!std::filesystem::is_directory(dir_))
@@ -37,20 +39,25 @@ OutputDirectory::OutputDirectory(std::filesystem::path directory, const std::str
   for (int attempt = 0;; ++attempt) {
     lock_fd_ = ::open(lock.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
     if (lock_fd_ < 0)
-      throw io::OutputError(option + " " + dir_.string() + ": the output directory is not writable (" + std::strerror(errno) + ")");
+      throw io::OutputError(option + " " + dir_.string() + ": the output directory is not writable (" +
+                            std::strerror(errno) + ")");
     if (::flock(lock_fd_, LOCK_EX | LOCK_NB) != 0) {
       ::close(lock_fd_);
       lock_fd_ = -1;
-      throw io::OutputError(option + " " + dir_.string() + ": another vacuumatics run is writing into this directory (it holds " +
-                            lock + "); wait for it to end, or choose another directory");
+      throw io::OutputError(option + " " + dir_.string() +
+                            ": another vacuumatics run is writing into this directory (it holds " + lock +
+                            "); wait for it to end, or choose another directory");
     }
-    struct stat held {}, named {};
-    if (::fstat(lock_fd_, &held) == 0 && ::stat(lock.c_str(), &named) == 0 && held.st_ino == named.st_ino && held.st_dev == named.st_dev)
+    struct stat held {
+    }, named{};
+    if (::fstat(lock_fd_, &held) == 0 && ::stat(lock.c_str(), &named) == 0 && held.st_ino == named.st_ino &&
+        held.st_dev == named.st_dev)
       break;
     ::close(lock_fd_);
     lock_fd_ = -1;
     if (attempt == 7)
-      throw io::OutputError(option + " " + dir_.string() + ": other vacuumatics runs keep starting and ending in this directory; "
+      throw io::OutputError(option + " " + dir_.string() +
+                            ": other vacuumatics runs keep starting and ending in this directory; "
                             "choose another directory");
   }
   lock_cleanup_ = std::make_unique<io::RemovedOnAbruptExit>(dir_ / lock_name);
@@ -58,7 +65,8 @@ OutputDirectory::OutputDirectory(std::filesystem::path directory, const std::str
   std::ifstream old(dir_ / manifest_name);
   std::string name;
   while (std::getline(old, name))
-    if (plain_name(name) && std::filesystem::is_regular_file(dir_ / name, error)) std::filesystem::remove(dir_ / name, error);
+    if (plain_name(name) && std::filesystem::is_regular_file(dir_ / name, error))
+      std::filesystem::remove(dir_ / name, error);
   old.close();
   manifest_fd_ = ::open((dir_ / manifest_name).c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
   if (manifest_fd_ < 0)

@@ -3,9 +3,9 @@
 #include <algorithm>
 #include <cstdio>
 
+#include "dem/membrane_view.hpp"
 #include "io/atomic_file.hpp"
 #include "io/json_writer.hpp"
-#include "dem/membrane_view.hpp"
 #include "output/figure_columns.hpp"
 #include "output/network_svg.hpp"
 
@@ -21,24 +21,29 @@ std::string padded(std::uint64_t step) {
 // The shortest text that reads back as the same double: 0.05, not 0.050000000000000003.
 std::string exact(double v) { return format_number(v); }
 
-void write_membrane_frame(OutputDirectory& dir, const dem::MembraneView& m, const std::string& tag, bool csv, bool vtk) {
+void write_membrane_frame(OutputDirectory& dir, const dem::MembraneView& m, const std::string& tag, bool csv,
+                          bool vtk) {
   const std::size_t n = m.beads.size();
   if (csv)
     io::write_file_atomically(dir.file("membrane_" + tag + ".csv"), [&](std::ostream& out) {
       out << "bead,particle,x_mm,y_mm,r_mm,tension_to_next_N_per_mm,length_to_next_mm,rest_length_to_next_mm\n";
       for (std::size_t k = 0; k < n; ++k)
-        out << k << ',' << m.first + k << ',' << exact(m.beads[k].x) << ',' << exact(m.beads[k].y) << ',' << exact(m.bead_radius)
-            << ',' << exact(m.tension[k]) << ',' << exact(m.length[k]) << ',' << exact(m.rest_length[k]) << '\n';
+        out << k << ',' << m.first + k << ',' << exact(m.beads[k].x) << ',' << exact(m.beads[k].y) << ','
+            << exact(m.bead_radius) << ',' << exact(m.tension[k]) << ',' << exact(m.length[k]) << ','
+            << exact(m.rest_length[k]) << '\n';
     });
   if (vtk)
     io::write_file_atomically(dir.file("membrane_" + tag + ".vtp"), [&](std::ostream& out) {
       // One line cell per segment, so that each carries its tension.
       out.precision(17);
-      out << "<?xml version=\"1.0\"?>\n<VTKFile type=\"PolyData\" version=\"0.1\" byte_order=\"LittleEndian\">\n<PolyData>\n"
-          << "<Piece NumberOfPoints=\"" << n << "\" NumberOfLines=\"" << n << "\">\n<Points><DataArray type=\"Float64\" "
+      out << "<?xml version=\"1.0\"?>\n<VTKFile type=\"PolyData\" version=\"0.1\" "
+             "byte_order=\"LittleEndian\">\n<PolyData>\n"
+          << "<Piece NumberOfPoints=\"" << n << "\" NumberOfLines=\"" << n
+          << "\">\n<Points><DataArray type=\"Float64\" "
           << "NumberOfComponents=\"3\" format=\"ascii\">\n";
       for (Vec2 p : m.beads) out << p.x << ' ' << p.y << " 0\n";
-      out << "</DataArray></Points>\n<CellData Scalars=\"tension_N_per_mm\">\n<DataArray type=\"Float64\" Name=\"tension_N_per_mm\" "
+      out << "</DataArray></Points>\n<CellData Scalars=\"tension_N_per_mm\">\n<DataArray type=\"Float64\" "
+             "Name=\"tension_N_per_mm\" "
           << "format=\"ascii\">\n";
       for (double t : m.tension) out << t << '\n';
       out << "</DataArray>\n</CellData>\n<Lines><DataArray type=\"Int64\" Name=\"connectivity\" format=\"ascii\">\n";
@@ -76,8 +81,8 @@ void RunOutput::write_frame(const dem::Snapshot& s) {
     io::write_file_atomically(dir_.file("contacts_" + tag + ".csv"), [&](std::ostream& out) {
       out << "i,j,F_n_N_per_mm,overlap_mm,fx_on_j_N_per_mm,fy_on_j_N_per_mm\n";
       for (const dem::SnapshotContact& c : s.contacts)
-        out << c.i << ',' << c.j << ',' << exact(c.normal_force) << ',' << exact(c.overlap) << ',' << exact(c.force_on_j.x)
-            << ',' << exact(c.force_on_j.y) << '\n';
+        out << c.i << ',' << c.j << ',' << exact(c.normal_force) << ',' << exact(c.overlap) << ','
+            << exact(c.force_on_j.x) << ',' << exact(c.force_on_j.y) << '\n';
     });
   }
   if (const auto m = dem::membrane_view(s)) write_membrane_frame(dir_, *m, tag, options_.csv, options_.vtk);
@@ -86,9 +91,11 @@ void RunOutput::write_frame(const dem::Snapshot& s) {
     io::write_file_atomically(dir_.file(name), [&](std::ostream& out) {
       out.precision(17);
       const std::string vectors_name = vectors.empty() ? "velocity_mm_s" : vectors.front().name;
-      out << "<?xml version=\"1.0\"?>\n<VTKFile type=\"PolyData\" version=\"0.1\" byte_order=\"LittleEndian\">\n<PolyData>\n"
+      out << "<?xml version=\"1.0\"?>\n<VTKFile type=\"PolyData\" version=\"0.1\" "
+             "byte_order=\"LittleEndian\">\n<PolyData>\n"
           << "<Piece NumberOfPoints=\"" << s.size() << "\" NumberOfVerts=\"" << s.size() << "\" NumberOfLines=\""
-          << s.contacts.size() << "\">\n<Points><DataArray type=\"Float64\" NumberOfComponents=\"3\" format=\"ascii\">\n";
+          << s.contacts.size()
+          << "\">\n<Points><DataArray type=\"Float64\" NumberOfComponents=\"3\" format=\"ascii\">\n";
       for (std::size_t i = 0; i < s.size(); ++i) out << s.position[i].x << ' ' << s.position[i].y << " 0\n";
       out << "</DataArray></Points>\n<PointData Scalars=\"radius_mm\" Vectors=\"" << vectors_name << "\">\n"
           << "<DataArray type=\"Float64\" Name=\"radius_mm\" format=\"ascii\">\n";
@@ -144,7 +151,8 @@ void write_summary_json(const std::filesystem::path& file, const dem::Snapshot& 
         .field("wall_seconds", report.wall_seconds)
         .field("converged", report.converged)
         .field("interrupted", report.interrupted)
-        .key("residual").begin_object()
+        .key("residual")
+        .begin_object()
         .field("max_relative", report.residual.max_relative)
         .field("mean_relative", report.residual.mean_relative)
         .field("max_torque_relative", report.residual.max_torque_relative)
@@ -170,7 +178,10 @@ void write_summary_json(const std::filesystem::path& file, const dem::Snapshot& 
     }
     j.end_array();
     if (const auto m = dem::membrane_view(s)) {
-      j.key("membrane").begin_object().field("length_mm", m->total_length).field("first_bead", static_cast<long long>(m->first));
+      j.key("membrane")
+          .begin_object()
+          .field("length_mm", m->total_length)
+          .field("first_bead", static_cast<long long>(m->first));
       j.key("beads").begin_array();
       for (Vec2 p : m->beads) j.begin_object().field("x", p.x).field("y", p.y).field("r", m->bead_radius).end_object();
       j.end_array().key("tension_N_per_mm").begin_array();
@@ -179,15 +190,23 @@ void write_summary_json(const std::filesystem::path& file, const dem::Snapshot& 
     }
     j.key("particles").begin_array();
     for (std::size_t i = 0; i < s.size(); ++i) {
-      j.begin_object().field("i", i).field("x", s.position[i].x).field("y", s.position[i].y).field("r", s.radius[i])
-          .field("fx", prestress[i].x).field("fy", prestress[i].y);
+      j.begin_object()
+          .field("i", i)
+          .field("x", s.position[i].x)
+          .field("y", s.position[i].y)
+          .field("r", s.radius[i])
+          .field("fx", prestress[i].x)
+          .field("fy", prestress[i].y);
       for (const auto& c : vectors) j.key(c.name).begin_array().value(c.values[i].x).value(c.values[i].y).end_array();
       j.end_object();
     }
     j.end_array().key("contacts").begin_array();
     for (const dem::SnapshotContact& c : s.contacts)
-      j.begin_object().field("i", static_cast<long long>(c.i)).field("j", static_cast<long long>(c.j))
-          .field("F_n", c.normal_force).end_object();
+      j.begin_object()
+          .field("i", static_cast<long long>(c.i))
+          .field("j", static_cast<long long>(c.j))
+          .field("F_n", c.normal_force)
+          .end_object();
     j.end_array().end_object();
     out << '\n';
   });
@@ -197,8 +216,9 @@ void RunOutput::finish(const dem::Snapshot& s, const dem::RunReport& report, con
   if (s.step != last_frame_step_) write_frame(s);
   write_summary_json(dir_.file("summary.json"), s, report, scene_name);
   if (options_.svg)
-    write_network_svg(dir_.file("network.svg"), s, scene_name + ": step " + std::to_string(s.step) + ", " +
-                                                       std::to_string(s.contacts.size()) + " contacts");
+    write_network_svg(
+        dir_.file("network.svg"), s,
+        scene_name + ": step " + std::to_string(s.step) + ", " + std::to_string(s.contacts.size()) + " contacts");
 }
 
 }  // namespace vac::output

@@ -2,9 +2,9 @@
 
 #include <algorithm>
 #include <chrono>
-#include <stdexcept>
 #include <cmath>
 #include <set>
+#include <stdexcept>
 
 #include "core/input_error.hpp"
 #include "dem/models/contact_model.hpp"
@@ -23,15 +23,18 @@ std::vector<std::size_t> nearest_in_row(const Packing& p, std::size_t row, std::
   for (std::size_t c = 0; c < columns; ++c) {
     const std::size_t i = row * columns + c;
     const double d = std::fabs(p[i].centre.x - x);
-    if (d < d_best - 1e-9) best = {i}, d_best = d;
-    else if (std::fabs(d - d_best) <= 1e-9) best.push_back(i);
+    if (d < d_best - 1e-9)
+      best = {i}, d_best = d;
+    else if (std::fabs(d - d_best) <= 1e-9)
+      best.push_back(i);
   }
   return best;
 }
 
 void check_spec(const BeamBendingSpec& spec) {
   if (spec.rows < 2) throw InputError("beam rows = " + std::to_string(spec.rows) + ": a beam needs at least 2 rows");
-  if (spec.columns < 3) throw InputError("beam columns = " + std::to_string(spec.columns) + ": a beam needs at least 3");
+  if (spec.columns < 3)
+    throw InputError("beam columns = " + std::to_string(spec.columns) + ": a beam needs at least 3");
   if (spec.levels.empty()) throw InputError("bending levels: give at least one load or displacement level");
   for (std::size_t k = 0; k < spec.levels.size(); ++k)
     if (!(spec.levels[k] > (k ? spec.levels[k - 1] : 0.0)))
@@ -69,7 +72,8 @@ dem::SceneSpec bending_scene_spec(const BeamBendingSpec& spec, const std::string
   scene.name = name;
   scene.particles = l.beam;
   const std::size_t n_beam = l.beam.size();
-  const double membrane = spec.bead_chain ? 2 * spec.bead_chain->bead_radius_mm : 0.0;  // between the beam and a support
+  const double membrane =
+      spec.bead_chain ? 2 * spec.bead_chain->bead_radius_mm : 0.0;  // between the beam and a support
   for (std::size_t end : {l.left, l.right})
     scene.particles.push_back({l.beam[end].centre - Vec2{0, 2 * spec.radius_mm + membrane}, spec.radius_mm});
   scene.material = spec.material;
@@ -91,7 +95,8 @@ dem::SceneSpec bending_scene_spec(const BeamBendingSpec& spec, const std::string
     scene.models.push_back(skin);
   }
   auto loads = std::make_shared<dem::PointLoadModelSpec>();
-  for (std::size_t i : l.loaded) loads->loads.push_back({i, {0, -1.0 / static_cast<double>(l.loaded.size())}});  // unit total
+  for (std::size_t i : l.loaded)
+    loads->loads.push_back({i, {0, -1.0 / static_cast<double>(l.loaded.size())}});  // unit total
   loads->initial_factor = 0;
   scene.models.push_back(loads);
   auto supports = std::make_shared<dem::SupportModelSpec>();
@@ -141,8 +146,10 @@ BeamBendingResult run_beam_bending(const BeamBendingSpec& spec,
       e.set_control("load_factor", mid);
       const dem::RunReport r = e.run(observer);
       if (r.interrupted) break;
-      if (r.converged) lo = mid, relaxed_at = e.checkpoint();
-      else hi = mid;
+      if (r.converged)
+        lo = mid, relaxed_at = e.checkpoint();
+      else
+        hi = mid;
     }
     result.peak_lower = lo;
     result.peak_upper = hi;
@@ -175,7 +182,8 @@ BeamBendingResult run_beam_bending(const BeamBendingSpec& spec,
   result.vacuum_state = state;
   const double vacuum_mean_contact_force = state.residual.mean_contact_force;
   if (spec.control == BeamControl::load && spec.levels.back() < 100 * spec.relax.tolerance * vacuum_mean_contact_force)
-    throw InputError("bending.levels: the largest load, " + format_number(spec.levels.back()) + " N/mm, is below what the "
+    throw InputError("bending.levels: the largest load, " + format_number(spec.levels.back()) +
+                     " N/mm, is below what the "
                      "relaxation resolves, 100 x run.tolerance x the mean contact force under vacuum = " +
                      format_number(100 * spec.relax.tolerance * vacuum_mean_contact_force) +
                      " N/mm: raise the levels or lower run.tolerance");
@@ -267,7 +275,8 @@ BeamBendingResult run_beam_bending(const BeamBendingSpec& spec,
       engine->set_control("load_factor", spec.levels[level]);
       total_load = spec.levels[level];
       if (!relax(level + 1)) {
-        if (result.unstable_level) locate_peak(*engine, before, level == 0 ? 0.0 : spec.levels[level - 1], spec.levels[level]);
+        if (result.unstable_level)
+          locate_peak(*engine, before, level == 0 ? 0.0 : spec.levels[level - 1], spec.levels[level]);
         break;
       }
       state = engine->snapshot();
@@ -290,9 +299,11 @@ BeamBendingResult run_beam_bending(const BeamBendingSpec& spec,
         if (bisect) last_closed = engine->checkpoint();
         last_closed_value = spec.levels[level], last_closed_load = total_load;
       } else if (!bisect) {
-        result.first_opening_load = total_load, result.opening_lower = last_closed_load, result.first_openings = std::move(opened);
+        result.first_opening_load = total_load, result.opening_lower = last_closed_load,
+        result.first_openings = std::move(opened);
       } else {
-        locate_opening(last_closed, last_closed_value, spec.levels[level], last_closed_load, total_load, std::move(opened));
+        locate_opening(last_closed, last_closed_value, spec.levels[level], last_closed_load, total_load,
+                       std::move(opened));
         if (result.interrupted) break;
       }
     }
@@ -312,11 +323,14 @@ BeamBendingResult run_beam_bending(const BeamBendingSpec& spec,
     result.linearity = NAN;
   } else {
     double fd = 0, dd = 0;
-    for (std::size_t k : slope) fd += result.load[k] * result.deflection[k], dd += result.deflection[k] * result.deflection[k];
-    result.flexural_rigidity = coefficient * fd / dd * std::pow(result.span_mm, 3);  // fd / dd: N/mm per mm of deflection
+    for (std::size_t k : slope)
+      fd += result.load[k] * result.deflection[k], dd += result.deflection[k] * result.deflection[k];
+    result.flexural_rigidity =
+        coefficient * fd / dd * std::pow(result.span_mm, 3);  // fd / dd: N/mm per mm of deflection
     result.linearity = slope.size() < 2 ? NAN
                                         : (result.deflection[slope[1]] / result.load[slope[1]]) /
-                                                  (result.deflection[slope[0]] / result.load[slope[0]]) - 1;
+                                                  (result.deflection[slope[0]] / result.load[slope[0]]) -
+                                              1;
     result.slope_levels = slope;
   }
   state = engine->snapshot();

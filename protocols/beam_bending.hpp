@@ -74,27 +74,27 @@ struct BeamSnapshot {
 
 struct BeamBendingResult {
   double span_mm = 0, height_mm = 0;
-  std::vector<double> load, deflection;  // N/mm, mm; first entry: vacuum only
-  std::vector<std::uint64_t> steps;      // relaxation steps of each level
-  double flexural_rigidity = 0;          // EI, N mm^2 per mm of depth; NaN when no level's load is resolved
-  double linearity = 0;                  // (delta_2 / F_2) / (delta_1 / F_1) - 1 over the slope levels
-  double resolved_load = 0;              // N/mm, the smallest load the relaxation measures to 1 %
-  std::vector<std::size_t> slope_levels; // the levels (indices into load) EI and linearity come from
+  std::vector<double> load, deflection;   // N/mm, mm; first entry: vacuum only
+  std::vector<std::uint64_t> steps;       // relaxation steps of each level
+  double flexural_rigidity = 0;           // EI, N mm^2 per mm of depth; NaN when no level's load is resolved
+  double linearity = 0;                   // (delta_2 / F_2) / (delta_1 / F_1) - 1 over the slope levels
+  double resolved_load = 0;               // N/mm, the smallest load the relaxation measures to 1 %
+  std::vector<std::size_t> slope_levels;  // the levels (indices into load) EI and linearity come from
   // The first opening: the smallest load found with an initial contact of the beam open, bisected to
   // opening_tolerance; every load below opening_lower kept every contact closed. With it, the contacts
   // open at first_opening_load (where, and on which side).
-  std::optional<double> first_opening_load;       // N/mm (the bracket's upper end)
-  double opening_lower = NAN;                     // N/mm, the bracket's lower end
-  std::vector<ContactOpening> first_openings;     // the contacts open at first_opening_load
+  std::optional<double> first_opening_load;    // N/mm (the bracket's upper end)
+  double opening_lower = NAN;                  // N/mm, the bracket's lower end
+  std::vector<ContactOpening> first_openings;  // the contacts open at first_opening_load
   std::vector<BeamSnapshot> snapshots;
   dem::Snapshot vacuum_state;  // under vacuum alone (level 0): the reference of displacements and openings
-  std::vector<double> skin_lengths, skin_radii;   // at every prestress update (mm)
+  std::vector<double> skin_lengths, skin_radii;  // at every prestress update (mm)
   double seconds = 0;
   // Load control: the first level that found no equilibrium (past the peak load), 0 if none, and the
   // peak load bisected between the last level that relaxed and that one, to peak_tolerance of the peak.
   std::size_t unstable_level = 0;
   double peak_lower = NAN, peak_upper = NAN;  // N/mm: relaxed at peak_lower, no equilibrium at peak_upper
-  bool interrupted = false;  // stopped on request: the levels done are kept
+  bool interrupted = false;                   // stopped on request: the levels done are kept
 };
 
 // Where the protocol loads and measures its beam, from the spec alone.
@@ -114,8 +114,9 @@ dem::SceneSpec bending_scene_spec(const BeamBendingSpec& spec, const std::string
 
 // `stop_requested` (may be empty) is asked after every step; when it answers true the run stops there,
 // keeps the levels done and marks the result interrupted.
-BeamBendingResult run_beam_bending(const BeamBendingSpec& spec,
-                                   const std::function<void(std::size_t level, const dem::RunProgress&)>& on_progress = {},
-                                   const std::function<bool()>& stop_requested = {});
+BeamBendingResult run_beam_bending(
+    const BeamBendingSpec& spec,
+    const std::function<void(std::size_t level, const dem::RunProgress&)>& on_progress = {},
+    const std::function<bool()>& stop_requested = {});
 
 }  // namespace vac::protocols

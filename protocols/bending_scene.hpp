@@ -24,6 +24,7 @@ BendingScene read_bending_scene_text(std::string_view text, const std::filesyste
 
 // Writes load_deflection.csv and .svg, network_<level>.svg for every snapshot, and bending.json
 // (span, EI, linearity, first opening, the curve) into `directory`, each atomically.
-void write_bending_outputs(output::OutputDirectory& directory, const BendingScene& scene, const BeamBendingResult& result);
+void write_bending_outputs(output::OutputDirectory& directory, const BendingScene& scene,
+                           const BeamBendingResult& result);
 
 }  // namespace vac::protocols

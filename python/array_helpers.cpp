@@ -20,8 +20,8 @@ Packing disks_from_arrays(const DoubleArray& x, const DoubleArray& y, const Doub
     throw InputError("x, y, r: give 1-D arrays (mm), not arrays of " + std::to_string(x.ndim()) + ", " +
                      std::to_string(y.ndim()) + " and " + std::to_string(r.ndim()) + " dimensions");
   if (x.size() != y.size() || x.size() != r.size())
-    throw InputError("x, y, r: the arrays differ in length (" + std::to_string(x.size()) + ", " + std::to_string(y.size()) +
-                     ", " + std::to_string(r.size()) + "); give one x, y and r per disk");
+    throw InputError("x, y, r: the arrays differ in length (" + std::to_string(x.size()) + ", " +
+                     std::to_string(y.size()) + ", " + std::to_string(r.size()) + "); give one x, y and r per disk");
   Packing disks(static_cast<std::size_t>(x.size()));
   const double* px = x.data();
   const double* py_ = y.data();

@@ -52,8 +52,10 @@ public:
   py::dict result() const {
     py::dict d;
     for (std::size_t k = 0; k < keys_.size(); ++k) {
-      if (b_.scalar) d[keys_[k]] = arrays_[k].data()[0];
-      else d[keys_[k]] = arrays_[k];
+      if (b_.scalar)
+        d[keys_[k]] = arrays_[k].data()[0];
+      else
+        d[keys_[k]] = arrays_[k];
     }
     return d;
   }
@@ -71,9 +73,26 @@ private:
   throw InputError(std::string(e.what()) + " (at flat index " + std::to_string(element) + " of the broadcast inputs)");
 }
 
-enum Key { R_s_ij, R_s_ik, gamma, gamma_deg, beta_ij, beta_ik, alpha, F_dir, F_s_ij, F_s_ik, F_indir, F_v, F_bisector, F_across, M };
-const std::vector<const char*> general_keys = {"R_s_ij", "R_s_ik", "gamma", "gamma_deg", "beta_ij", "beta_ik", "alpha", "F_dir",
-                                               "F_s_ij", "F_s_ik", "F_indir", "F_v", "F_bisector", "F_across", "M"};
+enum Key {
+  R_s_ij,
+  R_s_ik,
+  gamma,
+  gamma_deg,
+  beta_ij,
+  beta_ik,
+  alpha,
+  F_dir,
+  F_s_ij,
+  F_s_ik,
+  F_indir,
+  F_v,
+  F_bisector,
+  F_across,
+  M
+};
+const std::vector<const char*> general_keys = {"R_s_ij",  "R_s_ik", "gamma",      "gamma_deg", "beta_ij",
+                                               "beta_ik", "alpha",  "F_dir",      "F_s_ij",    "F_s_ik",
+                                               "F_indir", "F_v",    "F_bisector", "F_across",  "M"};
 
 void store(Columns& c, std::size_t e, const EdgeParticleForces& f, double Rs_ij, double Rs_ik) {
   c[R_s_ij][e] = Rs_ij;
@@ -125,14 +144,14 @@ py::dict general(const py::object& R_i, const py::object& R_j, const py::object&
   std::vector<const double*> in;
   for (const DoubleArray& a : b.inputs) in.push_back(a.data());
   for (std::size_t e = 0; e < b.size; ++e) {
-      try {
-        const EdgeParticleGeometry g{in[0][e], in[1][e], in[2][e], in[3][e], in[4][e], in[5][e], in[6][e], in[7][e]};
-        require_packing_overlap(g.R_i, g.R_j, g.d_ij, "d_ij");
-        require_packing_overlap(g.R_i, g.R_k, g.d_ik, "d_ik");
-        store(c, e, evaluate_edge_particle(g, in[8][e]), g.Rs_ij, g.Rs_ik);
-      } catch (const InputError& error) {
-        rethrow_at(error, b, e);
-      }
+    try {
+      const EdgeParticleGeometry g{in[0][e], in[1][e], in[2][e], in[3][e], in[4][e], in[5][e], in[6][e], in[7][e]};
+      require_packing_overlap(g.R_i, g.R_j, g.d_ij, "d_ij");
+      require_packing_overlap(g.R_i, g.R_k, g.d_ik, "d_ik");
+      store(c, e, evaluate_edge_particle(g, in[8][e]), g.Rs_ij, g.Rs_ik);
+    } catch (const InputError& error) {
+      rethrow_at(error, b, e);
+    }
   }
   return c.result();
 }

@@ -4,10 +4,10 @@
 #include <vector>
 
 #include "analytic/contact_network.hpp"
-#include "skin/packing_forces.hpp"
 #include "analytic/packing_generators.hpp"
 #include "core/input_error.hpp"
 #include "python/bindings.hpp"
+#include "skin/packing_forces.hpp"
 
 namespace vac::python {
 namespace {
@@ -98,9 +98,10 @@ py::dict truss(const DoubleArray& x, const DoubleArray& y, const DoubleArray& r,
 }  // namespace
 
 void bind_packing(py::module_& m) {
-  m.def("packing", &packing, py::arg("kind"), py::kw_only(), py::arg("R_p") = 50.0, py::arg("rings") = 1, py::arg("rows") = 0,
-        py::arg("cols") = 0, py::arg("count") = 50, py::arg("r_min") = 20.0, py::arg("r_max") = 60.0, py::arg("seed") = 1,
-        py::arg("shift_even_rows") = false, py::arg("allow_square") = false,
+  m.def("packing", &packing, py::arg("kind"), py::kw_only(), py::arg("R_p") = 50.0, py::arg("rings") = 1,
+        py::arg("rows") = 0, py::arg("cols") = 0, py::arg("count") = 50, py::arg("r_min") = 20.0,
+        py::arg("r_max") = 60.0, py::arg("seed") = 1, py::arg("shift_even_rows") = false,
+        py::arg("allow_square") = false,
         R"(A packing by name, as `vacuumatics packing` builds it (numbering in docs/generators.md).
 
 kind: "triangle", "hexagon" (rings around the centre disk), "beam" (rows x cols, odd rows shifted, or

@@ -1,9 +1,9 @@
 #include "python/scene_dict.hpp"
 
+#include <toml++/toml.h>
 #include <cstdint>
 #include <sstream>
 #include <variant>
-#include <toml++/toml.h>
 
 #include "core/input_error.hpp"
 

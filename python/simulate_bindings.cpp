@@ -210,12 +210,14 @@ py::dict simulate(const py::object& scene, const std::string& engine, std::optio
   dem::SceneSpec spec = source.text ? dem::read_scene_text(*source.text, source.name) : dem::read_scene(source.name);
   if (threads) {
     if (*threads < 0 || *threads > static_cast<int>(dem::max_threads))
-      throw InputError("threads = " + std::to_string(*threads) + ": use 0 (automatic) to " + std::to_string(dem::max_threads));
+      throw InputError("threads = " + std::to_string(*threads) + ": use 0 (automatic) to " +
+                       std::to_string(dem::max_threads));
     spec.run.threads = *threads;
   }
   if (max_steps) {
     if (*max_steps < 1 || *max_steps > dem::max_run_steps)
-      throw InputError("max_steps = " + std::to_string(*max_steps) + ": use 1 to " + std::to_string(dem::max_run_steps));
+      throw InputError("max_steps = " + std::to_string(*max_steps) + ": use 1 to " +
+                       std::to_string(dem::max_run_steps));
     spec.run.max_steps = static_cast<std::uint64_t>(*max_steps);
   }
   dem::RunReport report;
@@ -254,7 +256,8 @@ py::dict simulate(const py::object& scene, const std::string& engine, std::optio
 }  // namespace
 
 void bind_simulate(py::module_& m) {
-  m.def("engines", &dem::engine_names, "The engines this build can run: \"native\", and \"lammps\" when built with LAMMPS.");
+  m.def("engines", &dem::engine_names,
+        "The engines this build can run: \"native\", and \"lammps\" when built with LAMMPS.");
   m.def("simulate", &simulate, py::arg("scene"), py::kw_only(), py::arg("engine") = "", py::arg("threads") = py::none(),
         py::arg("max_steps") = py::none(), py::arg("out") = py::none(),
         R"(Runs a DEM scene, as `vacuumatics simulate` does, and returns its final state.

@@ -5,10 +5,10 @@
 #include <string>
 #include <vector>
 
-#include "skin/compute.hpp"
-#include "skin/length_solve.hpp"
 #include "core/input_error.hpp"
 #include "python/bindings.hpp"
+#include "skin/compute.hpp"
+#include "skin/length_solve.hpp"
 
 namespace vac::python {
 namespace {
@@ -110,8 +110,9 @@ py::dict skin(const DoubleArray& x, const DoubleArray& y, const DoubleArray& r, 
 }  // namespace
 
 void bind_skin(py::module_& m) {
-  m.def("skin", &skin, py::arg("x"), py::arg("y"), py::arg("r"), py::arg("P_v"), py::kw_only(), py::arg("R_s") = py::none(),
-        py::arg("length") = py::none(), py::arg("ea") = py::none(), py::arg("rest_length") = py::none(),
+  m.def("skin", &skin, py::arg("x"), py::arg("y"), py::arg("r"), py::arg("P_v"), py::kw_only(),
+        py::arg("R_s") = py::none(), py::arg("length") = py::none(), py::arg("ea") = py::none(),
+        py::arg("rest_length") = py::none(),
         R"(The skin of a disk packing (the Atmospheric Pressure Model), as `vacuumatics skin` computes it.
 
 x, y, r: 1-D arrays of the disks' centres and radii [mm]; P_v: vacuum pressure [MPa]. Give exactly one

@@ -16,7 +16,8 @@ namespace {
 py::list verify(const std::filesystem::path& data_dir, const std::string& only, bool fast, bool long_tier, int jobs,
                 std::optional<std::filesystem::path> out, bool raise_on_input_error) {
   if (fast && long_tier) throw InputError("fast and long_tier: choose one (the cheapest settings, or the long tier)");
-  if (!std::filesystem::is_directory(data_dir)) throw MissingFileError("data_dir " + data_dir.string() + ": no such directory");
+  if (!std::filesystem::is_directory(data_dir))
+    throw MissingFileError("data_dir " + data_dir.string() + ": no such directory");
   verify::VerifyOptions options;
   options.data_dir = data_dir;
   options.only = only;
@@ -27,7 +28,8 @@ py::list verify(const std::filesystem::path& data_dir, const std::string& only, 
   {
     py::gil_scoped_release release;
     std::unique_ptr<output::OutputDirectory> reports;
-    if (out) reports = std::make_unique<output::OutputDirectory>(*out, "out");  // before any check: a bad out fails at once
+    if (out)
+      reports = std::make_unique<output::OutputDirectory>(*out, "out");  // before any check: a bad out fails at once
     run = verify::run_verification(options);
     if (reports) verify::write_reports(run, *reports);
   }
@@ -57,7 +59,8 @@ py::list verify(const std::filesystem::path& data_dir, const std::string& only, 
 
 void bind_verify(py::module_& m) {
   m.def("verify", &verify, py::arg("data_dir") = "data", py::kw_only(), py::arg("only") = "", py::arg("fast") = false,
-        py::arg("long_tier") = false, py::arg("jobs") = 0, py::arg("out") = py::none(), py::arg("raise_on_input_error") = true,
+        py::arg("long_tier") = false, py::arg("jobs") = 0, py::arg("out") = py::none(),
+        py::arg("raise_on_input_error") = true,
         R"(Runs the verification scenarios in data_dir, as `vacuumatics verify` does.
 
 only: the name of one scenario (default: all); fast: skip the expensive settings of DEM studies; long_tier:

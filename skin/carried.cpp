@@ -16,9 +16,10 @@ constexpr double start_margin = 1e-9;
 
 }  // namespace
 
-bool carry_walk(const Packing& disks, double factor, double skin_radius, const CarriedMotion& motion, CarriedSkinAccess::State& carried,
-                SkinTopology& topology) {
-  if (carried.seen.size() != disks.size() || factor != carried.factor || skin_radius != carried.skin_radius) return false;
+bool carry_walk(const Packing& disks, double factor, double skin_radius, const CarriedMotion& motion,
+                CarriedSkinAccess::State& carried, SkinTopology& topology) {
+  if (carried.seen.size() != disks.size() || factor != carried.factor || skin_radius != carried.skin_radius)
+    return false;
   // (holds_within is also below half the connectivity certificate's slack: its tree still joins them.)
   if (!motion.same_radii || !(motion.moved < carried.holds_within)) return false;
   const std::size_t start = motion.start;
@@ -36,8 +37,10 @@ bool carry_walk(const Packing& disks, double factor, double skin_radius, const C
   const Disk& before = disks[cycle[(first + n - 1) % n]];
   const Disk& after = disks[cycle[(first + 1) % n]];
   const Vec2 back = before.centre - d.centre, ahead = after.centre - d.centre;
-  const double enter = std::atan2(back.y, back.x) + skin_contact_angle(d.radius, before.radius, norm(back), skin_radius).angle;
-  const double exit = std::atan2(ahead.y, ahead.x) - skin_contact_angle(d.radius, after.radius, norm(ahead), skin_radius).angle;
+  const double enter =
+      std::atan2(back.y, back.x) + skin_contact_angle(d.radius, before.radius, norm(back), skin_radius).angle;
+  const double exit =
+      std::atan2(ahead.y, ahead.x) - skin_contact_angle(d.radius, after.radius, norm(ahead), skin_radius).angle;
   const double to_zero = wrap_positive(-enter), covered = wrap_positive(exit - enter);
   if (!(to_zero > start_margin && covered - to_zero > start_margin)) return false;
 
@@ -53,7 +56,8 @@ bool carry_walk(const Packing& disks, double factor, double skin_radius, const C
 
 namespace vac {
 
-bool CarriedSkin::seed_connectivity(std::size_t n, const std::uint32_t* first, const std::uint32_t* second, std::size_t pairs) {
+bool CarriedSkin::seed_connectivity(std::size_t n, const std::uint32_t* first, const std::uint32_t* second,
+                                    std::size_t pairs) {
   if (!state_.connectivity.edges.empty()) return false;
   state_.connectivity = connectivity_certificate_from_pairs(n, first, second, pairs);
   return true;

@@ -28,7 +28,7 @@ namespace {
 
 struct Scaled {
   Packing disks;
-  double factor = 1;  // lengths of `disks` are the originals divided by this
+  double factor = 1;                        // lengths of `disks` are the originals divided by this
   double r_min = 0, r_max = 0, extent = 0;  // of the scaled packing: radii, and max |centre| + r_max
 };
 
@@ -84,7 +84,8 @@ template <class Disks>
   const std::size_t n = disks.size();
   for (std::size_t i = from; i < n; ++i) {
     const Disk in = disks[i];
-    valid &= int{std::isfinite(in.centre.x)} & int{std::isfinite(in.centre.y)} & int{std::isfinite(in.radius)} & int{in.radius > 0.0};
+    valid &= int{std::isfinite(in.centre.x)} & int{std::isfinite(in.centre.y)} & int{std::isfinite(in.radius)} &
+             int{in.radius > 0.0};
     largest = in.radius > largest ? in.radius : largest;
     const Disk d = scaled_disk(in, inverse);
     smallest = d.radius < smallest ? d.radius : smallest;
@@ -109,7 +110,8 @@ using v4l = long long __attribute__((vector_size(32)));
 // is treated alike), and the lanes are combined in the same way; the start disk, the first of the
 // furthest, is the smallest index among the lanes whose furthest is the largest. (Scalar, this pass
 // costs a carried update as much as all its gaps' angles.)
-__attribute__((target("avx2"))) CarriedPass pass_over_view_avx2(const DiskView& disks, const Disk* seen, double inverse) {
+__attribute__((target("avx2"))) CarriedPass pass_over_view_avx2(const DiskView& disks, const Disk* seen,
+                                                                double inverse) {
   const std::size_t n = disks.size(), groups = n / 4;
   const v4d zero{0, 0, 0, 0}, largest_double{DBL_MAX, DBL_MAX, DBL_MAX, DBL_MAX}, sign{-0.0, -0.0, -0.0, -0.0};
   v4l valid{-1, -1, -1, -1}, same_radii{-1, -1, -1, -1};
@@ -200,11 +202,12 @@ CarriedPass pass_over(const Disks& disks, const Disk* seen, double inverse) {
 // nothing decided, where the packing is not the carried one's size or another scale is due (then the
 // caller takes the passes one by one); a disk that is not valid is named by the validation's own error.
 template <class Disks>
-bool scaled_as_carried(const Disks& disks, double skin_radius, CarriedSkin& carried_skin, Scaled& s, detail::CarriedMotion& motion) {
+bool scaled_as_carried(const Disks& disks, double skin_radius, CarriedSkin& carried_skin, Scaled& s,
+                       detail::CarriedMotion& motion) {
   detail::CarriedSkinAccess::State& carried = detail::CarriedSkinAccess::of(carried_skin);
   const Packing& seen = carried.seen;
-  if (disks.size() == 0 || seen.size() != disks.size() || !(carried.factor >= 0x1p-1022) || !std::isfinite(skin_radius) ||
-      !(skin_radius > 0.0))
+  if (disks.size() == 0 || seen.size() != disks.size() || !(carried.factor >= 0x1p-1022) ||
+      !std::isfinite(skin_radius) || !(skin_radius > 0.0))
     return false;
   const double inverse = 1.0 / carried.factor;  // exact, as in scale_into
   const CarriedPass pass = pass_over(disks, seen.data(), inverse);
@@ -236,16 +239,20 @@ void complete_scaled_copy(const Disks& disks, Scaled& s) {
 
 // Below this the overlap 2 R_s of two touching inflated disks is within 2^10 ulps of the coordinates'
 // rounding, and which disks the probe touches is decided by noise.
-double smallest_resolved_radius(const Scaled& s) { return std::max(1e-12 * s.r_min, detail::smallest_resolved_fraction * s.extent); }
+double smallest_resolved_radius(const Scaled& s) {
+  return std::max(1e-12 * s.r_min, detail::smallest_resolved_fraction * s.extent);
+}
 constexpr double largest_radius_ratio = 1e12;
 
 double checked_radius(const Scaled& s, double skin_radius, const std::string& name) {
   require_positive_finite(name, skin_radius, "mm");
   const double r = skin_radius / s.factor;
   if (r > largest_radius_ratio * (1 + 1e-9) * s.r_max)  // (1 + 1e-9): the root finds reach the limit through exp(log)
-    throw InputError(name + " = " + format_number(skin_radius) + " mm is more than 1e12 times the largest particle radius (" +
-                     format_number(s.r_max * s.factor) + " mm): the skin is the convex hull there to within 1e-12 of its "
-                     "length; use R_s <= " + format_number(largest_radius_ratio * s.r_max * s.factor) + " mm");
+    throw InputError(name + " = " + format_number(skin_radius) +
+                     " mm is more than 1e12 times the largest particle radius (" + format_number(s.r_max * s.factor) +
+                     " mm): the skin is the convex hull there to within 1e-12 of its "
+                     "length; use R_s <= " +
+                     format_number(largest_radius_ratio * s.r_max * s.factor) + " mm");
   if (r < smallest_resolved_radius(s))
     throw InputError(name + " = " + format_number(skin_radius) + " mm is below what this packing resolves (" +
                      format_number(smallest_resolved_radius(s) * s.factor) +
@@ -255,8 +262,9 @@ double checked_radius(const Scaled& s, double skin_radius, const std::string& na
 }
 
 [[noreturn]] void throw_result_beyond_range(double pressure, const Scaled& s) {
-  throw InputError("P_v = " + format_number(pressure) + " MPa on particles of up to " + format_number(s.r_max * s.factor) +
-                     " mm gives prestress forces or lengths beyond the range of a double (1.8e308)");
+  throw InputError("P_v = " + format_number(pressure) + " MPa on particles of up to " +
+                   format_number(s.r_max * s.factor) +
+                   " mm gives prestress forces or lengths beyond the range of a double (1.8e308)");
 }
 
 }  // namespace
@@ -264,7 +272,8 @@ double checked_radius(const Scaled& s, double skin_radius, const std::string& na
 namespace detail {
 
 double scale_factor_for(double largest_radius) {
-  return std::ldexp(1.0, 2 * static_cast<int>(std::floor(std::log2(largest_radius) / 2)));  // floor: 4^k never overflows
+  return std::ldexp(1.0,
+                    2 * static_cast<int>(std::floor(std::log2(largest_radius) / 2)));  // floor: 4^k never overflows
 }
 
 double scale_factor(const Packing& disks) {
@@ -312,8 +321,8 @@ namespace {
 // torque below R_s r_max P_v; a particle's sums, over at most n visits, below n times those. Below
 // DBL_MAX / 16, scaled back by a power of two, they are finite, and so nothing needs its test. (No NaN
 // reaches them: a visit whose turn is NaN throws.)
-bool prestress_cannot_overflow(const Scaled& s, const SkinTopology& topology, double radius, const std::vector<double>& gaps,
-                               double pressure) {
+bool prestress_cannot_overflow(const Scaled& s, const SkinTopology& topology, double radius,
+                               const std::vector<double>& gaps, double pressure) {
   double largest = radius;
   for (double r : gaps) largest = r > largest ? r : largest;
   const double n = static_cast<double>(topology.particle.size()), up = std::max(1.0, s.factor);
@@ -327,13 +336,15 @@ Skin evaluate_scaled(const Scaled& s, const SkinTopology& topology, double skin_
                      const std::vector<double>& gap_radius, detail::SkinOutput output = detail::SkinOutput::outline) {
   const bool outline = output == detail::SkinOutput::outline;
   std::vector<double> gaps(gap_radius.size());
-  for (std::size_t k = 0; k < gaps.size(); ++k) gaps[k] = checked_radius(s, gap_radius[k], "R_s of gap " + std::to_string(k));
+  for (std::size_t k = 0; k < gaps.size(); ++k)
+    gaps[k] = checked_radius(s, gap_radius[k], "R_s of gap " + std::to_string(k));
   const double radius = checked_radius(s, skin_radius, "R_s");
   Skin skin = detail::evaluate_skin_unscaled(s.disks, topology, radius, pressure, gaps, s.factor, output);
   const double f = s.factor;
   if (output == detail::SkinOutput::prestress && prestress_cannot_overflow(s, topology, radius, gaps, pressure)) {
     for (ParticlePrestress& p : skin.edge_particles) {
-      p.direct = {p.direct.x * f, p.direct.y * f}, p.skin = {p.skin.x * f, p.skin.y * f}, p.total = {p.total.x * f, p.total.y * f};
+      p.direct = {p.direct.x * f, p.direct.y * f}, p.skin = {p.skin.x * f, p.skin.y * f},
+      p.total = {p.total.x * f, p.total.y * f};
       p.torque = p.torque * f * f;
     }
     return skin;
@@ -374,7 +385,8 @@ Skin evaluate_skin(const Packing& disks, const SkinTopology& topology, double sk
 // One validation and one scaled copy for both stages (the DEM's pressure Model calls this every update).
 Skin compute_skin(const Packing& disks, double skin_radius, double pressure, ConnectivityCertificate* certificate) {
   const Scaled s = scaled(disks, detail::validate_packing(disks, skin_radius));
-  const SkinTopology topology = detail::trace_skin_unscaled(s.disks, checked_radius(s, skin_radius, "R_s"), s.factor, certificate);
+  const SkinTopology topology =
+      detail::trace_skin_unscaled(s.disks, checked_radius(s, skin_radius, "R_s"), s.factor, certificate);
   require_positive_finite("P_v", pressure, "MPa");
   return evaluate_scaled(s, topology, skin_radius, pressure, {});
 }
@@ -382,7 +394,8 @@ Skin compute_skin(const Packing& disks, double skin_radius, double pressure, Con
 namespace {
 
 template <class Disks>
-Skin compute_carried(const Disks& disks, double skin_radius, double pressure, CarriedSkin& carried_skin, detail::SkinOutput output) {
+Skin compute_carried(const Disks& disks, double skin_radius, double pressure, CarriedSkin& carried_skin,
+                     detail::SkinOutput output) {
   detail::CarriedSkinAccess::State& carried = detail::CarriedSkinAccess::of(carried_skin);
   carried.has_evaluated = false;  // (its disks leave scratch below)
   detail::CarriedMotion motion;
@@ -417,8 +430,9 @@ Skin compute_carried(const Disks& disks, double skin_radius, double pressure, Ca
       carried.carried_since_record = 0;
       carried.last_walk_recorded = true;
       // Below half the tree's slack as well, so that a carried update needs no connectivity test.
-      carried.holds_within = std::min(certified_displacement(record, s.r_min),
-                                      0.499 * detail::connectivity_slack(s.disks, carried.connectivity, std::min(radius, s.r_max)));
+      carried.holds_within =
+          std::min(certified_displacement(record, s.r_min),
+                   0.499 * detail::connectivity_slack(s.disks, carried.connectivity, std::min(radius, s.r_max)));
       if (carried.holds_within > 0) {
         carried.seen = s.disks;
         carried.factor = s.factor, carried.skin_radius = radius;
@@ -461,11 +475,13 @@ SkinPrestress compute_skin_prestress(const DiskView& disks, double skin_radius, 
 // the same bits (the pressure enters only the forces, which are dropped).
 double skin_length_of_last(const CarriedSkin& carried_skin) {
   const detail::CarriedSkinAccess::State& carried = detail::CarriedSkinAccess::of(carried_skin);
-  if (!carried.has_evaluated) throw std::logic_error("skin_length_of_last: no skin evaluation has finished with this CarriedSkin");
-  const double perimeter = detail::evaluate_skin_unscaled(carried.scratch, carried.evaluated, carried.evaluated_radius, 1.0, {},
-                                                          carried.evaluated_factor, detail::SkinOutput::prestress_and_length)
-                               .perimeter *
-                           carried.evaluated_factor;
+  if (!carried.has_evaluated)
+    throw std::logic_error("skin_length_of_last: no skin evaluation has finished with this CarriedSkin");
+  const double perimeter =
+      detail::evaluate_skin_unscaled(carried.scratch, carried.evaluated, carried.evaluated_radius, 1.0, {},
+                                     carried.evaluated_factor, detail::SkinOutput::prestress_and_length)
+          .perimeter *
+      carried.evaluated_factor;
   if (!std::isfinite(perimeter))
     throw InputError("the skin's length, on particles scaled by " + format_number(carried.evaluated_factor) +
                      " mm, overflows a double (1.8e308 mm)");

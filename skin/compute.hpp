@@ -27,7 +27,8 @@ Skin evaluate_skin(const Packing& disks, const SkinTopology& topology, double sk
                    const std::vector<double>& gap_radius = {});
 
 // trace_skin + evaluate_skin at a uniform radius.
-Skin compute_skin(const Packing& disks, double skin_radius, double pressure, ConnectivityCertificate* certificate = nullptr);
+Skin compute_skin(const Packing& disks, double skin_radius, double pressure,
+                  ConnectivityCertificate* certificate = nullptr);
 // The same skin, bit for bit, with the walk carried over from the last call while it provably holds.
 Skin compute_skin(const Packing& disks, double skin_radius, double pressure, CarriedSkin& carried);
 

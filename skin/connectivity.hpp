@@ -22,7 +22,7 @@ struct ConnectivityCertificate {
 // candidates, disk indices < n): a spanning forest of them. A trace trusts it only where every edge is an
 // overlap at its own inflation and there are n - 1 of them, else it searches; so the first trace of a DEM
 // packing in contact spares its search too (about half of a first update).
-ConnectivityCertificate connectivity_certificate_from_pairs(std::size_t n, const std::uint32_t* first, const std::uint32_t* second,
-                                                            std::size_t pairs);
+ConnectivityCertificate connectivity_certificate_from_pairs(std::size_t n, const std::uint32_t* first,
+                                                            const std::uint32_t* second, std::size_t pairs);
 
 }  // namespace vac

@@ -12,8 +12,8 @@
 #include "analytic/fast_atan.hpp"
 #include "analytic/prestress_kernels.hpp"
 #include "core/input_error.hpp"
-#include "skin/skin.hpp"
 #include "skin/gap_turns.hpp"
+#include "skin/skin.hpp"
 #include "skin/unscaled.hpp"
 
 namespace vac {
@@ -56,7 +56,8 @@ struct EvaluationScratch {
 thread_local EvaluationScratch evaluation_scratch;
 
 // Gap k's ends (from visit k to k + 1), one at a time; `angles`: the betas too, which the length needs.
-void gap_ends(const Packing& disks, const SkinTopology& topology, std::size_t k, double rs, double unit, bool angles, GapEnds& g) {
+void gap_ends(const Packing& disks, const SkinTopology& topology, std::size_t k, double rs, double unit, bool angles,
+              GapEnds& g) {
   const std::size_t n = topology.particle.size();
   const Disk& a = disks[topology.particle[k]];
   const std::size_t next = k + 1 == n ? 0 : k + 1;  // (an integer division cost as much as a tenth of a gap)
@@ -85,8 +86,8 @@ void gap_ends(const Packing& disks, const SkinTopology& topology, std::size_t k,
 // cannot take (detail::four_gap_turns) one gap at a time; returns how many gaps are done. The cycle's
 // disks are laid out by visit, the first again after the last, so that gap k reads entries k and k + 1.
 template <class RadiusOfGap>
-std::size_t four_wide_gap_ends(const Packing& disks, const SkinTopology& topology, const RadiusOfGap& radius_of_gap, double unit,
-                               EvaluationScratch& scratch) {
+std::size_t four_wide_gap_ends(const Packing& disks, const SkinTopology& topology, const RadiusOfGap& radius_of_gap,
+                               double unit, EvaluationScratch& scratch) {
   const std::size_t n = topology.particle.size(), groups = n / 4;
   scratch.x.resize(n + 1), scratch.y.resize(n + 1), scratch.r.resize(n + 1), scratch.rs.resize(n);
   for (std::size_t k = 0; k <= n; ++k) {
@@ -111,13 +112,15 @@ struct ArcEnds {
   Vec2 start, end;
 };
 inline ArcEnds arc_ends(const GapEnds& before, const GapEnds& after) {
-  const Vec2 back = -before.ends.along, c = before.ends.turn_to, e_turn = after.ends.turn_from, ahead = after.ends.along;
+  const Vec2 back = -before.ends.along, c = before.ends.turn_to, e_turn = after.ends.turn_from,
+             ahead = after.ends.along;
   return {{back.x * c.x - back.y * c.y, back.x * c.y + back.y * c.x},
           {ahead.x * e_turn.x + ahead.y * e_turn.y, ahead.y * e_turn.x - ahead.x * e_turn.y}};
 }
 
 [[noreturn, gnu::cold]] void throw_arc_not_positive(std::size_t particle) {
-  throw InputError("particle " + std::to_string(particle) + ": its covered angle is not positive at these skin radii "
+  throw InputError("particle " + std::to_string(particle) +
+                   ": its covered angle is not positive at these skin radii "
                    "(the skin does not reach it)");
 }
 
@@ -134,14 +137,16 @@ inline void add_arc(ParticlePrestress& sums, double alpha, const ArcPrestress& p
 // outline (a loop of its own, so that none of the outline's values is kept for it).
 template <class RadiusOfGap>
 void prestress_visits(const Packing& disks, const SkinTopology& topology, const std::vector<GapEnds>& gaps,
-                      const RadiusOfGap& radius_of_gap, double pressure, const std::vector<std::size_t>& slot, Skin& skin) {
+                      const RadiusOfGap& radius_of_gap, double pressure, const std::vector<std::size_t>& slot,
+                      Skin& skin) {
   const std::size_t n = topology.particle.size();
   for (std::size_t k = 0; k < n; ++k) {
     const std::size_t i = topology.particle[k], previous = k == 0 ? n - 1 : k - 1;
     const ArcEnds arc = arc_ends(gaps[previous], gaps[k]);
     if (!turn_angle_is_positive(cross(arc.start, arc.end), dot(arc.start, arc.end))) throw_arc_not_positive(i);
     add_arc(skin.edge_particles[slot[k]], 0.0,
-            covered_arc_prestress(disks[i].radius, arc.start, arc.end, radius_of_gap(previous), radius_of_gap(k), pressure));
+            covered_arc_prestress(disks[i].radius, arc.start, arc.end, radius_of_gap(previous), radius_of_gap(k),
+                                  pressure));
   }
 }
 
@@ -201,19 +206,22 @@ Skin evaluate_skin_unscaled(const Packing& disks, const SkinTopology& topology, 
     scratch.slot.resize(n);
     scratch.slot_particle.clear();
     for (const auto& [particle, k] : order) {
-      if (scratch.slot_particle.empty() || scratch.slot_particle.back() != particle) scratch.slot_particle.push_back(particle);
+      if (scratch.slot_particle.empty() || scratch.slot_particle.back() != particle)
+        scratch.slot_particle.push_back(particle);
       scratch.slot[k] = scratch.slot_particle.size() - 1;
     }
     scratch.slotted_cycle = topology.particle;
   }
   skin.edge_particles.resize(scratch.slot_particle.size());
-  for (std::size_t e = 0; e < scratch.slot_particle.size(); ++e) skin.edge_particles[e].particle = scratch.slot_particle[e];
+  for (std::size_t e = 0; e < scratch.slot_particle.size(); ++e)
+    skin.edge_particles[e].particle = scratch.slot_particle[e];
   if (!length) {
     prestress_visits(disks, topology, gaps, radius_of_gap, pressure, scratch.slot, skin);
     skin.perimeter = NAN;
     return skin;
   }
-  std::vector<Vec2>& end_direction = scratch.end_direction;  // of each covered arc's end, where its skin arc's probe centre lies too
+  std::vector<Vec2>& end_direction =
+      scratch.end_direction;  // of each covered arc's end, where its skin arc's probe centre lies too
   end_direction.resize(outline ? n : 0);
   for (std::size_t k = 0; k < n; ++k) {
     const std::size_t i = topology.particle[k];
@@ -223,7 +231,8 @@ Skin evaluate_skin_unscaled(const Packing& disks, const SkinTopology& topology, 
     const auto [start, end] = arc_ends(gaps[previous], gaps[k]);
     const double alpha = fast_turn_angle(cross(start, end), dot(start, end));
     if (!(alpha > 0)) throw_arc_not_positive(i);
-    const ArcPrestress prestress = covered_arc_prestress(d.radius, start, end, radius_of_gap(previous), radius_of_gap(k), pressure);
+    const ArcPrestress prestress =
+        covered_arc_prestress(d.radius, start, end, radius_of_gap(previous), radius_of_gap(k), pressure);
     add_arc(skin.edge_particles[scratch.slot[k]], alpha, prestress);
     perimeter += d.radius * alpha;
     if (!outline) continue;
@@ -241,7 +250,8 @@ Skin evaluate_skin_unscaled(const Packing& disks, const SkinTopology& topology, 
   }
   // Without the outline, the skin arcs' lengths only (the same products, added in the same order).
   if (output == SkinOutput::prestress_and_length)
-    for (std::size_t k = 0; k < n; ++k) perimeter += radius_of_gap(k) * (gaps[k].beta_from.complement + gaps[k].beta_to.complement);
+    for (std::size_t k = 0; k < n; ++k)
+      perimeter += radius_of_gap(k) * (gaps[k].beta_from.complement + gaps[k].beta_to.complement);
   if (outline) skin.arcs.resize(n);
   for (std::size_t k = 0; k < n && outline; ++k) {
     const GapEnds& g = gaps[k];

@@ -51,8 +51,8 @@ __attribute__((target("avx2"), always_inline)) inline v4l outside_root_range(v4d
   return ~((product >= low) & (product <= high));
 }
 
-__attribute__((target("avx2"))) bool four_gap_turns_avx2(const double* x, const double* y, const double* r, const double* rs,
-                                                        GapTurns* out) {
+__attribute__((target("avx2"))) bool four_gap_turns_avx2(const double* x, const double* y, const double* r,
+                                                         const double* rs, GapTurns* out) {
   const v4d vx = _mm256_loadu_pd(x + 1) - _mm256_loadu_pd(x), vy = _mm256_loadu_pd(y + 1) - _mm256_loadu_pd(y);
   const v4d R_i = _mm256_loadu_pd(r), R_j = _mm256_loadu_pd(r + 1), R_s = _mm256_loadu_pd(rs);
   const v4d d = _mm256_sqrt_pd(vx * vx + vy * vy);
@@ -68,16 +68,15 @@ __attribute__((target("avx2"))) bool four_gap_turns_avx2(const double* x, const 
   // the scaling is exact and cancels from the ratios, so it changes no bit unless a product underflows,
   // and a product below 2^-1000 goes to the scalar path.)
   const v4d zero{0, 0, 0, 0};
-  const v4l scalar_path = (c_plus_a_minus_b < zero) | (c_minus_a_plus_b < zero) |
-                          (a_plus_b_minus_c < zero) | outside_root_range(opposite_i) | outside_root_range(adjacent_i) |
+  const v4l scalar_path = (c_plus_a_minus_b < zero) | (c_minus_a_plus_b < zero) | (a_plus_b_minus_c < zero) |
+                          outside_root_range(opposite_i) | outside_root_range(adjacent_i) |
                           outside_root_range(opposite_j) | outside_root_range(adjacent_j);
   if (_mm256_movemask_pd(reinterpret_cast<__m256d>(scalar_path)) != 0) return false;
   v4d from_cos, from_sin, to_cos, to_sin;
   turn4(_mm256_sqrt_pd(opposite_i), _mm256_sqrt_pd(adjacent_i), from_cos, from_sin);
   turn4(_mm256_sqrt_pd(opposite_j), _mm256_sqrt_pd(adjacent_j), to_cos, to_sin);
   const v4d along_x = vx / d, along_y = vy / d;
-  for (int q = 0; q < 4; ++q)
-    out[q] = {{along_x[q], along_y[q]}, {from_cos[q], from_sin[q]}, {to_cos[q], to_sin[q]}};
+  for (int q = 0; q < 4; ++q) out[q] = {{along_x[q], along_y[q]}, {from_cos[q], from_sin[q]}, {to_cos[q], to_sin[q]}};
   return true;
 }
 

@@ -6,9 +6,9 @@
 #include <cmath>
 
 #include "analytic/contact_laws.hpp"
-#include "core/input_error.hpp"
 #include "analytic/network_assembly.hpp"
 #include "analytic/truss_solve.hpp"
+#include "core/input_error.hpp"
 #include "skin/prestress_loads.hpp"
 
 namespace vac {
@@ -18,7 +18,8 @@ HertzSolution solve_hertz_network(const Packing& disks, const std::vector<Contac
   require_positive_finite("Young's modulus E", law.young_modulus_MPa, "MPa");
   if (!(law.poisson_ratio > -1.0 && law.poisson_ratio < 0.5))
     throw InputError("Poisson's ratio nu = " + format_number(law.poisson_ratio) + ": must lie in (-1, 0.5)");
-  const NetworkSolution rigid = solve_linear_network(disks, contacts, skin_prestress_loads(disks, skin_radius, pressure));
+  const NetworkSolution rigid =
+      solve_linear_network(disks, contacts, skin_prestress_loads(disks, skin_radius, pressure));
   const std::size_t n = disks.size();
   std::vector<double> K(contacts.size());
   for (std::size_t c = 0; c < contacts.size(); ++c)
@@ -46,7 +47,8 @@ HertzSolution solve_hertz_network(const Packing& disks, const std::vector<Contac
   // packing. A branch is (X_j - X_i) + (u_j - u_i): the overlap of 0.1 mm then keeps its digits on a
   // beam 20 m long, where differences of deformed coordinates near 2e4 mm would lose four of them.
   std::vector<Vec2> branch0(contacts.size());
-  for (std::size_t c = 0; c < contacts.size(); ++c) branch0[c] = disks[contacts[c].j].centre - disks[contacts[c].i].centre;
+  for (std::size_t c = 0; c < contacts.size(); ++c)
+    branch0[c] = disks[contacts[c].j].centre - disks[contacts[c].i].centre;
   struct State {
     std::vector<Vec2> net, prestress;
     std::vector<double> force;

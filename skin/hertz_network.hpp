@@ -21,7 +21,7 @@ namespace vac {
 // 1e-11 of the largest contact force.
 struct HertzSolution {
   NetworkSolution network;
-  Packing deformed;       // mm
+  Packing deformed;  // mm
   int iterations = 0;
 };
 HertzSolution solve_hertz_network(const Packing& disks, const std::vector<Contact>& contacts, double skin_radius,

@@ -31,8 +31,8 @@ SkinRadiusSolution brent_on_log_radius(const std::function<double(double)>& f, d
   std::unique_ptr<gsl_root_fsolver, decltype(&gsl_root_fsolver_free)> solver(
       gsl_root_fsolver_alloc(gsl_root_fsolver_brent), gsl_root_fsolver_free);
   if (gsl_root_fsolver_set(solver.get(), &F, std::log(lo), std::log(hi)) != GSL_SUCCESS)
-    throw InputError("the skin radius solve has no sign change between R_s = " + format_number(lo) + " and " + format_number(hi) +
-                     " (in units of the packing's scale): no root is bracketed");
+    throw InputError("the skin radius solve has no sign change between R_s = " + format_number(lo) + " and " +
+                     format_number(hi) + " (in units of the packing's scale): no root is bracketed");
   SkinRadiusSolution s;
   bool converged = false;
   for (s.iterations = 1; s.iterations <= 300 && !converged; ++s.iterations) {
@@ -43,9 +43,10 @@ SkinRadiusSolution brent_on_log_radius(const std::function<double(double)>& f, d
   // Brent halves a bracket of at most ln(1e21 / 1e-9) = 69 at worst every other step: 300 steps are far
   // more than 1e-13 needs, so not converging means f is not a continuous function of R_s here.
   if (!converged)
-    throw InputError("the skin radius solve did not meet its tolerance (1e-13 in ln R_s) in 300 Brent steps between R_s = " +
-                     format_number(std::exp(gsl_root_fsolver_x_lower(solver.get()))) + " and " +
-                     format_number(std::exp(gsl_root_fsolver_x_upper(solver.get()))) + " (in units of the packing's scale)");
+    throw InputError(
+        "the skin radius solve did not meet its tolerance (1e-13 in ln R_s) in 300 Brent steps between R_s = " +
+        format_number(std::exp(gsl_root_fsolver_x_lower(solver.get()))) + " and " +
+        format_number(std::exp(gsl_root_fsolver_x_upper(solver.get()))) + " (in units of the packing's scale)");
   s.skin_radius = std::exp(gsl_root_fsolver_root(solver.get()));
   return s;
 }
@@ -67,7 +68,8 @@ SkinRadiusSolution solve_near(const std::function<double(double)>& f, double gue
       f_lo = f(lo);
       if (f_lo > 0) break;
     }
-    if (k == 199) throw InputError(std::string(what) + ": no skin radius within 2^200 of " + format_number(guess) + " mm");
+    if (k == 199)
+      throw InputError(std::string(what) + ": no skin radius within 2^200 of " + format_number(guess) + " mm");
   }
   return brent_on_log_radius(f, lo, hi);
 }
@@ -96,8 +98,9 @@ void require_finite_circumference(const Disk& d) {
 
 [[noreturn]] void single_disk_length(const Disk& d) {
   require_finite_circumference(d);
-  throw InputError("a single disk's skin is its circumference 2 pi r = " + format_number(2 * std::numbers::pi * d.radius) +
-                   " mm whatever R_s: a skin length cannot set the skin radius");
+  throw InputError(
+      "a single disk's skin is its circumference 2 pi r = " + format_number(2 * std::numbers::pi * d.radius) +
+      " mm whatever R_s: a skin length cannot set the skin radius");
 }
 
 // One disk: L = 2 pi r for any R_s, so T = EA (2 pi r - L0)/L0 sets R_s = T / P_v directly.
@@ -128,7 +131,8 @@ SkinRadiusSolution skin_radius_for_length_near(const Packing& disks, double targ
   }
   const ScaledProblem p(disks);
   const double L = target_length / p.factor;
-  SkinRadiusSolution s = solve_near([&](double rs) { return skin_length(p.disks, rs) - L; }, guess / p.factor, "constant skin length");
+  SkinRadiusSolution s =
+      solve_near([&](double rs) { return skin_length(p.disks, rs) - L; }, guess / p.factor, "constant skin length");
   s.length = skin_length(p.disks, s.skin_radius);
   return p.back(s);
 }
@@ -150,7 +154,8 @@ SkinRadiusSolution skin_radius_for_elastic_skin_near(const Packing& disks, doubl
     const SkinLengthRange range = unscaled_range(p.disks);
     if (L0 >= range.tight_wrap_length)
       throw InputError("rest length L0 = " + format_number(rest_length) + " mm is at least the tight-wrap length " +
-                       format_number(range.tight_wrap_length * p.factor) + " mm: the skin is slack and carries no tension");
+                       format_number(range.tight_wrap_length * p.factor) +
+                       " mm: the skin is slack and carries no tension");
     throw;
   }
   s.length = skin_length(p.disks, s.skin_radius);
@@ -178,7 +183,8 @@ SkinLengthRange unscaled_range(const Packing& disks) {
     double hi = lo;
     for (int k = 0; !detail::inflated_disks_connected(disks, hi); ++k) {
       hi *= 2;
-      if (hi > range.largest_radius || k == max_doublings) throw InputError("no skin radius up to 1e12 r_max closes this packing");
+      if (hi > range.largest_radius || k == max_doublings)
+        throw InputError("no skin radius up to 1e12 r_max closes this packing");
     }
     // A bracket [hi / 2, hi] halved to 1e-15 of hi: 50 halvings; 64 is the bound.
     lo = hi / 2;
@@ -200,7 +206,8 @@ SkinLengthRange skin_length_range(const Packing& disks) {
   if (disks.empty()) throw InputError("the packing has no disks");
   const ScaledProblem p(disks);
   SkinLengthRange r = unscaled_range(p.disks);
-  r.smallest_radius *= p.factor, r.largest_radius *= p.factor, r.tight_wrap_length *= p.factor, r.hull_length *= p.factor;
+  r.smallest_radius *= p.factor, r.largest_radius *= p.factor, r.tight_wrap_length *= p.factor,
+      r.hull_length *= p.factor;
   return r;
 }
 
@@ -217,8 +224,8 @@ SkinRadiusSolution skin_radius_for_length(const Packing& disks, double target_le
     throw InputError("skin length L = " + format_number(target_length) + " mm is above the tight wrap " +
                      format_number(range.tight_wrap_length * p.factor) + " mm (at R_s = " +
                      format_number(range.smallest_radius * p.factor) + " mm): the skin would be slack");
-  SkinRadiusSolution s = brent_on_log_radius([&](double rs) { return skin_length(p.disks, rs) - L; }, range.smallest_radius,
-                                             range.largest_radius);
+  SkinRadiusSolution s = brent_on_log_radius([&](double rs) { return skin_length(p.disks, rs) - L; },
+                                             range.smallest_radius, range.largest_radius);
   s.length = skin_length(p.disks, s.skin_radius);
   return p.back(s);
 }
@@ -234,7 +241,8 @@ SkinRadiusSolution skin_radius_for_elastic_skin(const Packing& disks, double axi
   const double L0 = rest_length / p.factor, P = pressure * p.factor;
   if (L0 >= range.tight_wrap_length)
     throw InputError("rest length L0 = " + format_number(rest_length) + " mm is at least the tight-wrap length " +
-                     format_number(range.tight_wrap_length * p.factor) + " mm: the skin is slack and carries no tension");
+                     format_number(range.tight_wrap_length * p.factor) +
+                     " mm: the skin is slack and carries no tension");
   // g(R_s) = EA (L - L0)/L0 - R_s P_v: positive at the tight wrap, decreasing, -> -infinity.
   const auto g = [&](double rs) { return axial_stiffness * (skin_length(p.disks, rs) - L0) / L0 - rs * P; };
   if (g(range.largest_radius) > 0)

@@ -18,9 +18,12 @@ NetworkLaw parse_network_law(std::string_view name, std::string_view option) {
 
 const char* network_law_name(NetworkLaw law) {
   switch (law) {
-    case NetworkLaw::rigid: return "rigid";
-    case NetworkLaw::linear: return "linear";
-    case NetworkLaw::hertz: return "hertz";
+    case NetworkLaw::rigid:
+      return "rigid";
+    case NetworkLaw::linear:
+      return "linear";
+    case NetworkLaw::hertz:
+      return "hertz";
   }
   return "?";
 }
@@ -47,7 +50,8 @@ PackingForces solve_packing_forces(const Packing& disks, const std::vector<Conta
       for (std::size_t c = 0; c < contacts.size(); ++c) {
         const Disk& a = disks[contacts[c].i];
         const Disk& b = disks[contacts[c].j];
-        const double overlap = a.radius + b.radius - norm(h.deformed[contacts[c].j].centre - h.deformed[contacts[c].i].centre);
+        const double overlap =
+            a.radius + b.radius - norm(h.deformed[contacts[c].j].centre - h.deformed[contacts[c].i].centre);
         tangent[c] = hertz_tangent_stiffness(hertz_coefficient(spec.hertz, a.radius, b.radius), overlap);
       }
       for (const ContactForce& f : solve_linear_network(disks, contacts, loads, tangent).contacts)

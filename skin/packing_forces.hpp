@@ -19,12 +19,12 @@ const char* network_law_name(NetworkLaw law);
 
 struct NetworkLawSpec {
   NetworkLaw law = NetworkLaw::rigid;
-  double kn_MPa = 1e4;   // linear: N/mm per mm of overlap
+  double kn_MPa = 1e4;    // linear: N/mm per mm of overlap
   HertzContactLaw hertz;  // hertz
 };
 
 struct PackingForces {
-  Packing geometry;                // undeformed, or the Hertz static state (mm)
+  Packing geometry;  // undeformed, or the Hertz static state (mm)
   NetworkSolution network;
   std::vector<double> linearized;  // hertz only: F_n of the linearised network (N/mm), per contact
   int iterations = 0;              // hertz only: Newton steps

@@ -6,7 +6,8 @@ namespace vac {
 
 std::vector<Vec2> skin_prestress_loads(const Packing& disks, double skin_radius, double pressure) {
   std::vector<Vec2> loads(disks.size());
-  for (const ParticlePrestress& p : compute_skin(disks, skin_radius, pressure).edge_particles) loads[p.particle] = p.total;
+  for (const ParticlePrestress& p : compute_skin(disks, skin_radius, pressure).edge_particles)
+    loads[p.particle] = p.total;
   return loads;
 }
 

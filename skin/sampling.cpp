@@ -9,7 +9,8 @@
 
 namespace vac {
 
-std::vector<Vec2> skin_points_at_spacing(const Skin& skin, const Packing& disks, double max_spacing, std::size_t max_points) {
+std::vector<Vec2> skin_points_at_spacing(const Skin& skin, const Packing& disks, double max_spacing,
+                                         std::size_t max_points) {
   if (!(max_spacing > 0) || !std::isfinite(max_spacing))
     throw InputError("bead spacing " + format_number(max_spacing) + " mm: must be a positive, finite length");
   const std::vector<OutlineArc> pieces = skin_outline_arcs(skin, disks);
@@ -27,7 +28,8 @@ std::vector<Vec2> skin_points_at_spacing(const Skin& skin, const Packing& disks,
   double piece_start = 0;
   for (std::size_t k = 0; k < n; ++k) {
     const double s = total * static_cast<double>(k) / static_cast<double>(n);
-    while (piece + 1 < pieces.size() && s >= piece_start + pieces[piece].length()) piece_start += pieces[piece++].length();
+    while (piece + 1 < pieces.size() && s >= piece_start + pieces[piece].length())
+      piece_start += pieces[piece++].length();
     points.push_back(pieces[piece].at_length(std::min(s - piece_start, pieces[piece].length())));
   }
   return points;

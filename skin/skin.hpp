@@ -27,8 +27,8 @@ struct SkinTopology {
 
 struct CoveredArc {
   std::size_t particle = 0;
-  double theta_start = 0;  // rad, counter-clockwise from here ...
-  double alpha = 0;        // ... through the covered angle (rad)
+  double theta_start = 0;       // rad, counter-clockwise from here ...
+  double alpha = 0;             // ... through the covered angle (rad)
   Vec2 start_point, end_point;  // inflection points (mm)
   ArcPrestress prestress;       // forces on the particle from this arc (N/mm, N mm/mm)
 };
@@ -43,21 +43,21 @@ struct SkinArc {
 
 struct ParticlePrestress {
   std::size_t particle = 0;
-  double alpha = 0;       // rad, summed over its covered arcs
-  Vec2 direct;            // N/mm
-  Vec2 skin;              // N/mm, both skin forces of every covered arc
-  Vec2 total;             // N/mm
-  double torque = 0;      // N mm/mm about its centre
+  double alpha = 0;   // rad, summed over its covered arcs
+  Vec2 direct;        // N/mm
+  Vec2 skin;          // N/mm, both skin forces of every covered arc
+  Vec2 total;         // N/mm
+  double torque = 0;  // N mm/mm about its centre
 };
 
 struct Skin {
   SkinTopology topology;
-  std::vector<CoveredArc> covered;    // one per visit, in order
-  std::vector<SkinArc> arcs;          // arcs[k] joins covered[k] to covered[k+1]
+  std::vector<CoveredArc> covered;                // one per visit, in order
+  std::vector<SkinArc> arcs;                      // arcs[k] joins covered[k] to covered[k+1]
   std::vector<ParticlePrestress> edge_particles;  // sorted by particle index
-  double perimeter = 0;  // mm
-  double area = 0;       // mm^2 enclosed by the skin
-  double pressure = 0;   // MPa
+  double perimeter = 0;                           // mm
+  double area = 0;                                // mm^2 enclosed by the skin
+  double pressure = 0;                            // MPa
 };
 
 }  // namespace vac

@@ -1,14 +1,14 @@
 // trace_skin: validation, the connectivity of the inflated disks, and the walk around the outer
 // boundary of their union.
 #include <algorithm>
-#include <cstdio>
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 #include <numeric>
 #include <string>
 
-#include "core/cell_grid.hpp"
 #include "analytic/edge_particle.hpp"
+#include "core/cell_grid.hpp"
 #include "core/input_error.hpp"
 #include "skin/skin.hpp"
 #include "skin/unscaled.hpp"
@@ -20,7 +20,6 @@ namespace {
 
 using detail::smallest_resolved_fraction;
 using detail::two_pi;
-
 
 std::vector<Vec2> centres_of(const Packing& disks) {
   std::vector<Vec2> c(disks.size());
@@ -61,11 +60,12 @@ using TreeEdges = std::vector<std::pair<std::uint32_t, std::uint32_t>>;
   // The ratio in long double (to 1e-4951): in double it underflows to 0 for a subnormal radius.
   char ratio[32];
   std::snprintf(ratio, sizeof ratio, "%.3Lg", static_cast<long double>(r) / static_cast<long double>(extent));
-  throw InputError("disk " + std::to_string(smallest) + " radius " + format_number(r) + " mm is " + ratio +
-                   " of the packing's extent " + significant(extent, 6) +
-                   " mm (the largest |x| or |y| of a centre plus the largest radius): the skin resolves radii down to " +
-                   significant(smallest_resolved_fraction, 3) +
-                   " of the extent (1024 ulps of the coordinates); below that a disk's outline is rounding noise");
+  throw InputError(
+      "disk " + std::to_string(smallest) + " radius " + format_number(r) + " mm is " + ratio +
+      " of the packing's extent " + significant(extent, 6) +
+      " mm (the largest |x| or |y| of a centre plus the largest radius): the skin resolves radii down to " +
+      significant(smallest_resolved_fraction, 3) +
+      " of the extent (1024 ulps of the coordinates); below that a disk's outline is rounding noise");
 }
 
 // Every edge of `tree` still an overlap of inflated disks at s (and no two disks of it at one centre),
@@ -90,7 +90,8 @@ double validate(const Packing& disks, double skin_radius) {
   bool valid = true;
   double r_min = INFINITY, r_max = 0, reach = 0;
   for (const Disk& d : disks) {
-    valid &= int{std::isfinite(d.centre.x)} & int{std::isfinite(d.centre.y)} & int{std::isfinite(d.radius)} & int{d.radius > 0.0};
+    valid &= int{std::isfinite(d.centre.x)} & int{std::isfinite(d.centre.y)} & int{std::isfinite(d.radius)} &
+             int{d.radius > 0.0};
     r_min = d.radius < r_min ? d.radius : r_min;
     r_max = d.radius > r_max ? d.radius : r_max;
     const double far = std::max(std::fabs(d.centre.x), std::fabs(d.centre.y));
@@ -98,7 +99,8 @@ double validate(const Packing& disks, double skin_radius) {
   }
   if (valid) {
     // Halves: reach + r_max may overflow near 1.8e308.
-    if (r_min < 2 * smallest_resolved_fraction * (0.5 * reach + 0.5 * r_max)) throw_unresolved_radius(disks, reach + r_max);
+    if (r_min < 2 * smallest_resolved_fraction * (0.5 * reach + 0.5 * r_max))
+      throw_unresolved_radius(disks, reach + r_max);
     return r_max;
   }
   for (std::size_t i = 0; i < disks.size(); ++i) {
@@ -158,9 +160,10 @@ UnionFind components_at_large_inflation(const Packing& disks, double s, double u
     else
       cells.back().end = k + 1;
   auto find_cell = [&](long long cx, long long cy) -> const Cell* {
-    const auto it = std::lower_bound(cells.begin(), cells.end(), std::pair{cx, cy}, [](const Cell& c, const std::pair<long long, long long>& key) {
-      return c.cx != key.first ? c.cx < key.first : c.cy < key.second;
-    });
+    const auto it = std::lower_bound(cells.begin(), cells.end(), std::pair{cx, cy},
+                                     [](const Cell& c, const std::pair<long long, long long>& key) {
+                                       return c.cx != key.first ? c.cx < key.first : c.cy < key.second;
+                                     });
     return it != cells.end() && it->cx == cx && it->cy == cy ? &*it : nullptr;
   };
   UnionFind uf(disks.size());
@@ -201,7 +204,8 @@ UnionFind components_at_large_inflation(const Packing& disks, double s, double u
 // `tree`, when given, receives the edges of a spanning forest (each an overlapping pair).
 UnionFind components_at(const Packing& disks, double s, double r_max, double unit, TreeEdges* tree = nullptr) {
   double extent = 0;
-  for (const Disk& d : disks) extent = std::max({extent, std::fabs(d.centre.x - disks[0].centre.x), std::fabs(d.centre.y - disks[0].centre.y)});
+  for (const Disk& d : disks)
+    extent = std::max({extent, std::fabs(d.centre.x - disks[0].centre.x), std::fabs(d.centre.y - disks[0].centre.y)});
   // (Cell numbers must fit a long long: a spread of more than 1e15 cells takes the pair search.)
   if (s > 2.0 * r_max && extent / s < 1e15) return components_at_large_inflation(disks, s, unit, tree);
   UnionFind uf(disks.size());
@@ -219,7 +223,8 @@ UnionFind components_at(const Packing& disks, double s, double r_max, double uni
 }
 
 // The narrowest gap between the cluster of `seed` and any other disk, named in the error.
-[[noreturn]] void throw_not_connected(const Packing& disks, UnionFind& uf, std::size_t seed, double skin_radius, double unit) {
+[[noreturn]] void throw_not_connected(const Packing& disks, UnionFind& uf, std::size_t seed, double skin_radius,
+                                      double unit) {
   const std::size_t root = uf.find(seed);
   double best_gap = INFINITY;
   std::size_t best_i = 0, best_j = 0;
@@ -233,9 +238,9 @@ UnionFind components_at(const Packing& disks, double s, double r_max, double uni
   const auto [a, b] = std::minmax(best_i, best_j);
   throw InputError("the inflated disks are not one connected cluster at R_s = " + format_number(skin_radius * unit) +
                    " mm, so one skin cannot close the packing: the gap between disks " + std::to_string(a) + " and " +
-                   std::to_string(b) + " is " + format_number(best_gap * unit) + " mm > 2 R_s = " +
-                   format_number(2.0 * skin_radius * unit) + " mm (R_s >= " + format_number(0.5 * best_gap * unit) +
-                   " mm would close it)");
+                   std::to_string(b) + " is " + format_number(best_gap * unit) +
+                   " mm > 2 R_s = " + format_number(2.0 * skin_radius * unit) +
+                   " mm (R_s >= " + format_number(0.5 * best_gap * unit) + " mm would close it)");
 }
 
 // Disks that can touch the outer boundary, found by flood-filling the exterior of the union of disks
@@ -302,8 +307,10 @@ std::vector<std::size_t> exterior_candidates(const Packing& disks, double s, dou
       for (long x = std::max(0L, x0); x <= std::min(nx - 1, x1) && !touches; ++x) {
         if (at(x, y) != reached) continue;
         // Distance from the centre to the cell's rectangle.
-        const double qx = std::clamp(d.centre.x, lo.x + static_cast<double>(x) * h, lo.x + static_cast<double>(x + 1) * h);
-        const double qy = std::clamp(d.centre.y, lo.y + static_cast<double>(y) * h, lo.y + static_cast<double>(y + 1) * h);
+        const double qx =
+            std::clamp(d.centre.x, lo.x + static_cast<double>(x) * h, lo.x + static_cast<double>(x + 1) * h);
+        const double qy =
+            std::clamp(d.centre.y, lo.y + static_cast<double>(y) * h, lo.y + static_cast<double>(y + 1) * h);
         touches = norm(Vec2{qx, qy} - d.centre) <= reach;
       }
     if (touches) candidates.push_back(i);
@@ -349,12 +356,13 @@ void trace_connectivity(const Packing& disks, double skin_radius, double r_max, 
 
 }  // namespace
 
-ConnectivityCertificate connectivity_certificate_from_pairs(std::size_t n, const std::uint32_t* first, const std::uint32_t* second,
-                                                            std::size_t pairs) {
+ConnectivityCertificate connectivity_certificate_from_pairs(std::size_t n, const std::uint32_t* first,
+                                                            const std::uint32_t* second, std::size_t pairs) {
   ConnectivityCertificate certificate;
   UnionFind uf(n);
   for (std::size_t c = 0; c < pairs && certificate.edges.size() + 1 < n; ++c)
-    if (first[c] < n && second[c] < n && uf.unite(first[c], second[c])) certificate.edges.emplace_back(first[c], second[c]);
+    if (first[c] < n && second[c] < n && uf.unite(first[c], second[c]))
+      certificate.edges.emplace_back(first[c], second[c]);
   return certificate;
 }
 
@@ -382,8 +390,8 @@ double connectivity_slack(const Packing& disks, const ConnectivityCertificate& c
   return std::max(slack, 0.0);
 }
 
-SkinTopology trace_skin_unscaled(const Packing& disks, double skin_radius, double unit, ConnectivityCertificate* certificate,
-                                 WalkRecord* record) {
+SkinTopology trace_skin_unscaled(const Packing& disks, double skin_radius, double unit,
+                                 ConnectivityCertificate* certificate, WalkRecord* record) {
   if (record) *record = {};
   // The radii's extremes, and the start: the disk reaching furthest in +x is on the outer boundary, at
   // angle 0 (the first of equals).
@@ -404,7 +412,8 @@ SkinTopology trace_skin_unscaled(const Packing& disks, double skin_radius, doubl
     ++certificate->reuses;
   } else {
     if (certificate) ++certificate->searches, certificate->edges.clear();
-    trace_connectivity(disks, skin_radius, r_max, s_check, start, unit, filter_inflation, certificate ? &certificate->edges : nullptr);
+    trace_connectivity(disks, skin_radius, r_max, s_check, start, unit, filter_inflation,
+                       certificate ? &certificate->edges : nullptr);
   }
 
   SkinTopology topology;
@@ -445,8 +454,8 @@ SkinTopology trace_skin_unscaled(const Packing& disks, double skin_radius, doubl
   constexpr double tie_tolerance = 1e-12;
   struct Screened {
     std::size_t disk;
-    double turn;            // pseudo-angle, skin_walk_screen.hpp
-    double exact = NAN;     // rad, where evaluated
+    double turn;         // pseudo-angle, skin_walk_screen.hpp
+    double exact = NAN;  // rad, where evaluated
     double d = 0;
   };
   std::vector<Screened> screened;
@@ -474,7 +483,8 @@ SkinTopology trace_skin_unscaled(const Packing& disks, double skin_radius, doubl
       const double squared = v.x * v.x + v.y * v.y;
       if (squared > reach * reach * (1.0 + 1e-12)) {
         // (A disk further than reach + the slack so far cannot lower it: no square root for it.)
-        if (record && squared < (reach + far_slack) * (reach + far_slack)) far_slack = std::min(far_slack, std::sqrt(squared) - reach);
+        if (record && squared < (reach + far_slack) * (reach + far_slack))
+          far_slack = std::min(far_slack, std::sqrt(squared) - reach);
         return;
       }
       const double d = norm(v);
@@ -518,7 +528,8 @@ SkinTopology trace_skin_unscaled(const Packing& disks, double skin_radius, doubl
           const Disk& dj = disks[candidates[k]];
           const Vec2 v = dj.centre - di.centre;
           const double reach = di.radius + dj.radius + 2.0 * skin_radius, squared = v.x * v.x + v.y * v.y;
-          if (squared < (reach + far_slack) * (reach + far_slack)) far_slack = std::min(far_slack, std::sqrt(squared) - reach);
+          if (squared < (reach + far_slack) * (reach + far_slack))
+            far_slack = std::min(far_slack, std::sqrt(squared) - reach);
         });
         clearance = grid.unvisited_clearance(di.centre, 2) - reach_max;
       }
@@ -534,7 +545,8 @@ SkinTopology trace_skin_unscaled(const Packing& disks, double skin_radius, doubl
         WalkCompetitor w;
         w.triangle = {c.d, a, disks[c.disk].radius + skin_radius};
         const bool exact = !std::isnan(c.exact);
-        w.order_margin = (exact ? c.exact - best_turn : c.turn - winner_pseudo - 2.0 * screen_error) - tie_tolerance - turn_rounding;
+        w.order_margin =
+            (exact ? c.exact - best_turn : c.turn - winner_pseudo - 2.0 * screen_error) - tie_tolerance - turn_rounding;
         w.wrap_margin = exact ? two_pi - c.exact - turn_rounding : 4.0 - c.turn - screen_error;
         record->competitors.push_back(w);
       }

@@ -65,17 +65,18 @@ CarriedPass carried_pass(const DiskView& disks, const Disk* seen, double inverse
 struct CarriedMotion {
   double moved = INFINITY;  // the largest displacement of a centre, in scaled lengths
   bool same_radii = false;
-  std::size_t start = 0;    // the disk reaching furthest in +x (the first of equals): a fresh walk's start
+  std::size_t start = 0;  // the disk reaching furthest in +x (the first of equals): a fresh walk's start
 };
 // The topology of a fresh trace_skin_unscaled(disks, skin_radius), from `carried` without a walk, when its
 // bound holds (skin/carried_skin.hpp); false when a fresh walk is needed.
-bool carry_walk(const Packing& disks, double factor, double skin_radius, const CarriedMotion& motion, CarriedSkinAccess::State& carried,
-                SkinTopology& topology);
+bool carry_walk(const Packing& disks, double factor, double skin_radius, const CarriedMotion& motion,
+                CarriedSkinAccess::State& carried, SkinTopology& topology);
 // What an evaluation computes: everything; the prestress and the perimeter (the same bits, without the
 // points, skin arcs and area); or the prestress alone (without the perimeter and the covered angles alpha:
 // the arctangents only the length needs, three in every visit). Each throws where the others throw.
 enum class SkinOutput { outline, prestress_and_length, prestress };
 Skin evaluate_skin_unscaled(const Packing& disks, const SkinTopology& topology, double skin_radius, double pressure,
-                            const std::vector<double>& gap_radius, double unit, SkinOutput output = SkinOutput::outline);
+                            const std::vector<double>& gap_radius, double unit,
+                            SkinOutput output = SkinOutput::outline);
 
 }  // namespace vac::detail

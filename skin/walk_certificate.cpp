@@ -33,11 +33,13 @@ bool visit_holds(const WalkRecord& r, const WalkVisitBound& v, double eps) {
 double entry_angle_bound(const WalkTriangle& t, double eps) {
   if (!(eps < t.d)) return INFINITY;
   const double nearer = t.d - eps;
-  const double s1 = t.a + t.c + t.d - eps, s2 = t.c - t.a + t.d - eps, s3 = t.a - t.c + t.d - eps, s4 = t.a + t.c - t.d - eps;
+  const double s1 = t.a + t.c + t.d - eps, s2 = t.c - t.a + t.d - eps, s3 = t.a - t.c + t.d - eps,
+               s4 = t.a + t.c - t.d - eps;
   if (!(s2 > 0.0 && s3 > 0.0 && s4 > 0.0)) return INFINITY;
   const double direction = eps / nearer;
   const double further = t.d + eps;
-  const double beta = eps * (further * further + std::fabs(t.c * t.c - t.a * t.a)) / (std::sqrt(s1 * s2 * s3 * s4) * nearer);
+  const double beta =
+      eps * (further * further + std::fabs(t.c * t.c - t.a * t.a)) / (std::sqrt(s1 * s2 * s3 * s4) * nearer);
   return (direction + beta) * bound_safety;
 }
 
@@ -61,7 +63,8 @@ double certified_displacement(const WalkRecord& record, double r_min) {
     for (std::uint32_t k = v.competitors_begin; k < v.competitors_end; ++k) {
       const WalkCompetitor& c = record.competitors[k];
       const double own = bound_slope(c.triangle);
-      delta = std::min({delta, 0.5 * c.order_margin / (2.0 * (own + winner)), 0.5 * c.wrap_margin / (2.0 * (own + theta))});
+      delta =
+          std::min({delta, 0.5 * c.order_margin / (2.0 * (own + winner)), 0.5 * c.wrap_margin / (2.0 * (own + theta))});
     }
   }
   if (!(delta > 0x1p-30 * r_min)) return 0.0;

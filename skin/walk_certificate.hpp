@@ -48,7 +48,7 @@ struct WalkCompetitor {
 struct WalkVisitBound {
   WalkTriangle winner, entered_from;
   double covered_low = 0, covered_high = 0;  // rad: how far the covered arc may shrink, and grow
-  double far_slack = 0;  // length: every disk not competing is at least this further than reach
+  double far_slack = 0;                      // length: every disk not competing is at least this further than reach
   std::uint32_t competitors_begin = 0, competitors_end = 0;
 };
 

@@ -59,11 +59,14 @@ BaselineComparison compare_with_baseline(const VerificationRun& run, const std::
     ++c.compared_results;
     const double old_value = number_of((*it->second)["computed"]);
     // A one-sided check (holds when computed > reference) has no width: its verdict is what counts.
-    const bool moved = r.above ? (old_value > r.expected) != (r.got > r.expected) : !same(old_value, r.got, r.tolerance);
+    const bool moved =
+        r.above ? (old_value > r.expected) != (r.got > r.expected) : !same(old_value, r.got, r.tolerance);
     if (moved) c.drifts.push_back({r.scenario + ": " + r.item, old_value, r.got, r.tolerance, r.timing, ""});
   }
   for (const auto& [key, r] : old_results)
-    if (!seen.count(key)) c.drifts.push_back({key.first + ": " + key.second, number_of((*r)["computed"]), NAN, 0, false, "missing in this run"});
+    if (!seen.count(key))
+      c.drifts.push_back(
+          {key.first + ": " + key.second, number_of((*r)["computed"]), NAN, 0, false, "missing in this run"});
   std::map<std::string, const nlohmann::json*> old_figures;
   for (const auto& f : base["figures"])
     if (f.is_object() && f.contains("name")) old_figures[f["name"].get<std::string>()] = &f;
@@ -88,8 +91,8 @@ BaselineComparison compare_with_baseline(const VerificationRun& run, const std::
           ++c.compared_points;
           const double old_value = number_of(then[k]);
           if (!same(old_value, now[k], figure_tolerance * std::max(std::fabs(old_value), std::fabs(now[k])))) {
-            c.drifts.push_back({f.name + ": " + s.label + " (" + axis + "[" + std::to_string(k) + "])", old_value, now[k],
-                                figure_tolerance * std::fabs(old_value), timing, ""});
+            c.drifts.push_back({f.name + ": " + s.label + " (" + axis + "[" + std::to_string(k) + "])", old_value,
+                                now[k], figure_tolerance * std::fabs(old_value), timing, ""});
             break;  // one point per series names the drift
           }
         }
@@ -108,8 +111,9 @@ void print_comparison(const BaselineComparison& c, std::ostream& out) {
       out << io::wrapped(head + ": " + d.what + ": " + d.remark, io::terminal_width, "    ", 2);
       continue;
     }
-    out << io::wrapped(head + ": " + d.what + ": old " + significant(d.old_value, 10) + ", new " + significant(d.new_value, 10) +
-                           ", difference " + significant(d.new_value - d.old_value, 3) + " (tolerance " + significant(d.tolerance, 3) + ")",
+    out << io::wrapped(head + ": " + d.what + ": old " + significant(d.old_value, 10) + ", new " +
+                           significant(d.new_value, 10) + ", difference " + significant(d.new_value - d.old_value, 3) +
+                           " (tolerance " + significant(d.tolerance, 3) + ")",
                        io::terminal_width, "    ", 2);
   }
   out << io::wrapped("baseline " + c.baseline.string() + ": " + std::to_string(c.compared_results) + " results and " +

@@ -17,8 +17,8 @@ namespace vac::verify {
 struct Drift {
   std::string what;  // "scenario: item" or "figure name: series"
   double old_value = 0, new_value = 0, tolerance = 0;
-  bool timing = false;   // reported only
-  std::string remark;    // for what has no value to compare ("missing in this run", "new")
+  bool timing = false;  // reported only
+  std::string remark;   // for what has no value to compare ("missing in this run", "new")
 };
 
 struct BaselineComparison {

@@ -13,7 +13,8 @@ std::vector<KnownDiscrepancy> known_discrepancies(const Scenario& s) {
   return known;
 }
 
-const KnownDiscrepancy* find_declared(const std::vector<KnownDiscrepancy>& known, const std::string& quantity, double R_s_mm) {
+const KnownDiscrepancy* find_declared(const std::vector<KnownDiscrepancy>& known, const std::string& quantity,
+                                      double R_s_mm) {
   for (const auto& k : known)
     if (k.quantity == quantity && k.skin_radius_mm == R_s_mm) return &k;
   return nullptr;

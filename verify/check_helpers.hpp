@@ -16,7 +16,8 @@ struct KnownDiscrepancy {
   std::string cause;
 };
 std::vector<KnownDiscrepancy> known_discrepancies(const Scenario& s);
-const KnownDiscrepancy* find_declared(const std::vector<KnownDiscrepancy>& known, const std::string& quantity, double R_s_mm);
+const KnownDiscrepancy* find_declared(const std::vector<KnownDiscrepancy>& known, const std::string& quantity,
+                                      double R_s_mm);
 
 // The one verdict: a failed precondition fails; a declared discrepancy is reported with its cause while
 // it lies outside the tolerance and fails once it matches (so stale declarations are noticed); within

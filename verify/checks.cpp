@@ -26,7 +26,6 @@ double regular_quantity(const RegularEdgeForces& r, const std::string& quantity,
 
 }  // namespace
 
-
 // Table cells of a regular edge particle, one column per skin radius, against the closed forms.
 std::vector<CheckResult> printed_cells_match_closed_form(const CheckContext& ctx) {
   const Scenario& s = ctx.scenario;
@@ -42,8 +41,13 @@ std::vector<CheckResult> printed_cells_match_closed_form(const CheckContext& ctx
 
   // The force plot: the closed forms over R_s, with the printed cells on top.
   {
-    io::PlotFigure f{s.name + "_forces", s.name + ": prestress forces against the skin radius (closed form; dots: as printed)",
-                     "R_s (mm)", "force (N/mm)", true, false, {}};
+    io::PlotFigure f{s.name + "_forces",
+                     s.name + ": prestress forces against the skin radius (closed form; dots: as printed)",
+                     "R_s (mm)",
+                     "force (N/mm)",
+                     true,
+                     false,
+                     {}};
     for (const char* q : {"F_v;dir", "F_v;indir", "F_n"}) {
       io::PlotSeries line{std::string(q) + " closed form", {}, {}, true, false, q};
       for (double rs = 1; rs <= 1000 * (1 + 1e-9); rs *= std::pow(10.0, 0.05)) {
@@ -94,13 +98,17 @@ const std::map<std::string, CheckType>& check_registry() {
       {"printed_cells_match_closed_form",
        {printed_cells_match_closed_form, {"tolerance"}, {"R_p_mm", "P_v_MPa", "gamma_deg"}, {"file"}, {}}},
       {"table_row_fits", {table_row_fits, {}, {"R_p_mm", "P_v_MPa", "gamma_deg"}, {"file"}, {}}},
-      {"membrane_fit_uniform", {membrane_fit_uniform, {"tolerance_relative", "reason"}, {"packing", "skin_radius_mm"}, {}, {}}},
+      {"membrane_fit_uniform",
+       {membrane_fit_uniform, {"tolerance_relative", "reason"}, {"packing", "skin_radius_mm"}, {}, {}}},
       {"dem_matches_newton_solve", {dem_matches_newton_solve, {"tolerance_relative", "reason"}, dem_case, {}, {}}},
       {"dem_matches_closed_form", {dem_matches_closed_form, {"tolerance_relative", "reason"}, dem_case, {}, {}}},
       {"dem_fit_skin_radius", {dem_fit_skin_radius, {"tolerance_relative", "reason"}, dem_case, {}, {}}},
       {"dem_matches_printed_cells", {dem_matches_printed_cells, {}, dem_case, {"file", "scenes"}, {}}},
       {"dem_speed_accuracy_trade",
-       {dem_speed_accuracy_trade, {"requested_accuracy"}, {"generator", "R_p_mm", "P_v_MPa", "R_s_mm"}, {},
+       {dem_speed_accuracy_trade,
+        {"requested_accuracy"},
+        {"generator", "R_p_mm", "P_v_MPa", "R_s_mm"},
+        {},
         {"young_modulus_MPa", "time_step_safety", "tolerance", "update_interval"}}},
       {"dem_free_cluster_balances", {dem_free_cluster_balances, {"tolerance_relative", "reason"}, dem_case, {}, {}}},
       {"engines_agree", {engines_agree, {"tolerance_relative", "reason"}, dem_case, {}, {}}},
@@ -108,15 +116,26 @@ const std::map<std::string, CheckType>& check_registry() {
       {"beam_opening_tensile_midspan", {beam_opening_tensile_midspan, {"scene"}, {}, {}, {}}},
       {"beam_skin_modes", {beam_skin_modes, {"inextensible_scene", "elastic_scene", "tolerance_relative"}, {}, {}, {}}},
       {"beam_sweep",
-       {beam_sweep, {"scene", "pressure_MPa", "radius_mm", "axial_stiffness_N_per_mm", "rest_length_fraction", "friction"}, {},
-        {}, {}}},
+       {beam_sweep,
+        {"scene", "pressure_MPa", "radius_mm", "axial_stiffness_N_per_mm", "rest_length_fraction", "friction"},
+        {},
+        {},
+        {}}},
       {"bead_chain_young_laplace", {bead_chain_young_laplace, {"tolerance_relative", "reason"}, {"scenes"}, {}, {}}},
       {"bead_chain_wrapped_disk",
        {bead_chain_wrapped_disk, {"scene", "tolerance_relative", "net_force_tolerance", "reason"}, {}, {}, {}}},
       {"bead_chain_converges_to_apm",
-       {bead_chain_converges_to_apm, {"tolerance_relative", "order_min", "reason"}, {"scenes", "bead_fractions"}, {}, {}}},
+       {bead_chain_converges_to_apm,
+        {"tolerance_relative", "order_min", "reason"},
+        {"scenes", "bead_fractions"},
+        {},
+        {}}},
       {"bead_chain_beam_bending",
-       {bead_chain_beam_bending, {}, {"bead_chain_scene", "apm_scenes", "skin_friction", "axial_stiffness_N_per_mm"}, {}, {}}},
+       {bead_chain_beam_bending,
+        {},
+        {"bead_chain_scene", "apm_scenes", "skin_friction", "axial_stiffness_N_per_mm"},
+        {},
+        {}}},
   };
   return registry;
 }

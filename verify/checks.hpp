@@ -29,7 +29,7 @@ struct CheckContext {
   const std::string& check;   // its registry name
   ReportExtras& extras;
   RunCache& cache;
-  bool fast = false;          // --fast: the check runs its cheapest settings only
+  bool fast = false;  // --fast: the check runs its cheapest settings only
 
   // A result of this scenario and check, to be judged by the driver.
   CheckResult result(const std::string& item, double expected, double got, double tolerance, const std::string& unit,

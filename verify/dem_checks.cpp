@@ -9,10 +9,10 @@
 
 #include "analytic/packing_generators.hpp"
 #include "analytic/truss_solve.hpp"
-#include "skin/hertz_network.hpp"
-#include "skin/prestress_loads.hpp"
 #include "dem/models/contact_model.hpp"
 #include "dem/models/pressure_model.hpp"
+#include "skin/hertz_network.hpp"
+#include "skin/prestress_loads.hpp"
 #include "verify/check_functions.hpp"
 #include "verify/check_helpers.hpp"
 #include "verify/fits.hpp"
@@ -52,7 +52,8 @@ DemCase dem_case(const CheckContext& ctx, const std::string& name) {
   for (const dem::SnapshotContact& c : d.run->final.contacts) d.contacts.push_back({c.i, c.j, c.normal_force, false});
   const auto radius = d.run->final.scalar("atmospheric_pressure", "skin_radius_mm");
   const auto pressure = d.run->final.scalar("atmospheric_pressure", "pressure_MPa");
-  if (!radius || !pressure) throw InputError(ctx.scenario.relative(name).string() + ": the scene has no atmospheric_pressure Model");
+  if (!radius || !pressure)
+    throw InputError(ctx.scenario.relative(name).string() + ": the scene has no atmospheric_pressure Model");
   d.skin_radius = *radius;
   d.pressure = *pressure;
   return d;
@@ -60,14 +61,16 @@ DemCase dem_case(const CheckContext& ctx, const std::string& name) {
 
 const NetworkSolution& rigid_truss(const CheckContext& ctx, const DemCase& d) {
   return ctx.cache.memo<NetworkSolution>("rigid truss " + d.run->spec.describe(), [&] {
-    return solve_linear_network(d.initial, find_contacts(d.initial), skin_prestress_loads(d.initial, d.skin_radius, d.pressure));
+    return solve_linear_network(d.initial, find_contacts(d.initial),
+                                skin_prestress_loads(d.initial, d.skin_radius, d.pressure));
   });
 }
 
 // The same physics solved statically: Hertz contacts on the deformed packing, by Newton.
 const HertzSolution& newton_solve(const CheckContext& ctx, const DemCase& d) {
   return ctx.cache.memo<HertzSolution>("newton " + d.run->spec.describe(), [&] {
-    return solve_hertz_network(d.initial, find_contacts(d.initial), d.skin_radius, d.pressure, d.run->spec.material.hertz_law());
+    return solve_hertz_network(d.initial, find_contacts(d.initial), d.skin_radius, d.pressure,
+                               d.run->spec.material.hertz_law());
   });
 }
 
@@ -83,8 +86,8 @@ double worst_deviation(const DemCase& d, const NetworkSolution& reference, const
   for (const ContactForce& c : reference.contacts) {
     const auto it = dem.find({c.i, c.j});
     if (it == dem.end())
-      throw InputError(d.name + ": the " + std::string(what) + " has contact " + std::to_string(c.i) + "-" + std::to_string(c.j) +
-                       ", the DEM has not");
+      throw InputError(d.name + ": the " + std::string(what) + " has contact " + std::to_string(c.i) + "-" +
+                       std::to_string(c.j) + ", the DEM has not");
     worst = std::max(worst, std::fabs(it->second - c.normal_force) / reference.max_contact_force);
   }
   return worst;
@@ -119,22 +122,31 @@ std::vector<CheckResult> dem_matches_closed_form(const CheckContext& ctx) {
   const double tol = tolerance_of(ctx);
   const std::string reason = ctx.spec.string("reason");
   std::vector<CheckResult> results;
-  io::PlotFigure convergence{ctx.scenario.name + "_dem_convergence", "DEM relaxation: largest unbalanced force / mean contact force",
-                             "step", "largest unbalanced force / mean contact force", false, true, {}};
+  io::PlotFigure convergence{ctx.scenario.name + "_dem_convergence",
+                             "DEM relaxation: largest unbalanced force / mean contact force",
+                             "step",
+                             "largest unbalanced force / mean contact force",
+                             false,
+                             true,
+                             {}};
   std::ostringstream md;
-  md << "### DEM against the truss solve: " << ctx.scenario.name << "\n\n| scene | R_s (mm) | steps | wall (s) | DEM F_n (N/mm) | "
-        "rigid truss F_n (N/mm) | max rel. deviation from rigid | max rel. deviation from Newton |\n|---|---|---|---|---|---|---|---|\n";
+  md << "### DEM against the truss solve: " << ctx.scenario.name
+     << "\n\n| scene | R_s (mm) | steps | wall (s) | DEM F_n (N/mm) | "
+        "rigid truss F_n (N/mm) | max rel. deviation from rigid | max rel. deviation from Newton "
+        "|\n|---|---|---|---|---|---|---|---|\n";
   for (const std::string& name : scene_names(ctx)) {
     const DemCase d = dem_case(ctx, name);
     const NetworkSolution& truss = rigid_truss(ctx, d);
     const double worst_rigid = worst_deviation(d, truss, "packing");
     const double worst_newton = worst_deviation(d, newton_solve(ctx, d).network, "Newton solve");
     // Against the rigid closed form the DEM differs by its compliance: shown with its size, never hidden.
-    CheckResult rigid = ctx.result("DEM F_n against the rigid truss solve, " + name, 0, worst_rigid, tol, "of the largest force", reason);
+    CheckResult rigid = ctx.result("DEM F_n against the rigid truss solve, " + name, 0, worst_rigid, tol,
+                                   "of the largest force", reason);
     if (worst_newton <= tol && d.run->report.converged)
-      rigid.explanation = "compliance: the Hertz overlaps (E = " + significant(d.run->spec.material.young_modulus_MPa) +
-                          " MPa) change the covered angles; the Newton solve of the deformed packing explains all of it (" +
-                          significant(worst_newton, 3) + "), and the deviation falls as E grows (tests/dem)";
+      rigid.explanation =
+          "compliance: the Hertz overlaps (E = " + significant(d.run->spec.material.young_modulus_MPa) +
+          " MPa) change the covered angles; the Newton solve of the deformed packing explains all of it (" +
+          significant(worst_newton, 3) + "), and the deviation falls as E grows (tests/dem)";
     rigid.seconds = d.run->report.wall_seconds;
     results.push_back(rigid);
     double dem_mean = 0, truss_mean = 0;
@@ -144,8 +156,9 @@ std::vector<CheckResult> dem_matches_closed_form(const CheckContext& ctx) {
     }
     convergence.series.push_back({name, d.run->history_step, d.run->history_residual, true, false});
     md << "| " << name << " | " << significant(d.skin_radius) << " | " << d.run->report.steps << " | "
-       << significant(d.run->report.wall_seconds, 3) << " | " << significant(dem_mean, 9) << " | " << significant(truss_mean, 9)
-       << " | " << significant(worst_rigid, 3) << " | " << significant(worst_newton, 3) << " |\n";
+       << significant(d.run->report.wall_seconds, 3) << " | " << significant(dem_mean, 9) << " | "
+       << significant(truss_mean, 9) << " | " << significant(worst_rigid, 3) << " | " << significant(worst_newton, 3)
+       << " |\n";
   }
   ctx.extras.figures.push_back(convergence);
   ctx.extras.markdown.push_back(md.str());
@@ -159,9 +172,10 @@ std::vector<CheckResult> dem_fit_skin_radius(const CheckContext& ctx) {
   for (const std::string& name : scene_names(ctx)) {
     const DemCase d = dem_case(ctx, name);
     const SkinRadiusFit fit = fit_skin_radius_to_contact_forces(d.final, d.contacts, d.pressure, d.initial[0].radius);
-    results.push_back(ctx.result("R_s fitted to the DEM forces, " + name, d.skin_radius, fit.skin_radius, tol * d.skin_radius, "mm",
-                                 "fit (b), " + fit.report.algorithm + ", " + fit.report.stopping_rule + "; rms residual " +
-                                     significant(fit.rms_residual, 3) + " N/mm"));
+    results.push_back(ctx.result("R_s fitted to the DEM forces, " + name, d.skin_radius, fit.skin_radius,
+                                 tol * d.skin_radius, "mm",
+                                 "fit (b), " + fit.report.algorithm + ", " + fit.report.stopping_rule +
+                                     "; rms residual " + significant(fit.rms_residual, 3) + " N/mm"));
   }
   return results;
 }
@@ -182,8 +196,8 @@ std::vector<CheckResult> dem_matches_printed_cells(const CheckContext& ctx) {
       if (parse_printed_value(table.column_labels[col]).value != d.skin_radius) continue;
       for (const auto& row : table.rows) {
         if (row.quantity != "F_n") continue;
-        CheckResult p = ctx.result("DEM F_n @ R_s = " + table.column_labels[col] + " mm", row.cells[col].value, dem_mean,
-                                   row.cells[col].half_unit, "N/mm", "half a unit of the last printed digit");
+        CheckResult p = ctx.result("DEM F_n @ R_s = " + table.column_labels[col] + " mm", row.cells[col].value,
+                                   dem_mean, row.cells[col].half_unit, "N/mm", "half a unit of the last printed digit");
         p.expected_text = row.cells[col].text;
         if (const KnownDiscrepancy* k = find_declared(known, "F_n", d.skin_radius)) p.declared_cause = k->cause;
         results.push_back(p);
@@ -198,7 +212,8 @@ std::vector<CheckResult> dem_speed_accuracy_trade(const CheckContext& ctx) {
   const std::string generator = c.choice("generator", {"triangle", "hexagon"});
   const double R_p = c.positive("R_p_mm"), P_v = c.positive("P_v_MPa"), R_s = c.positive("R_s_mm");
   const Packing packing = generator == "triangle" ? triangle_packing(R_p) : hexagon_packing(1, R_p);
-  const NetworkSolution reference = solve_linear_network(packing, find_contacts(packing), skin_prestress_loads(packing, R_s, P_v));
+  const NetworkSolution reference =
+      solve_linear_network(packing, find_contacts(packing), skin_prestress_loads(packing, R_s, P_v));
   const io::TomlTable settings = ctx.scenario.root.required_table("settings");
   auto list = [&](const char* key, bool all_even_when_fast = false) {
     std::vector<double> v = settings.numbers(key).value_or(std::vector<double>{});
@@ -210,7 +225,11 @@ std::vector<CheckResult> dem_speed_accuracy_trade(const CheckContext& ctx) {
   const std::vector<double> stiffness = list("young_modulus_MPa", true), safety = list("time_step_safety"),
                             tolerance = list("tolerance"), interval = list("update_interval");
   const double requested = ctx.spec.positive("requested_accuracy");
-  struct Row { double E, safety, tol, interval, error, seconds; std::uint64_t steps; bool converged; };
+  struct Row {
+    double E, safety, tol, interval, error, seconds;
+    std::uint64_t steps;
+    bool converged;
+  };
   std::vector<Row> rows;
   for (double E : stiffness)
     for (double sf : safety)
@@ -236,7 +255,8 @@ std::vector<CheckResult> dem_speed_accuracy_trade(const CheckContext& ctx) {
           for (const dem::SnapshotContact& q : run.final.contacts) dem[{q.i, q.j}] = q.normal_force;
           for (const ContactForce& q : reference.contacts) {
             const auto it = dem.find({q.i, q.j});
-            err = it == dem.end() ? INFINITY : std::max(err, std::fabs(it->second - q.normal_force) / reference.max_contact_force);
+            err = it == dem.end() ? INFINITY
+                                  : std::max(err, std::fabs(it->second - q.normal_force) / reference.max_contact_force);
           }
           if (dem.size() != reference.contacts.size()) err = INFINITY;
           rows.push_back({E, sf, tl, k, err, run.report.wall_seconds, run.report.steps, run.report.converged});
@@ -245,14 +265,17 @@ std::vector<CheckResult> dem_speed_accuracy_trade(const CheckContext& ctx) {
   for (const Row& r : rows)
     if (r.converged && r.error <= requested && (!best || r.seconds < best->seconds)) best = &r;
   std::ostringstream md;
-  md << "### Speed against accuracy: " << ctx.scenario.name << "\n\nError: the largest |F_n(DEM) - F_n(truss)| over the contacts, "
-        "relative to the largest truss force. Requested accuracy " << significant(requested) << ".\n\n| E (MPa) | dt safety | tolerance | "
+  md << "### Speed against accuracy: " << ctx.scenario.name
+     << "\n\nError: the largest |F_n(DEM) - F_n(truss)| over the contacts, "
+        "relative to the largest truss force. Requested accuracy "
+     << significant(requested)
+     << ".\n\n| E (MPa) | dt safety | tolerance | "
         "prestress every k steps | steps | wall (s) | error |\n|---|---|---|---|---|---|---|\n";
   std::map<double, io::PlotSeries> by_E;
   for (const Row& r : rows) {
-    md << "| " << significant(r.E) << " | " << significant(r.safety) << " | " << significant(r.tol) << " | " << significant(r.interval)
-       << " | " << r.steps << " | " << significant(r.seconds, 3) << " | " << significant(r.error, 3)
-       << (r.converged ? "" : " (not relaxed)") << " |\n";
+    md << "| " << significant(r.E) << " | " << significant(r.safety) << " | " << significant(r.tol) << " | "
+       << significant(r.interval) << " | " << r.steps << " | " << significant(r.seconds, 3) << " | "
+       << significant(r.error, 3) << (r.converged ? "" : " (not relaxed)") << " |\n";
     auto& ser = by_E[r.E];
     ser.label = "E = " + significant(r.E) + " MPa";
     ser.lines = false;
@@ -260,21 +283,28 @@ std::vector<CheckResult> dem_speed_accuracy_trade(const CheckContext& ctx) {
     ser.y.push_back(std::max(r.error, 1e-16));
   }
   if (best)
-    md << "\nCheapest setting that meets " << significant(requested) << ": E = " << significant(best->E) << " MPa, dt safety "
-       << significant(best->safety) << ", tolerance " << significant(best->tol) << ", prestress every " << significant(best->interval)
-       << " steps: error " << significant(best->error, 3) << " in " << significant(best->seconds, 3) << " s.\n";
-  io::PlotFigure fig{ctx.scenario.name + "_trade_off", "DEM error against wall time (" + ctx.scenario.name + ")", "wall time (s)",
-                     "error / largest truss force", true, true, {}};
+    md << "\nCheapest setting that meets " << significant(requested) << ": E = " << significant(best->E)
+       << " MPa, dt safety " << significant(best->safety) << ", tolerance " << significant(best->tol)
+       << ", prestress every " << significant(best->interval) << " steps: error " << significant(best->error, 3)
+       << " in " << significant(best->seconds, 3) << " s.\n";
+  io::PlotFigure fig{ctx.scenario.name + "_trade_off",
+                     "DEM error against wall time (" + ctx.scenario.name + ")",
+                     "wall time (s)",
+                     "error / largest truss force",
+                     true,
+                     true,
+                     {}};
   fig.timing = true;
   for (auto& [E, ser] : by_E) fig.series.push_back(ser);
   ctx.extras.figures.push_back(fig);
   ctx.extras.markdown.push_back(md.str());
-  CheckResult cheapest = ctx.result("cheapest setting meeting the requested accuracy", 0, best ? best->error : INFINITY, requested,
-                     "of the largest force",
-                     best ? "E = " + significant(best->E) + " MPa, dt safety " + significant(best->safety) + ", tolerance " +
-                                significant(best->tol) + ", prestress every " + significant(best->interval) + " steps, " +
-                                significant(best->seconds, 3) + " s"
-                          : "no setting reached the requested accuracy");
+  CheckResult cheapest =
+      ctx.result("cheapest setting meeting the requested accuracy", 0, best ? best->error : INFINITY, requested,
+                 "of the largest force",
+                 best ? "E = " + significant(best->E) + " MPa, dt safety " + significant(best->safety) +
+                            ", tolerance " + significant(best->tol) + ", prestress every " +
+                            significant(best->interval) + " steps, " + significant(best->seconds, 3) + " s"
+                      : "no setting reached the requested accuracy");
   cheapest.timing = true;
   return {cheapest};
 }

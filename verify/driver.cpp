@@ -52,7 +52,8 @@ void validate_scenario(const Scenario& s) {
   // The long tier's settings ([long.case], ...; laid over these by `verify --long`): the same keys.
   if (const auto l = s.root.table("long")) {
     l->only_keys({"case", "table", "settings"});
-    for (const auto& [key, keys] : {std::pair{"case", &case_keys}, {"table", &table_keys}, {"settings", &settings_keys}})
+    for (const auto& [key, keys] :
+         {std::pair{"case", &case_keys}, {"table", &table_keys}, {"settings", &settings_keys}})
       if (const auto t = l->table(key)) {
         if (!s.root.table(key)) l->fail(key, std::string("there is no [") + key + "] for it to replace keys of");
         t->only_keys(*keys);
@@ -114,13 +115,20 @@ ScenarioOutcome run_scenario(const std::filesystem::path& file, const VerifyOpti
         throw;
       }
       RunCache::attribute_to(nullptr);
-      o.timings.push_back({s.name, name, std::chrono::duration<double>(std::chrono::steady_clock::now() - check_start).count(),
+      o.timings.push_back({s.name, name,
+                           std::chrono::duration<double>(std::chrono::steady_clock::now() - check_start).count(),
                            costs.runs_made, costs.runs_reused, costs.made_seconds, costs.reused_seconds});
       for (auto& r : results) o.results.push_back(std::move(r));
     }
     for (CheckResult& r : o.results) judge(r);
-    o.summary = {s.name, s.title, s.source, file,
-                 std::chrono::duration<double>(std::chrono::steady_clock::now() - scenario_start).count(), 0, o.extras.figures.size(), 0,
+    o.summary = {s.name,
+                 s.title,
+                 s.source,
+                 file,
+                 std::chrono::duration<double>(std::chrono::steady_clock::now() - scenario_start).count(),
+                 0,
+                 o.extras.figures.size(),
+                 0,
                  o.extras.markdown.size()};
     o.ran = true;
   } catch (const io::TomlError& e) {
@@ -149,7 +157,8 @@ VerificationRun run_verification(const VerifyOptions& options,
   // (with --only, or once the scenarios are all started) run a check's runs side by side (in_parallel).
   const std::size_t cores = std::max(1u, std::thread::hardware_concurrency());
   const std::size_t to_run = options.only.empty() ? files.size() : 1;
-  const std::size_t jobs = std::min<std::size_t>(options.jobs > 0 ? static_cast<std::size_t>(options.jobs) : cores, to_run);
+  const std::size_t jobs =
+      std::min<std::size_t>(options.jobs > 0 ? static_cast<std::size_t>(options.jobs) : cores, to_run);
   run.jobs = static_cast<int>(jobs);
   RunCache cache;
   cache.set_threads(cores, jobs);
@@ -161,7 +170,8 @@ VerificationRun run_verification(const VerifyOptions& options,
     const std::lock_guard lock(progress_mutex);
     on_progress(static_cast<double>(done) / static_cast<double>(files.size()), what);
   };
-  if (on_progress) cache.on_run = [&](const std::string& scenario, const std::string& what) { report(scenario + ": " + what); };
+  if (on_progress)
+    cache.on_run = [&](const std::string& scenario, const std::string& what) { report(scenario + ": " + what); };
   std::vector<ScenarioOutcome> outcomes(files.size());
   std::atomic<std::size_t> next{0};
   auto work = [&] {

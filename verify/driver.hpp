@@ -15,10 +15,10 @@ namespace vac::verify {
 
 struct VerifyOptions {
   std::filesystem::path data_dir = "data";
-  std::string only;   // run only the scenario of this name (empty: all)
-  bool fast = false;  // skip the expensive settings of DEM studies
+  std::string only;        // run only the scenario of this name (empty: all)
+  bool fast = false;       // skip the expensive settings of DEM studies
   bool long_tier = false;  // the long tier: every scenario's [long] settings over its defaults
-  int jobs = 0;       // scenarios run at once (0: one per core); the report is the same for any number
+  int jobs = 0;            // scenarios run at once (0: one per core); the report is the same for any number
 };
 
 struct ScenarioInputError {
@@ -49,10 +49,10 @@ struct VerificationRun {
   std::vector<ScenarioInputError> input_errors;
   std::vector<ScenarioSummary> scenarios;  // those that ran, in order
   std::vector<CheckTiming> check_timings;  // in scenario and check order
-  std::vector<RunRecord> runs;              // every run the cache made
-  double seconds = 0;                       // wall time of the whole verification
-  int scenarios_run = 0, jobs = 1;          // jobs: the workers it ran on
-  double scenario_seconds() const;          // the scenarios' own times, summed (more than `seconds` on several workers)
+  std::vector<RunRecord> runs;             // every run the cache made
+  double seconds = 0;                      // wall time of the whole verification
+  int scenarios_run = 0, jobs = 1;         // jobs: the workers it ran on
+  double scenario_seconds() const;         // the scenarios' own times, summed (more than `seconds` on several workers)
 
   bool all_must_hold_pass() const;
   int exit_code() const;  // 2 on any input error, else 1 on any failed check, else 0

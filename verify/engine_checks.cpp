@@ -29,8 +29,8 @@ double worst_contact_deviation(const dem::Snapshot& a, const dem::Snapshot& b, s
   for (std::size_t k = 0; k < a.contacts.size(); ++k) {
     const dem::SnapshotContact &p = a.contacts[k], &q = b.contacts[k];
     if (p.i != q.i || p.j != q.j) {
-      mismatch = "contact " + std::to_string(k) + " is (" + std::to_string(p.i) + ", " + std::to_string(p.j) + ") against (" +
-                 std::to_string(q.i) + ", " + std::to_string(q.j) + ")";
+      mismatch = "contact " + std::to_string(k) + " is (" + std::to_string(p.i) + ", " + std::to_string(p.j) +
+                 ") against (" + std::to_string(q.i) + ", " + std::to_string(q.j) + ")";
       return NAN;
     }
     worst = std::max({worst, std::fabs(p.normal_force - q.normal_force), norm(p.force_on_j - q.force_on_j)});
@@ -54,14 +54,17 @@ std::vector<CheckResult> engines_agree(const CheckContext& ctx) {
   std::vector<CheckResult> results;
   std::ostringstream md;
   md << "### The native engine against LAMMPS: " << ctx.scenario.name
-     << "\n\n| scene | particles | contacts | friction | steps (native, LAMMPS) | wall s (native, LAMMPS) | contact forces | "
+     << "\n\n| scene | particles | contacts | friction | steps (native, LAMMPS) | wall s (native, LAMMPS) | contact "
+        "forces | "
         "prestress | skin radius |\n|---|---|---|---|---|---|---|---|---|\n";
   for (const std::string& name : c.strings("scenes")) {
     dem::SceneSpec native = dem::read_scene(ctx.scenario.relative(name));
     if (ctx.fast && native.particles.size() > 20) continue;  // --fast: the triangles and the hexagon
     if (!lammps_built()) {
-      CheckResult r = ctx.result("contact forces, LAMMPS against native, " + name, 0, NAN, tol, "of the largest contact force", reason);
-      r.failed_precondition = "this build has no LAMMPS engine (Debian's liblammps-dev was not found when it was configured)";
+      CheckResult r = ctx.result("contact forces, LAMMPS against native, " + name, 0, NAN, tol,
+                                 "of the largest contact force", reason);
+      r.failed_precondition =
+          "this build has no LAMMPS engine (Debian's liblammps-dev was not found when it was configured)";
       results.push_back(r);
       continue;
     }
@@ -77,8 +80,10 @@ std::vector<CheckResult> engines_agree(const CheckContext& ctx) {
     const double rs_b = b.final.scalar("atmospheric_pressure", "skin_radius_mm").value_or(NAN);
     const double skin = std::fabs(rs_a - rs_b) / std::fabs(rs_a);
     std::string not_relaxed;
-    if (!a.report.converged) not_relaxed = "the native run did not relax in " + std::to_string(a.report.steps) + " steps";
-    if (!b.report.converged) not_relaxed = "the LAMMPS run did not relax in " + std::to_string(b.report.steps) + " steps";
+    if (!a.report.converged)
+      not_relaxed = "the native run did not relax in " + std::to_string(a.report.steps) + " steps";
+    if (!b.report.converged)
+      not_relaxed = "the LAMMPS run did not relax in " + std::to_string(b.report.steps) + " steps";
     auto add = [&](const std::string& what, double got, const std::string& unit) {
       CheckResult r = ctx.result(what + ", LAMMPS against native, " + name, 0, got, tol, unit, reason);
       r.seconds = a.report.wall_seconds + b.report.wall_seconds;

@@ -26,8 +26,13 @@ std::vector<CheckResult> table_row_fits(const CheckContext& ctx) {
   std::vector<CheckResult> results;
   std::ostringstream md;
   md << "### Fit (a): R_s and γ from each printed column of " << s.name << "\n\n";
-  io::PlotFigure residuals{s.name + "_fit_residuals", "Fit (a): residuals of each printed cell, in half units of its last digit",
-                           "column (R_s as printed, mm)", "(model - printed) / half unit", false, false, {}};
+  io::PlotFigure residuals{s.name + "_fit_residuals",
+                           "Fit (a): residuals of each printed cell, in half units of its last digit",
+                           "column (R_s as printed, mm)",
+                           "(model - printed) / half unit",
+                           false,
+                           false,
+                           {}};
   std::map<std::string, io::PlotSeries> series;
   for (std::size_t col = 0; col < table.column_labels.size(); ++col) {
     std::map<std::string, PrintedValue> row;
@@ -36,20 +41,22 @@ std::vector<CheckResult> table_row_fits(const CheckContext& ctx) {
     const TableRowFit fit = fit_table_row(R_p, P_v, row);
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     const double rs_true = parse_printed_value(table.column_labels[col]).value;
-    const std::string why = "within the rounding bound: the linearised fit's worst case over every printed cell moving "
-                            "anywhere in its half-unit band (1 sigma = ";
-    CheckResult a = ctx.result("R_s fitted to column " + table.column_labels[col], rs_true, fit.skin_radius, fit.bound_skin_radius,
-                               "mm", why + significant(fit.sigma_skin_radius, 3) + " mm)");
-    CheckResult b = ctx.result("gamma fitted to column " + table.column_labels[col], gamma_deg, fit.gamma * 180 / std::numbers::pi,
-                               fit.bound_gamma * 180 / std::numbers::pi, "deg",
+    const std::string why =
+        "within the rounding bound: the linearised fit's worst case over every printed cell moving "
+        "anywhere in its half-unit band (1 sigma = ";
+    CheckResult a = ctx.result("R_s fitted to column " + table.column_labels[col], rs_true, fit.skin_radius,
+                               fit.bound_skin_radius, "mm", why + significant(fit.sigma_skin_radius, 3) + " mm)");
+    CheckResult b = ctx.result("gamma fitted to column " + table.column_labels[col], gamma_deg,
+                               fit.gamma * 180 / std::numbers::pi, fit.bound_gamma * 180 / std::numbers::pi, "deg",
                                why + significant(fit.sigma_gamma * 180 / std::numbers::pi, 3) + " deg)");
     a.seconds = b.seconds = seconds;
     results.push_back(a);
     results.push_back(b);
     md << "- column R_s = " << table.column_labels[col] << " mm: R_s = " << significant(fit.skin_radius, 8) << " ± "
-       << significant(fit.sigma_skin_radius, 3) << " mm (rounding bound " << significant(fit.bound_skin_radius, 3) << "), γ = "
-       << significant(fit.gamma * 180 / std::numbers::pi, 8) << " ± " << significant(fit.sigma_gamma * 180 / std::numbers::pi, 3)
-       << "° (bound " << significant(fit.bound_gamma * 180 / std::numbers::pi, 3) << "°); " << fit.report.evaluations
+       << significant(fit.sigma_skin_radius, 3) << " mm (rounding bound " << significant(fit.bound_skin_radius, 3)
+       << "), γ = " << significant(fit.gamma * 180 / std::numbers::pi, 8) << " ± "
+       << significant(fit.sigma_gamma * 180 / std::numbers::pi, 3) << "° (bound "
+       << significant(fit.bound_gamma * 180 / std::numbers::pi, 3) << "°); " << fit.report.evaluations
        << " evaluations; residuals:";
     for (const auto& [q, r] : fit.residual) {
       md << ' ' << q << ' ' << significant(r, 3);
@@ -62,7 +69,8 @@ std::vector<CheckResult> table_row_fits(const CheckContext& ctx) {
       }
     }
     md << "\n";
-    if (col == 0) md << "  Algorithm: " << fit.report.algorithm << "; stopping rule: " << fit.report.stopping_rule << ".\n";
+    if (col == 0)
+      md << "  Algorithm: " << fit.report.algorithm << "; stopping rule: " << fit.report.stopping_rule << ".\n";
   }
   for (auto& [q, ser] : series) residuals.series.push_back(ser);
   residuals.log_x = true;
@@ -91,15 +99,19 @@ std::vector<CheckResult> membrane_fit_uniform(const CheckContext& ctx) {
   double mean = 0;
   for (double r : fit.radii) mean += r / static_cast<double>(fit.radii.size());
   const double root = skin_radius_for_length(disks, L).skin_radius;
-  CheckResult spread = ctx.result("spread of the " + std::to_string(fit.radii.size()) + " fitted gap radii, (max - min) / mean", 0,
-                                  (*hi - *lo) / mean, tolerance, "", reason);
-  CheckResult agree = ctx.result("mean fitted radius against the constant-length root find", root, mean, tolerance * root, "mm", reason);
+  CheckResult spread =
+      ctx.result("spread of the " + std::to_string(fit.radii.size()) + " fitted gap radii, (max - min) / mean", 0,
+                 (*hi - *lo) / mean, tolerance, "", reason);
+  CheckResult agree = ctx.result("mean fitted radius against the constant-length root find", root, mean,
+                                 tolerance * root, "mm", reason);
   spread.seconds = agree.seconds = seconds;
   std::ostringstream md;
-  md << "### Fit (c): membrane radii of " << s.name << "\n\nStart: radii " << base << " mm × (1 + 0.1 sin(k + 1)); target L = "
-     << significant(L, 12) << " mm. Result: radii in [" << significant(*lo, 12) << ", " << significant(*hi, 12) << "] mm, L = " << significant(fit.length, 12)
-     << " mm, area " << significant(fit.area, 10) << " mm²; root find R_s(L) = " << significant(root, 12) << " mm. " << fit.report.evaluations
-     << " evaluations. Algorithm: " << fit.report.algorithm << "; stopping rule: " << fit.report.stopping_rule << ".\n";
+  md << "### Fit (c): membrane radii of " << s.name << "\n\nStart: radii " << base
+     << " mm × (1 + 0.1 sin(k + 1)); target L = " << significant(L, 12) << " mm. Result: radii in ["
+     << significant(*lo, 12) << ", " << significant(*hi, 12) << "] mm, L = " << significant(fit.length, 12)
+     << " mm, area " << significant(fit.area, 10) << " mm²; root find R_s(L) = " << significant(root, 12) << " mm. "
+     << fit.report.evaluations << " evaluations. Algorithm: " << fit.report.algorithm
+     << "; stopping rule: " << fit.report.stopping_rule << ".\n";
   ctx.extras.markdown.push_back(md.str());
   return {spread, agree};
 }

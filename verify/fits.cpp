@@ -33,7 +33,8 @@ TableRowFit fit_table_row(double R_p, double P_v, const std::map<std::string, Pr
   std::vector<double> data_value, data_sigma, exact_value;
   for (const auto& [q, v] : row) {
     // Checked here: inside NLopt's callbacks an InputError would only read as a failed evaluation.
-    if (!is_table_quantity(q)) throw InputError("fit: unknown quantity '" + q + "' (known: " + table_quantity_names + ")");
+    if (!is_table_quantity(q))
+      throw InputError("fit: unknown quantity '" + q + "' (known: " + table_quantity_names + ")");
     if (v.symbolic) {
       exact_names.push_back(q);
       exact_value.push_back(v.value);
@@ -54,7 +55,8 @@ TableRowFit fit_table_row(double R_p, double P_v, const std::map<std::string, Pr
   auto constraints = [&](double rs, double gamma) {
     const RegularEdgeForces r = model(rs, gamma);
     Eigen::VectorXd out(static_cast<Eigen::Index>(exact_names.size()));
-    for (std::size_t k = 0; k < exact_names.size(); ++k) out[static_cast<Eigen::Index>(k)] = table_quantity(r, exact_names[k]) - exact_value[k];
+    for (std::size_t k = 0; k < exact_names.size(); ++k)
+      out[static_cast<Eigen::Index>(k)] = table_quantity(r, exact_names[k]) - exact_value[k];
     return out;
   };
   struct Context {
@@ -110,9 +112,10 @@ TableRowFit fit_table_row(double R_p, double P_v, const std::map<std::string, Pr
     // The limit of double precision on a (near-)exact fit: x is the best point found.
   }
   TableRowFit fit;
-  fit.report = {constrained ? "NLopt LN_COBYLA (derivative-free; exact printed symbols as equality constraints to 1e-13; "
-                              "bounds R_s in [1e-3, 1e3] R_p, gamma in [1, 179] deg)"
-                            : "NLopt LN_BOBYQA (derivative-free; bounds R_s in [1e-3, 1e3] R_p, gamma in [1, 179] deg)",
+  fit.report = {constrained
+                    ? "NLopt LN_COBYLA (derivative-free; exact printed symbols as equality constraints to 1e-13; "
+                      "bounds R_s in [1e-3, 1e3] R_p, gamma in [1, 179] deg)"
+                    : "NLopt LN_BOBYQA (derivative-free; bounds R_s in [1e-3, 1e3] R_p, gamma in [1, 179] deg)",
                 "xtol_rel 1e-12 or 20000 evaluations", context.evaluations, best};
   fit.skin_radius = std::exp(x[0]);
   fit.gamma = x[1];
@@ -125,8 +128,10 @@ TableRowFit fit_table_row(double R_p, double P_v, const std::map<std::string, Pr
   Eigen::MatrixXd N = Eigen::MatrixXd::Identity(2, 2);
   if (constrained) {
     Eigen::MatrixXd C(static_cast<Eigen::Index>(exact_names.size()), 2);
-    C.col(0) = (constraints(fit.skin_radius + h_rs, fit.gamma) - constraints(fit.skin_radius - h_rs, fit.gamma)) / (2 * h_rs);
-    C.col(1) = (constraints(fit.skin_radius, fit.gamma + h_g) - constraints(fit.skin_radius, fit.gamma - h_g)) / (2 * h_g);
+    C.col(0) =
+        (constraints(fit.skin_radius + h_rs, fit.gamma) - constraints(fit.skin_radius - h_rs, fit.gamma)) / (2 * h_rs);
+    C.col(1) =
+        (constraints(fit.skin_radius, fit.gamma + h_g) - constraints(fit.skin_radius, fit.gamma - h_g)) / (2 * h_g);
     Eigen::FullPivLU<Eigen::MatrixXd> lu(C);
     N = lu.kernel();
   }
@@ -157,9 +162,11 @@ SkinRadiusFit fit_skin_radius_to_contact_forces(const Packing& disks, const std:
   auto objective = [&](const std::vector<double>& x) {
     ++evaluations;
     try {
-      const NetworkSolution s = solve_linear_network(disks, contacts, skin_prestress_loads(disks, std::exp(x[0]), pressure));
+      const NetworkSolution s =
+          solve_linear_network(disks, contacts, skin_prestress_loads(disks, std::exp(x[0]), pressure));
       double sum = 0;
-      for (std::size_t c = 0; c < forces.size(); ++c) sum += std::pow(s.contacts[c].normal_force - forces[c].normal_force, 2);
+      for (std::size_t c = 0; c < forces.size(); ++c)
+        sum += std::pow(s.contacts[c].normal_force - forces[c].normal_force, 2);
       return sum;
     } catch (const InputError&) {
       return HUGE_VAL;
@@ -175,8 +182,7 @@ SkinRadiusFit fit_skin_radius_to_contact_forces(const Packing& disks, const std:
   double best = 0;
   try {
     opt.optimize(x, best);
-  } catch (const nlopt::roundoff_limited&) {
-  }
+  } catch (const nlopt::roundoff_limited&) {}
   SkinRadiusFit fit;
   fit.report = {"NLopt LN_BOBYQA (derivative-free, on ln R_s in [ln(R_p/100), ln(100 R_p)])",
                 "xtol_rel 1e-12 or 2000 evaluations", evaluations, best};
@@ -344,17 +350,17 @@ MembraneFit fit_membrane_radii(const Packing& disks, double base_radius, double 
   double kkt_residual = 0;
   try {
     polish.optimize(z, kkt_residual);
-  } catch (const nlopt::roundoff_limited&) {
-  }
+  } catch (const nlopt::roundoff_limited&) {}
   for (unsigned k = 0; k < n; ++k) y[k] = z[k];
 
   MembraneFit fit;
-  fit.report = {"NLopt LD_SLSQP (gradient-based, equality constraint L(R) = L0 to 1e-12 L0; five-point "
-                "difference gradients; variables scaled by |dL/dR_g|)",
-                "xtol_abs 1e-13 R_s in the scaled variables or 3000 evaluations, restarted (fresh Hessian) until a "
-                "restart moves no radius by 1e-12 R_s, at most 8 times; then NLopt LN_BOBYQA on the squared residual of "
-                "the first-order conditions grad A = mu grad L, L = L0 (xtol_abs 1e-14 R_s or 8000 evaluations)",
-                context.evaluations + kkt.evaluations, best};
+  fit.report = {
+      "NLopt LD_SLSQP (gradient-based, equality constraint L(R) = L0 to 1e-12 L0; five-point "
+      "difference gradients; variables scaled by |dL/dR_g|)",
+      "xtol_abs 1e-13 R_s in the scaled variables or 3000 evaluations, restarted (fresh Hessian) until a "
+      "restart moves no radius by 1e-12 R_s, at most 8 times; then NLopt LN_BOBYQA on the squared residual of "
+      "the first-order conditions grad A = mu grad L, L = L0 (xtol_abs 1e-14 R_s or 8000 evaluations)",
+      context.evaluations + kkt.evaluations, best};
   fit.radii = radii_of(y.data());
   const auto [L, A] = measure(fit.radii);
   fit.length = L;

@@ -5,8 +5,8 @@
 #include <string>
 #include <vector>
 
-#include "core/disk.hpp"
 #include "analytic/truss_solve.hpp"
+#include "core/disk.hpp"
 #include "verify/printed_value.hpp"
 
 namespace vac::verify {
@@ -28,10 +28,10 @@ struct FitReport {
 // its half-unit band.
 struct TableRowFit {
   FitReport report;
-  double skin_radius = 0, gamma = 0;                  // mm, rad
-  double sigma_skin_radius = 0, sigma_gamma = 0;       // 1 standard deviation
-  double bound_skin_radius = 0, bound_gamma = 0;       // worst case from the rounding
-  std::map<std::string, double> residual;              // quantity -> model - printed (in its unit)
+  double skin_radius = 0, gamma = 0;              // mm, rad
+  double sigma_skin_radius = 0, sigma_gamma = 0;  // 1 standard deviation
+  double bound_skin_radius = 0, bound_gamma = 0;  // worst case from the rounding
+  std::map<std::string, double> residual;         // quantity -> model - printed (in its unit)
 };
 TableRowFit fit_table_row(double particle_radius, double pressure, const std::map<std::string, PrintedValue>& row);
 

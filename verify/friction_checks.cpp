@@ -16,14 +16,17 @@ std::vector<CheckResult> dem_free_cluster_balances(const CheckContext& ctx) {
   const io::TomlTable c = ctx.scenario.case_table();
   std::vector<CheckResult> results;
   std::ostringstream md;
-  md << "### Free frictional clusters: " << ctx.scenario.name << "\n\n| scene | particles | contacts | sliding | steps | wall (s) | "
+  md << "### Free frictional clusters: " << ctx.scenario.name
+     << "\n\n| scene | particles | contacts | sliding | steps | wall (s) | "
         "residual (force, torque) | net force | net moment |\n|---|---|---|---|---|---|---|---|---|\n";
   for (const std::string& name : c.strings("scenes")) {
     const SceneRun& run = ctx.cache.scene(ctx.scenario.relative(name));
     for (const auto& m : run.spec.models)
       if (std::string_view(m->type()) != "contact" && std::string_view(m->type()) != "atmospheric_pressure")
-        throw InputError(ctx.scenario.relative(name).string() + ": dem_free_cluster_balances needs a free cluster: contact and "
-                         "atmospheric_pressure Models only, not '" + m->type() + "'");
+        throw InputError(ctx.scenario.relative(name).string() +
+                         ": dem_free_cluster_balances needs a free cluster: contact and "
+                         "atmospheric_pressure Models only, not '" +
+                         m->type() + "'");
     const dem::Snapshot& s = run.final;
     const double F = s.residual.mean_contact_force;
     const std::vector<Vec2> prestress = s.prestress();
@@ -53,28 +56,36 @@ std::vector<CheckResult> dem_free_cluster_balances(const CheckContext& ctx) {
       worst_torque = std::max(worst_torque, std::fabs(torque[i]) / s.radius[i] / F);
     }
     const double relax_tol = run.spec.run.tolerance;
-    CheckResult relaxed = ctx.result("relaxed to run.tolerance, forces and torques: the largest of the four residuals, " + name, 0,
-                                     std::max({s.residual.max_relative, s.residual.mean_relative, s.residual.max_torque_relative,
-                                               s.residual.mean_torque_relative}),
-                                     relax_tol, "of the mean contact force", "the scene's own tolerance");
+    CheckResult relaxed =
+        ctx.result("relaxed to run.tolerance, forces and torques: the largest of the four residuals, " + name, 0,
+                   std::max({s.residual.max_relative, s.residual.mean_relative, s.residual.max_torque_relative,
+                             s.residual.mean_torque_relative}),
+                   relax_tol, "of the mean contact force", "the scene's own tolerance");
     relaxed.seconds = run.report.wall_seconds;
-    if (!run.report.converged) relaxed.failed_precondition = "not relaxed in " + std::to_string(run.report.steps) + " steps";
+    if (!run.report.converged)
+      relaxed.failed_precondition = "not relaxed in " + std::to_string(run.report.steps) + " steps";
     results.push_back(relaxed);
-    results.push_back(ctx.result("net force of the free cluster, " + name, 0, norm(net) / F, tol, "of the mean contact force", reason));
-    results.push_back(ctx.result("net moment of the free cluster about its centroid, " + name, 0, std::fabs(moment) / (F * size), tol,
-                                 "of the mean contact force x the cluster's size", reason));
+    results.push_back(ctx.result("net force of the free cluster, " + name, 0, norm(net) / F, tol,
+                                 "of the mean contact force", reason));
+    results.push_back(ctx.result("net moment of the free cluster about its centroid, " + name, 0,
+                                 std::fabs(moment) / (F * size), tol, "of the mean contact force x the cluster's size",
+                                 reason));
     // The rebuild is the engine's own sum in another order: the relaxation tolerance holds for it to
     // rounding, and a missing or wrong torque term (the skin torque, a lever arm) would be of the order
     // of the tangential forces.
-    results.push_back(ctx.result("largest per-particle force and torque/r rebuilt from contacts and prestress, " + name, 0,
-                                 std::max(worst_force, worst_torque), 2 * relax_tol, "of the mean contact force",
+    results.push_back(ctx.result("largest per-particle force and torque/r rebuilt from contacts and prestress, " + name,
+                                 0, std::max(worst_force, worst_torque), 2 * relax_tol, "of the mean contact force",
                                  "twice the relaxation tolerance: the engine's residual plus the rebuild's rounding"));
-    md << "| " << name << " | " << s.size() << " | " << s.contacts.size() << " | " << sliding << " | " << run.report.steps << " | "
-       << significant(run.report.wall_seconds, 3) << " | " << significant(s.residual.max_relative, 3) << ", "
-       << significant(s.residual.max_torque_relative, 3) << " | " << significant(norm(net) / F, 3) << " | "
-       << significant(std::fabs(moment) / (F * size), 3) << " |\n";
-    ctx.extras.figures.push_back({ctx.scenario.name + "_convergence", name + ": relaxation of a free frictional cluster", "step",
-                                  "largest unbalanced force / mean contact force", false, true,
+    md << "| " << name << " | " << s.size() << " | " << s.contacts.size() << " | " << sliding << " | "
+       << run.report.steps << " | " << significant(run.report.wall_seconds, 3) << " | "
+       << significant(s.residual.max_relative, 3) << ", " << significant(s.residual.max_torque_relative, 3) << " | "
+       << significant(norm(net) / F, 3) << " | " << significant(std::fabs(moment) / (F * size), 3) << " |\n";
+    ctx.extras.figures.push_back({ctx.scenario.name + "_convergence",
+                                  name + ": relaxation of a free frictional cluster",
+                                  "step",
+                                  "largest unbalanced force / mean contact force",
+                                  false,
+                                  true,
                                   {{name, run.history_step, run.history_residual, true, false}}});
   }
   ctx.extras.markdown.push_back(md.str());

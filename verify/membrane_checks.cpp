@@ -31,7 +31,6 @@ void require_relaxed(CheckResult& r, const SceneRun& run) {
   r.seconds = run.report.wall_seconds;
 }
 
-
 // Least-squares slope of log y against log x.
 double log_log_slope(const std::vector<double>& x, const std::vector<double>& y) {
   double sx = 0, sy = 0, sxx = 0, sxy = 0;
@@ -44,7 +43,8 @@ double log_log_slope(const std::vector<double>& x, const std::vector<double>& y)
 }
 
 // The particle-particle contacts (both below `particles`), by (i, j).
-std::map<std::pair<std::uint32_t, std::uint32_t>, double> packing_contacts(const dem::Snapshot& s, std::size_t particles) {
+std::map<std::pair<std::uint32_t, std::uint32_t>, double> packing_contacts(const dem::Snapshot& s,
+                                                                           std::size_t particles) {
   std::map<std::pair<std::uint32_t, std::uint32_t>, double> out;
   for (const dem::SnapshotContact& c : s.contacts)
     if (c.j < particles) out[{c.i, c.j}] = c.normal_force;
@@ -74,10 +74,13 @@ std::vector<CheckResult> bead_chain_young_laplace(const CheckContext& ctx) {
   std::vector<CheckResult> results;
   std::ostringstream md;
   md << "### Young–Laplace on the bead chain's free spans: " << ctx.scenario.name
-     << "\n\nρ fitted to the bead centres of each free span, against the discrete law ρ = (T/P_v)·√(1 + (P_v l/2T)²) and the "
-        "continuum law ρ = T/P_v (eq. 1 read backwards), whose error 1/√(1 − (l/2ρ)²) − 1 ≈ (l/ρ)²/8 falls with the square of the "
+     << "\n\nρ fitted to the bead centres of each free span, against the discrete law ρ = (T/P_v)·√(1 + (P_v l/2T)²) "
+        "and the "
+        "continuum law ρ = T/P_v (eq. 1 read backwards), whose error 1/√(1 − (l/2ρ)²) − 1 ≈ (l/ρ)²/8 falls with the "
+        "square of the "
         "spacing l. On wrapped arcs: the line load F/l against P_v cos(Δθ/2) + T/a (continuum: P_v + T/a).\n\n"
-        "| scene | r_b (mm) | span | beads | T (N/mm) | ρ fit (mm) | ρ discrete | ρ = T/P_v | l/ρ | continuum error | fit rms (mm) |\n"
+        "| scene | r_b (mm) | span | beads | T (N/mm) | ρ fit (mm) | ρ discrete | ρ = T/P_v | l/ρ | continuum error | "
+        "fit rms (mm) |\n"
         "|---|---|---|---|---|---|---|---|---|---|---|\n";
   std::vector<double> spacing_ratio, continuum_error;
   for (const std::string& name : ctx.scenario.case_table().strings("scenes")) {
@@ -87,14 +90,15 @@ std::vector<CheckResult> bead_chain_young_laplace(const CheckContext& ctx) {
     if (spans.empty()) throw InputError(name + ": the chain has no free span of 5 beads or more: nothing to fit");
     for (std::size_t k = 0; k < spans.size(); ++k) {
       const FreeSpan& f = spans[k];
-      CheckResult r = ctx.result("fitted ρ / discrete Young–Laplace ρ, " + run.spec.name + " span " + std::to_string(k), 1,
-                                 f.fit.radius / f.discrete_radius(), tol, "", reason);
+      CheckResult r = ctx.result("fitted ρ / discrete Young–Laplace ρ, " + run.spec.name + " span " + std::to_string(k),
+                                 1, f.fit.radius / f.discrete_radius(), tol, "", reason);
       require_relaxed(r, run);
       results.push_back(r);
-      md << "| " << run.spec.name << " | " << significant(m.bead_radius) << " | " << k << " | " << f.beads.size() << " | "
-         << significant(f.tension) << " | " << significant(f.fit.radius, 9) << " | " << significant(f.discrete_radius(), 9) << " | "
-         << significant(f.continuum_radius(), 9) << " | " << significant(f.segment / f.fit.radius, 3) << " | "
-         << significant(f.continuum_error(), 3) << " | " << significant(f.fit.rms, 3) << " |\n";
+      md << "| " << run.spec.name << " | " << significant(m.bead_radius) << " | " << k << " | " << f.beads.size()
+         << " | " << significant(f.tension) << " | " << significant(f.fit.radius, 9) << " | "
+         << significant(f.discrete_radius(), 9) << " | " << significant(f.continuum_radius(), 9) << " | "
+         << significant(f.segment / f.fit.radius, 3) << " | " << significant(f.continuum_error(), 3) << " | "
+         << significant(f.fit.rms, 3) << " |\n";
       spacing_ratio.push_back(f.segment / f.fit.radius);
       continuum_error.push_back(f.continuum_error());
     }
@@ -107,11 +111,13 @@ std::vector<CheckResult> bead_chain_young_laplace(const CheckContext& ctx) {
         worst = std::max(worst, std::fabs(w.contact_force / w.predicted_force(m.pressure) - 1));
         continuum = std::max(continuum, std::fabs(w.line_load() / w.continuum_line_load(m.pressure) - 1));
       }
-      CheckResult r = ctx.result("wrapped arcs: bead contact force against the radial balance, worst of " + std::to_string(wrapped.size()) +
-                                     " beads on their particle's circle, " + run.spec.name, 0, worst, tol, "",
-                                 reason + " The line load F/l against the continuum P_v + T/a: worst " + significant(continuum, 3) +
-                                     " (the polygon's error, O((l/a)^2)); " + std::to_string(touching - wrapped.size()) +
-                                     " bead contacts lie where the chain steps off a particle, outside the law.");
+      CheckResult r =
+          ctx.result("wrapped arcs: bead contact force against the radial balance, worst of " +
+                         std::to_string(wrapped.size()) + " beads on their particle's circle, " + run.spec.name,
+                     0, worst, tol, "",
+                     reason + " The line load F/l against the continuum P_v + T/a: worst " + significant(continuum, 3) +
+                         " (the polygon's error, O((l/a)^2)); " + std::to_string(touching - wrapped.size()) +
+                         " bead contacts lie where the chain steps off a particle, outside the law.");
       require_relaxed(r, run);
       results.push_back(r);
     }
@@ -121,8 +127,12 @@ std::vector<CheckResult> bead_chain_young_laplace(const CheckContext& ctx) {
   ctx.extras.markdown.push_back(md.str());
   std::vector<double> bound;
   for (double x : spacing_ratio) bound.push_back(1 / std::sqrt(1 - 0.25 * x * x) - 1);
-  ctx.extras.figures.push_back({ctx.scenario.name + "_continuum_error", "Young–Laplace: the continuum law's error on the free spans",
-                                "segment length / span radius, l/ρ", "ρ_fit / (T/P_v) − 1", true, true,
+  ctx.extras.figures.push_back({ctx.scenario.name + "_continuum_error",
+                                "Young–Laplace: the continuum law's error on the free spans",
+                                "segment length / span radius, l/ρ",
+                                "ρ_fit / (T/P_v) − 1",
+                                true,
+                                true,
                                 {{"free spans (DEM)", spacing_ratio, continuum_error, false, true},
                                  {"1/√(1 − (l/2ρ)²) − 1 (derived)", spacing_ratio, bound, false, true}}});
   return results;
@@ -135,7 +145,8 @@ std::vector<CheckResult> bead_chain_wrapped_disk(const CheckContext& ctx) {
   const SceneRun& run = ctx.cache.scene(ctx.scenario.relative(name));
   const MembraneView m = membrane_of(run, name);
   const dem::Snapshot& s = run.final;
-  if (m.first != 1) throw InputError(name + ": bead_chain_wrapped_disk needs a scene of one particle wrapped by the chain");
+  if (m.first != 1)
+    throw InputError(name + ": bead_chain_wrapped_disk needs a scene of one particle wrapped by the chain");
   const dem::ModelFigures* chain = s.model("bead_chain");
   const double L0 = chain->scalar("membrane_rest_length_mm").value_or(0);
   double EA = 0;
@@ -166,45 +177,54 @@ std::vector<CheckResult> bead_chain_wrapped_disk(const CheckContext& ctx) {
     if (c.i == 0) f_dem += c.normal_force / n, ++touching;
   const std::vector<Vec2> on_disk = s.particle_vector_sum("membrane_force_N_per_mm");
   std::vector<CheckResult> results;
-  auto add = [&](const std::string& item, double expected, double got, const std::string& unit, const std::string& note) {
+  auto add = [&](const std::string& item, double expected, double got, const std::string& unit,
+                 const std::string& note) {
     CheckResult r = ctx.result(item, expected, got, tol * std::fabs(expected), unit, note);
     require_relaxed(r, run);
     if (touching != m.beads.size())
-      r.failed_precondition = std::to_string(touching) + " of " + std::to_string(m.beads.size()) + " beads touch the disk";
+      r.failed_precondition =
+          std::to_string(touching) + " of " + std::to_string(m.beads.size()) + " beads touch the disk";
     results.push_back(r);
   };
-  add("bead-line radius a, one disk wrapped (R = " + significant(R) + " mm, r_b = " + significant(rb) + " mm)", a, a_dem, "mm", reason);
+  add("bead-line radius a, one disk wrapped (R = " + significant(R) + " mm, r_b = " + significant(rb) + " mm)", a,
+      a_dem, "mm", reason);
   add("tension T against the closed form, one disk wrapped", T, t_dem, "N/mm", reason);
   add("tension T against EA (L/L0 − 1) of the wrap's length", EA * (length / L0 - 1), t_dem, "N/mm",
-      "the spring law on the measured length L = " + significant(length, 9) + " mm, L0 = " + significant(L0, 9) + " mm; " + reason);
+      "the spring law on the measured length L = " + significant(length, 9) + " mm, L0 = " + significant(L0, 9) +
+          " mm; " + reason);
   add("contact force per bead against the closed form", F, f_dem, "N/mm", reason);
-  CheckResult net = ctx.result("net force of the membrane on the disk, over the force per bead", 0, norm(on_disk[0]) / F,
-                               ctx.spec.positive("net_force_tolerance"), "",
-                               "zero by symmetry; what is left is the relaxation's residual (run.tolerance of the mean contact force)");
+  CheckResult net = ctx.result(
+      "net force of the membrane on the disk, over the force per bead", 0, norm(on_disk[0]) / F,
+      ctx.spec.positive("net_force_tolerance"), "",
+      "zero by symmetry; what is left is the relaxation's residual (run.tolerance of the mean contact force)");
   require_relaxed(net, run);
   results.push_back(net);
   std::ostringstream md;
-  md << "### One disk wrapped by the bead chain: " << run.spec.name << "\n\n" << m.beads.size() << " beads of r_b = " << significant(rb)
-     << " mm around a disk of R = " << significant(R) << " mm, EA = " << significant(EA) << " N/mm, L0 = " << significant(L0, 9)
-     << " mm. Closed form: a = " << significant(a, 12) << " mm, T = " << significant(T, 9) << " N/mm, F = " << significant(F, 9)
-     << " N/mm per bead; the line load F/l = " << significant(F / l, 9) << " N/mm² against the continuum P_v + T/a = "
-     << significant(P + T / a, 9) << ".\n";
+  md << "### One disk wrapped by the bead chain: " << run.spec.name << "\n\n"
+     << m.beads.size() << " beads of r_b = " << significant(rb) << " mm around a disk of R = " << significant(R)
+     << " mm, EA = " << significant(EA) << " N/mm, L0 = " << significant(L0, 9)
+     << " mm. Closed form: a = " << significant(a, 12) << " mm, T = " << significant(T, 9)
+     << " N/mm, F = " << significant(F, 9) << " N/mm per bead; the line load F/l = " << significant(F / l, 9)
+     << " N/mm² against the continuum P_v + T/a = " << significant(P + T / a, 9) << ".\n";
   ctx.extras.markdown.push_back(md.str());
   return results;
 }
 
 // The elastic APM of a scene of the bead-chain study, and its index among the scene's Models.
-std::pair<std::shared_ptr<const dem::PressureModelSpec>, std::size_t> elastic_apm_of(const dem::SceneSpec& base, const std::string& name) {
+std::pair<std::shared_ptr<const dem::PressureModelSpec>, std::size_t> elastic_apm_of(const dem::SceneSpec& base,
+                                                                                     const std::string& name) {
   for (std::size_t k = 0; k < base.models.size(); ++k)
     if (auto p = std::dynamic_pointer_cast<const dem::PressureModelSpec>(base.models[k]))
       if (p->skin.mode == dem::SkinMode::elastic && p->skin.rest_length_fraction) return {p, k};
-  throw InputError(name + ": bead_chain_converges_to_apm needs an elastic atmospheric_pressure skin with rest_length_fraction");
+  throw InputError(
+      name + ": bead_chain_converges_to_apm needs an elastic atmospheric_pressure skin with rest_length_fraction");
 }
 
 // One bead size of the study: the APM on the packing inflated by r_b = fraction R_p, and the chain of the
 // same EA and rest-length fraction laid on it.
-std::pair<dem::SceneSpec, dem::SceneSpec> bead_chain_case(const dem::SceneSpec& base, const dem::PressureModelSpec& apm, std::size_t at,
-                                                          double fraction, double mean_particle_radius) {
+std::pair<dem::SceneSpec, dem::SceneSpec> bead_chain_case(const dem::SceneSpec& base, const dem::PressureModelSpec& apm,
+                                                          std::size_t at, double fraction,
+                                                          double mean_particle_radius) {
   const double rb = fraction * mean_particle_radius;
   dem::SceneSpec inflated = base;
   auto skin = std::make_shared<dem::PressureModelSpec>(apm);
@@ -229,19 +249,27 @@ std::vector<CheckResult> bead_chain_converges_to_apm(const CheckContext& ctx) {
   const std::string reason = ctx.spec.string("reason");
   const io::TomlTable c = ctx.scenario.case_table();
   const auto fractions = c.numbers("bead_fractions");
-  if (!fractions || fractions->size() < 2) c.fail("bead_fractions", "needs at least two bead radii (fractions of the mean particle radius)");
+  if (!fractions || fractions->size() < 2)
+    c.fail("bead_fractions", "needs at least two bead radii (fractions of the mean particle radius)");
   std::vector<double> bead_fractions = *fractions;
   if (ctx.fast) bead_fractions.resize(2);
   std::vector<CheckResult> results;
   std::ostringstream md;
   md << "### The bead chain converges to the APM's elastic skin: " << ctx.scenario.name
-     << "\n\nEach scene's elastic APM skin (EA, L0 as a fraction of the initial length) against a bead chain of the same EA and "
-        "rest-length fraction, laid on the APM skin of the packing inflated by r_b at the same R_s. Two references: the APM on "
-        "the inflated packing (the same skin: the bead centres' line), and the plain APM (the limit r_b → 0). Deviations: the "
-        "largest |ΔF_n| over the particle contacts, of the largest F_n; R_s of the chain = its mean tension / P_v. The APM's skin is "
-        "rigid where it lies on a particle; the chain's beads press into it by their Hertz overlap δ, which shortens the chain by "
-        "about 2π δ and, through T = EA (L/L0 − 1), moves the tension by EA 2π δ / L0. δ falls only as r_b^(1/3) (a bead's "
-        "load is the line load times its spacing, and Hertz gives δ ∝ (F/√r_b)^(2/3)), so the deviation from the inflated APM "
+     << "\n\nEach scene's elastic APM skin (EA, L0 as a fraction of the initial length) against a bead chain of the "
+        "same EA and "
+        "rest-length fraction, laid on the APM skin of the packing inflated by r_b at the same R_s. Two references: "
+        "the APM on "
+        "the inflated packing (the same skin: the bead centres' line), and the plain APM (the limit r_b → 0). "
+        "Deviations: the "
+        "largest |ΔF_n| over the particle contacts, of the largest F_n; R_s of the chain = its mean tension / P_v. The "
+        "APM's skin is "
+        "rigid where it lies on a particle; the chain's beads press into it by their Hertz overlap δ, which shortens "
+        "the chain by "
+        "about 2π δ and, through T = EA (L/L0 − 1), moves the tension by EA 2π δ / L0. δ falls only as r_b^(1/3) (a "
+        "bead's "
+        "load is the line load times its spacing, and Hertz gives δ ∝ (F/√r_b)^(2/3)), so the deviation from the "
+        "inflated APM "
         "stops falling once that compliance outweighs the polygon's error: the table shows δ beside it.\n";
   std::vector<io::PlotSeries> series;
   auto must_relax = [&](const SceneRun& r) {
@@ -262,13 +290,15 @@ std::vector<CheckResult> bead_chain_converges_to_apm(const CheckContext& ctx) {
           const auto both = bead_chain_case(base, *apm, at, f, mean_radius_of(base.particles));
           ctx.cache.scene(chained ? both.second : both.first);
         });
-  for (const std::string& name : c.strings("scenes")) runs.push_back([&, name] { ctx.cache.scene(ctx.scenario.relative(name)); });
+  for (const std::string& name : c.strings("scenes"))
+    runs.push_back([&, name] { ctx.cache.scene(ctx.scenario.relative(name)); });
   ctx.cache.in_parallel(runs);
   for (const std::string& name : c.strings("scenes")) {
     const dem::SceneSpec base = dem::read_scene(ctx.scenario.relative(name));
     const auto [apm, at] = elastic_apm_of(base, name);
     const double Rp = mean_radius_of(base.particles);
-    md << "\n| scene | r_b/R_p | beads | steps | bead overlap δ (mm) | ΔF_n vs inflated APM | ΔF_n vs APM | R_s chain (mm) | R_s APM (mm) | "
+    md << "\n| scene | r_b/R_p | beads | steps | bead overlap δ (mm) | ΔF_n vs inflated APM | ΔF_n vs APM | R_s chain "
+          "(mm) | R_s APM (mm) | "
           "ΔR_s/R_s vs APM |\n|---|---|---|---|---|---|---|---|---|---|\n";
     const SceneRun& plain = ctx.cache.scene(base);
     const double Rs_apm = plain.final.scalar("atmospheric_pressure", "skin_radius_mm").value_or(NAN);
@@ -290,22 +320,25 @@ std::vector<CheckResult> bead_chain_converges_to_apm(const CheckContext& ctx) {
       std::size_t touching = 0;
       for (const dem::SnapshotContact& k : run.final.contacts)
         if (k.i < n && k.j >= n) overlap += k.overlap, ++touching;
-      md << "| " << base.name << " | " << significant(fraction, 3) << " | " << m.beads.size() << " | " << run.report.steps << " | "
-         << significant(touching ? overlap / static_cast<double>(touching) : 0.0, 3) << " | " << significant(e_same.back(), 3) << " | " << significant(e_limit.back(), 3) << " | " << significant(Rs_chain, 7) << " | "
-         << significant(Rs_apm, 7) << " | " << significant(e_radius.back(), 3) << " |\n";
+      md << "| " << base.name << " | " << significant(fraction, 3) << " | " << m.beads.size() << " | "
+         << run.report.steps << " | " << significant(touching ? overlap / static_cast<double>(touching) : 0.0, 3)
+         << " | " << significant(e_same.back(), 3) << " | " << significant(e_limit.back(), 3) << " | "
+         << significant(Rs_chain, 7) << " | " << significant(Rs_apm, 7) << " | " << significant(e_radius.back(), 3)
+         << " |\n";
       must_relax(run);
       must_relax(same);
     }
     must_relax(plain);
     // --fast stops at the two coarsest beads, where the chain is still far from the APM: only the order is judged.
     if (!ctx.fast)
-      results.push_back(ctx.result("ΔF_n against the APM on the inflated packing at r_b/R_p = " + significant(x.back(), 3) + ", " +
-                                       base.name, 0, e_same.back(), tol, "", reason));
-    CheckResult order = ctx.result("order of convergence of F_n to the APM in r_b/R_p, " + base.name, order_min,
-                                   log_log_slope(x, e_limit), 0, "",
-                                   "the bead line lies r_b outside the skin, so the chain's forces differ from the APM's by O(r_b): "
-                                   "first order, measured as the log-log slope over the bead sizes; at least " + significant(order_min) +
-                                   " holds it to first order with room for the bead contacts' compliance");
+      results.push_back(ctx.result(
+          "ΔF_n against the APM on the inflated packing at r_b/R_p = " + significant(x.back(), 3) + ", " + base.name, 0,
+          e_same.back(), tol, "", reason));
+    CheckResult order = ctx.result(
+        "order of convergence of F_n to the APM in r_b/R_p, " + base.name, order_min, log_log_slope(x, e_limit), 0, "",
+        "the bead line lies r_b outside the skin, so the chain's forces differ from the APM's by O(r_b): "
+        "first order, measured as the log-log slope over the bead sizes; at least " +
+            significant(order_min) + " holds it to first order with room for the bead contacts' compliance");
     order.above = true;
     results.push_back(order);
     const double order_same = log_log_slope(x, e_same), order_radius = log_log_slope(x, e_radius);
@@ -315,35 +348,41 @@ std::vector<CheckResult> bead_chain_converges_to_apm(const CheckContext& ctx) {
     series.push_back({base.name + ": vs inflated APM", x, e_same, true, false, base.name});
   }
   ctx.extras.markdown.push_back(md.str());
-  ctx.extras.figures.push_back({ctx.scenario.name + "_convergence", "Bead chain against the APM's elastic skin", "bead radius / particle radius",
-                                "max |ΔF_n| / max F_n", true, true, series});
+  ctx.extras.figures.push_back({ctx.scenario.name + "_convergence", "Bead chain against the APM's elastic skin",
+                                "bead radius / particle radius", "max |ΔF_n| / max F_n", true, true, series});
   return results;
 }
 
 std::vector<CheckResult> bead_chain_beam_bending(const CheckContext& ctx) {
   const io::TomlTable c = ctx.scenario.case_table();
-  const protocols::BendingScene chain_scene = protocols::read_bending_scene(ctx.scenario.relative(c.string("bead_chain_scene")));
-  if (!chain_scene.spec.bead_chain) c.fail("bead_chain_scene", "must be a bending scene with skin_mode = \"bead_chain\"");
+  const protocols::BendingScene chain_scene =
+      protocols::read_bending_scene(ctx.scenario.relative(c.string("bead_chain_scene")));
+  if (!chain_scene.spec.bead_chain)
+    c.fail("bead_chain_scene", "must be a bending scene with skin_mode = \"bead_chain\"");
   std::vector<CheckResult> results;
   std::ostringstream md;
   md << "### Beam bending with a bead-chain membrane: " << ctx.scenario.name
-     << "\n\nEI from the first two load levels (Euler–Bernoulli, δ = F L³/(48 EI)), and the load at which a contact first opens.\n\n"
+     << "\n\nEI from the first two load levels (Euler–Bernoulli, δ = F L³/(48 EI)), and the load at which a contact "
+        "first opens.\n\n"
         "| beam | skin | EA (N/mm) | skin friction | EI (N·mm²/mm) | first opening (N/mm) | opened at | wall (s) |\n"
         "|---|---|---|---|---|---|---|---|\n";
   std::vector<io::PlotSeries> curves;
   auto row = [&](const std::string& beam, const std::string& skin, const std::string& ea, const std::string& mu,
                  const protocols::BeamBendingResult& r) {
     std::ostringstream where;
-    for (const auto& o : r.first_openings) where << o.i << '-' << o.j << (o.tensile_side ? " (tensile) " : " (compressed) ");
-    md << "| " << beam << " | " << skin << " | " << ea << " | " << mu << " | " << significant(r.flexural_rigidity) << " | "
-       << (r.first_opening_load ? significant(*r.first_opening_load) : "none") << " | " << where.str() << " | " << significant(r.seconds, 3)
-       << " |\n";
-    curves.push_back({beam + ", " + skin + (ea.empty() ? "" : " EA " + ea) + (mu.empty() ? "" : " μ_s " + mu), r.deflection, r.load, true, true});
+    for (const auto& o : r.first_openings)
+      where << o.i << '-' << o.j << (o.tensile_side ? " (tensile) " : " (compressed) ");
+    md << "| " << beam << " | " << skin << " | " << ea << " | " << mu << " | " << significant(r.flexural_rigidity)
+       << " | " << (r.first_opening_load ? significant(*r.first_opening_load) : "none") << " | " << where.str() << " | "
+       << significant(r.seconds, 3) << " |\n";
+    curves.push_back({beam + ", " + skin + (ea.empty() ? "" : " EA " + ea) + (mu.empty() ? "" : " μ_s " + mu),
+                      r.deflection, r.load, true, true});
   };
   // --fast: no APM scenes and no friction sweep, and the first two EA values only (enough for the one
   // judged claim).
   const std::vector<std::string> apm_scenes = ctx.fast ? std::vector<std::string>{} : c.strings("apm_scenes");
-  const std::vector<double> frictions = ctx.fast ? std::vector<double>{} : c.numbers("skin_friction").value_or(std::vector<double>{});
+  const std::vector<double> frictions =
+      ctx.fast ? std::vector<double>{} : c.numbers("skin_friction").value_or(std::vector<double>{});
   auto stiffnesses = c.numbers("axial_stiffness_N_per_mm").value_or(std::vector<double>{});
   if (ctx.fast && stiffnesses.size() > 2) stiffnesses.resize(2);
   const dem::BeadChainSpec& base = *chain_scene.spec.bead_chain;
@@ -360,16 +399,19 @@ std::vector<CheckResult> bead_chain_beam_bending(const CheckContext& ctx) {
   std::vector<std::function<void()>> tests;
   for (auto ea = stiffnesses.rbegin(); ea != stiffnesses.rend(); ++ea)
     tests.push_back([&, ea = *ea] { ctx.cache.bending(chain_spec(base.skin_friction, ea)); });
-  for (double mu : frictions) tests.push_back([&, mu] { ctx.cache.bending(chain_spec(mu, base.axial_stiffness_N_per_mm)); });
+  for (double mu : frictions)
+    tests.push_back([&, mu] { ctx.cache.bending(chain_spec(mu, base.axial_stiffness_N_per_mm)); });
   for (const std::string& file : apm_scenes)
     tests.push_back([&, file] { ctx.cache.bending(protocols::read_bending_scene(ctx.scenario.relative(file)).spec); });
   ctx.cache.in_parallel(tests);
   for (const std::string& file : apm_scenes) {
     const protocols::BendingScene s = protocols::read_bending_scene(ctx.scenario.relative(file));
     const auto& r = ctx.cache.bending(s.spec);
-    const char* mode = s.spec.skin.mode == dem::SkinMode::fixed_radius ? "APM fixed R_s"
-                       : s.spec.skin.mode == dem::SkinMode::constant_length ? "APM constant length" : "APM elastic";
-    row(s.name, mode, s.spec.skin.mode == dem::SkinMode::elastic ? significant(s.spec.skin.axial_stiffness_N_per_mm) : "", "", r);
+    const char* mode = s.spec.skin.mode == dem::SkinMode::fixed_radius      ? "APM fixed R_s"
+                       : s.spec.skin.mode == dem::SkinMode::constant_length ? "APM constant length"
+                                                                            : "APM elastic";
+    row(s.name, mode,
+        s.spec.skin.mode == dem::SkinMode::elastic ? significant(s.spec.skin.axial_stiffness_N_per_mm) : "", "", r);
   }
   auto bend_with = [&](double mu, double ea) -> const protocols::BeamBendingResult& {
     const auto& r = ctx.cache.bending(chain_spec(mu, ea));
@@ -386,11 +428,13 @@ std::vector<CheckResult> bead_chain_beam_bending(const CheckContext& ctx) {
     for (double x : v) text += (text.empty() ? "" : ", ") + significant(x);
     return text;
   };
-  results.push_back(ctx.result("EI grows with the membrane's EA (" + listed(ei) + " N·mm²/mm for EA " + listed(stiffnesses) + " N/mm), " +
-                                   chain_scene.name,
-                               1, increasing ? 1 : 0, 0, "", "the paper's experiments: a stiffer, less extensible skin makes a stiffer beam"));
+  results.push_back(ctx.result("EI grows with the membrane's EA (" + listed(ei) + " N·mm²/mm for EA " +
+                                   listed(stiffnesses) + " N/mm), " + chain_scene.name,
+                               1, increasing ? 1 : 0, 0, "",
+                               "the paper's experiments: a stiffer, less extensible skin makes a stiffer beam"));
   ctx.extras.markdown.push_back(md.str());
-  ctx.extras.figures.push_back({ctx.scenario.name + "_load_deflection", chain_scene.name + " and the APM skins: load against midspan deflection",
+  ctx.extras.figures.push_back({ctx.scenario.name + "_load_deflection",
+                                chain_scene.name + " and the APM skins: load against midspan deflection",
                                 "deflection (mm)", "load (N/mm)", false, false, curves});
   return results;
 }

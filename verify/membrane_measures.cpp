@@ -28,7 +28,8 @@ Circle fit_circle(const std::vector<Vec2>& p) {
     for (std::size_t k = 0; k < p.size(); ++k) {
       const Vec2 d = (p[k] - c0) - centre;
       const double dist = norm(d);
-      J(static_cast<long>(k), 0) = -d.x / dist, J(static_cast<long>(k), 1) = -d.y / dist, J(static_cast<long>(k), 2) = -1;
+      J(static_cast<long>(k), 0) = -d.x / dist, J(static_cast<long>(k), 1) = -d.y / dist,
+                              J(static_cast<long>(k), 2) = -1;
       r(static_cast<long>(k)) = dist - radius;
     }
     const Eigen::Vector3d step = J.colPivHouseholderQr().solve(-r);
@@ -58,8 +59,10 @@ std::vector<std::vector<std::pair<std::size_t, double>>> bead_contacts(const dem
   for (const dem::SnapshotContact& c : s.contacts) {
     const bool bi = c.i >= m.first && c.i < end, bj = c.j >= m.first && c.j < end;
     if (bi == bj) continue;
-    if (bj) touching[c.j - m.first].push_back({c.i, c.normal_force});
-    else touching[c.i - m.first].push_back({c.j, c.normal_force});
+    if (bj)
+      touching[c.j - m.first].push_back({c.i, c.normal_force});
+    else
+      touching[c.i - m.first].push_back({c.j, c.normal_force});
   }
   return touching;
 }
@@ -99,8 +102,10 @@ std::vector<FreeSpan> free_spans(const dem::Snapshot& s, const MembraneView& m, 
   };
   for (std::size_t step = 1; step <= n; ++step) {
     const std::size_t k = (start + step) % n;
-    if (touching[k].empty()) run.push_back(k);
-    else close();
+    if (touching[k].empty())
+      run.push_back(k);
+    else
+      close();
   }
   close();
   return spans;
@@ -110,7 +115,8 @@ double WrappedBead::predicted_force(double pressure) const {
   double f = 0;
   for (int k = 0; k < 2; ++k) {
     const double half_sine = chord[k] / (2 * radius);
-    f += tension[k] * chord[k] / (2 * radius) + 0.5 * pressure * chord[k] * std::sqrt(std::max(0.0, 1 - half_sine * half_sine));
+    f += tension[k] * chord[k] / (2 * radius) +
+         0.5 * pressure * chord[k] * std::sqrt(std::max(0.0, 1 - half_sine * half_sine));
   }
   return f;
 }

@@ -25,8 +25,8 @@
 
 namespace vac::verify {
 
-using dem::MembraneView;
 using dem::membrane_view;
+using dem::MembraneView;
 
 struct Circle {
   Vec2 centre;
@@ -53,10 +53,10 @@ std::vector<FreeSpan> free_spans(const dem::Snapshot& s, const MembraneView& m, 
 
 struct WrappedBead {
   std::size_t bead = 0, particle = 0;
-  double contact_force = 0;      // N/mm (normal)
-  double chord[2] = {0, 0};      // mm, the segments before and after it
-  double tension[2] = {0, 0};    // N/mm, likewise
-  double radius = 0;             // a, mm: its distance from the particle's centre
+  double contact_force = 0;                       // N/mm (normal)
+  double chord[2] = {0, 0};                       // mm, the segments before and after it
+  double tension[2] = {0, 0};                     // N/mm, likewise
+  double radius = 0;                              // a, mm: its distance from the particle's centre
   double predicted_force(double pressure) const;  // the radial balance above
   double line_load() const { return 2 * contact_force / (chord[0] + chord[1]); }  // N/mm per mm
   double continuum_line_load(double pressure) const { return pressure + 0.5 * (tension[0] + tension[1]) / radius; }
@@ -65,6 +65,5 @@ struct WrappedBead {
 // about its centre to `on_circle` (relative; a neighbour off the circle by e turns its chord by e / l,
 // which moves F by about e a / l^2 of itself, 625 e / a for l = a / 25).
 std::vector<WrappedBead> wrapped_beads(const dem::Snapshot& s, const MembraneView& m, double on_circle = 1e-11);
-
 
 }  // namespace vac::verify

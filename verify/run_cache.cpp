@@ -136,16 +136,15 @@ const protocols::BeamBendingResult& RunCache::bending(const protocols::BeamBendi
   for (double v : spec.levels) w.value("level", v);
   for (double v : spec.snapshot_levels) w.value("snapshot_level", v);
   const std::string key = protocols::bending_scene_spec(given).describe() + budget_of(spec.relax) + w.text();
-  return once<protocols::BeamBendingResult>(bending_, key, "bending " + std::to_string(spec.rows) + " x " + std::to_string(spec.columns), [&] {
-    std::unique_lock<std::mutex> one_lammps(lammps_, std::defer_lock);
-    if (spec.engine == "lammps") one_lammps.lock();
-    return protocols::run_beam_bending(spec);
-  });
+  return once<protocols::BeamBendingResult>(
+      bending_, key, "bending " + std::to_string(spec.rows) + " x " + std::to_string(spec.columns), [&] {
+        std::unique_lock<std::mutex> one_lammps(lammps_, std::defer_lock);
+        if (spec.engine == "lammps") one_lammps.lock();
+        return protocols::run_beam_bending(spec);
+      });
 }
 
-
-
-template const std::any& RunCache::once<std::any>(std::map<std::string, Slot<std::any>>&, const std::string&, const std::string&,
-                                                  const std::function<std::any()>&);
+template const std::any& RunCache::once<std::any>(std::map<std::string, Slot<std::any>>&, const std::string&,
+                                                  const std::string&, const std::function<std::any()>&);
 
 }  // namespace vac::verify

@@ -34,10 +34,10 @@ struct SceneRun {
 
 // What one run of the cache cost, and the check that made it (the report's timing table).
 struct RunRecord {
-  std::string what;               // "scene NAME", "bending 4 x 20 ...", a memo's key
-  double seconds = 0;             // its wall time
-  std::string scenario, check;    // who asked for it first, and so paid for it
-  std::size_t reuses = 0;         // how many later asks it answered
+  std::string what;             // "scene NAME", "bending 4 x 20 ...", a memo's key
+  double seconds = 0;           // its wall time
+  std::string scenario, check;  // who asked for it first, and so paid for it
+  std::size_t reuses = 0;       // how many later asks it answered
 };
 
 // Who is asking, per thread: the driver sets it around each check, the cache adds to it.
@@ -60,7 +60,9 @@ public:
 
   // The threads the verification may run at once, and how many of them scenario workers hold; the rest
   // are spare for in_parallel. A worker with no scenario left hands its thread back.
-  void set_threads(std::size_t total, std::size_t workers) { spare_ = static_cast<long>(total) - static_cast<long>(workers); }
+  void set_threads(std::size_t total, std::size_t workers) {
+    spare_ = static_cast<long>(total) - static_cast<long>(workers);
+  }
   void release_worker() { ++spare_; }
   // Runs `tasks` (each asking this cache for runs) side by side on the spare threads and the calling one,
   // returning when all are done; the first task's error, in task order, is rethrown. A check calls it with
@@ -83,7 +85,9 @@ public:
   std::vector<RunRecord> records() const;  // every run made, in the order they were asked for
 
 private:
-  static std::string label_of(const std::string& key) { return key.substr(0, std::min(key.find('\n'), std::size_t{60})); }
+  static std::string label_of(const std::string& key) {
+    return key.substr(0, std::min(key.find('\n'), std::size_t{60}));
+  }
   template <class T>
   struct Slot {
     std::shared_future<void> ready;

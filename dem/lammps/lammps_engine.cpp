@@ -72,7 +72,8 @@ std::filesystem::path private_log() {
 }  // namespace
 
 LammpsEngine::LammpsEngine(const SceneSpec& spec)
-    : spec_(spec), shadow_((check_lammps_can_run(spec), build_world(spec)), models_of(spec), spec.run),
+    : spec_(spec),
+      shadow_((check_lammps_can_run(spec), build_world(spec)), models_of(spec), spec.run),
       setup_(lammps_setup(spec, shadow_.world().time_step)) {
   start_mpi();
   static const bool explained = std::atexit(explain_lammps_exit) == 0;
@@ -112,9 +113,7 @@ LammpsEngine::~LammpsEngine() {
   if (mpi_rank() == 0) std::filesystem::remove(private_log_, ignored);
 }
 
-void LammpsEngine::command(const std::string& line) const {
-  lammps_command(lammps_, line.c_str());
-}
+void LammpsEngine::command(const std::string& line) const { lammps_command(lammps_, line.c_str()); }
 
 void LammpsEngine::set_log_file(const std::filesystem::path& file) {
   // The setup so far (the processor grid, the commands) is in the private log: LAMMPS closes that, rank
@@ -159,7 +158,8 @@ void LammpsEngine::on_forces(std::int64_t step, int nlocal, const int* ids, doub
   int total = 0;
   for (std::size_t r = 0; r < counts_.size(); ++r) offsets_[r] = total, total += counts_[r];
   gathered_.resize(static_cast<std::size_t>(total));
-  MPI_Allgatherv(send_.data(), mine, MPI_DOUBLE, gathered_.data(), counts_.data(), offsets_.data(), MPI_DOUBLE, MPI_COMM_WORLD);
+  MPI_Allgatherv(send_.data(), mine, MPI_DOUBLE, gathered_.data(), counts_.data(), offsets_.data(), MPI_DOUBLE,
+                 MPI_COMM_WORLD);
 
   World& w = shadow_.world();
   ParticleState& s = w.particles;
@@ -198,9 +198,10 @@ void LammpsEngine::on_forces(std::int64_t step, int nlocal, const int* ids, doub
             // As the native engine says it: a Model that fails because the particles flew apart.
             const bool forced = spec_.run.force_time_step && spec_.run.time_step_s > 0;
             throw SimulationError("step " + std::to_string(step) + ": " +
-                                  (forced ? "the run blew up (the scene forces run.time_step_s = " +
-                                                format_number(spec_.run.time_step_s) + " s past its stability check), and "
-                                          : std::string()) +
+                                  (forced
+                                       ? "the run blew up (the scene forces run.time_step_s = " +
+                                             format_number(spec_.run.time_step_s) + " s past its stability check), and "
+                                       : std::string()) +
                                   "the " + m->name() + " Model failed: " + e.what());
           }
         }
@@ -215,9 +216,10 @@ void LammpsEngine::on_forces(std::int64_t step, int nlocal, const int* ids, doub
       const double limit = 0.5 * min_radius_;
       for (std::size_t i = 0; i < s.size(); ++i)
         if (!(norm(s.velocity[i]) * dt <= limit))
-          throw SimulationError("step " + std::to_string(step) + ": the run blew up: particle " + std::to_string(i) + " moves " +
-                                format_number(norm(s.velocity[i]) * dt) + " mm in one step, more than half the smallest radius (" +
-                                format_number(limit) + " mm); the time step is too large for the contacts, or the loads too high");
+          throw SimulationError("step " + std::to_string(step) + ": the run blew up: particle " + std::to_string(i) +
+                                " moves " + format_number(norm(s.velocity[i]) * dt) +
+                                " mm in one step, more than half the smallest radius (" + format_number(limit) +
+                                " mm); the time step is too large for the contacts, or the loads too high");
     } catch (const std::exception& e) {
       failure_ = e.what();
     }
@@ -249,11 +251,16 @@ std::vector<SnapshotContact> LammpsEngine::contacts() const {
   // pair/local: dist, normal force (compression positive), the tangential force on i (x, y); and
   // property/local: the two atom ids of the same rows (both walk the same neighbour pairs).
   // The arrays first: extracting them invokes the computes at this step, and only then are the row counts current.
-  double** pairs = static_cast<double**>(lammps_extract_compute(lammps_, "vacuumatics_pairs", LMP_STYLE_LOCAL, LMP_TYPE_ARRAY));
-  double** ids = static_cast<double**>(lammps_extract_compute(lammps_, "vacuumatics_pair_ids", LMP_STYLE_LOCAL, LMP_TYPE_ARRAY));
-  const int rows = *static_cast<int*>(lammps_extract_compute(lammps_, "vacuumatics_pairs", LMP_STYLE_LOCAL, LMP_SIZE_ROWS));
-  const int id_rows = *static_cast<int*>(lammps_extract_compute(lammps_, "vacuumatics_pair_ids", LMP_STYLE_LOCAL, LMP_SIZE_ROWS));
-  if (rows != id_rows) throw SimulationError("engine \"lammps\": compute pair/local and property/local disagree on the pairs");
+  double** pairs =
+      static_cast<double**>(lammps_extract_compute(lammps_, "vacuumatics_pairs", LMP_STYLE_LOCAL, LMP_TYPE_ARRAY));
+  double** ids =
+      static_cast<double**>(lammps_extract_compute(lammps_, "vacuumatics_pair_ids", LMP_STYLE_LOCAL, LMP_TYPE_ARRAY));
+  const int rows =
+      *static_cast<int*>(lammps_extract_compute(lammps_, "vacuumatics_pairs", LMP_STYLE_LOCAL, LMP_SIZE_ROWS));
+  const int id_rows =
+      *static_cast<int*>(lammps_extract_compute(lammps_, "vacuumatics_pair_ids", LMP_STYLE_LOCAL, LMP_SIZE_ROWS));
+  if (rows != id_rows)
+    throw SimulationError("engine \"lammps\": compute pair/local and property/local disagree on the pairs");
   constexpr int per_row = 6;
   std::vector<double> mine;
   mine.reserve(static_cast<std::size_t>(rows) * per_row);
@@ -283,9 +290,8 @@ std::vector<SnapshotContact> LammpsEngine::contacts() const {
     const Vec2 n = (1.0 / norm(d)) * d;
     out.push_back({a, b, normal_force, normal_force * n - tangential_on_a, overlap});
   }
-  std::sort(out.begin(), out.end(), [](const SnapshotContact& p, const SnapshotContact& q) {
-    return p.i != q.i ? p.i < q.i : p.j < q.j;
-  });
+  std::sort(out.begin(), out.end(),
+            [](const SnapshotContact& p, const SnapshotContact& q) { return p.i != q.i ? p.i < q.i : p.j < q.j; });
   return out;
 }
 
@@ -381,8 +387,9 @@ Snapshot LammpsEngine::snapshot() const {
       double stiffest = 0, deepest = 0;
       for (const SnapshotContact& c : s.contacts) {
         const double ri = s.radius[c.i], rj = s.radius[c.j];
-        const ElasticResponse e = p.law == NormalLaw::linear ? linear_response(p.linear_stiffness_MPa, c.overlap)
-                                                              : hertz_response(hertz_coefficient(p.hertz, ri, rj), c.overlap);
+        const ElasticResponse e = p.law == NormalLaw::linear
+                                      ? linear_response(p.linear_stiffness_MPa, c.overlap)
+                                      : hertz_response(hertz_coefficient(p.hertz, ri, rj), c.overlap);
         stiffest = std::max(stiffest, e.stiffness);
         deepest = std::max(deepest, c.overlap / std::min(ri, rj));
       }
@@ -408,7 +415,8 @@ bool LammpsEngine::set_control(std::string_view name, double value) {
 
 void LammpsEngine::add_supports(const std::vector<std::size_t>& particles, std::uint8_t hold) {
   for (std::size_t i : particles)
-    if (i >= shadow_.world().particles.size()) throw InputError("add_supports: particle " + std::to_string(i) + " does not exist");
+    if (i >= shadow_.world().particles.size())
+      throw InputError("add_supports: particle " + std::to_string(i) + " does not exist");
   shadow_.add_model(std::make_unique<SupportModel>(particles, hold));
   // A held component must also stand still: LAMMPS integrates it from the velocity it has.
   std::vector<double> v = gather_per_atom(lammps_, "v", 3, shadow_.world().particles.size());
@@ -434,7 +442,8 @@ void LammpsEngine::place(const std::vector<std::size_t>& particles, const std::v
 
 namespace {
 [[noreturn]] void refuse_restart(const std::string& what) {
-  throw InputError("engine \"lammps\": " + what + " is not supported: LAMMPS' restart keeps its tangential history but not "
+  throw InputError("engine \"lammps\": " + what +
+                   " is not supported: LAMMPS' restart keeps its tangential history but not "
                    "our Models' state (the skin, the supports' reactions), and a restart that drops state silently is "
                    "worse than none; run the scene to its end, or use the native engine to continue runs");
 }

@@ -64,8 +64,8 @@ private:
   LammpsSetup setup_;
   void* lammps_ = nullptr;
   std::filesystem::path log_, private_log_;  // LAMMPS' log now, and the engine's own until a run names one
-  mutable bool needs_setup_ = true;  // the next run must re-run LAMMPS' setup (first run, or particles placed)
-  std::string failure_;      // a Model's failure in the callback, raised after the run command returns
+  mutable bool needs_setup_ = true;          // the next run must re-run LAMMPS' setup (first run, or particles placed)
+  std::string failure_;                      // a Model's failure in the callback, raised after the run command returns
   std::vector<double> send_, gathered_;
   std::vector<int> counts_, offsets_;
   UnbalancedSums unbalanced_;  // the residual's numerators, taken in the callback at a checked step

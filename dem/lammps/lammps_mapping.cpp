@@ -47,7 +47,8 @@ double lammps_tsuji_restitution_for_alpha(double alpha) {
   const double top = lammps_tsuji_alpha(0.0), bottom = lammps_tsuji_alpha(1.0);
   if (!(alpha <= top && alpha >= bottom))
     throw InputError("the contact dashpot needs LAMMPS' damping tsuji coefficient alpha = " + format_number(alpha) +
-                     ", outside what its restitution fit reaches (" + format_number(bottom) + " to " + format_number(top) + ")");
+                     ", outside what its restitution fit reaches (" + format_number(bottom) + " to " +
+                     format_number(top) + ")");
   double lo = 0, hi = 1;  // alpha(lo) >= alpha >= alpha(hi)
   for (int k = 0; k < 200 && hi - lo > 0; ++k) {
     const double mid = 0.5 * (lo + hi);
@@ -60,8 +61,9 @@ double lammps_tsuji_restitution_for_alpha(double alpha) {
 LammpsContactMapping map_contact_law(const SceneSpec& scene) {
   const ContactModelSpec* contact = contact_spec_of(scene);
   if (!contact)
-    throw InputError("engine \"lammps\": the scene has no contact Model; LAMMPS computes the contacts, so the scene needs one "
-                     "([[models]] type = \"contact\")");
+    throw InputError(
+        "engine \"lammps\": the scene has no contact Model; LAMMPS computes the contacts, so the scene needs one "
+        "([[models]] type = \"contact\")");
   LammpsContactMapping m;
   m.law = contact_law_of(scene.material, contact->law, contact->linear_stiffness_MPa);
   const ContactLawParameters& law = m.law;
@@ -77,13 +79,15 @@ LammpsContactMapping map_contact_law(const SceneSpec& scene) {
       const auto [lo, hi] = std::minmax_element(scene.particles.begin(), scene.particles.end(),
                                                 [](const Disk& a, const Disk& b) { return a.radius < b.radius; });
       if (scene.particles.empty() || lo->radius != hi->radius)
-        throw InputError("engine \"lammps\": material.depth_mm is not set, so each Hertz pair's depth is its mean diameter "
-                         "r_i + r_j, which differs between pairs of this polydisperse packing (radii " +
-                         format_number(lo->radius) + " to " + format_number(hi->radius) +
-                         " mm); LAMMPS' hertz k_n is one constant per type pair. Set material.depth_mm to run it in LAMMPS");
+        throw InputError(
+            "engine \"lammps\": material.depth_mm is not set, so each Hertz pair's depth is its mean diameter "
+            "r_i + r_j, which differs between pairs of this polydisperse packing (radii " +
+            format_number(lo->radius) + " to " + format_number(hi->radius) +
+            " mm); LAMMPS' hertz k_n is one constant per type pair. Set material.depth_mm to run it in LAMMPS");
       depth = 2 * lo->radius;  // equal radii: every pair has this depth, exactly as the native engine computes it
     }
-    const double e_star = law.hertz.young_modulus_MPa / (2.0 * (1.0 - law.hertz.poisson_ratio * law.hertz.poisson_ratio));
+    const double e_star =
+        law.hertz.young_modulus_MPa / (2.0 * (1.0 - law.hertz.poisson_ratio * law.hertz.poisson_ratio));
     m.normal_stiffness = 4.0 / 3.0 * e_star / depth;
     normal = "hertz";
   } else {
@@ -96,8 +100,8 @@ LammpsContactMapping map_contact_law(const SceneSpec& scene) {
     try {
       m.tsuji_restitution = lammps_tsuji_restitution_for_alpha(m.dashpot_alpha);
     } catch (const InputError& e) {
-      throw InputError("engine \"lammps\": material.restitution = " + format_number(scene.material.restitution) + ": " + e.what() +
-                       "; its most viscous dashpot matches our restitution of about " +
+      throw InputError("engine \"lammps\": material.restitution = " + format_number(scene.material.restitution) + ": " +
+                       e.what() + "; its most viscous dashpot matches our restitution of about " +
                        (law.law == NormalLaw::hertz ? "0.148 (Hertz)" : "0.075 (linear)"));
     }
     damping = "damping tsuji";
@@ -123,20 +127,23 @@ LammpsContactMapping map_contact_law(const SceneSpec& scene) {
 
 void check_lammps_can_run(const SceneSpec& scene) {
   if (scene.run.relaxation == Relaxation::fire)
-    throw InputError("engine \"lammps\": run.relaxation = \"fire\" is not mapped: our FIRE adapts the time step and mixes the "
-                     "velocities after every step, which LAMMPS' integrator does not expose to a callback, and its own "
-                     "min_style fire stops on its own criterion, not on ours. Use relaxation = \"damped\" with a damping "
-                     "Model (as data/scenes/beam_4x20.toml does), or \"none\"");
+    throw InputError(
+        "engine \"lammps\": run.relaxation = \"fire\" is not mapped: our FIRE adapts the time step and mixes the "
+        "velocities after every step, which LAMMPS' integrator does not expose to a callback, and its own "
+        "min_style fire stops on its own criterion, not on ours. Use relaxation = \"damped\" with a damping "
+        "Model (as data/scenes/beam_4x20.toml does), or \"none\"");
   std::size_t contacts = 0;
   for (const auto& m : scene.models) {
     const std::string_view type = m->type();
-    if (type == "contact") ++contacts;
+    if (type == "contact")
+      ++contacts;
     else if (!runs_in_callback(type))
       throw InputError("engine \"lammps\": the " + std::string(type) + " Model has no LAMMPS mapping");
   }
   if (contacts != 1)
-    throw InputError("engine \"lammps\": the scene has no contact Model; LAMMPS computes the contacts, so the scene needs one "
-                     "([[models]] type = \"contact\")");
+    throw InputError(
+        "engine \"lammps\": the scene has no contact Model; LAMMPS computes the contacts, so the scene needs one "
+        "([[models]] type = \"contact\")");
   map_contact_law(scene);
 }
 
@@ -162,8 +169,8 @@ LammpsSetup lammps_setup(const SceneSpec& scene, double time_step_s) {
       "boundary m m p",
       "comm_modify vel yes",
       "newton on",
-      "region vacuumatics_box block " + exact(x_lo - margin) + " " + exact(x_hi + margin) + " " + exact(y_lo - margin) + " " +
-          exact(y_hi + margin) + " -0.5 0.5",
+      "region vacuumatics_box block " + exact(x_lo - margin) + " " + exact(x_hi + margin) + " " + exact(y_lo - margin) +
+          " " + exact(y_hi + margin) + " -0.5 0.5",
       "create_box 1 vacuumatics_box",
   };
   // After create_atoms and the radii (scattered through the library): density/disc gives every disk

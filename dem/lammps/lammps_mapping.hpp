@@ -26,12 +26,12 @@ double lammps_tsuji_alpha(double restitution);
 double lammps_tsuji_restitution_for_alpha(double alpha);
 
 struct LammpsContactMapping {
-  ContactLawParameters law;  // ours, which it maps (the engine reports the contact figures by it)
-  std::string pair_coeff;    // the whole `pair_coeff * * ...` command
-  double normal_stiffness = 0;       // k_n as LAMMPS reads it: hertz N/mm^2 per mm of depth, hooke N/mm per mm
-  double tangential_stiffness = 0;   // k_t as LAMMPS reads it; 0 without friction
-  double dashpot_alpha = 0;          // LAMMPS' eta_n / sqrt(m* k_secant); 0: no dashpot
-  double tsuji_restitution = 0;      // what pair_coeff gives `damping tsuji` (when dashpot_alpha > 0)
+  ContactLawParameters law;         // ours, which it maps (the engine reports the contact figures by it)
+  std::string pair_coeff;           // the whole `pair_coeff * * ...` command
+  double normal_stiffness = 0;      // k_n as LAMMPS reads it: hertz N/mm^2 per mm of depth, hooke N/mm per mm
+  double tangential_stiffness = 0;  // k_t as LAMMPS reads it; 0 without friction
+  double dashpot_alpha = 0;         // LAMMPS' eta_n / sqrt(m* k_secant); 0: no dashpot
+  double tsuji_restitution = 0;     // what pair_coeff gives `damping tsuji` (when dashpot_alpha > 0)
 };
 
 // The pair_coeff of the scene's contact Model and material. InputError, naming the reason, for a law

@@ -8,7 +8,8 @@
 
 namespace vac::dem {
 
-std::vector<Vec2> generated_bead_layout(const Packing& disks, double bead_radius, double max_spacing, double skin_radius) {
+std::vector<Vec2> generated_bead_layout(const Packing& disks, double bead_radius, double max_spacing,
+                                        double skin_radius) {
   Packing inflated = disks;
   for (Disk& d : inflated) d.radius += bead_radius;
   const Skin skin = compute_skin(inflated, skin_radius, 1.0);
@@ -21,7 +22,8 @@ double twice_signed_area(const std::vector<Vec2>& p) {
   return a;
 }
 
-std::optional<std::size_t> segment_breaking_spacing_rule(const std::vector<Vec2>& beads, double bead_radius, double smallest_radius) {
+std::optional<std::size_t> segment_breaking_spacing_rule(const std::vector<Vec2>& beads, double bead_radius,
+                                                         double smallest_radius) {
   for (std::size_t k = 0; k < beads.size(); ++k)
     if (!(norm(beads[(k + 1) % beads.size()] - beads[k]) - 2 * bead_radius < smallest_radius)) return k;
   return std::nullopt;
@@ -50,7 +52,8 @@ void PolygonStrips::build(std::span<const Vec2> polygon) {
   fill_.assign(start_.begin(), start_.end() - 1);
   for (std::size_t k = 0; k < n; ++k) {
     const Vec2 a = polygon[k], b = polygon[(k + 1) % n];
-    for (std::size_t s = strip_of(std::min(a.y, b.y)); s <= strip_of(std::max(a.y, b.y)); ++s) segments_[fill_[s]++] = k;
+    for (std::size_t s = strip_of(std::min(a.y, b.y)); s <= strip_of(std::max(a.y, b.y)); ++s)
+      segments_[fill_[s]++] = k;
   }
 }
 

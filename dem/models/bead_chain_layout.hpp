@@ -22,13 +22,15 @@ namespace vac::dem {
 
 // Bead centres at most `max_spacing` apart (mm) along the skin of `disks` inflated by `bead_radius`, at
 // `skin_radius` (mm); counter-clockwise. InputError as trace_skin's when the inflated packing has no skin.
-std::vector<Vec2> generated_bead_layout(const Packing& disks, double bead_radius, double max_spacing, double skin_radius);
+std::vector<Vec2> generated_bead_layout(const Packing& disks, double bead_radius, double max_spacing,
+                                        double skin_radius);
 
 // Twice the signed area of the polygon (positive: counter-clockwise).
 double twice_signed_area(const std::vector<Vec2>& polygon);
 
 // The first segment k (bead k to k+1, closed) whose gap breaks the spacing rule, or nullopt.
-std::optional<std::size_t> segment_breaking_spacing_rule(const std::vector<Vec2>& beads, double bead_radius, double smallest_radius);
+std::optional<std::size_t> segment_breaking_spacing_rule(const std::vector<Vec2>& beads, double bead_radius,
+                                                         double smallest_radius);
 
 // Point-in-polygon by crossing number, against a closed polygon's horizontal strips so that a query
 // costs the few segments of its strip: O(n) to build, O(1) per point for an outline whose segments are

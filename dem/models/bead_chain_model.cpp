@@ -28,22 +28,27 @@ std::vector<Vec2> read_beads_csv(const std::filesystem::path& file) {
       throw InputError(t.where(row) + std::to_string(row.fields.size()) + " fields, the header has " +
                        std::to_string(t.header.fields.size()));
     beads.push_back({io::csv_number(t, row, x, "x_mm"), io::csv_number(t, row, y, "y_mm")});
-    if (!std::isfinite(beads.back().x) || !std::isfinite(beads.back().y)) throw InputError(t.where(row) + "a bead's centre must be finite");
+    if (!std::isfinite(beads.back().x) || !std::isfinite(beads.back().y))
+      throw InputError(t.where(row) + "a bead's centre must be finite");
   }
-  if (beads.size() < 3) throw InputError(file.string() + ": a closed chain needs at least 3 beads, the file has " + std::to_string(beads.size()));
+  if (beads.size() < 3)
+    throw InputError(file.string() + ": a closed chain needs at least 3 beads, the file has " +
+                     std::to_string(beads.size()));
   return beads;
 }
 
 }  // namespace
 
-std::shared_ptr<BeadChainSpec> read_bead_chain(const io::TomlTable& t, double mean_particle_radius_mm, double default_radius_fraction) {
+std::shared_ptr<BeadChainSpec> read_bead_chain(const io::TomlTable& t, double mean_particle_radius_mm,
+                                               double default_radius_fraction) {
   auto s = std::make_shared<BeadChainSpec>();
   s->pressure_MPa = t.positive("pressure_MPa", s->pressure_MPa);
   s->bead_radius_mm = t.positive("bead_radius_mm");
   if (t.has("bead_spacing_mm")) s->bead_spacing_mm = t.positive("bead_spacing_mm");
   s->skin_radius_mm = read_skin_radius(t, mean_particle_radius_mm, default_radius_fraction);
   if (t.has("beads_csv")) {
-    if (t.has("bead_spacing_mm")) t.fail("bead_spacing_mm", "belongs to a generated chain; beads_csv gives the beads themselves");
+    if (t.has("bead_spacing_mm"))
+      t.fail("bead_spacing_mm", "belongs to a generated chain; beads_csv gives the beads themselves");
     const std::string file = t.string("beads_csv");
     const std::filesystem::path path = t.reader().file().parent_path() / file;
     s->beads_source = path.string();
@@ -53,12 +58,14 @@ std::shared_ptr<BeadChainSpec> read_bead_chain(const io::TomlTable& t, double me
   s->rest_length_fraction = t.positive("rest_length_fraction", 1.0);
   s->bending_stiffness_N_mm2_per_mm = t.number("bending_stiffness_N_mm2_per_mm", 0.0);
   if (!(s->bending_stiffness_N_mm2_per_mm >= 0) || !std::isfinite(s->bending_stiffness_N_mm2_per_mm))
-    t.fail("bending_stiffness_N_mm2_per_mm", format_number(s->bending_stiffness_N_mm2_per_mm) + " must be finite and not negative");
+    t.fail("bending_stiffness_N_mm2_per_mm",
+           format_number(s->bending_stiffness_N_mm2_per_mm) + " must be finite and not negative");
   s->skin_friction = t.number("skin_friction", 0.0);
   if (!(s->skin_friction >= 0) || !std::isfinite(s->skin_friction))
     t.fail("skin_friction", format_number(s->skin_friction) + " must be finite and not negative");
   s->areal_density_kg_per_m2 = t.positive("areal_density_kg_per_m2", s->areal_density_kg_per_m2);
-  s->mass = t.choice("bead_mass", "physical", {"physical", "quasi_static"}) == "physical" ? BeadMass::physical : BeadMass::quasi_static;
+  s->mass = t.choice("bead_mass", "physical", {"physical", "quasi_static"}) == "physical" ? BeadMass::physical
+                                                                                          : BeadMass::quasi_static;
   return s;
 }
 
@@ -94,14 +101,18 @@ BeadChainLayout lay_out_bead_chain(const BeadChainSpec& spec, const SceneSpec& s
   const std::vector<std::size_t>& members = l.members;
   Packing enclosed;
   double smallest = INFINITY;
-  for (std::size_t i : members) enclosed.push_back(scene.particles.at(i)), smallest = std::min(smallest, scene.particles[i].radius);
+  for (std::size_t i : members)
+    enclosed.push_back(scene.particles.at(i)), smallest = std::min(smallest, scene.particles[i].radius);
   if (enclosed.empty()) throw InputError("bead_chain: the chain encloses no particle");
-  const std::string where = spec.explicit_beads.empty() ? "bead_chain" : "bead_chain (beads_csv " + spec.beads_source + ")";
+  const std::string where =
+      spec.explicit_beads.empty() ? "bead_chain" : "bead_chain (beads_csv " + spec.beads_source + ")";
   if (spec.explicit_beads.empty()) {
     try {
       l.beads = generated_bead_layout(enclosed, spec.bead_radius_mm, spec.spacing(), spec.skin_radius_mm);
     } catch (const InputError& e) {
-      throw InputError(where + ": the bead line (the packing inflated by bead_radius_mm, at skin_radius_mm) has no skin: " + e.what());
+      throw InputError(
+          where +
+          ": the bead line (the packing inflated by bead_radius_mm, at skin_radius_mm) has no skin: " + e.what());
     }
   } else {
     l.beads = spec.explicit_beads;
@@ -110,26 +121,31 @@ BeadChainLayout lay_out_bead_chain(const BeadChainSpec& spec, const SceneSpec& s
   const std::size_t n = l.beads.size();
   if (const auto k = segment_breaking_spacing_rule(l.beads, spec.bead_radius_mm, smallest))
     throw InputError(where + ": beads " + std::to_string(*k) + " and " + std::to_string((*k + 1) % n) + " are " +
-                     format_number(norm(l.beads[(*k + 1) % n] - l.beads[*k])) + " mm apart: the gap between their surfaces, " +
+                     format_number(norm(l.beads[(*k + 1) % n] - l.beads[*k])) +
+                     " mm apart: the gap between their surfaces, " +
                      format_number(norm(l.beads[(*k + 1) % n] - l.beads[*k]) - 2 * spec.bead_radius_mm) +
                      " mm, must stay below the smallest enclosed radius " + format_number(smallest) +
                      " mm (half the gap a particle passes through), so that no particle can leave between two beads: "
-                     "bead spacing at most 2 bead_radius_mm + R_min = " + format_number(2 * spec.bead_radius_mm + smallest) + " mm");
+                     "bead spacing at most 2 bead_radius_mm + R_min = " +
+                     format_number(2 * spec.bead_radius_mm + smallest) + " mm");
   PolygonStrips inside;
   inside.build(l.beads);
   for (std::size_t k = 0; k < members.size(); ++k)
     if (!inside.contains(enclosed[k].centre))
-      throw InputError(where + ": particle " + std::to_string(members[k]) + " lies outside the chain: a bead chain must enclose every particle it holds");
+      throw InputError(where + ": particle " + std::to_string(members[k]) +
+                       " lies outside the chain: a bead chain must enclose every particle it holds");
   double shortest = INFINITY, total = 0;
   for (std::size_t k = 0; k < n; ++k) {
     const double d = norm(l.beads[(k + 1) % n] - l.beads[k]);
-    if (!(d > 0)) throw InputError(where + ": beads " + std::to_string(k) + " and " + std::to_string((k + 1) % n) + " coincide");
+    if (!(d > 0))
+      throw InputError(where + ": beads " + std::to_string(k) + " and " + std::to_string((k + 1) % n) + " coincide");
     l.rest_length.push_back(spec.rest_length_fraction * d);
     shortest = std::min(shortest, d);
     total += d;
   }
   // Beads closer along the chain than their diameter overlap at rest: the springs join them, not contacts.
-  l.joined_neighbours = std::max<std::size_t>(1, static_cast<std::size_t>(std::floor(2 * spec.bead_radius_mm / shortest * (1 + 1e-12))));
+  l.joined_neighbours =
+      std::max<std::size_t>(1, static_cast<std::size_t>(std::floor(2 * spec.bead_radius_mm / shortest * (1 + 1e-12))));
   l.physical_bead_mass = spec.areal_density_kg_per_m2 * t_per_mm2_per_kg_per_m2 * total / static_cast<double>(n);
   if (spec.mass == BeadMass::physical) {
     l.bead_mass = l.physical_bead_mass;
@@ -137,10 +153,12 @@ BeadChainLayout lay_out_bead_chain(const BeadChainSpec& spec, const SceneSpec& s
     // A quasi-static relaxation does not depend on the masses: each bead weighs as the lightest particle,
     // so the beads do not set a time step a hundred times shorter than the particles'.
     double lightest = INFINITY;
-    for (const Disk& d : enclosed) lightest = std::min(lightest, scene.material.density_t_per_mm3() * 3.14159265358979323846 * d.radius * d.radius);
+    for (const Disk& d : enclosed)
+      lightest = std::min(lightest, scene.material.density_t_per_mm3() * 3.14159265358979323846 * d.radius * d.radius);
     l.bead_mass = lightest;
   }
-  if (!std::isnormal(l.bead_mass)) throw InputError(where + ": the bead mass " + format_number(l.bead_mass) + " t/mm is not a usable mass");
+  if (!std::isnormal(l.bead_mass))
+    throw InputError(where + ": the bead mass " + format_number(l.bead_mass) + " t/mm is not a usable mass");
   return l;
 }
 
@@ -149,8 +167,12 @@ std::unique_ptr<Model> BeadChainSpec::create(const SceneSpec& scene) const {
 }
 
 BeadChainModel::BeadChainModel(const BeadChainSpec& spec, BeadChainLayout layout)
-    : pressure_(spec.pressure_MPa), bead_radius_(spec.bead_radius_mm), axial_stiffness_(spec.axial_stiffness_N_per_mm),
-      bending_stiffness_(spec.bending_stiffness_N_mm2_per_mm), friction_(spec.skin_friction), skin_radius_(spec.skin_radius_mm),
+    : pressure_(spec.pressure_MPa),
+      bead_radius_(spec.bead_radius_mm),
+      axial_stiffness_(spec.axial_stiffness_N_per_mm),
+      bending_stiffness_(spec.bending_stiffness_N_mm2_per_mm),
+      friction_(spec.skin_friction),
+      skin_radius_(spec.skin_radius_mm),
       layout_(std::move(layout)) {
   tension_.assign(layout_.beads.size(), 0.0);
 }
@@ -226,11 +248,12 @@ void BeadChainModel::check_health(const World& w, const RunControls&) const {
     const Vec2 p = w.particles.position[i];
     if (inside_.contains(p)) continue;
     const std::size_t k = nearest_segment(polygon, p);
-    throw SimulationError("step " + std::to_string(w.step) + ": particle " + std::to_string(i) + " escaped the bead chain: its centre (" +
-                          format_number(p.x) + ", " + format_number(p.y) + ") mm left the polygon of bead centres through segment " +
-                          std::to_string(k) + " (beads " + std::to_string(first_ + k) + " and " +
-                          std::to_string(first_ + (k + 1) % layout_.beads.size()) + ", tension " + format_number(tension_[k]) +
-                          " N/mm): the chain leaked (beads too far apart for the particles, or a membrane too slack or too soft)");
+    throw SimulationError(
+        "step " + std::to_string(w.step) + ": particle " + std::to_string(i) + " escaped the bead chain: its centre (" +
+        format_number(p.x) + ", " + format_number(p.y) + ") mm left the polygon of bead centres through segment " +
+        std::to_string(k) + " (beads " + std::to_string(first_ + k) + " and " +
+        std::to_string(first_ + (k + 1) % layout_.beads.size()) + ", tension " + format_number(tension_[k]) +
+        " N/mm): the chain leaked (beads too far apart for the particles, or a membrane too slack or too soft)");
   }
 }
 
@@ -266,8 +289,10 @@ void BeadChainModel::report(ModelFigures& f, const World& w) const {
   for (const ContactPair& c : w.contact_pairs()) {
     const bool bead_i = w.chain.contains(c.i), bead_j = w.chain.contains(c.j);
     if (bead_i == bead_j) continue;
-    if (bead_j) on_particles[c.i] -= c.force_on_j;
-    else on_particles[c.j] += c.force_on_j;
+    if (bead_j)
+      on_particles[c.i] -= c.force_on_j;
+    else
+      on_particles[c.j] += c.force_on_j;
   }
   f.particle_vectors.push_back({"membrane_force_N_per_mm", on_particles});
 }
@@ -279,7 +304,8 @@ void BeadChainModel::save(StateWriter& out) const {
 
 void BeadChainModel::restore(StateReader& in, const World&) {
   in.record("bead_chain");
-  if (in.count() != first_ || in.count() != layout_.beads.size()) in.fail("the bead chain's beads do not match this scene's");
+  if (in.count() != first_ || in.count() != layout_.beads.size())
+    in.fail("the bead chain's beads do not match this scene's");
   std::vector<double> t = in.reals("segment_tension");
   if (t.size() != tension_.size()) in.fail("the bead chain's tensions do not match its segments");
   for (double x : t)

@@ -46,7 +46,7 @@ struct BeadChainSpec final : ModelSpec {
   double skin_friction = 0;
   double areal_density_kg_per_m2 = 1.0;
   BeadMass mass = BeadMass::physical;
-  std::vector<std::size_t> members;       // the enclosed particles; empty: all
+  std::vector<std::size_t> members;  // the enclosed particles; empty: all
 
   const char* type() const override { return "bead_chain"; }
   std::optional<double> vacuum_pressure_MPa() const override { return pressure_MPa; }
@@ -56,9 +56,18 @@ struct BeadChainSpec final : ModelSpec {
 };
 
 // The keys of a bead chain in a scene's [[models]] entry or a bending scene's [skin] table.
-inline constexpr std::string_view bead_chain_keys[] = {
-    "pressure_MPa", "bead_radius_mm", "bead_spacing_mm", "skin_radius_mm", "skin_radius_fraction", "beads_csv", "axial_stiffness_N_per_mm",
-    "rest_length_fraction", "bending_stiffness_N_mm2_per_mm", "skin_friction", "areal_density_kg_per_m2", "bead_mass"};
+inline constexpr std::string_view bead_chain_keys[] = {"pressure_MPa",
+                                                       "bead_radius_mm",
+                                                       "bead_spacing_mm",
+                                                       "skin_radius_mm",
+                                                       "skin_radius_fraction",
+                                                       "beads_csv",
+                                                       "axial_stiffness_N_per_mm",
+                                                       "rest_length_fraction",
+                                                       "bending_stiffness_N_mm2_per_mm",
+                                                       "skin_friction",
+                                                       "areal_density_kg_per_m2",
+                                                       "bead_mass"};
 // Reads those keys (the caller checks which keys the table may hold).
 // `mean_particle_radius_mm` and `default_radius_fraction`: the layout's skin radius, as read_skin_radius.
 std::shared_ptr<BeadChainSpec> read_bead_chain(const io::TomlTable& table, double mean_particle_radius_mm,
@@ -67,9 +76,9 @@ std::shared_ptr<const ModelSpec> read_bead_chain_model(const io::TomlTable& entr
 
 // The chain as create() lays it out, before the run: bead centres and rest lengths.
 struct BeadChainLayout {
-  std::vector<std::size_t> members;  // the enclosed particles (the spec's, or all the scene's)
-  std::vector<Vec2> beads;          // mm, counter-clockwise
-  std::vector<double> rest_length;  // mm, segment k joins bead k to bead k+1 (mod n)
+  std::vector<std::size_t> members;              // the enclosed particles (the spec's, or all the scene's)
+  std::vector<Vec2> beads;                       // mm, counter-clockwise
+  std::vector<double> rest_length;               // mm, segment k joins bead k to bead k+1 (mod n)
   double bead_mass = 0, physical_bead_mass = 0;  // t per mm of depth
   std::size_t joined_neighbours = 1;
 };
@@ -96,7 +105,7 @@ private:
   double pressure_, bead_radius_, axial_stiffness_, bending_stiffness_, friction_, skin_radius_;
   BeadChainLayout layout_;
   std::size_t first_ = 0;
-  std::vector<double> tension_;  // N/mm per segment, of the last evaluation
+  std::vector<double> tension_;   // N/mm per segment, of the last evaluation
   mutable PolygonStrips inside_;  // the leakage check's strips, rebuilt after every step
 };
 

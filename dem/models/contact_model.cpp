@@ -46,14 +46,30 @@ void ContactModel::add_forces(World& w) {
   const LawVariant v = variant_of(parameters_, w.chain.count > 0 ? w.chain.friction : 0.0);
   const int key = (v.hertz ? 4 : 0) | (v.damped ? 2 : 0) | (v.friction ? 1 : 0);
   switch (key) {
-    case 0: sum_pairs<false, false, false>(w); break;
-    case 1: sum_pairs<false, false, true>(w); break;
-    case 2: sum_pairs<false, true, false>(w); break;
-    case 3: sum_pairs<false, true, true>(w); break;
-    case 4: sum_pairs<true, false, false>(w); break;
-    case 5: sum_pairs<true, false, true>(w); break;
-    case 6: sum_pairs<true, true, false>(w); break;
-    default: sum_pairs<true, true, true>(w); break;
+    case 0:
+      sum_pairs<false, false, false>(w);
+      break;
+    case 1:
+      sum_pairs<false, false, true>(w);
+      break;
+    case 2:
+      sum_pairs<false, true, false>(w);
+      break;
+    case 3:
+      sum_pairs<false, true, true>(w);
+      break;
+    case 4:
+      sum_pairs<true, false, false>(w);
+      break;
+    case 5:
+      sum_pairs<true, false, true>(w);
+      break;
+    case 6:
+      sum_pairs<true, true, false>(w);
+      break;
+    default:
+      sum_pairs<true, true, true>(w);
+      break;
   }
   w.contacts.forces_changed(w.record_pair_forces, w.sum_normal_forces);
 }
@@ -87,7 +103,8 @@ struct PairKernel {
   // forces, and adding them leaves every sum as it was (the sums start at +0, so x + 0 = x exactly).
   // Returns the pair's normal force (N/mm, 0 out of contact).
   template <class Effect>
-  __attribute__((always_inline)) inline double evaluate(std::size_t c, Effect& e, double& stiffest, double& deepest) const {
+  __attribute__((always_inline)) inline double evaluate(std::size_t c, Effect& e, double& stiffest,
+                                                        double& deepest) const {
     const std::uint32_t i = first[c], j = second[c];
     const Vec2 d = position[j] - position[i];
     const double distance = norm(d);
@@ -95,8 +112,9 @@ struct PairKernel {
     const Vec2 n = (1.0 / distance) * d;
     double reduced_mass = 0;
     if constexpr (Damped) reduced_mass = mass[i] * mass[j] / (mass[i] + mass[j]);
-    const PairInput in{n, overlap, radius[i], radius[j], reduced_mass, coefficient[c], velocity[j] - velocity[i],
-                       omega[i], omega[j], elapsed};
+    const PairInput in{
+        n,        overlap,  radius[i], radius[j], reduced_mass, coefficient[c], velocity[j] - velocity[i],
+        omega[i], omega[j], elapsed};
     // A bead's contact takes the chain's friction (the beads are the last bodies, so j is the bead).
     const double mu = j >= first_bead ? bead_friction : friction;
     const PairOutput out = contact_force<Hertz, Damped, Friction>(law, mu, in, spring[c]);
@@ -120,7 +138,6 @@ __attribute__((always_inline)) inline void add_normal(ContactList::NormalForceSu
   s.count += positive;
 }
 
-
 // A block's running sums: the pairs of one i are consecutive, so i's force and torque are carried in
 // registers from its first pair to its last (the same additions, in the same order, as through memory).
 struct BlockSums {
@@ -129,7 +146,8 @@ struct BlockSums {
   std::uint32_t current;
   Vec2 force_i;
   double torque_i;
-  BlockSums(Vec2* f, double* t, std::uint32_t first) : force(f), torque(t), current(first), force_i(f[first]), torque_i(t[first]) {}
+  BlockSums(Vec2* f, double* t, std::uint32_t first)
+      : force(f), torque(t), current(first), force_i(f[first]), torque_i(t[first]) {}
   void at(std::uint32_t i) {
     if (i == current) return;
     finish();
@@ -160,9 +178,12 @@ using v4l = long long __attribute__((vector_size(32)));
 // x and y of four Vec2s: each is one 16-byte load, two halves joined by vinsertf128 (a load and an
 // arithmetic-port uop) and two unpacks (x0 x1 | x2 x3 from x0 y0 | x2 y2 and x1 y1 | x3 y3). Four
 // scalars inserted one by one took three shuffles on port 5 a vector, which the pair loop was bound by.
-__attribute__((target("avx2"), always_inline)) inline void gather_xy(const Vec2* a, const std::uint32_t* index, v4d& x, v4d& y) {
-  const __m256d even = _mm256_insertf128_pd(_mm256_castpd128_pd256(_mm_loadu_pd(&a[index[0]].x)), _mm_loadu_pd(&a[index[2]].x), 1);
-  const __m256d odd = _mm256_insertf128_pd(_mm256_castpd128_pd256(_mm_loadu_pd(&a[index[1]].x)), _mm_loadu_pd(&a[index[3]].x), 1);
+__attribute__((target("avx2"), always_inline)) inline void gather_xy(const Vec2* a, const std::uint32_t* index, v4d& x,
+                                                                     v4d& y) {
+  const __m256d even =
+      _mm256_insertf128_pd(_mm256_castpd128_pd256(_mm_loadu_pd(&a[index[0]].x)), _mm_loadu_pd(&a[index[2]].x), 1);
+  const __m256d odd =
+      _mm256_insertf128_pd(_mm256_castpd128_pd256(_mm_loadu_pd(&a[index[1]].x)), _mm_loadu_pd(&a[index[3]].x), 1);
   x = _mm256_unpacklo_pd(even, odd);
   y = _mm256_unpackhi_pd(even, odd);
 }
@@ -184,7 +205,8 @@ struct GroupGeometry {
   v4d ri, rj, nx, ny, overlap, ov, root, K, rvx, rvy;
 };
 template <bool Damped>
-__attribute__((target("avx2"), always_inline)) inline GroupGeometry group_geometry(const PairKernel<true, Damped, true>& k, std::size_t c) {
+__attribute__((target("avx2"), always_inline)) inline GroupGeometry group_geometry(
+    const PairKernel<true, Damped, true>& k, std::size_t c) {
   const std::uint32_t* I = k.first + c;
   const std::uint32_t* J = k.second + c;
   const v4d zero{0, 0, 0, 0};
@@ -213,10 +235,10 @@ __attribute__((target("avx2"), always_inline)) inline GroupGeometry group_geomet
 // `cross_effects`: where this block's cross pairs' effects go, in the order of their pair index (the
 // cross pass adds them to both particles later); the lanes compute them anyway.
 template <bool Damped, class Effect>
-__attribute__((target("avx2"), always_inline)) inline void sum_block_four_wide(const PairKernel<true, Damped, true>& k, std::size_t begin,
-                                                                              std::size_t end, std::uint32_t last, Vec2* force,
-                                                                              double* torque, Effect* cross_effects, double& stiffest,
-                                                                              double& deepest, ContactList::NormalForceSum& block_normal_sum) {
+__attribute__((target("avx2"), always_inline)) inline void sum_block_four_wide(
+    const PairKernel<true, Damped, true>& k, std::size_t begin, std::size_t end, std::uint32_t last, Vec2* force,
+    double* torque, Effect* cross_effects, double& stiffest, double& deepest,
+    ContactList::NormalForceSum& block_normal_sum) {
   BlockSums sums(force, torque, k.first[begin]);
   // In registers (a reference's double may alias the forces the loop stores); written back at the end.
   ContactList::NormalForceSum normal_sum = block_normal_sum;
@@ -226,7 +248,8 @@ __attribute__((target("avx2"), always_inline)) inline void sum_block_four_wide(c
   const v4d bead_friction4{k.bead_friction, k.bead_friction, k.bead_friction, k.bead_friction};
   // The law's numbers on locals: members of k are doubles a store to a spring or a force may alias, so
   // read through k they were loaded again after every store.
-  const double elapsed = k.elapsed, tangential_ratio = k.law.tangential_stiffness_ratio, damping_ratio = k.law.damping_ratio;
+  const double elapsed = k.elapsed, tangential_ratio = k.law.tangential_stiffness_ratio,
+               damping_ratio = k.law.damping_ratio;
   // Bead indices fit 32 bits, as every body's does; without a chain no lane is a bead's.
   const bool has_beads = k.first_bead <= UINT32_MAX;
   const std::uint32_t first_bead = has_beads ? static_cast<std::uint32_t>(k.first_bead) : 0;
@@ -306,19 +329,19 @@ __attribute__((target("avx2"), always_inline)) inline void sum_block_four_wide(c
 }
 
 template <bool Damped, class Effect>
-__attribute__((target("avx2"))) void sum_block_avx2(const PairKernel<true, Damped, true>& k, std::size_t begin, std::size_t end,
-                                                    std::uint32_t last, Vec2* force, double* torque, Effect* cross_effects,
-                                                    double& stiffest, double& deepest, ContactList::NormalForceSum& normal_sum) {
+__attribute__((target("avx2"))) void sum_block_avx2(const PairKernel<true, Damped, true>& k, std::size_t begin,
+                                                    std::size_t end, std::uint32_t last, Vec2* force, double* torque,
+                                                    Effect* cross_effects, double& stiffest, double& deepest,
+                                                    ContactList::NormalForceSum& normal_sum) {
   sum_block_four_wide<Damped>(k, begin, end, last, force, torque, cross_effects, stiffest, deepest, normal_sum);
 }
 
 // The same instructions' four lanes with AVX-512's 32 vector registers (and its encodings): the
 // four-wide loop kept about twenty values on the stack with 16.
 template <bool Damped, class Effect>
-__attribute__((target("avx2,avx512f,avx512vl"))) void sum_block_avx512(const PairKernel<true, Damped, true>& k, std::size_t begin,
-                                                                      std::size_t end, std::uint32_t last, Vec2* force, double* torque,
-                                                                      Effect* cross_effects, double& stiffest, double& deepest,
-                                                                      ContactList::NormalForceSum& normal_sum) {
+__attribute__((target("avx2,avx512f,avx512vl"))) void sum_block_avx512(
+    const PairKernel<true, Damped, true>& k, std::size_t begin, std::size_t end, std::uint32_t last, Vec2* force,
+    double* torque, Effect* cross_effects, double& stiffest, double& deepest, ContactList::NormalForceSum& normal_sum) {
   sum_block_four_wide<Damped>(k, begin, end, last, force, torque, cross_effects, stiffest, deepest, normal_sum);
 }
 
@@ -328,10 +351,25 @@ template <bool Hertz, bool Damped, bool Friction>
 void ContactModel::sum_pairs(World& w) {
   ParticleState& s = w.particles;
   ContactList& list = w.contacts;
-  const PairKernel<Hertz, Damped, Friction> kernel{list.first().data(), list.second().data(), list.spring().data(),
-      list.normal_force().data(), list.tangential_force().data(), list.pair_cache().data(), inverse_radius_.data(),
-      s.position.data(), s.velocity.data(), s.angular_velocity.data(), s.radius.data(), s.mass.data(), parameters_,
-      parameters_.friction, w.chain.friction, w.chain.count > 0 ? w.chain.first : SIZE_MAX, w.elapsed, w.record_pair_forces, w.sum_normal_forces};
+  const PairKernel<Hertz, Damped, Friction> kernel{list.first().data(),
+                                                   list.second().data(),
+                                                   list.spring().data(),
+                                                   list.normal_force().data(),
+                                                   list.tangential_force().data(),
+                                                   list.pair_cache().data(),
+                                                   inverse_radius_.data(),
+                                                   s.position.data(),
+                                                   s.velocity.data(),
+                                                   s.angular_velocity.data(),
+                                                   s.radius.data(),
+                                                   s.mass.data(),
+                                                   parameters_,
+                                                   parameters_.friction,
+                                                   w.chain.friction,
+                                                   w.chain.count > 0 ? w.chain.first : SIZE_MAX,
+                                                   w.elapsed,
+                                                   w.record_pair_forces,
+                                                   w.sum_normal_forces};
   const std::uint32_t* first = kernel.first;
   const std::uint32_t* second = kernel.second;
   Vec2* force = s.force.data();
@@ -361,23 +399,29 @@ void ContactModel::sum_pairs(World& w) {
   if (w.sum_normal_forces) normal_sums.assign(static_cast<std::size_t>(std::max(blocks, 0L)), {});
 #pragma omp parallel num_threads(w.threads) if (w.threads > 1 && blocks > 0) reduction(max : stiffest, deepest)
   {
-    const std::size_t threads = static_cast<std::size_t>(omp_get_num_threads()), thread = static_cast<std::size_t>(omp_get_thread_num());
+    const std::size_t threads = static_cast<std::size_t>(omp_get_num_threads()),
+                      thread = static_cast<std::size_t>(omp_get_thread_num());
     const auto first_block_of = [&](std::size_t share) {
       if (share >= threads || blocks <= 0) return std::max(blocks, 0L);
-      return static_cast<long>(std::lower_bound(block_start.begin(), block_start.end() - 1, pairs * share / threads) - block_start.begin());
+      return static_cast<long>(std::lower_bound(block_start.begin(), block_start.end() - 1, pairs * share / threads) -
+                               block_start.begin());
     };
     const long last_block = first_block_of(thread + 1);
     for (long b = first_block_of(thread); b < last_block; ++b) {
       const auto k = kernel;
-      const std::size_t begin = block_start[static_cast<std::size_t>(b)], end = block_start[static_cast<std::size_t>(b) + 1];
+      const std::size_t begin = block_start[static_cast<std::size_t>(b)],
+                        end = block_start[static_cast<std::size_t>(b) + 1];
       if (begin == end) continue;
       ContactList::NormalForceSum normal_sum;
       const std::uint32_t last = static_cast<std::uint32_t>((static_cast<std::size_t>(b) + 1) * block);
-      PairEffect* block_cross = effects + (std::lower_bound(cross.begin(), cross.end(), static_cast<std::uint32_t>(begin)) - cross.begin());
+      PairEffect* block_cross =
+          effects + (std::lower_bound(cross.begin(), cross.end(), static_cast<std::uint32_t>(begin)) - cross.begin());
       if constexpr (Hertz && Friction) {
         if (avx2) {
-          if (avx512) sum_block_avx512<Damped>(k, begin, end, last, force, torque, block_cross, stiffest, deepest, normal_sum);
-          else sum_block_avx2<Damped>(k, begin, end, last, force, torque, block_cross, stiffest, deepest, normal_sum);
+          if (avx512)
+            sum_block_avx512<Damped>(k, begin, end, last, force, torque, block_cross, stiffest, deepest, normal_sum);
+          else
+            sum_block_avx2<Damped>(k, begin, end, last, force, torque, block_cross, stiffest, deepest, normal_sum);
           if (k.sum_normal) normal_sums[static_cast<std::size_t>(b)] = normal_sum;
           continue;
         }
@@ -408,8 +452,10 @@ void ContactModel::sum_pairs(World& w) {
     const std::uint32_t p = owners[static_cast<std::size_t>(q)];
     for (std::uint32_t k = start[static_cast<std::size_t>(q)]; k < start[static_cast<std::size_t>(q) + 1]; ++k) {
       const PairEffect& e = effects[incident[k]];
-      if (second[cross[incident[k]]] == p) force[p] += e.on_j, torque[p] += e.torque_j;
-      else force[p] -= e.on_j, torque[p] += e.torque_i;
+      if (second[cross[incident[k]]] == p)
+        force[p] += e.on_j, torque[p] += e.torque_j;
+      else
+        force[p] -= e.on_j, torque[p] += e.torque_i;
     }
   }
   stiffest_ = stiffest;
@@ -441,7 +487,8 @@ void ContactModel::refresh_coefficients(World& w) {
 
 void ContactModel::initialise(World& w) {
   for (double m : w.particles.mass) min_mass_ = std::min(min_mass_, m);
-  if (w.chain.count > 0 && w.chain.friction > 0) mode_factor_ = std::max(1.0, 3.0 * parameters_.tangential_stiffness_ratio);
+  if (w.chain.count > 0 && w.chain.friction > 0)
+    mode_factor_ = std::max(1.0, 3.0 * parameters_.tangential_stiffness_ratio);
 }
 
 double ContactModel::critical_time_step(const World& w, double load_scale) const {

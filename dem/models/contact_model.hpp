@@ -53,7 +53,9 @@ public:
   // where it has those too (each bit-identical to the scalar one; either can be turned off for the test
   // that says so).
   void use_avx2(bool on) { use_avx2_ = on && __builtin_cpu_supports("avx2"); }
-  void use_avx512(bool on) { use_avx512_ = on && __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512vl"); }
+  void use_avx512(bool on) {
+    use_avx512_ = on && __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512vl");
+  }
 
 private:
   void refresh_coefficients(World& world);
@@ -74,15 +76,16 @@ private:
     double torque_i, torque_j;  // N mm/mm
   };
   std::vector<PairEffect> cross_effects_;  // scratch: the cross pairs' effects of this evaluation
-  double stiffest_ = 0;   // N/mm per mm, the largest normal tangent stiffness of the last evaluation
-  double deepest_ = 0;    // the largest overlap over the smaller radius
-  double min_mass_ = INFINITY;  // t per mm of depth, the lightest particle
+  double stiffest_ = 0;                    // N/mm per mm, the largest normal tangent stiffness of the last evaluation
+  double deepest_ = 0;                     // the largest overlap over the smaller radius
+  double min_mass_ = INFINITY;             // t per mm of depth, the lightest particle
   // omega^2 of the fastest mode over that of the normal one: 1 without friction, max(1, 3 k_t/k) with.
   double mode_factor_ = parameters_.friction > 0 ? std::max(1.0, 3.0 * parameters_.tangential_stiffness_ratio) : 1.0;
   // A dashpot lowers the explicit limit from omega dt < 2 to omega dt < 2 (sqrt(1 + zeta^2) - zeta), the
   // central-difference bound for a damped oscillator: 0.81 of it for e = 0.5. Without it FIRE's growing
   // step crossed the damped limit and a 4 x 40 beam with e = 0.5 stalled at a residual of 2e-2.
-  double damping_factor_ = std::sqrt(1.0 + parameters_.damping_ratio * parameters_.damping_ratio) - parameters_.damping_ratio;
+  double damping_factor_ =
+      std::sqrt(1.0 + parameters_.damping_ratio * parameters_.damping_ratio) - parameters_.damping_ratio;
 };
 
 }  // namespace vac::dem

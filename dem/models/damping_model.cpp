@@ -4,7 +4,9 @@
 
 namespace vac::dem {
 
-std::unique_ptr<Model> DampingModelSpec::create(const SceneSpec&) const { return std::make_unique<DampingModel>(kind, coefficient); }
+std::unique_ptr<Model> DampingModelSpec::create(const SceneSpec&) const {
+  return std::make_unique<DampingModel>(kind, coefficient);
+}
 
 namespace {
 
@@ -44,7 +46,8 @@ void DampingModel::add_forces(World& w) {
 std::shared_ptr<const ModelSpec> read_damping_model(const io::TomlTable& t, const SceneSpec&) {
   t.only_keys({"type", "kind", "coefficient"});
   auto spec = std::make_shared<DampingModelSpec>();
-  spec->kind = t.choice("kind", "cundall", {"cundall", "viscous"}) == "cundall" ? DampingKind::cundall : DampingKind::viscous;
+  spec->kind =
+      t.choice("kind", "cundall", {"cundall", "viscous"}) == "cundall" ? DampingKind::cundall : DampingKind::viscous;
   spec->coefficient = t.positive("coefficient", spec->kind == DampingKind::cundall ? 0.7 : 1.0);
   if (spec->kind == DampingKind::cundall && spec->coefficient >= 1)
     t.fail("coefficient", "Cundall's alpha = " + format_number(spec->coefficient) + " must lie in (0, 1)");

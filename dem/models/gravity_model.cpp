@@ -4,7 +4,9 @@
 
 namespace vac::dem {
 
-std::unique_ptr<Model> GravityModelSpec::create(const SceneSpec&) const { return std::make_unique<GravityModel>(acceleration_mm_s2); }
+std::unique_ptr<Model> GravityModelSpec::create(const SceneSpec&) const {
+  return std::make_unique<GravityModel>(acceleration_mm_s2);
+}
 
 std::shared_ptr<const ModelSpec> read_gravity_model(const io::TomlTable& t, const SceneSpec&) {
   t.only_keys({"type", "acceleration_mm_s2"});

@@ -10,7 +10,10 @@ struct GravityModelSpec final : ModelSpec {
   Vec2 acceleration_mm_s2{0, -9810};
   const char* type() const override { return "gravity"; }
   std::unique_ptr<Model> create(const SceneSpec& scene) const override;
-  void describe(SpecWriter& out) const override { out.value("gx", acceleration_mm_s2.x); out.value("gy", acceleration_mm_s2.y); }
+  void describe(SpecWriter& out) const override {
+    out.value("gx", acceleration_mm_s2.x);
+    out.value("gy", acceleration_mm_s2.y);
+  }
 };
 std::shared_ptr<const ModelSpec> read_gravity_model(const io::TomlTable& entry, const SceneSpec& scene);
 

@@ -54,7 +54,8 @@ void PointLoadModel::add_forces(World& w) {
 
 double PointLoadModel::force_scale(const World& w) const {
   double f = 0;
-  for (const PointLoad& l : loads_) f = std::max(f, norm(l.force) + std::fabs(l.torque) / w.particles.radius[l.particle]);
+  for (const PointLoad& l : loads_)
+    f = std::max(f, norm(l.force) + std::fabs(l.torque) / w.particles.radius[l.particle]);
   return f;
 }
 

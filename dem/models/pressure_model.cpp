@@ -3,10 +3,10 @@
 #include <chrono>
 #include <cmath>
 
-#include "skin/compute.hpp"
-#include "skin/outline.hpp"
-#include "skin/length_solve.hpp"
 #include "dem/scene_spec.hpp"
+#include "skin/compute.hpp"
+#include "skin/length_solve.hpp"
+#include "skin/outline.hpp"
 
 namespace vac::dem {
 namespace {
@@ -51,8 +51,8 @@ double PressureModel::force_scale(const World& w) const {
 void PressureModel::update(World& w) {
   const auto started = std::chrono::steady_clock::now();
   const ParticleState& s = w.particles;
-  const DiskView view{s.position.data(), s.radius.data(), skin_.inflation_mm, members_.empty() ? nullptr : members_.data(),
-                      members_.empty() ? s.size() : members_.size()};
+  const DiskView view{s.position.data(), s.radius.data(), skin_.inflation_mm,
+                      members_.empty() ? nullptr : members_.data(), members_.empty() ? s.size() : members_.size()};
   auto particle_of = [&](std::size_t k) { return members_.empty() ? k : members_[k]; };
   if (radius_ == 0) radius_ = skin_.skin_radius_mm;
   // A fixed skin reads the particles in place; the other modes' root finds trace a copy many times.
@@ -64,14 +64,16 @@ void PressureModel::update(World& w) {
     if (target_length_ == 0) target_length_ = skin_length(disks_, radius_);  // the initial length is kept
     radius_ = skin_radius_for_length_near(disks_, target_length_, radius_).skin_radius;
   } else if (skin_.mode == SkinMode::elastic) {
-    radius_ = skin_radius_for_elastic_skin_near(disks_, skin_.axial_stiffness_N_per_mm, rest_length_, skin_.pressure_MPa, radius_)
+    radius_ = skin_radius_for_elastic_skin_near(disks_, skin_.axial_stiffness_N_per_mm, rest_length_,
+                                                skin_.pressure_MPa, radius_)
                   .skin_radius;
   }
   const bool fixed = skin_.mode == SkinMode::fixed_radius;
   // The first trace's connectivity search spared by a spanning forest of the contact candidates, where
   // they join every particle (the trace checks each edge at its inflation before it trusts them).
   if (fixed && members_.empty() && w.contacts.candidate_count() > 0 && w.contacts.searched_at().size() == s.size())
-    carried_.seed_connectivity(s.size(), w.contacts.first().data(), w.contacts.second().data(), w.contacts.candidate_count());
+    carried_.seed_connectivity(s.size(), w.contacts.first().data(), w.contacts.second().data(),
+                               w.contacts.candidate_count());
   const SkinLength length = fixed && !skin_.record_history ? SkinLength::on_demand : SkinLength::with_prestress;
   const SkinPrestress skin = fixed ? compute_skin_prestress(view, radius_, skin_.pressure_MPa, carried_, length)
                                    : compute_skin_prestress(disks_, radius_, skin_.pressure_MPa, carried_, length);

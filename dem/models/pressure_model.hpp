@@ -7,10 +7,10 @@
 // length and radius at every update.
 #include <vector>
 
-#include "skin/compute.hpp"
 #include "dem/model.hpp"
 #include "dem/skin_spec.hpp"
 #include "io/toml_reader.hpp"
+#include "skin/compute.hpp"
 
 namespace vac::dem {
 
@@ -60,14 +60,14 @@ private:
   mutable double length_ = 0;
   mutable bool length_known_ = true;
   bool updated_ = false;
-  std::vector<Vec2> prestress_;      // N/mm, on every particle
-  std::vector<double> torque_;       // N mm/mm
+  std::vector<Vec2> prestress_;  // N/mm, on every particle
+  std::vector<double> torque_;   // N mm/mm
   // The particles the last update loaded (the edge particles), so that a step adds and an update clears
   // those only: the rest of the packing carries none (a tenth of the particles on a 1e4-disk beam).
   std::vector<std::size_t> loaded_;
-  Packing disks_;  // the enclosed disks, inflated: a buffer kept between updates
+  Packing disks_;                        // the enclosed disks, inflated: a buffer kept between updates
   std::vector<double> lengths_, radii_;  // every update, when recorded
-  CarriedSkin carried_;  // spares the walk (and the component search) while its certificate holds
+  CarriedSkin carried_;                  // spares the walk (and the component search) while its certificate holds
 };
 
 }  // namespace vac::dem

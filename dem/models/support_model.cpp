@@ -5,14 +5,20 @@
 
 namespace vac::dem {
 
-std::unique_ptr<Model> SupportModelSpec::create(const SceneSpec&) const { return std::make_unique<SupportModel>(particles, hold); }
+std::unique_ptr<Model> SupportModelSpec::create(const SceneSpec&) const {
+  return std::make_unique<SupportModel>(particles, hold);
+}
 
 std::shared_ptr<const ModelSpec> read_support_model(const io::TomlTable& t, const SceneSpec& scene) {
   t.only_keys({"type", "particles", "hold"});
   auto spec = std::make_shared<SupportModelSpec>();
   spec->particles = read_particle_indices(t, "particles", scene.particles.size());
   const std::string hold = t.choice("hold", "all", {"all", "x", "y", "xy", "rotation"});
-  spec->hold = hold == "all" ? hold_all : hold == "x" ? hold_x : hold == "y" ? hold_y : hold == "xy" ? hold_x | hold_y : hold_rotation;
+  spec->hold = hold == "all"  ? hold_all
+               : hold == "x"  ? hold_x
+               : hold == "y"  ? hold_y
+               : hold == "xy" ? hold_x | hold_y
+                              : hold_rotation;
   return spec;
 }
 

@@ -42,7 +42,9 @@ public:
       if (hold_ & hold_rotation) s.torque[i] = 0;
     }
   }
-  void report(ModelFigures& f, const World&) const override { f.particle_vectors.push_back({"reaction_N_per_mm", reaction_}); }
+  void report(ModelFigures& f, const World&) const override {
+    f.particle_vectors.push_back({"reaction_N_per_mm", reaction_});
+  }
 
 private:
   std::vector<std::size_t> particles_;

@@ -15,7 +15,8 @@ void expect_all_near_pairs(const std::vector<Vec2>& points, double cell) {
   const CellGrid grid(points, cell);
   for (std::size_t i = 0; i < points.size(); ++i) {
     std::set<std::size_t> found;
-    grid.for_each_near(points[i], [&](std::size_t j) { EXPECT_TRUE(found.insert(j).second) << "visited twice: " << j; });
+    grid.for_each_near(points[i],
+                       [&](std::size_t j) { EXPECT_TRUE(found.insert(j).second) << "visited twice: " << j; });
     for (std::size_t j = 0; j < points.size(); ++j) {
       const Vec2 d = points[j] - points[i];
       if (d.x * d.x + d.y * d.y <= cell * cell) {

@@ -121,7 +121,8 @@ TEST(EdgeParticlePrecision, SweepAgainstFiftyDigits) {
   const double R_i = 50.0, pressure = 0.1;
   std::vector<double> skin_ratios;
   for (int e = -12; e <= 12; e += 2) skin_ratios.push_back(std::pow(10.0, e));
-  const double gammas[] = {1e-6, 1e-3, 0.5, std::numbers::pi / 3, 2.0, 3.0, std::numbers::pi - 1e-6, std::numbers::pi - 1e-9};
+  const double gammas[] = {
+      1e-6, 1e-3, 0.5, std::numbers::pi / 3, 2.0, 3.0, std::numbers::pi - 1e-6, std::numbers::pi - 1e-9};
   const double radius_ratios[] = {1e-2, 1.0, 1e2};
   const double contact[] = {0.0, -0.01, 0.01};  // touching, 1 % overlap, 1 % gap of R_i + R_j
   Stats stats;
@@ -143,13 +144,14 @@ TEST(EdgeParticlePrecision, SweepAgainstFiftyDigits) {
   // Unequal skin radii on the two sides, for the torque and the across-bisector force.
   for (double rs_ratio : skin_ratios)
     for (double gamma : gammas) {
-      EdgeParticleGeometry g{R_i, R_i, R_i, 2 * R_i, 2 * R_i, third_side(2 * R_i, 2 * R_i, gamma), R_i * rs_ratio,
-                             R_i * rs_ratio * 3.7};
+      EdgeParticleGeometry g{
+          R_i, R_i, R_i, 2 * R_i, 2 * R_i, third_side(2 * R_i, 2 * R_i, gamma), R_i * rs_ratio, R_i * rs_ratio * 3.7};
       compare(g, pressure, stats);
     }
-  std::printf("%d cases (%d invalid, refused as the reference says); worst angle error %.3g rad, worst force "
-              "relative error %.3g (%.3g without the absolute allowance)\n",
-              stats.cases, stats.invalid_agreed, stats.worst_angle, stats.worst_force_rel, stats.worst_force_rel_unallowed);
+  std::printf(
+      "%d cases (%d invalid, refused as the reference says); worst angle error %.3g rad, worst force "
+      "relative error %.3g (%.3g without the absolute allowance)\n",
+      stats.cases, stats.invalid_agreed, stats.worst_angle, stats.worst_force_rel, stats.worst_force_rel_unallowed);
   EXPECT_GT(stats.cases - stats.invalid_agreed, 1000);
 }
 
@@ -189,9 +191,10 @@ TEST(EdgeParticlePrecision, LengthsAtTheEndsOfTheRangeAgainstFiftyDigits) {
         if (!(g.Rs_ik < 1e307)) continue;
         compare(g, 0.1 / size, stats);
       }
-  std::printf("%d cases (%d invalid); worst angle error %.3g rad, worst force relative error %.3g (%.3g without the "
-              "absolute allowance)\n",
-              stats.cases, stats.invalid_agreed, stats.worst_angle, stats.worst_force_rel, stats.worst_force_rel_unallowed);
+  std::printf(
+      "%d cases (%d invalid); worst angle error %.3g rad, worst force relative error %.3g (%.3g without the "
+      "absolute allowance)\n",
+      stats.cases, stats.invalid_agreed, stats.worst_angle, stats.worst_force_rel, stats.worst_force_rel_unallowed);
   EXPECT_GT(stats.cases - stats.invalid_agreed, 100);
 }
 

@@ -9,8 +9,8 @@
 #include <string>
 
 #include "analytic/edge_particle.hpp"
-#include "core/input_error.hpp"
 #include "analytic/prestress_kernels.hpp"
+#include "core/input_error.hpp"
 
 namespace vac {
 namespace {
@@ -38,11 +38,11 @@ double table1_value(const RegularEdgeForces& r, const std::string& q) {
 
 TEST(Table1, EveryPrintedCellMatchesOrIsTheKnownDiscrepancy) {
   const PrintedCell cells[] = {
-      {"alpha", 5, 4.4, 0.05},      {"alpha", 250, 2.4, 0.05},
-      {"F_v;dir", 5, 8.2, 0.05},    {"F_v;dir", 50, 10.0, 0.05},   {"F_v;dir", 250, 9.4, 0.05},
-      {"F_s", 5, 0.5, 0.05},        {"F_s", 50, 5.0, 0.05},        {"F_s", 250, 25.0, 0.05},
-      {"F_v;indir", 5, 0.8, 0.05},  {"F_v;indir", 50, 10.0, 0.05}, {"F_v;indir", 250, 46.9, 0.05},
-      {"F_n", 5, 5.2, 0.05},        {"F_n", 50, 11.6, 0.05},       {"F_n", 250, 32.5, 0.05},
+      {"alpha", 5, 4.4, 0.05},       {"alpha", 250, 2.4, 0.05},      {"F_v;dir", 5, 8.2, 0.05},
+      {"F_v;dir", 50, 10.0, 0.05},   {"F_v;dir", 250, 9.4, 0.05},    {"F_s", 5, 0.5, 0.05},
+      {"F_s", 50, 5.0, 0.05},        {"F_s", 250, 25.0, 0.05},       {"F_v;indir", 5, 0.8, 0.05},
+      {"F_v;indir", 50, 10.0, 0.05}, {"F_v;indir", 250, 46.9, 0.05}, {"F_n", 5, 5.2, 0.05},
+      {"F_n", 50, 11.6, 0.05},       {"F_n", 250, 32.5, 0.05},
   };
   int discrepancies = 0;
   for (const auto& c : cells) {
@@ -57,8 +57,10 @@ TEST(Table1, EveryPrintedCellMatchesOrIsTheKnownDiscrepancy) {
       EXPECT_GT(excess, 0.0) << "F_n at R_s = 50 now matches the printed 11.6";
       EXPECT_NEAR(computed, 20.0 / std::sqrt(3.0), 1e-13);
       RecordProperty("F_n_Rs50_discrepancy_N_per_mm", std::to_string(std::fabs(computed - c.printed)));
-      std::printf("Table 1 discrepancy: F_n at R_s = 50 mm: printed 11.6, computed %.6f N/mm, off by %.6f "
-                  "(%.6f outside the half-unit band)\n", computed, computed - c.printed, excess);
+      std::printf(
+          "Table 1 discrepancy: F_n at R_s = 50 mm: printed 11.6, computed %.6f N/mm, off by %.6f "
+          "(%.6f outside the half-unit band)\n",
+          computed, computed - c.printed, excess);
       ++discrepancies;
       continue;
     }
@@ -135,8 +137,8 @@ TEST(EdgeParticle, UnequalSkinRadiiGiveTorqueAndAcrossForce) {
   EXPECT_NEAR(f.F_indir, (20 + 80) * P_v * std::sin(f.angles.alpha / 2), 1e-14);  // eq. 5
   // The vector kernel in the bisector frame gives the same components.
   const double half = f.angles.alpha / 2;
-  const ArcPrestress v = covered_arc_prestress(50, Vec2{std::cos(-half), std::sin(-half)}, Vec2{std::cos(half), std::sin(half)},
-                                               20, 80, P_v);
+  const ArcPrestress v = covered_arc_prestress(50, Vec2{std::cos(-half), std::sin(-half)},
+                                               Vec2{std::cos(half), std::sin(half)}, 20, 80, P_v);
   EXPECT_NEAR(v.total.x, f.F_bisector, 1e-13);
   EXPECT_NEAR(v.total.y, f.F_across, 1e-13);
   EXPECT_DOUBLE_EQ(v.torque, f.M);
@@ -163,15 +165,16 @@ TEST(EdgeParticle, TheArcKernelFromDirectionsAgreesWithTheAngleForm) {
       const Vec2 e{static_cast<double>(std::cos(end)), static_cast<double>(std::sin(end))};
       const ArcPrestress p = covered_arc_prestress(R, s, e, Rs_start, Rs_end, P_v);
       const long double direct = 2 * R * P_v * std::sin(alpha / 2);
-      const double want[] = {static_cast<double>(-direct * std::cos(middle)), static_cast<double>(-direct * std::sin(middle)),
-                             static_cast<double>(Rs_start * P_v * std::sin(theta)), static_cast<double>(-Rs_start * P_v * std::cos(theta)),
-                             static_cast<double>(-Rs_end * P_v * std::sin(end)), static_cast<double>(Rs_end * P_v * std::cos(end))};
+      const double want[] = {
+          static_cast<double>(-direct * std::cos(middle)),       static_cast<double>(-direct * std::sin(middle)),
+          static_cast<double>(Rs_start * P_v * std::sin(theta)), static_cast<double>(-Rs_start * P_v * std::cos(theta)),
+          static_cast<double>(-Rs_end * P_v * std::sin(end)),    static_cast<double>(Rs_end * P_v * std::cos(end))};
       const double got[] = {p.direct.x, p.direct.y, p.skin_start.x, p.skin_start.y, p.skin_end.x, p.skin_end.y};
       const double scale[] = {R * P_v, R * P_v, Rs_start * P_v, Rs_start * P_v, Rs_end * P_v, Rs_end * P_v};
       for (int c = 0; c < 6; ++c) {
         const double error = std::fabs(got[c] - want[c]) / scale[c];
-        EXPECT_LE(error, 4 * 2.2204460492503131e-16) << "alpha " << static_cast<double>(alpha) << " theta "
-                                                     << static_cast<double>(theta) << " component " << c;
+        EXPECT_LE(error, 4 * 2.2204460492503131e-16)
+            << "alpha " << static_cast<double>(alpha) << " theta " << static_cast<double>(theta) << " component " << c;
         worst = std::max(worst, error);
       }
       EXPECT_DOUBLE_EQ(p.torque, (Rs_end - Rs_start) * P_v * R);
@@ -192,18 +195,26 @@ std::string error_of(F&& f) {
 
 TEST(EdgeParticle, BadInputNamesTheParameterAndItsValue) {
   EdgeParticleGeometry g{50, 50, 50, 100, 100, 100, 50, 50};
-  auto with = [&](auto change) { EdgeParticleGeometry h = g; change(h); return error_of([&] { evaluate_edge_particle(h, P_v); }); };
+  auto with = [&](auto change) {
+    EdgeParticleGeometry h = g;
+    change(h);
+    return error_of([&] { evaluate_edge_particle(h, P_v); });
+  };
   EXPECT_EQ(with([](auto& h) { h.R_j = -1; }), "R_p;j = -1 mm: must be positive and finite");
   EXPECT_EQ(with([](auto& h) { h.d_ik = NAN; }), "d_ik = nan mm: must be positive and finite");
   EXPECT_EQ(with([](auto& h) { h.Rs_ik = INFINITY; }), "R_s;i-k = inf mm: must be positive and finite");
   EXPECT_EQ(error_of([&] { evaluate_edge_particle(g, 0.0); }), "P_v = 0 MPa: must be positive and finite");
   EXPECT_NE(with([](auto& h) { h.d_jk = 250; }).find("violate the triangle inequality"), std::string::npos);
   // Gap i-j of 20 mm under a skin of radius 5 mm: 2 R_s = 10 mm < 20 mm.
-  EXPECT_EQ(with([](auto& h) { h.d_ij = 120; h.Rs_ij = 5; }),
+  EXPECT_EQ(with([](auto& h) {
+              h.d_ij = 120;
+              h.Rs_ij = 5;
+            }),
             "gap i-j = 20 mm is wider than 2 R_s;i-j = 10 mm: no skin arc of that radius touches both particles");
   // A small particle between two large ones under a large skin radius is not reached by the skin.
-  EXPECT_NE(error_of([] { evaluate_edge_particle({1, 100, 100, 101, 101, 101, 1000, 1000}, P_v); })
-                .find("the skin does not reach particle i"),
+  EXPECT_NE(error_of([] {
+              evaluate_edge_particle({1, 100, 100, 101, 101, 101, 1000, 1000}, P_v);
+            }).find("the skin does not reach particle i"),
             std::string::npos);
   EXPECT_NE(error_of([] { evaluate_regular_edge_particle(50, 0.0, 5, 0.1); }).find("gamma = 0 rad"), std::string::npos);
 }

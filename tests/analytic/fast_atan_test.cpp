@@ -2,13 +2,13 @@
 // to 1e20 of either sign, every reduction interval's edges included, and the special values.
 #include <gtest/gtest.h>
 
-#include <cmath>
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
+#include <limits>
 #include <numbers>
 #include <random>
 #include <vector>
-#include <limits>
 
 #include "analytic/fast_atan.hpp"
 #include "tests/support/ulps.hpp"
@@ -31,7 +31,8 @@ TEST(FastAtan, WithinOneUlpOfLibmOverTwentyDecadesEitherWay) {
 
 TEST(FastAtan, TheReductionBreakpointsAndTheSpecialValues) {
   for (double t : {0.4375, 0.6875, 1.1875, 2.4375, 0x1p-27, 0x1p66, 0.5, 1.0, 1.5})
-    for (double s : {std::nextafter(t, 0.0), t, std::nextafter(t, INFINITY)}) EXPECT_LE(ulps_apart(fast_atan2(s, 1.0), std::atan2(s, 1.0)), 1.0) << s;
+    for (double s : {std::nextafter(t, 0.0), t, std::nextafter(t, INFINITY)})
+      EXPECT_LE(ulps_apart(fast_atan2(s, 1.0), std::atan2(s, 1.0)), 1.0) << s;
   EXPECT_EQ(fast_atan2(0.0, 1.0), 0.0);
   EXPECT_EQ(fast_atan2(0.0, 0.0), 0.0);
   EXPECT_EQ(fast_atan2(1.0, 0.0), std::atan2(1.0, 0.0));
@@ -99,9 +100,10 @@ TEST(FastAtan, TheTurnAngleCoversTheCircle) {
 // scaling, DBL_MAX, infinities and NaN, and random pairs over 600 decades either way.
 TEST(FastAtan, TheTurnsPositivityWithoutItsArctangentIsTheArctangentsTest) {
   const double tiny = std::nextafter(0.0, 1.0), huge = std::numeric_limits<double>::max();
-  std::vector<double> values{0.0, tiny, 2 * tiny, 0x1p-1022, 1e-300, 0x1p-900, 0x1p-899, 0x1p-75, 0.5, 1.0, 3.0,
-                             0x1p200, 0x1p1000, 0x1p1001, 1e307, huge, INFINITY, NAN};
-  for (double v : std::vector<double>(values)) values.push_back(std::nextafter(v, 0.0)), values.push_back(std::nextafter(v, INFINITY));
+  std::vector<double> values{0.0, tiny, 2 * tiny, 0x1p-1022, 1e-300,   0x1p-900, 0x1p-899, 0x1p-75,  0.5,
+                             1.0, 3.0,  0x1p200,  0x1p1000,  0x1p1001, 1e307,    huge,     INFINITY, NAN};
+  for (double v : std::vector<double>(values))
+    values.push_back(std::nextafter(v, 0.0)), values.push_back(std::nextafter(v, INFINITY));
   for (double v : std::vector<double>(values)) values.push_back(-v);
   std::mt19937_64 random(17);
   std::uniform_real_distribution<double> exponent(-300.0, 300.0), coin(0.0, 1.0);

@@ -7,9 +7,9 @@
 
 #include "analytic/contact_laws.hpp"
 #include "analytic/edge_particle.hpp"
-#include "core/input_error.hpp"
 #include "analytic/packing_generators.hpp"
 #include "analytic/truss_solve.hpp"
+#include "core/input_error.hpp"
 #include "skin/hertz_network.hpp"
 #include "skin/prestress_loads.hpp"
 
@@ -29,8 +29,10 @@ TEST(TrussSolve, TriangleReproducesTable1ContactForces) {
     ASSERT_EQ(s.contacts.size(), 3u);
     for (const ContactForce& c : s.contacts) {
       EXPECT_NEAR(c.normal_force, closed, 1e-12 * closed);
-      if (row.rs != 50) EXPECT_LE(std::fabs(c.normal_force - row.printed), 0.05) << row.rs;
-      else EXPECT_GT(std::fabs(c.normal_force - row.printed), 0.05);  // 11.547 vs 11.6: shown, not hidden
+      if (row.rs != 50)
+        EXPECT_LE(std::fabs(c.normal_force - row.printed), 0.05) << row.rs;
+      else
+        EXPECT_GT(std::fabs(c.normal_force - row.printed), 0.05);  // 11.547 vs 11.6: shown, not hidden
     }
     EXPECT_LE(s.max_residual, 1e-10 * s.max_contact_force);
     EXPECT_TRUE(s.statically_determinate);
@@ -51,7 +53,8 @@ TEST(TrussSolve, SevenDiskHexagonCarriesFvOverTwoInEveryContact) {
 }
 
 TEST(TrussSolve, BeamsAndLargerHexagonsBalanceAndAreSymmetric) {
-  for (const Packing& p : {hexagon_packing(3, 50), beam_packing(4, 20, 50), beam_packing(5, 9, 50, RowOffset::shift_even_rows)}) {
+  for (const Packing& p :
+       {hexagon_packing(3, 50), beam_packing(4, 20, 50), beam_packing(5, 9, 50, RowOffset::shift_even_rows)}) {
     const NetworkSolution s = solve(p, 50);
     EXPECT_LE(s.max_residual, 1e-10 * s.max_contact_force);
     // Symmetry: under each reflection (about the vertical or the horizontal mid-line, or the point
@@ -114,7 +117,8 @@ TEST(HertzNetwork, TriangleTendsToTheRigidForcesAsTheMaterialStiffens) {
     law.young_modulus_MPa = E;
     const HertzSolution h = solve_hertz_network(p, find_contacts(p), 50, 0.1, law);
     EXPECT_LE(h.network.max_residual, 1e-10 * h.network.max_contact_force) << E;
-    for (const ContactForce& c : h.network.contacts) EXPECT_NEAR(c.normal_force, h.network.contacts[0].normal_force, 1e-10 * rigid);
+    for (const ContactForce& c : h.network.contacts)
+      EXPECT_NEAR(c.normal_force, h.network.contacts[0].normal_force, 1e-10 * rigid);
     const double gap = std::fabs(h.network.contacts[0].normal_force - rigid);
     EXPECT_LT(gap, previous) << E;
     // The overlap of the solution carries that force by the Hertz law.
@@ -147,7 +151,8 @@ TEST(HertzNetwork, HexagonAndBeamConvergeToTheirSmallStrainLimitAtTheOrderOfTheO
     }
     auto change = [&](std::size_t a, std::size_t b) {
       double worst = 0;
-      for (std::size_t c = 0; c < forces[a].size(); ++c) worst = std::max(worst, std::fabs(forces[a][c] - forces[b][c]));
+      for (std::size_t c = 0; c < forces[a].size(); ++c)
+        worst = std::max(worst, std::fabs(forces[a][c] - forces[b][c]));
       return worst;
     };
     const double ratio = change(0, 1) / change(1, 2);

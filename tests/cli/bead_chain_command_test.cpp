@@ -17,8 +17,8 @@ fs::path scratch(const std::string& name) { return fresh_directory("chain_" + na
 
 TEST(BeadChainCommand, SimulateWritesTheMembrane) {
   const fs::path out = scratch("simulate");
-  const CommandResult r =
-      run_vacuumatics(std::string("simulate ") + VACUUMATICS_DATA_DIR + "/scenes/bead_chain/two_disks_rb2.5.toml --out " + (out / "run").string());
+  const CommandResult r = run_vacuumatics(std::string("simulate ") + VACUUMATICS_DATA_DIR +
+                                          "/scenes/bead_chain/two_disks_rb2.5.toml --out " + (out / "run").string());
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const nlohmann::json summary = nlohmann::json::parse(slurp(out / "run" / "summary.json"));
   ASSERT_TRUE(summary.contains("membrane"));
@@ -68,7 +68,8 @@ max_steps = 200000
 frame_interval = 100
 )";
   }
-  const CommandResult r = run_vacuumatics("simulate " + (dir / "leak.toml").string() + " --out " + (dir / "out").string());
+  const CommandResult r =
+      run_vacuumatics("simulate " + (dir / "leak.toml").string() + " --out " + (dir / "out").string());
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("particle 0 escaped the bead chain"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("through segment"), std::string::npos) << r.err;
@@ -81,8 +82,8 @@ frame_interval = 100
 // R_p/10): first order (0.8 and up) for the triangle, the hexagon and the beam.
 TEST(BeadChainCommand, TheChainConvergesToTheApmAtFirstOrderOrBetter) {
   const fs::path out = scratch("verify");
-  const CommandResult r = run_vacuumatics(std::string("verify --fast --quiet --only bead_chain_apm --data ") + VACUUMATICS_DATA_DIR +
-                                          " --out " + out.string());
+  const CommandResult r = run_vacuumatics(std::string("verify --fast --quiet --only bead_chain_apm --data ") +
+                                          VACUUMATICS_DATA_DIR + " --out " + out.string());
   ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
   const nlohmann::json report = nlohmann::json::parse(slurp(out / "report.json"));
   int orders = 0;

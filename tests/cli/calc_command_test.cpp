@@ -13,9 +13,9 @@ TEST(CalcCommand, RegularTableHasOneRowPerSkinRadius) {
   const CommandResult r = run_vacuumatics("calc --rp 50 --pv 0.1 --rs 5,50,250 --gamma 60");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find("F_indir"), std::string::npos);  // the JSON key, as the column label
-  EXPECT_NE(r.out.find("11.547"), std::string::npos);  // F_n at R_s = 50
+  EXPECT_NE(r.out.find("11.547"), std::string::npos);   // F_n at R_s = 50
   EXPECT_NE(r.out.find("32.4672"), std::string::npos);  // F_n at R_s = 250
-  EXPECT_EQ(line_count(r.out), 1 + 2 + 3);  // title, header, units, three rows
+  EXPECT_EQ(line_count(r.out), 1 + 2 + 3);              // title, header, units, three rows
 }
 
 TEST(CalcCommand, RegularJsonRoundTripsAndDefaultsGammaTo60Degrees) {
@@ -43,7 +43,10 @@ TEST(CalcCommand, GeneralFormGivesTorqueOfUnequalSkinRadii) {
 }
 
 TEST(CalcCommand, BadInputExitsTwoWithOneLineNamingTheParameter) {
-  struct Case { const char* arguments; const char* names; };
+  struct Case {
+    const char* arguments;
+    const char* names;
+  };
   const Case cases[] = {
       {"calc --rp -5 --pv 0.1 --rs 5", "R_p = -5 mm"},
       {"calc --rp 50 --pv nan --rs 5", "P_v = nan MPa"},

@@ -17,7 +17,8 @@ namespace {
 namespace fs = std::filesystem;
 
 #ifndef VACUUMATICS_HAVE_LAMMPS
-#define REQUIRE_LAMMPS() GTEST_SKIP() << "the LAMMPS engine is not built: Debian's liblammps-dev was not found at configure time"
+#define REQUIRE_LAMMPS() \
+  GTEST_SKIP() << "the LAMMPS engine is not built: Debian's liblammps-dev was not found at configure time"
 #else
 #define REQUIRE_LAMMPS() allow_mpi_leaks()
 #endif
@@ -39,7 +40,8 @@ fs::path scratch(const std::string& name) {
 
 nlohmann::json run(const std::string& scene, const std::string& engine, const std::string& launcher = {}) {
   const fs::path out = scratch(fs::path(scene).stem().string() + "_" + engine + (launcher.empty() ? "" : "_mpi"));
-  const CommandResult r = run_vacuumatics("simulate " + scenes + scene + " --engine " + engine + " --out " + out.string(), 120, launcher);
+  const CommandResult r =
+      run_vacuumatics("simulate " + scenes + scene + " --engine " + engine + " --out " + out.string(), 120, launcher);
   EXPECT_EQ(r.exit_code, 0) << r.err << r.out;
   if (r.exit_code != 0) return {};
   auto summary = nlohmann::json::parse(slurp(out / "summary.json"));
@@ -101,7 +103,8 @@ TEST(LammpsCommand, WhatLammpsCannotRunIsRefusedWithTheReason) {
   EXPECT_NE(r.err.find("run.relaxation = \"fire\" is not mapped"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(out));
   // A restart.
-  r = run_vacuumatics("simulate " + scenes + "engines/triangle_rs50.toml --engine lammps --restart x.restart --out " + out.string());
+  r = run_vacuumatics("simulate " + scenes + "engines/triangle_rs50.toml --engine lammps --restart x.restart --out " +
+                      out.string());
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("--restart is not supported"), std::string::npos) << r.err;
   // The native engine under mpirun would run twice and write the same files.
@@ -118,13 +121,14 @@ TEST(LammpsCommand, ARunThatBlowsUpStopsWithTheStepAndTheParticle) {
   // would go on until its neighbour bins overflow and it ends the process; the engine stops first.
   const fs::path dir = scratch("blowup");
   fs::create_directories(dir);
-  std::ofstream(dir / "drop.toml") << "[scene]\nname = \"drop\"\n[particles]\nsource = \"inline\"\n"
-                                      "disks = [[0.0, 0.0, 10.0], [3.0, 18.2, 8.0]]\n[material]\ndepth_mm = 20.0\n"
-                                      "[[models]]\ntype = \"contact\"\nlaw = \"hertz\"\n[[models]]\ntype = \"gravity\"\n"
-                                      "acceleration_mm_s2 = [0.0, -9.81e6]\n[run]\nrelaxation = \"none\"\nmax_steps = 1000\n"
-                                      "time_step_s = 0.001\nforce_time_step = true\n";
-  const CommandResult r = run_vacuumatics("simulate " + (dir / "drop.toml").string() + " --engine lammps --out " +
-                                          (dir / "out").string());
+  std::ofstream(dir / "drop.toml")
+      << "[scene]\nname = \"drop\"\n[particles]\nsource = \"inline\"\n"
+         "disks = [[0.0, 0.0, 10.0], [3.0, 18.2, 8.0]]\n[material]\ndepth_mm = 20.0\n"
+         "[[models]]\ntype = \"contact\"\nlaw = \"hertz\"\n[[models]]\ntype = \"gravity\"\n"
+         "acceleration_mm_s2 = [0.0, -9.81e6]\n[run]\nrelaxation = \"none\"\nmax_steps = 1000\n"
+         "time_step_s = 0.001\nforce_time_step = true\n";
+  const CommandResult r =
+      run_vacuumatics("simulate " + (dir / "drop.toml").string() + " --engine lammps --out " + (dir / "out").string());
   EXPECT_EQ(r.exit_code, 2) << r.err;
   EXPECT_NE(r.err.find("step 1: the run blew up: particle 0 moves"), std::string::npos) << r.err;
 }

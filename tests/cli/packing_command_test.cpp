@@ -37,14 +37,17 @@ TEST(PackingCommand, HertzReportsTheLinearisedNetworkToo) {
   // 1e-10 of F_n is what it earns (the rigid value differs by 3e-4 of it).
   const auto& p = j["particles"];
   auto spacing = [&](int a, int b) {
-    return std::hypot(p[a]["x"].get<double>() - p[b]["x"].get<double>(), p[a]["y"].get<double>() - p[b]["y"].get<double>());
+    return std::hypot(p[a]["x"].get<double>() - p[b]["x"].get<double>(),
+                      p[a]["y"].get<double>() - p[b]["y"].get<double>());
   };
   const double d = spacing(0, 1);
   EXPECT_NEAR(spacing(0, 2), d, 1e-12 * d);
   EXPECT_NEAR(spacing(1, 2), d, 1e-12 * d);
   char args[160];
-  std::snprintf(args, sizeof args, "calc --ri 50 --rj 50 --rk 50 --dij %.17g --dik %.17g --djk %.17g --rs-ij 250 --rs-ik 250 --pv 0.1 --json", d,
-                d, d);
+  std::snprintf(
+      args, sizeof args,
+      "calc --ri 50 --rj 50 --rk 50 --dij %.17g --dik %.17g --djk %.17g --rs-ij 250 --rs-ik 250 --pv 0.1 --json", d, d,
+      d);
   const CommandResult closed = run_vacuumatics(args);
   ASSERT_EQ(closed.exit_code, 0) << closed.err;
   const double fv = nlohmann::json::parse(closed.out)[0]["F_v"].get<double>();
@@ -64,7 +67,10 @@ TEST(PackingCommand, CsvFeedsTheSkinCommand) {
 }
 
 TEST(PackingCommand, BadInputExitsTwo) {
-  struct Case { const char* arguments; const char* names; };
+  struct Case {
+    const char* arguments;
+    const char* names;
+  };
   const Case cases[] = {
       {"packing beam --rows 0 --cols 3", "--rows: Value 0 not in range 1 to 10000000"},
       {"packing beam --rows 2 --cols 0", "--cols: Value 0 not in range"},

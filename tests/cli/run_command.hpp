@@ -30,7 +30,8 @@ inline std::string slurp(const std::filesystem::path& p) {
 // test that does not start MPI.
 // An empty directory of this test process under the system's temporary one: /tmp/vac_<name>_<pid>.
 inline std::filesystem::path fresh_directory(const std::string& name) {
-  const std::filesystem::path d = std::filesystem::temp_directory_path() / ("vac_" + name + "_" + std::to_string(::getpid()));
+  const std::filesystem::path d =
+      std::filesystem::temp_directory_path() / ("vac_" + name + "_" + std::to_string(::getpid()));
   std::filesystem::remove_all(d);
   std::filesystem::create_directories(d);
   return d;
@@ -40,13 +41,15 @@ inline void allow_mpi_leaks() { ::setenv("ASAN_OPTIONS", "detect_leaks=0", 1); }
 
 // `timeout_s` > 0 runs it under timeout(1): a hang then ends in exit code 124.
 // `launcher` goes before the program (mpirun -np 2).
-inline CommandResult run_vacuumatics(const std::string& arguments, int timeout_s = 0, const std::string& launcher = {}) {
+inline CommandResult run_vacuumatics(const std::string& arguments, int timeout_s = 0,
+                                     const std::string& launcher = {}) {
   static int counter = 0;
   const auto dir = std::filesystem::temp_directory_path();
   const std::string tag = std::to_string(::getpid()) + "_" + std::to_string(counter++);
   const auto out = dir / ("vac_out_" + tag), err = dir / ("vac_err_" + tag);
   const std::string command = (timeout_s > 0 ? "timeout " + std::to_string(timeout_s) + " " : std::string()) +
-                              (launcher.empty() ? std::string() : launcher + " ") + std::string(VACUUMATICS_CLI) + " " + arguments + " >" + out.string() + " 2>" + err.string();
+                              (launcher.empty() ? std::string() : launcher + " ") + std::string(VACUUMATICS_CLI) + " " +
+                              arguments + " >" + out.string() + " 2>" + err.string();
   const int status = std::system(command.c_str());
   CommandResult r;
   r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
@@ -61,8 +64,10 @@ inline CommandResult run_vacuumatics(const std::string& arguments, int timeout_s
 inline std::size_t widest_line(const std::string& s) {
   std::size_t widest = 0, width = 0;
   for (char c : s) {
-    if (c == '\n') widest = std::max(widest, width), width = 0;
-    else if ((static_cast<unsigned char>(c) & 0xC0) != 0x80) ++width;
+    if (c == '\n')
+      widest = std::max(widest, width), width = 0;
+    else if ((static_cast<unsigned char>(c) & 0xC0) != 0x80)
+      ++width;
   }
   return std::max(widest, width);
 }

@@ -25,7 +25,8 @@ TEST(SimulateCommand, TriangleSceneRelaxesToTable1AndWritesEveryOutput) {
   EXPECT_NE(r.out.find("atmospheric_pressure: pressure_MPa 0.1, skin_radius_mm 50"), std::string::npos) << r.out;
   EXPECT_LE(widest_line(r.out), 100u) << r.out;
   const auto summary = nlohmann::json::parse(slurp(out / "summary.json"));
-  for (const char* key : {"steps", "residual", "wall_seconds", "particles", "contacts"}) EXPECT_TRUE(summary.contains(key));
+  for (const char* key : {"steps", "residual", "wall_seconds", "particles", "contacts"})
+    EXPECT_TRUE(summary.contains(key));
   ASSERT_EQ(summary["contacts"].size(), 3u);
   // Hertz contacts of E = 3000 MPa: F_n = 11.546996 N/mm, 1e-6 below the rigid 20/sqrt(3) (the Newton
   // solve of the deformed packing gives the same to 1e-9).
@@ -57,8 +58,14 @@ TEST(SimulateCommand, RestartContinuesBitIdentically) {
   const fs::path dir = scratch("restart");
   // Friction, so the tangential history must survive the restart; no relaxation, fixed step count.
   write(dir / "scene.toml", std::string(base_scene) + "[material]\nfriction = 0.4\n[run]\nrelaxation = \"none\"\n");
-  ASSERT_EQ(run_vacuumatics("simulate " + (dir / "scene.toml").string() + " --max-steps 400 --out " + (dir / "full").string()).exit_code, 0);
-  ASSERT_EQ(run_vacuumatics("simulate " + (dir / "scene.toml").string() + " --max-steps 150 --out " + (dir / "a").string()).exit_code, 0);
+  ASSERT_EQ(
+      run_vacuumatics("simulate " + (dir / "scene.toml").string() + " --max-steps 400 --out " + (dir / "full").string())
+          .exit_code,
+      0);
+  ASSERT_EQ(
+      run_vacuumatics("simulate " + (dir / "scene.toml").string() + " --max-steps 150 --out " + (dir / "a").string())
+          .exit_code,
+      0);
   const CommandResult r = run_vacuumatics("simulate " + (dir / "scene.toml").string() + " --max-steps 250 --restart " +
                                           (dir / "a" / "state.restart").string() + " --out " + (dir / "b").string());
   ASSERT_EQ(r.exit_code, 0) << r.err;
@@ -69,17 +76,22 @@ TEST(SimulateCommand, RestartContinuesBitIdentically) {
 
 TEST(SimulateCommand, BadScenesNameTheKeyAndTheLine) {
   const fs::path dir = scratch("bad");
-  struct Case { std::string scene, names; };
+  struct Case {
+    std::string scene, names;
+  };
   const Case cases[] = {
       {"[[models]]\ntype = \"contact\"\n", "key 'particles': missing"},
-      {std::string(base_scene) + "[material]\ndensity_kg_m3 = \"heavy\"\n", ":14: key 'material.density_kg_m3': must be a number"},
+      {std::string(base_scene) + "[material]\ndensity_kg_m3 = \"heavy\"\n",
+       ":14: key 'material.density_kg_m3': must be a number"},
       {std::string(base_scene) + "[material]\nradius_m = 0.05\n", ":14: key 'material.radius_m': unknown key"},
       {std::string(base_scene) + "[[models]]\ntype = \"wind\"\n", ":14: key 'models[2].type': 'wind' is not one of"},
       {std::string(base_scene) + "[run]\ntime_step_s = 1.0\n", "above the stable limit"},
       {std::string(base_scene) + "[run]\nrelaxation = \"damped\"\n", "'damped' needs a damping Model"},
-      {"[particles]\nsource = \"inline\"\ndisks = [[0.0, 0.0, 10.0], [15.0, 0.0, 10.0]]\n[[models]]\ntype = \"contact\"\n",
+      {"[particles]\nsource = \"inline\"\ndisks = [[0.0, 0.0, 10.0], [15.0, 0.0, 10.0]]\n[[models]]\ntype = "
+       "\"contact\"\n",
        "particles 0 and 1 overlap by 5 mm"},
-      {"[particles]\nsource = \"inline\"\ndisks = [[0.0, 0.0, -1.0]]\n[[models]]\ntype = \"contact\"\n", "radius -1 mm"},
+      {"[particles]\nsource = \"inline\"\ndisks = [[0.0, 0.0, -1.0]]\n[[models]]\ntype = \"contact\"\n",
+       "radius -1 mm"},
       {"this is not toml = = 3\n", ":1:"},
       {std::string(base_scene) + "[[models]]\nlaw = \"hertz\"\n", ":13: key 'models[2].type': missing"},
       {std::string(base_scene) + "[[models]]\ntyve = \"contact\"\n", ":13: key 'models[2].type': missing"},
@@ -101,10 +113,12 @@ TEST(SimulateCommand, BadScenesNameTheKeyAndTheLine) {
 TEST(SimulateCommand, ABlownUpRunNamesTheStepAndKeepsItsFrames) {
   const fs::path dir = scratch("blowup");
   // A forced time step 50x the stable one: the run stops within a few steps.
-  write(dir / "scene.toml", std::string(base_scene) +
-                                "[run]\nrelaxation = \"none\"\ntime_step_s = 2e-3\nforce_time_step = true\nmax_steps = 100000\n"
-                                "[output]\nframe_interval = 1\n");
-  const CommandResult r = run_vacuumatics("simulate " + (dir / "scene.toml").string() + " --out " + (dir / "out").string());
+  write(dir / "scene.toml",
+        std::string(base_scene) +
+            "[run]\nrelaxation = \"none\"\ntime_step_s = 2e-3\nforce_time_step = true\nmax_steps = 100000\n"
+            "[output]\nframe_interval = 1\n");
+  const CommandResult r =
+      run_vacuumatics("simulate " + (dir / "scene.toml").string() + " --out " + (dir / "out").string());
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("step "), std::string::npos) << r.err;
   EXPECT_TRUE(r.err.find("runaway overlap") != std::string::npos || r.err.find("NaN") != std::string::npos ||

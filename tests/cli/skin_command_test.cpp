@@ -48,7 +48,8 @@ TEST(SkinCommand, JsonHasTheEdgesAndBalances) {
 
 TEST(SkinCommand, SolvesTheRadiusFromALengthAndWritesAnSvg) {
   const fs::path svg = fs::temp_directory_path() / ("vac_skin_" + std::to_string(::getpid()) + ".svg");
-  const CommandResult r = run_vacuumatics("skin " + hexagon + " --pv 0.1 --length 950 --svg " + svg.string() + " --json");
+  const CommandResult r =
+      run_vacuumatics("skin " + hexagon + " --pv 0.1 --length 950 --svg " + svg.string() + " --json");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NEAR(nlohmann::json::parse(r.out)["perimeter"].get<double>(), 950.0, 1e-9);
   const std::string text = slurp(svg);
@@ -59,7 +60,9 @@ TEST(SkinCommand, SolvesTheRadiusFromALengthAndWritesAnSvg) {
 }
 
 TEST(SkinCommand, BadInputExitsTwoNamingTheCause) {
-  struct Case { std::string csv, arguments, names; };
+  struct Case {
+    std::string csv, arguments, names;
+  };
   const Case cases[] = {
       {"x,y,r\n0,0,1\n1,2\n", "--rs 1", ":3: expected 3 fields x,y,r, found 2"},
       {"x,y,r\n0,0,1\nnan,0,1\n", "--rs 1", ":3: x = nan: must be finite"},
@@ -80,7 +83,8 @@ TEST(SkinCommand, BadInputExitsTwoNamingTheCause) {
     fs::remove(csv);
   }
   EXPECT_EQ(run_vacuumatics("skin /nonexistent.csv --pv 0.1 --rs 1").exit_code, 2);
-  const CommandResult unwritable = run_vacuumatics("skin " + hexagon + " --pv 0.1 --rs 50 --svg /nonexistent_dir/x.svg");
+  const CommandResult unwritable =
+      run_vacuumatics("skin " + hexagon + " --pv 0.1 --rs 50 --svg /nonexistent_dir/x.svg");
   EXPECT_EQ(unwritable.exit_code, 2);
   EXPECT_NE(unwritable.err.find("cannot write /nonexistent_dir/x.svg"), std::string::npos) << unwritable.err;
 }
@@ -104,11 +108,12 @@ namespace {
 
 // The skin's totals and the packing's header fit 100 columns (they were 130 and 129 wide).
 TEST(TerminalOutput, SkinTotalsAndPackingHeadersFitOneHundredColumns) {
-  for (const std::string& args : {"skin " + std::string(VACUUMATICS_DATA_DIR) + "/packings/hexagon7.csv --pv 0.1 --rs 50",
-                                 "skin " + std::string(VACUUMATICS_DATA_DIR) + "/packings/cluster15.csv --pv 0.1 --length 150",
-                                 std::string("packing hexagon --rings 1 --rp 50 --pv 0.1 --rs 50"),
-                                 std::string("packing beam --rows 3 --cols 4 --rp 50 --pv 0.1 --rs 50 --law hertz"),
-                                 std::string("calc --ri 50 --rj 40 --rk 60 --dij 90 --dik 110 --djk 150 --rs-ij 20 --rs-ik 80 --pv 0.1")}) {
+  for (const std::string& args :
+       {"skin " + std::string(VACUUMATICS_DATA_DIR) + "/packings/hexagon7.csv --pv 0.1 --rs 50",
+        "skin " + std::string(VACUUMATICS_DATA_DIR) + "/packings/cluster15.csv --pv 0.1 --length 150",
+        std::string("packing hexagon --rings 1 --rp 50 --pv 0.1 --rs 50"),
+        std::string("packing beam --rows 3 --cols 4 --rp 50 --pv 0.1 --rs 50 --law hertz"),
+        std::string("calc --ri 50 --rj 40 --rk 60 --dij 90 --dik 110 --djk 150 --rs-ij 20 --rs-ik 80 --pv 0.1")}) {
     const CommandResult r = run_vacuumatics(args);
     EXPECT_EQ(r.exit_code, 0) << args << ": " << r.err;
     EXPECT_LE(widest_line(r.out), 100u) << args << ":\n" << r.out;

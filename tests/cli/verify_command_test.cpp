@@ -4,8 +4,8 @@
 
 #include <filesystem>
 #include <fstream>
-#include <set>
 #include <nlohmann/json.hpp>
+#include <set>
 
 #include "tests/cli/run_command.hpp"
 
@@ -61,10 +61,11 @@ TEST(VerifyCommand, ShippedDataPassesAndReportsTheKnownDiscrepancy) {
   const auto report = nlohmann::json::parse(slurp(out / "report.json"));
   EXPECT_EQ(testcases, static_cast<int>(report["results"].size()));
   EXPECT_GT(testcases, 30);
-  for (const char* check : {"printed_cells_match_closed_form", "table_row_fits", "membrane_fit_uniform", "dem_matches_newton_solve",
-                            "dem_fit_skin_radius", "dem_speed_accuracy_trade"})
+  for (const char* check : {"printed_cells_match_closed_form", "table_row_fits", "membrane_fit_uniform",
+                            "dem_matches_newton_solve", "dem_fit_skin_radius", "dem_speed_accuracy_trade"})
     EXPECT_NE(junit.find(check), std::string::npos) << check;
-  for (const char* figure : {"table1_fit_residuals.svg", "dem_triangle_dem_convergence.svg", "dem_trade_triangle_trade_off.svg"})
+  for (const char* figure :
+       {"table1_fit_residuals.svg", "dem_triangle_dem_convergence.svg", "dem_trade_triangle_trade_off.svg"})
     EXPECT_TRUE(fs::exists(out / figure)) << figure;
   fs::remove_all(out);
   if (data != VACUUMATICS_DATA_DIR) fs::remove_all(data);
@@ -73,7 +74,8 @@ TEST(VerifyCommand, ShippedDataPassesAndReportsTheKnownDiscrepancy) {
 TEST(VerifyCommand, AChangedTabulatedCellFailsAndIsNamed) {
   const fs::path data = copy_of_data("changed");
   replace_in_file(data / "paper" / "table1.csv", "F_v;dir,N/mm,8.2,", "F_v;dir,N/mm,8.3,");
-  const CommandResult r = run_vacuumatics("verify --only table1 --data " + data.string() + " --out " + (data / "out").string());
+  const CommandResult r =
+      run_vacuumatics("verify --only table1 --data " + data.string() + " --out " + (data / "out").string());
   EXPECT_EQ(r.exit_code, 1) << r.out << r.err;
   EXPECT_NE(r.out.find("FAIL: table1, F_v;dir @ R_s = 5 mm"), std::string::npos) << r.out;
   const std::string junit = slurp(data / "out" / "junit.xml");
@@ -93,7 +95,8 @@ TEST(VerifyCommand, ABrokenScenarioNamesFileLineAndKeyAndTheOthersStillRun) {
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("table1_copy.toml:8: key 'case.P_v_MPa': must be a number"), std::string::npos) << r.err;
   EXPECT_NE(r.out.find("input error: "), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("table1      21    20     0            1"), std::string::npos) << r.out;  // table1 itself still ran
+  EXPECT_NE(r.out.find("table1      21    20     0            1"), std::string::npos)
+      << r.out;  // table1 itself still ran
   fs::remove_all(data);
 }
 
@@ -124,7 +127,8 @@ TEST(VerifyCommand, ABaselineNamesWhatDriftedAndPassesWhenNothingDid) {
   EXPECT_EQ(drift.exit_code, 1) << drift.out;
   EXPECT_NE(drift.out.find("DRIFT: table1: F_v;indir @ R_s = 250 mm: old 46.96"), std::string::npos) << drift.out;
   EXPECT_NE(drift.out.find("difference -0.1"), std::string::npos) << drift.out;
-  EXPECT_NE(drift.out.find("DRIFT: " + report["figures"][0]["name"].get<std::string>()), std::string::npos) << drift.out;
+  EXPECT_NE(drift.out.find("DRIFT: " + report["figures"][0]["name"].get<std::string>()), std::string::npos)
+      << drift.out;
   EXPECT_NE(drift.out.find("2 drifts"), std::string::npos) << drift.out;
   fs::remove_all(dir);
 }
@@ -140,15 +144,19 @@ namespace {
 // order (wall times, and the settings chosen by them, aside). Six cheap scenarios that share runs.
 TEST(VerifyCommand, TheReportIsTheSameOnOneWorkerAndOnSeveral) {
   const fs::path data = copy_of_data("jobs");
-  const std::set<std::string> kept = {"table1.toml", "dem_triangle.toml", "dem_friction.toml", "membrane_fit.toml",
-                                      "bead_chain_young_laplace.toml", "dem_trade_triangle.toml"};
+  const std::set<std::string> kept = {"table1.toml",
+                                      "dem_triangle.toml",
+                                      "dem_friction.toml",
+                                      "membrane_fit.toml",
+                                      "bead_chain_young_laplace.toml",
+                                      "dem_trade_triangle.toml"};
   for (const auto& e : fs::directory_iterator(data))
     if (e.path().extension() == ".toml" && !kept.count(e.path().filename().string())) fs::remove(e.path());
   nlohmann::json reports[2];
   for (int k = 0; k < 2; ++k) {
     const fs::path out = data / ("out" + std::to_string(k));
-    const CommandResult r = run_vacuumatics("verify --quiet --jobs " + std::string(k ? "3" : "1") + " --data " + data.string() +
-                                            " --out " + out.string());
+    const CommandResult r = run_vacuumatics("verify --quiet --jobs " + std::string(k ? "3" : "1") + " --data " +
+                                            data.string() + " --out " + out.string());
     ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
     EXPECT_NE(r.out.find("6 scenarios in"), std::string::npos) << r.out;
     EXPECT_EQ(r.out.find(" on 3 workers") != std::string::npos, k == 1) << r.out;
@@ -187,14 +195,16 @@ namespace {
 // A deviation reads as one, a threshold as a threshold: never "against 0" or "tolerance 0".
 TEST(VerifyCommand, DeviationsAndThresholdsReadAsWhatTheyAre) {
   const fs::path dir = fresh_directory("wording");
-  const CommandResult r = run_vacuumatics("verify --quiet --only dem_triangle --data " + std::string(VACUUMATICS_DATA_DIR) +
-                                          " --out " + (dir / "a").string());
+  const CommandResult r = run_vacuumatics("verify --quiet --only dem_triangle --data " +
+                                          std::string(VACUUMATICS_DATA_DIR) + " --out " + (dir / "a").string());
   EXPECT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_NE(r.out.find("scenes/triangle_rs5.toml: relative\n    deviation 0.00197 (tolerance 0.0001 of the largest force)"),
-            std::string::npos) << r.out;
+  EXPECT_NE(
+      r.out.find("scenes/triangle_rs5.toml: relative\n    deviation 0.00197 (tolerance 0.0001 of the largest force)"),
+      std::string::npos)
+      << r.out;
   EXPECT_EQ(r.out.find("against 0 ("), std::string::npos) << r.out;
-  const CommandResult t = run_vacuumatics("verify --quiet --fast --only bead_chain_apm --data " + std::string(VACUUMATICS_DATA_DIR) +
-                                          " --out " + (dir / "b").string());
+  const CommandResult t = run_vacuumatics("verify --quiet --fast --only bead_chain_apm --data " +
+                                          std::string(VACUUMATICS_DATA_DIR) + " --out " + (dir / "b").string());
   EXPECT_EQ(t.exit_code, 0) << t.err;
   const std::string md = slurp(dir / "b" / "report.md");
   EXPECT_NE(md.find("| order of convergence of F_n to the APM in r_b/R_p, apm_triangle | pass | "), std::string::npos);

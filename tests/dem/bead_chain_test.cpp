@@ -2,8 +2,8 @@
 // its energy), leakage, restart, and the Young–Laplace law on a relaxed chain.
 #include <gtest/gtest.h>
 
-#include <cmath>
 #include <unistd.h>
+#include <cmath>
 
 #include <filesystem>
 #include <fstream>
@@ -21,7 +21,8 @@
 namespace vac::dem {
 namespace {
 
-std::string triangle_scene(const std::string& chain_keys, const std::string& run = "relaxation = \"fire\"\ntolerance = 1e-10") {
+std::string triangle_scene(const std::string& chain_keys,
+                           const std::string& run = "relaxation = \"fire\"\ntolerance = 1e-10") {
   return R"([particles]
 source = "generator"
 generator = "triangle"
@@ -37,7 +38,8 @@ type = "bead_chain"
 axial_stiffness_N_per_mm = 500.0
 rest_length_fraction = 0.99
 bead_mass = "quasi_static"
-)" + chain_keys + "\n[run]\n" + run + "\n";
+)" + chain_keys +
+         "\n[run]\n" + run + "\n";
 }
 
 TEST(BeadChain, TheLayoutFollowsTheSkinOfThePackingInflatedByTheBeadRadius) {
@@ -63,15 +65,18 @@ TEST(BeadChain, ASpacingThatLetsAParticleThroughIsRefusedBeforeTheRun) {
     make_engine(spec);
     FAIL() << "a chain with gaps wider than R_min was accepted";
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("bead spacing at most 2 bead_radius_mm + R_min = 55 mm"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("bead spacing at most 2 bead_radius_mm + R_min = 55 mm"), std::string::npos)
+        << e.what();
   }
-  EXPECT_NO_THROW(make_engine(read_scene_text(triangle_scene("bead_radius_mm = 2.5\nbead_spacing_mm = 50.0"), "ok.toml")));
+  EXPECT_NO_THROW(
+      make_engine(read_scene_text(triangle_scene("bead_radius_mm = 2.5\nbead_spacing_mm = 50.0"), "ok.toml")));
 }
 
 // beads_csv: a clockwise ring of 60 beads around one disk is turned counter-clockwise, relaxes, and a
 // bead dropped from the file opens a gap the rule refuses.
 TEST(BeadChain, AnExplicitChainFromCsvRunsAndItsGapsAreChecked) {
-  const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("vac_beads_" + std::to_string(::getpid()));
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / ("vac_beads_" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
   auto write_ring = [&](const std::string& name, int skip) {
     std::ofstream f(dir / name);
@@ -95,7 +100,8 @@ type = "contact"
 [[models]]
 type = "bead_chain"
 bead_radius_mm = 0.75
-beads_csv = ")" + csv + R"("
+beads_csv = ")" +
+           csv + R"("
 axial_stiffness_N_per_mm = 200.0
 bead_mass = "quasi_static"
 [run]
@@ -182,13 +188,15 @@ struct LooseChain {
     spec.rest_length_fraction = 0.97;
     spec.bending_stiffness_N_mm2_per_mm = bending;
     spec.pressure_MPa = 0.2;
-    for (int k = 0; k < 40; ++k) spec.explicit_beads.push_back(12.0 * unit_at_angle(2 * 3.14159265358979323846 * static_cast<double>(k) / 40));
+    for (int k = 0; k < 40; ++k)
+      spec.explicit_beads.push_back(12.0 * unit_at_angle(2 * 3.14159265358979323846 * static_cast<double>(k) / 40));
     chain = spec.create(scene);
     world.particles.add({0, 0}, 10, 1e-9);
     chain->add_bodies(world);
     std::mt19937 random(7);
     std::uniform_real_distribution<double> jitter(-0.4, 0.4);
-    for (std::size_t i = 1; i < world.particles.size(); ++i) world.particles.position[i] += Vec2{jitter(random), jitter(random)};
+    for (std::size_t i = 1; i < world.particles.size(); ++i)
+      world.particles.position[i] += Vec2{jitter(random), jitter(random)};
   }
   std::vector<Vec2> forces() {
     std::fill(world.particles.force.begin(), world.particles.force.end(), Vec2{});
@@ -254,7 +262,8 @@ TEST(BeadChain, TheForcesAreMinusTheGradientOfTheEnergy) {
 }
 
 TEST(BeadChain, ALeakStopsTheRunNamingTheStepTheParticleAndTheSegment) {
-  auto engine = make_engine(read_scene_text(triangle_scene("bead_radius_mm = 2.5", "relaxation = \"none\"\nmax_steps = 3"), "leak.toml"));
+  auto engine = make_engine(
+      read_scene_text(triangle_scene("bead_radius_mm = 2.5", "relaxation = \"none\"\nmax_steps = 3"), "leak.toml"));
   engine->run();
   engine->place({2}, {{50, 400}});  // far outside the chain
   try {
@@ -268,7 +277,8 @@ TEST(BeadChain, ALeakStopsTheRunNamingTheStepTheParticleAndTheSegment) {
 }
 
 TEST(BeadChain, ARestartContinuesBitIdentically) {
-  const std::string text = triangle_scene("bead_radius_mm = 5.0\nbending_stiffness_N_mm2_per_mm = 20.0", "relaxation = \"fire\"\nmax_steps = 300\ntolerance = 1e-14");
+  const std::string text = triangle_scene("bead_radius_mm = 5.0\nbending_stiffness_N_mm2_per_mm = 20.0",
+                                          "relaxation = \"fire\"\nmax_steps = 300\ntolerance = 1e-14");
   auto a = make_engine(read_scene_text(text, "restart.toml"));
   a->run();
   const std::string saved = a->checkpoint();

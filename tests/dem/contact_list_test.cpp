@@ -86,7 +86,8 @@ TEST(ContactList, JoinedBeadsAreNeverCandidates) {
   chain.joined_neighbours = 2;
   ContactList list;
   list.update(s, chain, 1);
-  ASSERT_EQ(list.candidate_count(), 20u);  // beads 3 and 4 apart are within reach (16.2, 19.0 mm < 19.8 mm), 5 apart not
+  ASSERT_EQ(list.candidate_count(),
+            20u);  // beads 3 and 4 apart are within reach (16.2, 19.0 mm < 19.8 mm), 5 apart not
   for (std::size_t c = 0; c < list.candidate_count(); ++c) {
     const std::uint32_t d = list.second()[c] - list.first()[c];
     EXPECT_GT(std::min<std::uint32_t>(d, 10 - d), 2u) << list.first()[c] << "-" << list.second()[c];
@@ -145,7 +146,9 @@ TEST(ContactList, HistorySurvivesARebuildForPersistingPairsOnly) {
   EXPECT_EQ(one.second(), two.second());
   EXPECT_EQ(one.spring(), two.spring());
   for (std::size_t c = 0; c < one.candidate_count() && c < two.candidate_count(); ++c)
-    EXPECT_TRUE(one.pair_cache()[c] == two.pair_cache()[c] || (std::isnan(one.pair_cache()[c]) && std::isnan(two.pair_cache()[c]))) << c;
+    EXPECT_TRUE(one.pair_cache()[c] == two.pair_cache()[c] ||
+                (std::isnan(one.pair_cache()[c]) && std::isnan(two.pair_cache()[c])))
+        << c;
 }
 
 TEST(ContactList, NoRebuildWhileEveryParticleMovedLessThanHalfTheSkin) {

@@ -20,7 +20,6 @@
 namespace vac::dem {
 namespace {
 
-
 // 3000 disks of radii 0.9-1.1 mm on a lattice pressed 0.5 % together, moving and spinning at random.
 World pressed_world(unsigned seed) {
   std::mt19937_64 rng(seed);
@@ -96,12 +95,20 @@ TEST(ContactModel, TheBlockedSumsEqualAPlainSumOverEveryTouchingPair) {
         ++touching;
         const Vec2 normal_ij = (1.0 / distance) * d;
         const double K = hertz_coefficient(law.hertz, s.radius[i], s.radius[j]);
-        const PairInput in{normal_ij, overlap, s.radius[i], s.radius[j],
-                           s.mass[i] * s.mass[j] / (s.mass[i] + s.mass[j]), K, s.velocity[j] - s.velocity[i],
-                           s.angular_velocity[i], s.angular_velocity[j], w.elapsed};
+        const PairInput in{normal_ij,
+                           overlap,
+                           s.radius[i],
+                           s.radius[j],
+                           s.mass[i] * s.mass[j] / (s.mass[i] + s.mass[j]),
+                           K,
+                           s.velocity[j] - s.velocity[i],
+                           s.angular_velocity[i],
+                           s.angular_velocity[j],
+                           w.elapsed};
         double spring = 0;
-        const PairOutput out = normal == NormalLaw::hertz ? contact_force<true, true, true>(law, law.friction, in, spring)
-                                                          : contact_force<false, true, true>(law, law.friction, in, spring);
+        const PairOutput out = normal == NormalLaw::hertz
+                                   ? contact_force<true, true, true>(law, law.friction, in, spring)
+                                   : contact_force<false, true, true>(law, law.friction, in, spring);
         const Vec2 on_j = out.normal_force * normal_ij + out.tangential_force * Vec2{-normal_ij.y, normal_ij.x};
         const PairTorques torques = pair_torques(s.radius[i], s.radius[j], overlap, out.tangential_force);
         fx[j] += on_j.x, fy[j] += on_j.y, fx[i] -= on_j.x, fy[i] -= on_j.y;
@@ -167,49 +174,52 @@ TEST(ContactModel, TheAvx2PathIsBitIdenticalToTheScalarOne) {
   // Without and with the dashpot (the two variants with a four-wide path), and with the last 1000 bodies
   // taken as a chain's beads, whose contacts have their own friction (selected lane by lane).
   for (const Path path : wide_paths)
-  for (const auto& [restitution_case, beads_case] : {std::pair{1.0, false}, std::pair{0.5, false}, std::pair{1.0, true}}) {
-    const double restitution = restitution_case;  // (lambdas may not capture structured bindings before C++20's clang 16)
-    const bool beads = beads_case;
-    auto run = [&](Path p) {
-      ContactLawParameters law = frictional_law(NormalLaw::hertz);
-      law.damping_ratio = damping_ratio_from_restitution(restitution);
-      auto model = std::make_unique<ContactModel>(law);
-      model->use_avx2(p != scalar_path);
-      model->use_avx512(p == avx512_path);
-      std::vector<std::unique_ptr<Model>> models;
-      models.push_back(std::move(model));
-      RunControls rc;
-      rc.relaxation = Relaxation::none;
-      rc.time_step_s = 2e-7;
-      rc.max_steps = 200;
-      rc.threads = 1;
-      World w = pressed_world(13);
-      if (beads) w.chain = {w.particles.size() - 1000, 1000, 0, 0.1};
-      Simulation sim(std::move(w), std::move(models), rc);
-      sim.run();
-      return sim.world();
-    };
-    const World scalar = run(scalar_path), wide = run(path);
-    EXPECT_EQ(differing_bodies(scalar.particles, wide.particles), 0u)
-        << (path == avx512_path ? "AVX-512" : "AVX2") << ", restitution " << restitution << (beads ? ", beads" : "");
-    // And the pairs' records: springs and forces, every candidate.
-    ASSERT_EQ(scalar.contacts.candidate_count(), wide.contacts.candidate_count());
-    World& s = const_cast<World&>(scalar);
-    World& v = const_cast<World&>(wide);
-    EXPECT_EQ(s.contacts.spring(), v.contacts.spring());
-    EXPECT_EQ(s.contacts.normal_force(), v.contacts.normal_force());
-    EXPECT_EQ(s.contacts.tangential_force(), v.contacts.tangential_force());
-    EXPECT_EQ(scalar.contacts.mean_normal_force(), wide.contacts.mean_normal_force());
-    // The comparison covers the Coulomb branch: pairs sliding at the cap |f_t| = mu f_n (to round-off)
-    // in the last evaluation, where the lanes select the capped spring (the beads' own mu is 0.1).
-    const double mu = frictional_law(NormalLaw::hertz).friction;
-    std::size_t sliding = 0;
-    for (std::size_t c = 0; c < v.contacts.candidate_count(); ++c) {
-      const double fn = v.contacts.normal_force()[c], ft = v.contacts.tangential_force()[c];
-      sliding += fn > 0 && std::fabs(ft) >= (1 - 1e-12) * mu * fn;
+    for (const auto& [restitution_case, beads_case] :
+         {std::pair{1.0, false}, std::pair{0.5, false}, std::pair{1.0, true}}) {
+      const double restitution =
+          restitution_case;  // (lambdas may not capture structured bindings before C++20's clang 16)
+      const bool beads = beads_case;
+      auto run = [&](Path p) {
+        ContactLawParameters law = frictional_law(NormalLaw::hertz);
+        law.damping_ratio = damping_ratio_from_restitution(restitution);
+        auto model = std::make_unique<ContactModel>(law);
+        model->use_avx2(p != scalar_path);
+        model->use_avx512(p == avx512_path);
+        std::vector<std::unique_ptr<Model>> models;
+        models.push_back(std::move(model));
+        RunControls rc;
+        rc.relaxation = Relaxation::none;
+        rc.time_step_s = 2e-7;
+        rc.max_steps = 200;
+        rc.threads = 1;
+        World w = pressed_world(13);
+        if (beads) w.chain = {w.particles.size() - 1000, 1000, 0, 0.1};
+        Simulation sim(std::move(w), std::move(models), rc);
+        sim.run();
+        return sim.world();
+      };
+      const World scalar = run(scalar_path), wide = run(path);
+      EXPECT_EQ(differing_bodies(scalar.particles, wide.particles), 0u)
+          << (path == avx512_path ? "AVX-512" : "AVX2") << ", restitution " << restitution << (beads ? ", beads" : "");
+      // And the pairs' records: springs and forces, every candidate.
+      ASSERT_EQ(scalar.contacts.candidate_count(), wide.contacts.candidate_count());
+      World& s = const_cast<World&>(scalar);
+      World& v = const_cast<World&>(wide);
+      EXPECT_EQ(s.contacts.spring(), v.contacts.spring());
+      EXPECT_EQ(s.contacts.normal_force(), v.contacts.normal_force());
+      EXPECT_EQ(s.contacts.tangential_force(), v.contacts.tangential_force());
+      EXPECT_EQ(scalar.contacts.mean_normal_force(), wide.contacts.mean_normal_force());
+      // The comparison covers the Coulomb branch: pairs sliding at the cap |f_t| = mu f_n (to round-off)
+      // in the last evaluation, where the lanes select the capped spring (the beads' own mu is 0.1).
+      const double mu = frictional_law(NormalLaw::hertz).friction;
+      std::size_t sliding = 0;
+      for (std::size_t c = 0; c < v.contacts.candidate_count(); ++c) {
+        const double fn = v.contacts.normal_force()[c], ft = v.contacts.tangential_force()[c];
+        sliding += fn > 0 && std::fabs(ft) >= (1 - 1e-12) * mu * fn;
+      }
+      EXPECT_GT(sliding, 100u)
+          << "no lane reached the Coulomb cap: the test would not see its branch";  // 998-1480 measured
     }
-    EXPECT_GT(sliding, 100u) << "no lane reached the Coulomb cap: the test would not see its branch";  // 998-1480 measured
-  }
 }
 
 }  // namespace

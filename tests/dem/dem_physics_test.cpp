@@ -3,8 +3,8 @@
 // independence.
 #include <gtest/gtest.h>
 
-#include "tests/support/units.hpp"
 #include <gsl/gsl_sf_gamma.h>
+#include "tests/support/units.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -13,18 +13,17 @@
 
 #include "analytic/edge_particle.hpp"
 #include "analytic/packing_generators.hpp"
-#include "skin/compute.hpp"
 #include "analytic/truss_solve.hpp"
-#include "skin/hertz_network.hpp"
-#include "skin/prestress_loads.hpp"
 #include "dem/models/contact_model.hpp"
 #include "dem/models/damping_model.hpp"
 #include "dem/models/pressure_model.hpp"
 #include "dem/simulation.hpp"
+#include "skin/compute.hpp"
+#include "skin/hertz_network.hpp"
+#include "skin/prestress_loads.hpp"
 
 namespace vac::dem {
 namespace {
-
 
 World world_of(const Packing& p) {
   World w;
@@ -107,7 +106,8 @@ Impact collide(const ContactLawParameters& law, double v0, double dt) {
     }
     previous_time = t, previous = o;
   }
-  const std::size_t peak = static_cast<std::size_t>(std::max_element(overlaps.begin(), overlaps.end()) - overlaps.begin());
+  const std::size_t peak =
+      static_cast<std::size_t>(std::max_element(overlaps.begin(), overlaps.end()) - overlaps.begin());
   const double a = overlaps[peak - 1], b = overlaps[peak], c = overlaps[peak + 1];
   r.max_overlap = b + 0.125 * (c - a) * (c - a) / (2 * b - a - c);  // the vertex of the parabola through a, b, c
   r.duration = last - first;
@@ -148,8 +148,8 @@ struct Relaxed {
   RunReport report;
 };
 
-Relaxed relax(const Packing& p, double rs, const ContactLawParameters& law, int threads, Relaxation how = Relaxation::fire,
-              double tolerance = 1e-9) {
+Relaxed relax(const Packing& p, double rs, const ContactLawParameters& law, int threads,
+              Relaxation how = Relaxation::fire, double tolerance = 1e-9) {
   std::vector<std::unique_ptr<Model>> models;
   models.push_back(std::make_unique<ContactModel>(law));
   models.push_back(fixed_skin(0.1, rs));
@@ -185,7 +185,8 @@ TEST(DemUnderVacuum, TriangleMatchesTheNewtonSolveAndTendsToTable1) {
     const HertzSolution newton = solve_hertz_network(p, find_contacts(p), 50, 0.1, law.hertz);
     ASSERT_EQ(r.world.contact_pairs().size(), 3u);
     for (const ContactPair& c : r.world.contact_pairs())
-      EXPECT_NEAR(c.normal_force, newton.network.contacts[0].normal_force, 1e-6 * newton.network.contacts[0].normal_force);
+      EXPECT_NEAR(c.normal_force, newton.network.contacts[0].normal_force,
+                  1e-6 * newton.network.contacts[0].normal_force);
     const double gap = std::fabs(r.world.contact_pairs()[0].normal_force - table1);
     std::printf("E = %g MPa: DEM F_n = %.9f N/mm, Newton %.9f, closed form %.9f, steps %llu\n", E,
                 r.world.contact_pairs()[0].normal_force, newton.network.contacts[0].normal_force, table1,
@@ -362,10 +363,12 @@ TEST(Integrator, ARunWithItsKicksDeferredEqualsWholeStepsBitForBit) {
   std::vector<World> observed;
   auto deferred = simulation(400);
   // Every 55th step: not a residual step (every 10th), whose pair forces are recorded anyway.
-  deferred->run([&](const Simulation& s) {
-    if (s.world().step % 55 == 0) observed.push_back(s.world());
-    return true;
-  }, [](std::uint64_t step) { return step % 55 == 0; });
+  deferred->run(
+      [&](const Simulation& s) {
+        if (s.world().step % 55 == 0) observed.push_back(s.world());
+        return true;
+      },
+      [](std::uint64_t step) { return step % 55 == 0; });
   ASSERT_EQ(observed.size(), 7u);
   for (std::uint64_t step = 1; step <= 400; ++step) {
     whole->step();
@@ -375,10 +378,12 @@ TEST(Integrator, ARunWithItsKicksDeferredEqualsWholeStepsBitForBit) {
   // Between the observed steps the velocities were a half kick behind: the deferral did happen.
   auto peek = simulation(3);
   World middle;
-  peek->run([&](const Simulation& s) {
-    if (s.world().step == 2) middle = s.world();
-    return true;
-  }, [](std::uint64_t) { return false; });
+  peek->run(
+      [&](const Simulation& s) {
+        if (s.world().step == 2) middle = s.world();
+        return true;
+      },
+      [](std::uint64_t) { return false; });
   auto two = simulation(1);
   two->step(), two->step();
   EXPECT_NE(middle.particles.velocity[0].x, two->world().particles.velocity[0].x);
@@ -388,7 +393,8 @@ TEST(Integrator, ARunWithItsKicksDeferredEqualsWholeStepsBitForBit) {
   // Interrupted after a step that recorded nothing, the run takes one whole step more, so what it
   // leaves is whole: 7 steps, equal to 7 whole steps.
   auto interrupted = simulation(400);
-  const RunReport r = interrupted->run([](const Simulation& s) { return s.world().step < 6; }, [](std::uint64_t) { return false; });
+  const RunReport r =
+      interrupted->run([](const Simulation& s) { return s.world().step < 6; }, [](std::uint64_t) { return false; });
   EXPECT_TRUE(r.interrupted);
   EXPECT_EQ(r.steps, 7u);
   auto seven = simulation(1);
@@ -437,7 +443,10 @@ TEST(Integrator, ABlowUpNamesTheSameStepAndParticleWithTheKickDeferredOrNot) {
   const std::string expected = "step 4: particle 3 has a non-finite position or force (NaN): the run blew up";
   auto deferred = simulation(10), whole = simulation(1), ending = simulation(4);
   EXPECT_EQ(message([&] { deferred->run(); }), expected);
-  EXPECT_EQ(message([&] { for (int k = 0; k < 10; ++k) whole->step(); }), expected);
+  EXPECT_EQ(message([&] {
+              for (int k = 0; k < 10; ++k) whole->step();
+            }),
+            expected);
   EXPECT_EQ(message([&] { ending->run(); }), expected);  // the last step's check, when run() ends
 }
 

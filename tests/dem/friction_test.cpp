@@ -12,16 +12,15 @@
 
 #include "analytic/contact_laws.hpp"
 #include "analytic/packing_generators.hpp"
-#include "skin/compute.hpp"
 #include "dem/models/contact_model.hpp"
 #include "dem/models/point_load_model.hpp"
 #include "dem/models/pressure_model.hpp"
 #include "dem/models/support_model.hpp"
 #include "dem/simulation.hpp"
+#include "skin/compute.hpp"
 
 namespace vac::dem {
 namespace {
-
 
 struct Body {
   Vec2 x, v;
@@ -30,7 +29,8 @@ struct Body {
 
 double angular_momentum(const ParticleState& s) {
   double L = 0;
-  for (std::size_t i = 0; i < s.size(); ++i) L += s.mass[i] * cross(s.position[i], s.velocity[i]) + s.inertia[i] * s.angular_velocity[i];
+  for (std::size_t i = 0; i < s.size(); ++i)
+    L += s.mass[i] * cross(s.position[i], s.velocity[i]) + s.inertia[i] * s.angular_velocity[i];
   return L;
 }
 
@@ -63,7 +63,11 @@ Simulation impact(const World& w, double dt) {
 }
 
 TEST(Friction, AngularMomentumIsConservedThroughObliqueAndSpinningImpacts) {
-  struct Case { const char* name; Vec2 v; double w_i, w_j; };
+  struct Case {
+    const char* name;
+    Vec2 v;
+    double w_i, w_j;
+  };
   const Case cases[] = {{"oblique", {40, -200}, 0, 0}, {"spinning onto a disk at rest", {0, -150}, 0, 300}};
   for (const Case& c : cases) {
     Simulation sim = impact(impact_world(c.v, c.w_i, c.w_j), 2e-7);
@@ -113,7 +117,8 @@ std::pair<Body, Body> replica(Body a, Body b, const ContactLawParameters& law, d
     const Vec2 n = (1 / dist) * d, t{-n.y, n.x};
     const double k = 1.5 * K * std::sqrt(delta);
     const Vec2 v = b.v - a.v;
-    const double fn = std::max(0.0, K * delta * std::sqrt(delta) - 2 * law.damping_ratio * std::sqrt(m_star * k) * dot(v, n));
+    const double fn =
+        std::max(0.0, K * delta * std::sqrt(delta) - 2 * law.damping_ratio * std::sqrt(m_star * k) * dot(v, n));
     const double kt = law.tangential_stiffness_ratio * k;
     spring += (dot(v, t) - (a.omega * a.r + b.omega * b.r)) * dt;
     double ft = -kt * spring;
@@ -144,19 +149,21 @@ TEST(Friction, TheEngineMatchesAReplicaOfTheLawAndTheOldLeverArmsDifferLittle) {
   for (int k = 0; k < steps; ++k) sim.step();
   const auto& s = sim.world().particles;
   auto body = [&](std::size_t i) {
-    return Body{w.particles.position[i], w.particles.velocity[i], w.particles.angular_velocity[i], w.particles.radius[i],
-                w.particles.mass[i], w.particles.inertia[i]};
+    return Body{w.particles.position[i], w.particles.velocity[i], w.particles.angular_velocity[i],
+                w.particles.radius[i],   w.particles.mass[i],     w.particles.inertia[i]};
   };
-  const auto contact_point = replica(body(0), body(1), frictional_law(), dt, steps, [](double r, double d) { return r - 0.5 * d; });
+  const auto contact_point =
+      replica(body(0), body(1), frictional_law(), dt, steps, [](double r, double d) { return r - 0.5 * d; });
   const auto centre_radius = replica(body(0), body(1), frictional_law(), dt, steps, [](double r, double) { return r; });
   const double V = 200;  // mm/s, the impact speed's scale
   auto gap = [&](const std::pair<Body, Body>& r) {
     return std::max({norm(r.first.v - s.velocity[0]), norm(r.second.v - s.velocity[1]),
                      std::fabs(r.first.omega - s.angular_velocity[0]) * s.radius[0],
-                     std::fabs(r.second.omega - s.angular_velocity[1]) * s.radius[1]}) / V;
+                     std::fabs(r.second.omega - s.angular_velocity[1]) * s.radius[1]}) /
+           V;
   };
-  std::printf("engine against the replica: %.3g of V; against the old lever arms r_i, r_j: %.3g of V\n", gap(contact_point),
-              gap(centre_radius));
+  std::printf("engine against the replica: %.3g of V; against the old lever arms r_i, r_j: %.3g of V\n",
+              gap(contact_point), gap(centre_radius));
   // The replica and the engine round differently, in a few hundred steps of contact: 1e-12 of V is
   // far above that and far below any difference of the law.
   EXPECT_LE(gap(contact_point), 1e-12);
@@ -192,7 +199,8 @@ TEST(Friction, AFreeFrictionalClusterUnderThePressureRelaxesWithNoNetMoment) {
   }
   const double scale = r.residual.mean_contact_force * size;
   std::printf("free cluster of 40: %llu steps, net force %.3g, net moment %.3g of F_mean x size\n",
-              static_cast<unsigned long long>(r.steps), norm(net) / r.residual.mean_contact_force, std::fabs(moment) / scale);
+              static_cast<unsigned long long>(r.steps), norm(net) / r.residual.mean_contact_force,
+              std::fabs(moment) / scale);
   EXPECT_LE(norm(net), 1e-10 * r.residual.mean_contact_force);
   EXPECT_LE(std::fabs(moment), 1e-10 * scale);
 }
@@ -252,11 +260,13 @@ TEST(Friction, ARelaxedFrictionalPackingBalancesEveryForceAndTorqueOfItsContacts
     ModelFigures f;
     sim.models()[m]->report(f, sim.world());
     const std::vector<Vec2>& reaction = *f.particle_vector("reaction_N_per_mm");
-    for (std::size_t i = 0; i < s.size(); ++i) force[i] += reaction[i], largest_reaction = std::max(largest_reaction, norm(reaction[i]));
+    for (std::size_t i = 0; i < s.size(); ++i)
+      force[i] += reaction[i], largest_reaction = std::max(largest_reaction, norm(reaction[i]));
   }
-  std::printf("relaxed in %llu steps; the supports' reactions (the couple of the loads on the deformed packing) reach "
-              "%.3g of the mean contact force\n",
-              static_cast<unsigned long long>(r.steps), largest_reaction / F);
+  std::printf(
+      "relaxed in %llu steps; the supports' reactions (the couple of the loads on the deformed packing) reach "
+      "%.3g of the mean contact force\n",
+      static_cast<unsigned long long>(r.steps), largest_reaction / F);
   for (std::size_t i = 0; i < s.size(); ++i) {
     // The relaxation's tolerance is 1e-10 of the mean contact force; 1e-9 allows the rebuild's rounding.
     EXPECT_LE(norm(force[i]), 1e-9 * F) << "particle " << i;
@@ -295,7 +305,8 @@ TEST(Friction, TheFirstEvaluationTakesTheSpringsAsGiven) {
   const ContactPair after = sim.world().contact_pairs()[0];
   // One step of v_t dt = 50 mm/s x 1e-6 s against the spring k_t, opposing the slip (on j: -y).
   EXPECT_LT(after.force_on_j.y, 0.0);
-  EXPECT_NEAR(std::fabs(after.tangential_spring), 50 * 1e-6, 1e-3 * 50 * 1e-6);  // the rim speed is 0: only the translation
+  EXPECT_NEAR(std::fabs(after.tangential_spring), 50 * 1e-6,
+              1e-3 * 50 * 1e-6);  // the rim speed is 0: only the translation
 }
 
 }  // namespace

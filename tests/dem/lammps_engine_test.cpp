@@ -15,7 +15,8 @@ namespace vac::dem {
 namespace {
 
 #ifndef VACUUMATICS_HAVE_LAMMPS
-#define REQUIRE_LAMMPS() GTEST_SKIP() << "the LAMMPS engine is not built: Debian's liblammps-dev was not found at configure time"
+#define REQUIRE_LAMMPS() \
+  GTEST_SKIP() << "the LAMMPS engine is not built: Debian's liblammps-dev was not found at configure time"
 #else
 #define REQUIRE_LAMMPS() (void)0
 #endif
@@ -66,8 +67,9 @@ void compare_falling_pair(const std::string& restitution, bool compare_forces) {
     ASSERT_EQ(a.step, b.step);
     ASSERT_EQ(a.contacts.size(), b.contacts.size()) << "at step " << a.step;
     const double speed = std::max(norm(a.velocity[1]), 1.0);
-    worst_state = std::max({worst_state, norm(a.position[1] - b.position[1]) / 18.0, norm(a.velocity[1] - b.velocity[1]) / speed,
-                            std::fabs(a.angular_velocity[1] - b.angular_velocity[1]) * 8.0 / speed});
+    worst_state =
+        std::max({worst_state, norm(a.position[1] - b.position[1]) / 18.0, norm(a.velocity[1] - b.velocity[1]) / speed,
+                  std::fabs(a.angular_velocity[1] - b.angular_velocity[1]) * 8.0 / speed});
     if (!a.contacts.empty()) {
       ++in_contact;
       const SnapshotContact &p = a.contacts[0], &q = b.contacts[0];
@@ -125,8 +127,8 @@ TEST(LammpsEngine, RestartsAreRefusedWithTheReason) {
   const auto lammps = make_engine(spec, "lammps");
   EXPECT_FALSE(lammps->restartable());
   for (const auto& attempt : std::vector<std::function<void()>>{[&] { lammps->write_restart("x.restart"); },
-                                                                 [&] { lammps->read_restart("x.restart"); },
-                                                                 [&] { (void)lammps->checkpoint(); }}) {
+                                                                [&] { lammps->read_restart("x.restart"); },
+                                                                [&] { (void)lammps->checkpoint(); }}) {
     try {
       attempt();
       ADD_FAILURE() << "not refused";

@@ -17,8 +17,10 @@ namespace {
 SceneSpec scene(const std::string& particles, const std::string& material, const std::string& law = "law = \"hertz\"",
                 const std::string& more = "", const std::string& relaxation = "damped") {
   return read_scene_text("[scene]\nname = \"m\"\n[particles]\n" + particles + "\n[material]\n" + material +
-                             "\n[[models]]\ntype = \"contact\"\n" + law + "\n" + more + "\n[[models]]\ntype = \"damping\"\n"
-                             "kind = \"cundall\"\ncoefficient = 0.7\n[run]\nrelaxation = \"" + relaxation + "\"\n",
+                             "\n[[models]]\ntype = \"contact\"\n" + law + "\n" + more +
+                             "\n[[models]]\ntype = \"damping\"\n"
+                             "kind = \"cundall\"\ncoefficient = 0.7\n[run]\nrelaxation = \"" +
+                             relaxation + "\"\n",
                          "mapping.toml");
 }
 
@@ -37,7 +39,8 @@ std::string what(const std::function<void()>& f) {
 double e_star(double E, double nu) { return E / (2 * (1 - nu * nu)); }
 
 TEST(LammpsMapping, HertzWithAFixedDepthIsFourThirdsEStarOverTheDepth) {
-  const SceneSpec s = scene(triangle, "young_modulus_MPa = 3000.0\npoisson_ratio = 0.35\ndepth_mm = 80.0\nrestitution = 1.0");
+  const SceneSpec s =
+      scene(triangle, "young_modulus_MPa = 3000.0\npoisson_ratio = 0.35\ndepth_mm = 80.0\nrestitution = 1.0");
   const LammpsContactMapping m = map_contact_law(s);
   // Ours: F = (4/3) E* sqrt(R*) delta^1.5 / depth; LAMMPS: F = k_n sqrt(R* delta) delta.
   EXPECT_NEAR(m.normal_stiffness, 4.0 / 3.0 * e_star(3000, 0.35) / 80.0, 1e-15 * m.normal_stiffness);
@@ -61,16 +64,19 @@ TEST(LammpsMapping, FrictionMapsOntoMindlinForHertzAndLinearHistoryForHooke) {
   EXPECT_EQ(k.normal_stiffness, 2500.0);  // F = k_n delta in both; no depth involved, so any radii map
   EXPECT_EQ(k.tangential_stiffness, 0.5 * 2500.0);
   EXPECT_NE(k.pair_coeff.find("pair_coeff * * hooke 2500 "), std::string::npos) << k.pair_coeff;
-  EXPECT_NE(k.pair_coeff.find("tangential linear_history 1250 0.0 0.29999999999999999"), std::string::npos) << k.pair_coeff;
+  EXPECT_NE(k.pair_coeff.find("tangential linear_history 1250 0.0 0.29999999999999999"), std::string::npos)
+      << k.pair_coeff;
 }
 
 TEST(LammpsMapping, TheTsujiDashpotEqualsOurs) {
   // Ours: c = 2 zeta sqrt(m* k_tangent); tsuji: c = alpha(e') sqrt(m* k_secant); Hertz k_tangent = 1.5 k_secant.
   for (double e : {0.15, 0.5, 0.9, 0.999}) {
     const double zeta = damping_ratio_from_restitution(e);
-    const LammpsContactMapping h = map_contact_law(scene(triangle, "depth_mm = 100.0\nrestitution = " + std::to_string(e)));
+    const LammpsContactMapping h =
+        map_contact_law(scene(triangle, "depth_mm = 100.0\nrestitution = " + std::to_string(e)));
     EXPECT_NEAR(lammps_tsuji_alpha(h.tsuji_restitution), 2 * zeta * std::sqrt(1.5), 1e-14) << "e = " << e;
-    const LammpsContactMapping k = map_contact_law(scene(triangle, "restitution = " + std::to_string(e), "law = \"linear\""));
+    const LammpsContactMapping k =
+        map_contact_law(scene(triangle, "restitution = " + std::to_string(e), "law = \"linear\""));
     EXPECT_NEAR(lammps_tsuji_alpha(k.tsuji_restitution), 2 * zeta, 1e-14) << "e = " << e;
     EXPECT_NE(k.pair_coeff.find("damping tsuji limit_damping"), std::string::npos) << k.pair_coeff;
   }
@@ -89,7 +95,8 @@ TEST(LammpsMapping, TsujiFitIsMonotonicAndItsInverseRoundTrips) {
   }
   for (double e : {0.0, 1e-6, 0.25, 0.5, 0.75, 1.0 - 1e-9, 1.0})
     EXPECT_NEAR(lammps_tsuji_restitution_for_alpha(lammps_tsuji_alpha(e)), e, 1e-6) << e;
-  EXPECT_NE(what([] { lammps_tsuji_restitution_for_alpha(2.0); }).find("outside what its restitution fit reaches"), std::string::npos);
+  EXPECT_NE(what([] { lammps_tsuji_restitution_for_alpha(2.0); }).find("outside what its restitution fit reaches"),
+            std::string::npos);
   EXPECT_NE(what([] { lammps_tsuji_restitution_for_alpha(1e-6); }).find("outside"), std::string::npos);
 }
 
@@ -105,7 +112,8 @@ TEST(LammpsMapping, TheDefaultHertzDepthMapsOnlyWhenEveryPairHasTheSameDepth) {
 TEST(LammpsMapping, EveryModelOfTheSceneHasItsPlaceAndFireIsRefused) {
   const std::string all_models =
       "[[models]]\ntype = \"atmospheric_pressure\"\npressure_MPa = 0.1\nskin_radius_mm = 50.0\n"
-      "[[models]]\ntype = \"gravity\"\n[[models]]\ntype = \"point_loads\"\nloads = [{particle = 1, fy_N_per_mm = -1.0}]\n"
+      "[[models]]\ntype = \"gravity\"\n[[models]]\ntype = \"point_loads\"\nloads = [{particle = 1, fy_N_per_mm = "
+      "-1.0}]\n"
       "[[models]]\ntype = \"supports\"\nparticles = [0]\nhold = \"all\"";
   const SceneSpec s = scene(triangle, "depth_mm = 100.0", "law = \"hertz\"", all_models);
   EXPECT_EQ(s.models.size(), 6u);
@@ -120,19 +128,23 @@ TEST(LammpsMapping, EveryModelOfTheSceneHasItsPlaceAndFireIsRefused) {
   EXPECT_TRUE(has(setup.after_atoms, "fix vacuumatics_models all external pf/callback 1 1"));
   EXPECT_EQ(setup.after_atoms.back() == "thermo 0", true);
   // fix enforce2d after every other fix, so that it clears what they add out of the plane.
-  const auto at = [&](const std::string& c) { return std::find(setup.after_atoms.begin(), setup.after_atoms.end(), c); };
+  const auto at = [&](const std::string& c) {
+    return std::find(setup.after_atoms.begin(), setup.after_atoms.end(), c);
+  };
   EXPECT_LT(at("fix vacuumatics_models all external pf/callback 1 1"), at("fix vacuumatics_2d all enforce2d"));
   EXPECT_TRUE(has(setup.after_atoms, "set type 1 density/disc 1.0000000000000001e-09"));  // 1000 kg/m^3 in t/mm^3
 
-  const std::string fire = what([&] { check_lammps_can_run(scene(triangle, "depth_mm = 100.0", "law = \"hertz\"", "", "fire")); });
+  const std::string fire =
+      what([&] { check_lammps_can_run(scene(triangle, "depth_mm = 100.0", "law = \"hertz\"", "", "fire")); });
   EXPECT_NE(fire.find("run.relaxation = \"fire\" is not mapped"), std::string::npos) << fire;
   EXPECT_NO_THROW(check_lammps_can_run(scene(triangle, "depth_mm = 100.0", "law = \"hertz\"", "", "none")));
 }
 
 TEST(LammpsMapping, ASceneWithoutAContactModelIsRefused) {
-  const SceneSpec s = read_scene_text("[scene]\nname = \"free\"\n[particles]\ngenerator = \"triangle\"\nradius_mm = 50.0\n"
-                                      "[[models]]\ntype = \"gravity\"\n[run]\nrelaxation = \"none\"\nmax_steps = 10\n",
-                                      "free.toml");
+  const SceneSpec s = read_scene_text(
+      "[scene]\nname = \"free\"\n[particles]\ngenerator = \"triangle\"\nradius_mm = 50.0\n"
+      "[[models]]\ntype = \"gravity\"\n[run]\nrelaxation = \"none\"\nmax_steps = 10\n",
+      "free.toml");
   const std::string e = what([&] { check_lammps_can_run(s); });
   EXPECT_NE(e.find("no contact Model; LAMMPS computes the contacts"), std::string::npos) << e;
 }

@@ -137,8 +137,9 @@ std::string as_version_2(const std::string& v3, const Snapshot& state) {
       const Vec2 n = (1.0 / distance) * d, t{-n.y, n.x};
       const Vec2 spring_vector = s * t, force = Fn * n + Ft * t;
       char b[400];
-      std::snprintf(b, sizeof b, "c %zu %zu %a %a %a %a %a %a %a %a %a %a", i, j, spring_vector.x, spring_vector.y, n.x, n.y,
-                    overlap, Fn, force.x, force.y, -(state.radius[i] - 0.5 * overlap) * Ft, -(state.radius[j] - 0.5 * overlap) * Ft);
+      std::snprintf(b, sizeof b, "c %zu %zu %a %a %a %a %a %a %a %a %a %a", i, j, spring_vector.x, spring_vector.y, n.x,
+                    n.y, overlap, Fn, force.x, force.y, -(state.radius[i] - 0.5 * overlap) * Ft,
+                    -(state.radius[j] - 0.5 * overlap) * Ft);
       line = b;
     }
     body += line + "\n";
@@ -149,10 +150,11 @@ std::string as_version_2(const std::string& v3, const Snapshot& state) {
 TEST(Restart, AVersion2FileContinuesTheRunToRounding) {
   const fs::path d = scratch();
   // A torque on the middle disk and a push on another turn and slide the contacts: springs of every sign.
-  SceneSpec spec = read_scene_text(std::string(scene_text) +
-                                       "[[models]]\ntype = \"point_loads\"\nloads = [{particle = 0, torque_N_mm_per_mm = 40.0}, "
-                                       "{particle = 2, fx_N_per_mm = 3.0}]\n",
-                                   "restart.toml");
+  SceneSpec spec =
+      read_scene_text(std::string(scene_text) +
+                          "[[models]]\ntype = \"point_loads\"\nloads = [{particle = 0, torque_N_mm_per_mm = 40.0}, "
+                          "{particle = 2, fx_N_per_mm = 3.0}]\n",
+                      "restart.toml");
   spec.run.max_steps = 50;
   NativeEngine first(spec);
   first.run({});
@@ -169,7 +171,8 @@ TEST(Restart, AVersion2FileContinuesTheRunToRounding) {
   ASSERT_GT(at_start.contacts.size(), 3u);
   double tangential = 0;  // N/mm, the largest tangential force at the restart
   for (const auto& c : at_start.contacts)
-    tangential = std::max(tangential, std::sqrt(std::max(0.0, dot(c.force_on_j, c.force_on_j) - c.normal_force * c.normal_force)));
+    tangential = std::max(tangential,
+                          std::sqrt(std::max(0.0, dot(c.force_on_j, c.force_on_j) - c.normal_force * c.normal_force)));
   EXPECT_GT(tangential, 0.05);  // the friction carries the torque
   from_v3.run({});
   from_v2.run({});
@@ -183,7 +186,8 @@ TEST(Restart, AVersion2FileContinuesTheRunToRounding) {
     EXPECT_NEAR(a.contacts[k].force_on_j.x, b.contacts[k].force_on_j.x, 1e-12 * largest);
     EXPECT_NEAR(a.contacts[k].force_on_j.y, b.contacts[k].force_on_j.y, 1e-12 * largest);
   }
-  for (std::size_t i = 0; i < a.size(); ++i) EXPECT_NEAR(a.position[i].x, b.position[i].x, 1e-12 * 10);  // mm, R_p 10 mm
+  for (std::size_t i = 0; i < a.size(); ++i)
+    EXPECT_NEAR(a.position[i].x, b.position[i].x, 1e-12 * 10);  // mm, R_p 10 mm
   fs::remove_all(d);
 }
 

@@ -35,14 +35,16 @@ type = "supports"
 particles = [1, 2]
 [[models]]
 type = "damping"
-)", "s.toml");
+)",
+                                      "s.toml");
   // The bead chain is the other model of the skin: a scene takes it or the APM, so it reads in a scene of its own.
   const SceneSpec chained = read_scene_text(particles + R"(
 [[models]]
 type = "bead_chain"
 bead_radius_mm = 0.5
 axial_stiffness_N_per_mm = 100.0
-)", "c.toml");
+)",
+                                            "c.toml");
   ASSERT_EQ(s.models.size() + chained.models.size(), model_types().size());
   for (std::size_t k = 0; k < s.models.size(); ++k) EXPECT_EQ(s.models[k]->type(), model_types()[k].type);
   EXPECT_EQ(chained.models[0]->type(), model_types().back().type);
@@ -50,10 +52,12 @@ axial_stiffness_N_per_mm = 100.0
 }
 
 TEST(SceneReader, AMissingTypeOrGeneratorNamesTheLineAndTheKey) {
-  EXPECT_EQ(error_of(particles + "[[models]]\nlaw = \"hertz\"\n"),
-            "s.toml:4: key 'models[0].type': missing (every Model names its type: one of contact, atmospheric_pressure, "
-            "gravity, point_loads, supports, damping, bead_chain)");
-  EXPECT_EQ(error_of(particles + "[[models]]\ntyve = \"contact\"\n").rfind("s.toml:4: key 'models[0].type': missing", 0), 0u);
+  EXPECT_EQ(
+      error_of(particles + "[[models]]\nlaw = \"hertz\"\n"),
+      "s.toml:4: key 'models[0].type': missing (every Model names its type: one of contact, atmospheric_pressure, "
+      "gravity, point_loads, supports, damping, bead_chain)");
+  EXPECT_EQ(
+      error_of(particles + "[[models]]\ntyve = \"contact\"\n").rfind("s.toml:4: key 'models[0].type': missing", 0), 0u);
   EXPECT_EQ(error_of("[particles]\nsource = \"generator\"\n[[models]]\ntype = \"contact\"\n"),
             "s.toml:1: key 'particles.generator': missing (one of triangle, hexagon, beam, cluster is required)");
 }
@@ -62,17 +66,20 @@ TEST(SceneReader, RefusesWhatItCannotHonour) {
   EXPECT_NE(error_of(particles + "[[models]]\ntype = \"contact\"\n[[models]]\ntype = \"contact\"\n")
                 .find("key 'models[1].type': a second 'contact' Model"),
             std::string::npos);
-  EXPECT_NE(error_of("[particles]\nsource = \"inline\"\ndisks = [[0.0, 0.0, 1.0]]\nrows = 3\n[[models]]\ntype = \"contact\"\n")
-                .find("key 'particles.rows': unknown key"),
-            std::string::npos);
+  EXPECT_NE(
+      error_of(
+          "[particles]\nsource = \"inline\"\ndisks = [[0.0, 0.0, 1.0]]\nrows = 3\n[[models]]\ntype = \"contact\"\n")
+          .find("key 'particles.rows': unknown key"),
+      std::string::npos);
   EXPECT_NE(error_of(particles + "[[models]]\ntype = \"contact\"\n[run]\nresidual_interval = 0\n")
                 .find("key 'run.residual_interval': 0 is out of range"),
             std::string::npos);
   EXPECT_NE(error_of(particles + "[[models]]\ntype = \"contact\"\n[output]\nframe_interval = -1\n")
                 .find("key 'output.frame_interval': -1 is out of range"),
             std::string::npos);
-  EXPECT_NE(error_of(particles + "[[models]]\ntype = \"point_loads\"\nloads = []\nramp_steps = -10\n").find("ramp_steps"),
-            std::string::npos);
+  EXPECT_NE(
+      error_of(particles + "[[models]]\ntype = \"point_loads\"\nloads = []\nramp_steps = -10\n").find("ramp_steps"),
+      std::string::npos);
   EXPECT_NE(error_of(particles + "[[models]]\ntype = \"contact\"\n[run]\ntime_step_safety = 50.0\n").find("above 1"),
             std::string::npos);
   EXPECT_NE(error_of(particles + "[[models]]\ntype = \"atmospheric_pressure\"\naxial_stiffness_N_per_mm = 5.0\n")
@@ -83,7 +90,8 @@ TEST(SceneReader, RefusesWhatItCannotHonour) {
 TEST(SceneReader, TheFingerprintChangesWithThePhysicsOnly) {
   const std::string base = particles + "[[models]]\ntype = \"contact\"\n";
   const SceneSpec a = read_scene_text(base, "a.toml");
-  const SceneSpec b = read_scene_text("[scene]\nname = \"other\"\n" + base + "[run]\nmax_steps = 7\nthreads = 2\n", "b.toml");
+  const SceneSpec b =
+      read_scene_text("[scene]\nname = \"other\"\n" + base + "[run]\nmax_steps = 7\nthreads = 2\n", "b.toml");
   const SceneSpec c = read_scene_text(base + "[material]\nfriction = 0.1\n", "c.toml");
   EXPECT_EQ(a.fingerprint(), b.fingerprint());
   EXPECT_NE(a.fingerprint(), c.fingerprint());

@@ -17,8 +17,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   std::string current;
   for (std::size_t k = 0; k < size && args.size() < 40; ++k) {
     const char c = static_cast<char>(data[k]);
-    if (c == '\n') args.push_back(current), current.clear();
-    else if (c != '\0') current += c;
+    if (c == '\n')
+      args.push_back(current), current.clear();
+    else if (c != '\0')
+      current += c;
   }
   if (!current.empty()) args.push_back(current);
   std::vector<char*> argv;
@@ -31,8 +33,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   try {
     app.parse(static_cast<int>(argv.size()), argv.data());
   } catch (const CLI::Error&) {
-  } catch (const vac::InputError&) {
-  }
+  } catch (const vac::InputError&) {}
   std::cout.rdbuf(saved);
   return 0;
 }

@@ -6,10 +6,10 @@
 #include <sstream>
 #include <string>
 
+#include "core/input_error.hpp"
 #include "io/disk_csv.hpp"
 #include "skin/compute.hpp"
 #include "skin/length_solve.hpp"
-#include "core/input_error.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   std::istringstream in(std::string(reinterpret_cast<const char*>(data), size));
@@ -29,10 +29,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         break;
       }
       default:
-        vac::skin_radius_for_elastic_skin(disks, 1000.0, (0.5 + static_cast<double>(first) / 128.0) * vac::skin_length(disks, rs),
-                                          0.1);
+        vac::skin_radius_for_elastic_skin(
+            disks, 1000.0, (0.5 + static_cast<double>(first) / 128.0) * vac::skin_length(disks, rs), 0.1);
     }
-  } catch (const vac::InputError&) {
-  }
+  } catch (const vac::InputError&) {}
   return 0;
 }

@@ -27,7 +27,8 @@ type = "atmospheric_pressure"
 relaxation = "none"
 max_steps = 3
 threads = 1
-)", "fuzz_restart.toml");
+)",
+                                                         "fuzz_restart.toml");
     return std::make_unique<vac::dem::NativeEngine>(spec);
   }();
   return *e;
@@ -42,7 +43,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   try {
     engine().read_restart_content(body + "checksum " + vac::dem::fingerprint_of(body) + "\n", "fuzz.restart");
     engine().run({});  // an accepted state must step without crashing (it may blow up: an InputError)
-  } catch (const vac::InputError&) {
-  }
+  } catch (const vac::InputError&) {}
   return 0;
 }

@@ -11,7 +11,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   try {
     const vac::verify::Scenario s(std::string_view(reinterpret_cast<const char*>(data), size), "fuzz.toml");
     vac::verify::validate_scenario(s);
-  } catch (const vac::InputError&) {
-  }
+  } catch (const vac::InputError&) {}
   return 0;
 }

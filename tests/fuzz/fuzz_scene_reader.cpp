@@ -15,7 +15,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       spec.run.threads = 1;
       vac::dem::make_engine(spec, "native");
     }
-  } catch (const vac::InputError&) {
-  }
+  } catch (const vac::InputError&) {}
   return 0;
 }

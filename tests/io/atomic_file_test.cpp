@@ -64,7 +64,8 @@ TEST(AtomicFile, AMissingDirectoryIsAnOutputErrorNamingTheFile) {
 
 TEST(AtomicFile, AnUnwritableDirectoryIsAnOutputError) {
   // /proc takes no new files, not even from root (CI runs as root, so permission bits would not do).
-  EXPECT_THROW(write_file_atomically("/proc/vacuumatics_atomic_test.txt", [](std::ostream& out) { out << "x"; }), OutputError);
+  EXPECT_THROW(write_file_atomically("/proc/vacuumatics_atomic_test.txt", [](std::ostream& out) { out << "x"; }),
+               OutputError);
   // A regular file where the directory should be.
   const fs::path d = scratch("notdir");
   write_file_atomically(d / "file", [](std::ostream& out) { out << "x"; });

@@ -25,12 +25,30 @@ struct Range {
 
 // Equal ends, a span of one ulp, subnormal, huge, infinite and NaN ends, reversed ends.
 std::vector<Range> extreme_ranges() {
-  std::vector<Range> r = {{0, 0}, {1, 1}, {-1, -1}, {11.547005383792516, 11.547005383792516}, {1, std::nextafter(1.0, 2.0)},
-                          {1e300, std::nextafter(1e300, inf)}, {-std::nextafter(0.0, 1.0), std::nextafter(0.0, 1.0)},
-                          {DBL_TRUE_MIN, DBL_TRUE_MIN}, {0, DBL_TRUE_MIN}, {DBL_MIN, 2 * DBL_MIN}, {-DBL_MAX, DBL_MAX},
-                          {DBL_MAX, DBL_MAX}, {0, DBL_MAX}, {-inf, inf}, {0, inf}, {-inf, 0}, {nan_value, 1},
-                          {1, nan_value}, {nan_value, nan_value}, {5, -5}, {1e-310, 1e308}, {-3.2e-7, 4.1e-7},
-                          {123456789.0, 123456789.5}, {0.1, 0.3}};
+  std::vector<Range> r = {{0, 0},
+                          {1, 1},
+                          {-1, -1},
+                          {11.547005383792516, 11.547005383792516},
+                          {1, std::nextafter(1.0, 2.0)},
+                          {1e300, std::nextafter(1e300, inf)},
+                          {-std::nextafter(0.0, 1.0), std::nextafter(0.0, 1.0)},
+                          {DBL_TRUE_MIN, DBL_TRUE_MIN},
+                          {0, DBL_TRUE_MIN},
+                          {DBL_MIN, 2 * DBL_MIN},
+                          {-DBL_MAX, DBL_MAX},
+                          {DBL_MAX, DBL_MAX},
+                          {0, DBL_MAX},
+                          {-inf, inf},
+                          {0, inf},
+                          {-inf, 0},
+                          {nan_value, 1},
+                          {1, nan_value},
+                          {nan_value, nan_value},
+                          {5, -5},
+                          {1e-310, 1e308},
+                          {-3.2e-7, 4.1e-7},
+                          {123456789.0, 123456789.5},
+                          {0.1, 0.3}};
   return r;
 }
 

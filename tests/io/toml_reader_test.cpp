@@ -36,21 +36,28 @@ TEST(TomlReader, ErrorsNameTheFileTheLineAndTheDottedKey) {
   const TomlTable root = r.root();
   const TomlTable m = root.required_table("material");
   EXPECT_EQ(m.path(), "material");
-  EXPECT_EQ(error_of([&] { m.number("density_kg_m3"); }), "scene.toml:3: key 'material.density_kg_m3': must be a number");
+  EXPECT_EQ(error_of([&] { m.number("density_kg_m3"); }),
+            "scene.toml:3: key 'material.density_kg_m3': must be a number");
   // A missing required key is reported at the line of the table that lacks it.
   EXPECT_EQ(error_of([&] { m.number("young_modulus_MPa"); }),
             "scene.toml:2: key 'material.young_modulus_MPa': missing (a number is required)");
-  EXPECT_EQ(error_of([&] { m.positive("ratio", 1); }), "scene.toml:5: key 'material.ratio': must be positive and finite, got -2.5");
+  EXPECT_EQ(error_of([&] { m.positive("ratio", 1); }),
+            "scene.toml:5: key 'material.ratio': must be positive and finite, got -2.5");
   EXPECT_EQ(error_of([&] { m.integer_in("count", 0, 1, 5); }),
             "scene.toml:4: key 'material.count': 7 is out of range: it must lie in [1, 5]");
-  EXPECT_NE(error_of([&] { m.only_keys({"density_kg_m3", "count"}); }).find("scene.toml:5: key 'material.ratio': unknown key"),
+  EXPECT_NE(error_of([&] {
+              m.only_keys({"density_kg_m3", "count"});
+            }).find("scene.toml:5: key 'material.ratio': unknown key"),
             std::string::npos);
   const auto models = root.tables("models");
   ASSERT_EQ(models.size(), 2u);
   EXPECT_EQ(models[1].path(), "models[1]");
-  EXPECT_EQ(error_of([&] { models[1].choice("type", {"contact", "gravity"}); }),
+  EXPECT_EQ(error_of([&] {
+              models[1].choice("type", {"contact", "gravity"});
+            }),
             "scene.toml:10: key 'models[1].type': missing (one of contact, gravity is required)");
-  EXPECT_EQ(error_of([&] { models[0].choice("type", {"gravity"}); }), "scene.toml:8: key 'models[0].type': 'contact' is not one of gravity");
+  EXPECT_EQ(error_of([&] { models[0].choice("type", {"gravity"}); }),
+            "scene.toml:8: key 'models[0].type': 'contact' is not one of gravity");
   EXPECT_EQ(error_of([&] { root.required_table("run"); }), "scene.toml:1: key 'run': missing (a table is required)");
   EXPECT_EQ(error_of([&] { root.table("top"); }), "scene.toml:1: key 'top': must be a table");
 }
@@ -78,8 +85,7 @@ TEST(TomlReader, ItsErrorIsAnInputError) {
   try {
     TomlReader("x = [", "bad.toml");
     FAIL();
-  } catch (const InputError&) {
-  }
+  } catch (const InputError&) {}
 }
 
 }  // namespace
@@ -91,7 +97,8 @@ namespace {
 // A tier of settings laid over the defaults ([long.case] over [case]): the keys it names are replaced,
 // the others kept, the tier's table dropped, and a replaced key's errors name the tier's line.
 TEST(TomlReader, AnOverlayReplacesTheKeysItNamesAndKeepsTheirLines) {
-  const std::string tiers = "[case]\nfractions = [0.2, 0.1]\nkept = 3\n[long.case]\nfractions = [0.2, 0.1, 0.01]\nbad = \"x\"\n";
+  const std::string tiers =
+      "[case]\nfractions = [0.2, 0.1]\nkept = 3\n[long.case]\nfractions = [0.2, 0.1, 0.01]\nbad = \"x\"\n";
   TomlReader defaults(tiers, "s.toml");
   EXPECT_EQ(defaults.root().required_table("case").numbers("fractions")->size(), 2u);
   TomlReader tiered(tiers, "s.toml");
@@ -110,7 +117,8 @@ TEST(TomlReader, AnOverlayReplacesTheKeysItNamesAndKeepsTheirLines) {
   TomlReader plain("[case]\nx = 1\n", "p.toml");
   plain.overlay("long");
   EXPECT_EQ(plain.root().required_table("case").integer("x"), 1);
-  for (const char* bad : {"[case]\nx = 1\n[long.settings]\ny = 2\n", "[case]\nx = 1\n[long]\ncase = 3\n", "long = 2\n"}) {
+  for (const char* bad :
+       {"[case]\nx = 1\n[long.settings]\ny = 2\n", "[case]\nx = 1\n[long]\ncase = 3\n", "long = 2\n"}) {
     TomlReader r(bad, "b.toml");
     EXPECT_THROW(r.overlay("long"), TomlError) << bad;
   }

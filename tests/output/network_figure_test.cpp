@@ -50,7 +50,9 @@ std::set<std::string> contact_colours(const std::string& svg) {
 }
 
 // The colour bar's labels (text anchored at the middle, under the bar).
-std::vector<std::string> bar_labels(const std::string& svg) { return between(svg, "text-anchor=\"middle\">", "</text>"); }
+std::vector<std::string> bar_labels(const std::string& svg) {
+  return between(svg, "text-anchor=\"middle\">", "</text>");
+}
 
 TEST(NetworkFigure, ForcesEqualToRoundOffAreOneColourAndTheLegendSaysSo) {
   const double f = 20 / std::sqrt(3.0);
@@ -64,11 +66,13 @@ TEST(NetworkFigure, ForcesEqualToRoundOffAreOneColourAndTheLegendSaysSo) {
 }
 
 TEST(NetworkFigure, AColourBarsLabelsAreDistinctAndItsEndsReadTheExtremes) {
-  for (const auto& [lo, hi] : {std::pair{5.2, 32.5}, std::pair{11.5, 11.54}, std::pair{1e-3, 1e6}, std::pair{100.0, 100.2}}) {
+  for (const auto& [lo, hi] :
+       {std::pair{5.2, 32.5}, std::pair{11.5, 11.54}, std::pair{1e-3, 1e6}, std::pair{100.0, 100.2}}) {
     const std::string svg = svg_of(triangle(lo, 0.5 * (lo + hi), hi));
     const std::vector<std::string> labels = bar_labels(svg);
     ASSERT_GE(labels.size(), 2u) << lo << " " << hi;
-    EXPECT_EQ(std::set<std::string>(labels.begin(), labels.end()).size(), labels.size()) << lo << " " << hi << ": " << svg;
+    EXPECT_EQ(std::set<std::string>(labels.begin(), labels.end()).size(), labels.size())
+        << lo << " " << hi << ": " << svg;
     EXPECT_NEAR(std::stod(labels[0]), lo, 0.05 * (hi - lo)) << "the first label is the smallest force";
     EXPECT_NEAR(std::stod(labels[1]), hi, 0.05 * (hi - lo)) << "the second the largest";
     EXPECT_EQ(contact_colours(svg).size(), 3u);
@@ -95,7 +99,8 @@ TEST(NetworkFigure, HoldsAreDrawnAsWhatTheyHoldAndBeadsAsBeads) {
   };
   EXPECT_EQ(count("<polygon points="), 1u);
   EXPECT_EQ(count("fill=\"#555\"/>\n<text"), 1u);  // the legend's square
-  EXPECT_EQ(count("<rect x="), 1u + 1u + 1u);      // background is width=100%: particle 2's square, the legend's, and the bar
+  EXPECT_EQ(count("<rect x="),
+            1u + 1u + 1u);  // background is width=100%: particle 2's square, the legend's, and the bar
   EXPECT_NE(svg.find("fill=\"#fde3c8\" stroke=\"#e6770b\""), std::string::npos);
 }
 
@@ -124,7 +129,8 @@ TEST(NetworkFigure, EveryFigureHasALengthScaleBarOfARoundLength) {
     ASSERT_NE(end, std::string::npos) << r;
     const double bar = std::stod(svg.substr(start, end - start));
     const double mantissa = bar / std::pow(10.0, std::floor(std::log10(bar)));
-    EXPECT_TRUE(std::fabs(mantissa - 1) < 1e-9 || std::fabs(mantissa - 2) < 1e-9 || std::fabs(mantissa - 5) < 1e-9) << bar;
+    EXPECT_TRUE(std::fabs(mantissa - 1) < 1e-9 || std::fabs(mantissa - 2) < 1e-9 || std::fabs(mantissa - 5) < 1e-9)
+        << bar;
     EXPECT_GT(bar, 0.05 * 4 * r);  // about a fifth of the drawing (the packing and its margins: ~8 r)
     EXPECT_LT(bar, 0.4 * 8 * r);
   }
@@ -142,7 +148,8 @@ TEST(NetworkFigure, ANetworkTooLargeForVectorsIsDrawnAsPixelsAndSaysSo) {
   f.title = "large";
   const std::size_t side = 150;  // 22,500 particles
   for (std::size_t r = 0; r < side; ++r)
-    for (std::size_t c = 0; c < side; ++c) f.particles.push_back({{2.0 * static_cast<double>(c), 2.0 * static_cast<double>(r)}, 1.0});
+    for (std::size_t c = 0; c < side; ++c)
+      f.particles.push_back({{2.0 * static_cast<double>(c), 2.0 * static_cast<double>(r)}, 1.0});
   for (std::size_t k = 0; k + 1 < f.particles.size(); ++k)
     if ((k + 1) % side != 0) f.contacts.push_back({k, k + 1, 1.0 + static_cast<double>(k % 7), false});
   ASSERT_GT(f.particles.size(), max_vector_particles);

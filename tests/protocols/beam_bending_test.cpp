@@ -35,7 +35,8 @@ TEST(BeamBending, ContactsOpenFirstOnTheTensileSideAtMidspan) {
   ASSERT_FALSE(r.first_openings.empty());
   for (const ContactOpening& o : r.first_openings) {
     EXPECT_TRUE(o.tensile_side) << o.i << "-" << o.j << " at y = " << o.midpoint.y;
-    EXPECT_LE(std::fabs(o.midpoint.x - r.span_mm / 2), r.span_mm / 6) << o.i << "-" << o.j << " at x = " << o.midpoint.x;
+    EXPECT_LE(std::fabs(o.midpoint.x - r.span_mm / 2), r.span_mm / 6)
+        << o.i << "-" << o.j << " at x = " << o.midpoint.x;
   }
   EXPECT_LE(std::fabs(r.linearity), 0.01);  // delta proportional to F at small loads, to 1 %
   // Deflection grows with load.
@@ -92,8 +93,8 @@ double static_network_EI(const BeamBendingSpec& s, const BeamBendingResult& r) {
   // load sets it on them; the deflection is taken against the chord of the end particles, so the
   // supports' own compliance does not count. Statically the same support is a y-hold at each end
   // particle (and the x-hold at midspan); the support disks, with no contact, are held entirely.
-  const std::vector<HeldDof> held = {{n_beam, 0}, {n_beam, 1}, {n_beam + 1, 0}, {n_beam + 1, 1}, {l.left, 1}, {l.right, 1},
-                                     {l.bottom_mid[0], 0}};
+  const std::vector<HeldDof> held = {{n_beam, 0}, {n_beam, 1},  {n_beam + 1, 0},     {n_beam + 1, 1},
+                                     {l.left, 1}, {l.right, 1}, {l.bottom_mid[0], 0}};
   std::vector<Vec2> loads(vacuum.size());
   for (std::size_t i : l.loaded) loads[i] = {0, -1.0 / static_cast<double>(l.loaded.size())};
   const std::vector<Vec2> u = solve_supported_network(disks, springs, held, loads);
@@ -132,7 +133,8 @@ TEST(BeamBending, ADashpotSceneRelaxesAndKeepsTheStaticState) {
   const BeamBendingResult damped = run_beam_bending(s);  // throws if a level does not relax
   ASSERT_EQ(damped.load.size(), 3u);
   EXPECT_EQ(damped.unstable_level, 0u);
-  std::printf("EI with a dashpot (e = 0.5) over EI without: %.6f\n", damped.flexural_rigidity / undamped.flexural_rigidity);
+  std::printf("EI with a dashpot (e = 0.5) over EI without: %.6f\n",
+              damped.flexural_rigidity / undamped.flexural_rigidity);
   EXPECT_NEAR(damped.flexural_rigidity / undamped.flexural_rigidity, 1.0, 2e-3);
 }
 
@@ -154,7 +156,8 @@ TEST(BeamBending, LoadControlBracketsThePeakLoad) {
   const BeamBendingResult q = run_beam_bending(other);
   ASSERT_EQ(q.unstable_level, 2u);
   std::printf("from [2, 20]: between %.6g and %.6g N/mm\n", q.peak_lower, q.peak_upper);
-  EXPECT_LE(std::max(r.peak_lower, q.peak_lower), std::min(r.peak_upper, q.peak_upper)) << "the two brackets do not overlap";
+  EXPECT_LE(std::max(r.peak_lower, q.peak_lower), std::min(r.peak_upper, q.peak_upper))
+      << "the two brackets do not overlap";
   EXPECT_LE(r.peak_upper - r.peak_lower, s.peak_tolerance * r.peak_upper);
   s.levels = {r.peak_lower};
   EXPECT_EQ(run_beam_bending(s).unstable_level, 0u) << "the lower end must relax";
@@ -208,8 +211,8 @@ TEST(BeamBending, DisplacementControlFollowsTheCurve) {
   EXPECT_EQ(r.slope_levels, (std::vector<std::size_t>{2, 3}));
   for (std::size_t k = 1; k < r.load.size(); ++k) EXPECT_GT(r.load[k], r.load[k - 1]);
   const double static_EI = static_network_EI(s, r);
-  std::printf("EI under displacement control: DEM %.6e, static network %.6e N mm^2/mm, ratio %.6f\n", r.flexural_rigidity,
-              static_EI, r.flexural_rigidity / static_EI);
+  std::printf("EI under displacement control: DEM %.6e, static network %.6e N mm^2/mm, ratio %.6f\n",
+              r.flexural_rigidity, static_EI, r.flexural_rigidity / static_EI);
   EXPECT_NEAR(r.flexural_rigidity / static_EI, 1.0, 2e-3);  // the same tolerance and reasons as under load control
 }
 
@@ -226,7 +229,8 @@ namespace {
 // ask for a tolerance below 1e-6 (20 tries, each a level's run), and 1e-6 itself is taken.
 TEST(BendingScene, ThePeakToleranceHasAFloorThatBoundsTheBisection) {
   const std::string beam =
-      "[beam]\nrows = 2\ncolumns = 6\nradius_mm = 10.0\n[skin]\nskin_radius_mm = 8.0\n[bending]\nlevels = [1.0]\npeak_tolerance = ";
+      "[beam]\nrows = 2\ncolumns = 6\nradius_mm = 10.0\n[skin]\nskin_radius_mm = 8.0\n[bending]\nlevels = "
+      "[1.0]\npeak_tolerance = ";
   EXPECT_DOUBLE_EQ(read_bending_scene_text(beam + "1e-6\n", "ok.toml").spec.peak_tolerance, 1e-6);
   for (const char* bad : {"9.9e-7", "1e-300", "1.0"}) {
     try {

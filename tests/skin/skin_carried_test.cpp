@@ -10,10 +10,10 @@
 #include <string>
 
 #include "analytic/packing_generators.hpp"
+#include "core/input_error.hpp"
 #include "skin/compute.hpp"
 #include "skin/unscaled.hpp"
 #include "skin/walk_certificate.hpp"
-#include "core/input_error.hpp"
 #include "tests/support/random_packing.hpp"
 
 namespace vac {
@@ -68,9 +68,9 @@ TEST(SkinWalkCertificate, TheEntryAngleBoundHoldsAgainstALongDoubleEvaluation) {
   EXPECT_GT(bounded, 15000);
   EXPECT_GT(worst_ratio, 1.0 / 3.0);
   // Where the interval reaches a singularity there is no bound.
-  EXPECT_EQ(entry_angle_bound({1.5, 1.0, 1.0}, 0.6), INFINITY);   // d + eps beyond a + c
-  EXPECT_EQ(entry_angle_bound({0.6, 1.0, 0.5}, 0.2), INFINITY);   // d - eps below |a - c|
-  EXPECT_EQ(entry_angle_bound({1.0, 1.0, 1.0}, 1.0), INFINITY);   // eps as far as the centre
+  EXPECT_EQ(entry_angle_bound({1.5, 1.0, 1.0}, 0.6), INFINITY);  // d + eps beyond a + c
+  EXPECT_EQ(entry_angle_bound({0.6, 1.0, 0.5}, 0.2), INFINITY);  // d - eps below |a - c|
+  EXPECT_EQ(entry_angle_bound({1.0, 1.0, 1.0}, 1.0), INFINITY);  // eps as far as the centre
 }
 
 // Each margin of a visit limits the certified displacement on its own: a record of one visit whose
@@ -135,7 +135,8 @@ void expect_same_prestress(const SkinPrestress& applied, const Skin& fresh, int 
 
 // SkinLength::on_demand: the same forces and torques without the covered angles and the length (NaN),
 // and the length afterwards from what `carried` kept, the fresh skin's perimeter to the bit.
-void expect_same_prestress_on_demand(const SkinPrestress& applied, const CarriedSkin& carried, const Skin& fresh, int step) {
+void expect_same_prestress_on_demand(const SkinPrestress& applied, const CarriedSkin& carried, const Skin& fresh,
+                                     int step) {
   ASSERT_TRUE(std::isnan(applied.perimeter)) << "step " << step;
   expect_same_edge_particles(applied.edge_particles, fresh.edge_particles, step, false);
   ASSERT_EQ(skin_length_of_last(carried), fresh.perimeter) << "step " << step;
@@ -168,8 +169,10 @@ CarriedRun run_moving(Packing p, double skin_radius, std::uint64_t seed) {
     if (fresh_failed) {
       EXPECT_THROW(compute_skin(p, skin_radius, 0.1, carried), InputError) << "step " << step;
       EXPECT_THROW(compute_skin_prestress(p, skin_radius, 0.1, prestress_only), InputError) << "step " << step;
-      EXPECT_THROW(compute_skin_prestress(p, skin_radius, 0.1, on_demand, SkinLength::on_demand), InputError) << "step " << step;
-      EXPECT_THROW(skin_length_of_last(on_demand), std::logic_error) << "step " << step;  // nothing kept from a failed one
+      EXPECT_THROW(compute_skin_prestress(p, skin_radius, 0.1, on_demand, SkinLength::on_demand), InputError)
+          << "step " << step;
+      EXPECT_THROW(skin_length_of_last(on_demand), std::logic_error)
+          << "step " << step;  // nothing kept from a failed one
     } else {
       const Skin with = compute_skin(p, skin_radius, 0.1, carried);
       expect_same_skin(with, fresh, step);
@@ -281,7 +284,8 @@ TEST(CarriedSkin, ABadDiskIsNamedAsAFreshTraceNamesIt) {
   Packing p = test::jittered_lattice(200, 1.0, 0.02, 0.02, 8);
   CarriedSkin carried;
   compute_skin(p, 1.0, 0.1, carried);
-  ASSERT_EQ(detail::CarriedSkinAccess::of(carried).seen.size(), p.size());  // a walk to carry, so the updates below take the carried pass
+  ASSERT_EQ(detail::CarriedSkinAccess::of(carried).seen.size(),
+            p.size());  // a walk to carry, so the updates below take the carried pass
   auto message = [&](const Packing& q) {
     try {
       compute_skin(q, 1.0, 0.1, carried);
@@ -312,7 +316,8 @@ TEST(CarriedSkin, EveryOutputOfAnEvaluationThrowsWhereTheOthersThrow) {
   bad[visited].centre = {NAN, NAN};
   std::vector<double> narrow(topology.gap_count(), 0.8);
   narrow[3] = 1e-6;  // the gap after visit 3 is wider than 2e-6
-  for (detail::SkinOutput output : {detail::SkinOutput::outline, detail::SkinOutput::prestress_and_length, detail::SkinOutput::prestress}) {
+  for (detail::SkinOutput output :
+       {detail::SkinOutput::outline, detail::SkinOutput::prestress_and_length, detail::SkinOutput::prestress}) {
     const int which = static_cast<int>(output);
     EXPECT_NO_THROW(detail::evaluate_skin_unscaled(p, topology, 0.8, 0.1, {}, 1.0, output)) << which;
     try {
@@ -320,7 +325,8 @@ TEST(CarriedSkin, EveryOutputOfAnEvaluationThrowsWhereTheOthersThrow) {
       ADD_FAILURE() << "output " << which << ": a NaN centre was evaluated";
     } catch (const InputError& e) {
       // (visit 4 is the first whose arc ends on a NaN gap)
-      EXPECT_NE(std::string(e.what()).find("particle " + std::to_string(topology.particle[4]) + ": its covered angle is not positive"),
+      EXPECT_NE(std::string(e.what()).find("particle " + std::to_string(topology.particle[4]) +
+                                           ": its covered angle is not positive"),
                 std::string::npos)
           << which << ": " << e.what();
     }
@@ -426,7 +432,8 @@ TEST(CarriedSkin, TheFourWidePassFindsWhatTheScalarOneFinds) {
     for (int variant = 0; variant < 8; ++variant) {
       std::vector<Vec2> centre(n);
       std::vector<double> radius(n);
-      for (std::size_t i = 0; i < n; ++i) centre[i] = {100 * unit(random) - 50, 100 * unit(random) - 50}, radius[i] = 0.5 + unit(random);
+      for (std::size_t i = 0; i < n; ++i)
+        centre[i] = {100 * unit(random) - 50, 100 * unit(random) - 50}, radius[i] = 0.5 + unit(random);
       // Ties for the furthest: three disks reaching exactly x + r = 60 (in distinct lanes where n allows).
       if (variant % 2 == 1)
         for (std::size_t i : {n / 3, n / 2 + 1, n - 1})
@@ -435,16 +442,20 @@ TEST(CarriedSkin, TheFourWidePassFindsWhatTheScalarOneFinds) {
       if (variant >= 2 && n > 0) {
         const std::size_t at = static_cast<std::size_t>(variant) * 7 % n;
         const double v = bad[variant % 5];
-        if (variant % 3 == 0) centre[at].x = v;
-        else if (variant % 3 == 1) centre[at].y = v;
-        else radius[at] = v;
+        if (variant % 3 == 0)
+          centre[at].x = v;
+        else if (variant % 3 == 1)
+          centre[at].y = v;
+        else
+          radius[at] = v;
       }
       const double inflation = variant % 4 == 3 ? 0.25 : 0.0;
       const DiskView view{centre.data(), radius.data(), inflation, nullptr, n};
       Packing seen(n);
       for (std::size_t i = 0; i < n; ++i) {
         const bool moved = unit(random) < 0.5;
-        seen[i] = {{(centre[i].x + (moved ? 1e-3 * unit(random) : 0.0)) / 4, centre[i].y / 4}, (radius[i] + inflation) / 4};
+        seen[i] = {{(centre[i].x + (moved ? 1e-3 * unit(random) : 0.0)) / 4, centre[i].y / 4},
+                   (radius[i] + inflation) / 4};
         if (variant == 5 && i == n / 2) seen[i].radius *= 2;  // a changed radius
       }
       const detail::CarriedPass wide = detail::carried_pass(view, seen.data(), 0.25, true);

@@ -35,9 +35,12 @@ void expect_lanes_equal_scalar(const Group& g, const char* what) {
   ASSERT_TRUE(detail::four_gap_turns(g.x, g.y, g.r, g.rs, four)) << what;
   for (int q = 0; q < 4; ++q) {
     const detail::GapTurns s = scalar_gap(g, q);
-    const double got[6] = {four[q].along.x, four[q].along.y, four[q].turn_from.x, four[q].turn_from.y, four[q].turn_to.x, four[q].turn_to.y};
+    const double got[6] = {four[q].along.x,     four[q].along.y,   four[q].turn_from.x,
+                           four[q].turn_from.y, four[q].turn_to.x, four[q].turn_to.y};
     const double want[6] = {s.along.x, s.along.y, s.turn_from.x, s.turn_from.y, s.turn_to.x, s.turn_to.y};
-    for (int c = 0; c < 6; ++c) ASSERT_TRUE(same_bits(got[c], want[c])) << what << ": lane " << q << " component " << c << ": " << got[c] << " against " << want[c];
+    for (int c = 0; c < 6; ++c)
+      ASSERT_TRUE(same_bits(got[c], want[c]))
+          << what << ": lane " << q << " component " << c << ": " << got[c] << " against " << want[c];
   }
 }
 
@@ -58,7 +61,8 @@ TEST(FourGapTurns, EveryLaneIsTheScalarEvaluationBitForBit) {
       const double rs = std::max(g.r[k - 1], g.r[k]) * std::pow(10.0, 12 * unit(random) - 6);
       g.rs[k - 1] = rs;
       // A gap from touching (with a little overlap) to 99.9 % of the widest a skin arc spans.
-      const double gap = unit(random) < 0.2 ? -1e-3 * std::min(g.r[k - 1], g.r[k]) * unit(random) : 2.0 * rs * 0.999 * unit(random);
+      const double gap =
+          unit(random) < 0.2 ? -1e-3 * std::min(g.r[k - 1], g.r[k]) * unit(random) : 2.0 * rs * 0.999 * unit(random);
       const double d = g.r[k - 1] + g.r[k] + gap, angle = 6.283185307179586 * unit(random);
       g.x[k] = g.x[k - 1] + d * std::cos(angle), g.y[k] = g.y[k - 1] + d * std::sin(angle);
     }
@@ -98,7 +102,11 @@ TEST(FourGapTurns, AGroupWithALaneForTheScalarPathIsRefusedWholeInEveryLane) {
       {"gap wider than 2 R_s", [](Group& g, int q) { g.rs[q] = 1e-6; }},
       {"one disk inside the other", [](Group& g, int q) { g.r[q + 1] = 10.0; }},
       // Touching disks in a straight row, so that 2 R_s + R_i + R_j - d is 2 R_s exactly: 4e-302 < 2^-1000.
-      {"a product below 2^-1000", [](Group& g, int q) { for (double& y : g.y) y = 0.0; g.rs[q] = 1e-302; }},
+      {"a product below 2^-1000",
+       [](Group& g, int q) {
+         for (double& y : g.y) y = 0.0;
+         g.rs[q] = 1e-302;
+       }},
       {"a product beyond 2^1000", [](Group& g, int q) { g.rs[q] = 1e301; }},
       {"a NaN centre", [](Group& g, int q) { g.x[q] = NAN; }},
   };

@@ -4,18 +4,18 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numbers>
 #include <functional>
 #include <limits>
 #include <map>
+#include <numbers>
 #include <numeric>
 #include <random>
 #include <set>
 #include <tuple>
 
 #include "analytic/edge_particle.hpp"
-#include "core/input_error.hpp"
 #include "analytic/packing_generators.hpp"
+#include "core/input_error.hpp"
 #include "skin/compute.hpp"
 #include "skin/length_solve.hpp"
 #include "skin/walk_screen.hpp"
@@ -77,7 +77,8 @@ std::pair<double, double> polygon_length_and_area(const Packing& disks, const Sk
     // The skin arc runs clockwise around its centre, from the end of this covered arc to the next start.
     const Vec2 p = a.end_point - g.centre;
     const double t0 = std::atan2(p.y, p.x);
-    for (int s = 0; s < segments; ++s) points.push_back(g.centre + g.radius * unit_at_angle(t0 - g.angle * s / segments));
+    for (int s = 0; s < segments; ++s)
+      points.push_back(g.centre + g.radius * unit_at_angle(t0 - g.angle * s / segments));
   }
   double length = 0, area = 0;
   for (std::size_t k = 0; k < points.size(); ++k) {
@@ -205,14 +206,15 @@ std::set<std::size_t> hull_of_centres(const Packing& disks) {  // Andrew's monot
   std::vector<std::size_t> idx(disks.size());
   for (std::size_t i = 0; i < idx.size(); ++i) idx[i] = i;
   std::sort(idx.begin(), idx.end(), [&](auto a, auto b) {
-    return disks[a].centre.x < disks[b].centre.x || (disks[a].centre.x == disks[b].centre.x && disks[a].centre.y < disks[b].centre.y);
+    return disks[a].centre.x < disks[b].centre.x ||
+           (disks[a].centre.x == disks[b].centre.x && disks[a].centre.y < disks[b].centre.y);
   });
   std::vector<std::size_t> h;
   for (int pass = 0; pass < 2; ++pass) {
     const std::size_t base = h.size();
     for (std::size_t i : idx) {
-      while (h.size() >= base + 2 &&
-             cross(disks[h[h.size() - 1]].centre - disks[h[h.size() - 2]].centre, disks[i].centre - disks[h[h.size() - 2]].centre) <= 0)
+      while (h.size() >= base + 2 && cross(disks[h[h.size() - 1]].centre - disks[h[h.size() - 2]].centre,
+                                           disks[i].centre - disks[h[h.size() - 2]].centre) <= 0)
         h.pop_back();
       h.push_back(i);
     }
@@ -268,9 +270,14 @@ namespace {
 // the walk decides such ties geometrically, not by rounding, so the same skin comes out of the lattice
 // scaled and rotated by any amount: the same edge particles, and a length that scales with the lattice.
 TEST(Skin, ExactLatticesAtTheirOwnRadiusGiveOneSkinAtAnyScaleAndRotation) {
-  struct Case { const char* name; Packing lattice; };
-  const Case cases[] = {{"beam 4 x 5", beam_packing(4, 5, 1.0)}, {"beam 10 x 20", beam_packing(10, 20, 1.0)},
-                        {"hexagon of 37", hexagon_packing(3, 1.0)}, {"triangle", triangle_packing(1.0)}};
+  struct Case {
+    const char* name;
+    Packing lattice;
+  };
+  const Case cases[] = {{"beam 4 x 5", beam_packing(4, 5, 1.0)},
+                        {"beam 10 x 20", beam_packing(10, 20, 1.0)},
+                        {"hexagon of 37", hexagon_packing(3, 1.0)},
+                        {"triangle", triangle_packing(1.0)}};
   for (const Case& c : cases) {
     const Skin reference = compute_skin(c.lattice, 1.0, 0.1);
     std::set<std::size_t> reference_edges;
@@ -279,7 +286,8 @@ TEST(Skin, ExactLatticesAtTheirOwnRadiusGiveOneSkinAtAnyScaleAndRotation) {
       for (double rotation : {0.0, 0.1, 1.0, std::numbers::pi / 3, 2.0, -2.7}) {
         const Vec2 axis_x = unit_at_angle(rotation), axis_y = unit_at_angle(rotation + std::numbers::pi / 2);
         Packing p;
-        for (const Disk& d : c.lattice) p.push_back({scale * (d.centre.x * axis_x + d.centre.y * axis_y), scale * d.radius});
+        for (const Disk& d : c.lattice)
+          p.push_back({scale * (d.centre.x * axis_x + d.centre.y * axis_y), scale * d.radius});
         Skin s;
         ASSERT_NO_THROW(s = compute_skin(p, scale, 0.1)) << c.name << " scale " << scale << " rotation " << rotation;
         std::set<std::size_t> edges;
@@ -312,8 +320,7 @@ TEST(Skin, ConnectivityAtALargeSkinRadiusIsThePairSearchs) {
     const int clusters = 2 + trial % 4;
     for (int c = 0; c < clusters; ++c) {
       const Vec2 at{400.0 * c * (0.7 + 0.6 * unit(rng)), 300.0 * unit(rng)};
-      for (int k = 0; k < 60; ++k)
-        p.push_back({at + Vec2{60 * unit(rng), 60 * unit(rng)}, 0.5 + 1.5 * unit(rng)});
+      for (int k = 0; k < 60; ++k) p.push_back({at + Vec2{60 * unit(rng), 60 * unit(rng)}, 0.5 + 1.5 * unit(rng)});
     }
     // Brute force: components of d <= r_i + r_j + 2 s, growing s until one remains; the last merge's
     // gap / 2 is the R_s that closes the packing.
@@ -326,7 +333,9 @@ TEST(Skin, ConnectivityAtALargeSkinRadiusIsThePairSearchs) {
       std::sort(gaps.begin(), gaps.end());
       std::vector<std::size_t> parent(p.size());
       std::iota(parent.begin(), parent.end(), 0);
-      std::function<std::size_t(std::size_t)> find = [&](std::size_t i) { return parent[i] == i ? i : parent[i] = find(parent[i]); };
+      std::function<std::size_t(std::size_t)> find = [&](std::size_t i) {
+        return parent[i] == i ? i : parent[i] = find(parent[i]);
+      };
       std::size_t components = p.size();
       for (const auto& [gap, i, j] : gaps) {
         if (find(i) == find(j)) continue;
@@ -349,7 +358,6 @@ TEST(Skin, ConnectivityAtALargeSkinRadiusIsThePairSearchs) {
     }
   }
 }
-
 
 // A sparse square lattice (spacing 5 r, so disconnected at an inflation of r) at R_s = 1e3 r: the
 // candidate filter runs at the packing's own closing inflation, not at r (where every disk touches the
@@ -391,7 +399,8 @@ TEST(Skin, AConnectivityCertificateSparesTheSearchAndChangesNoVisit) {
   EXPECT_EQ(certificate.edges.size(), p.size() - 1);
   // Pull the disk furthest in +x far away: its tree edge breaks, the search runs and finds the gap.
   const std::size_t outer = static_cast<std::size_t>(
-      std::max_element(p.begin(), p.end(), [](const Disk& a, const Disk& b) { return a.centre.x < b.centre.x; }) - p.begin());
+      std::max_element(p.begin(), p.end(), [](const Disk& a, const Disk& b) { return a.centre.x < b.centre.x; }) -
+      p.begin());
   p[outer].centre.x += 1000;
   EXPECT_THROW(trace_skin(p, 30, &certificate), InputError);
   EXPECT_EQ(certificate.searches, 2u);
@@ -414,13 +423,15 @@ TEST(Skin, ACertificateFromNearPairsSparesTheFirstSearchOnlyWhereItHolds) {
     for (std::uint32_t j = i + 1; j < p.size(); ++j)
       if (norm(p[j].centre - p[i].centre) < p[i].radius + p[j].radius + 1.0) first.push_back(i), second.push_back(j);
   const SkinTopology fresh = trace_skin(p, 30);
-  ConnectivityCertificate near = connectivity_certificate_from_pairs(p.size(), first.data(), second.data(), first.size());
+  ConnectivityCertificate near =
+      connectivity_certificate_from_pairs(p.size(), first.data(), second.data(), first.size());
   ASSERT_EQ(near.edges.size(), p.size() - 1);  // this cluster's near pairs join it
   EXPECT_EQ(trace_skin(p, 30, &near).particle, fresh.particle);
   EXPECT_EQ(near.searches, 0u);
   EXPECT_EQ(near.reuses, 1u);
   // Half the pairs: a forest, refused.
-  ConnectivityCertificate forest = connectivity_certificate_from_pairs(p.size(), first.data(), second.data(), first.size() / 2);
+  ConnectivityCertificate forest =
+      connectivity_certificate_from_pairs(p.size(), first.data(), second.data(), first.size() / 2);
   EXPECT_LT(forest.edges.size(), p.size() - 1);
   EXPECT_EQ(trace_skin(p, 30, &forest).particle, fresh.particle);
   EXPECT_EQ(forest.searches, 1u);
@@ -429,10 +440,12 @@ TEST(Skin, ACertificateFromNearPairsSparesTheFirstSearchOnlyWhereItHolds) {
   std::vector<std::size_t> order(p.size());
   std::iota(order.begin(), order.end(), 0);
   std::sort(order.begin(), order.end(), by_x);
-  std::vector<std::uint32_t> far_first{static_cast<std::uint32_t>(order.front())}, far_second{static_cast<std::uint32_t>(order.back())};
+  std::vector<std::uint32_t> far_first{static_cast<std::uint32_t>(order.front())},
+      far_second{static_cast<std::uint32_t>(order.back())};
   far_first.insert(far_first.end(), first.begin(), first.end());
   far_second.insert(far_second.end(), second.begin(), second.end());
-  ConnectivityCertificate far = connectivity_certificate_from_pairs(p.size(), far_first.data(), far_second.data(), far_first.size());
+  ConnectivityCertificate far =
+      connectivity_certificate_from_pairs(p.size(), far_first.data(), far_second.data(), far_first.size());
   ASSERT_EQ(far.edges.size(), p.size() - 1);
   EXPECT_EQ(trace_skin(p, 30, &far).particle, fresh.particle);
   EXPECT_EQ(far.searches, 1u);
@@ -482,7 +495,8 @@ namespace {
 TEST(SkinResolution, RadiiAtTheLimitAreSolvedAndBelowItRefusedBeforeAnySolve) {
   const Packing base = test::grown_cluster(15, 1.0, 2.5, 7);
   double reach = 0, r_max = 0;
-  for (const Disk& d : base) reach = std::max({reach, std::fabs(d.centre.x), std::fabs(d.centre.y)}), r_max = std::max(r_max, d.radius);
+  for (const Disk& d : base)
+    reach = std::max({reach, std::fabs(d.centre.x), std::fabs(d.centre.y)}), r_max = std::max(r_max, d.radius);
   const double limit = 1024 * std::numeric_limits<double>::epsilon() * (reach + r_max);  // mm
   const double length = skin_length(base, 2.0);
   for (double factor : {1.01, 0.99, 1e-300 / limit, 5e-324 / limit}) {
@@ -505,7 +519,9 @@ TEST(SkinResolution, RadiiAtTheLimitAreSolvedAndBelowItRefusedBeforeAnySolve) {
         ADD_FAILURE() << "not refused";
       } catch (const InputError& e) {
         EXPECT_NE(std::string(e.what()).find("disk 2 radius"), std::string::npos) << e.what();
-        EXPECT_NE(std::string(e.what()).find("the skin resolves radii down to 2.27e-13 of the extent"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("the skin resolves radii down to 2.27e-13 of the extent"),
+                  std::string::npos)
+            << e.what();
       }
     }
   }

@@ -8,8 +8,8 @@
 #include <random>
 #include <vector>
 
-#include "core/disk.hpp"
 #include "analytic/packing_generators.hpp"
+#include "core/disk.hpp"
 
 namespace vac::test {
 

@@ -6,12 +6,12 @@
 #include <numbers>
 
 #include "analytic/edge_particle.hpp"
-#include "core/input_error.hpp"
 #include "analytic/packing_generators.hpp"
-#include "skin/compute.hpp"
-#include "skin/length_solve.hpp"
 #include "analytic/truss_solve.hpp"
+#include "core/input_error.hpp"
+#include "skin/compute.hpp"
 #include "skin/hertz_network.hpp"
+#include "skin/length_solve.hpp"
 #include "skin/prestress_loads.hpp"
 #include "tests/support/random_packing.hpp"
 #include "verify/fits.hpp"
@@ -41,12 +41,16 @@ TEST(Fits, TableRowsRecoverSkinRadiusAndGammaWithinTheRoundingBound) {
     std::snprintf(b, sizeof b, "%.12f", v);
     return parse_printed_value(b);
   };
-  const TableRowFit fit = fit_table_row(50, 0.1, {{"alpha", printed(exact.forces.angles.alpha)}, {"F_v;dir", printed(exact.forces.F_dir)},
-                                                  {"F_s", printed(exact.forces.F_s_ij)}, {"F_n", printed(exact.F_n)}});
+  const TableRowFit fit = fit_table_row(50, 0.1,
+                                        {{"alpha", printed(exact.forces.angles.alpha)},
+                                         {"F_v;dir", printed(exact.forces.F_dir)},
+                                         {"F_s", printed(exact.forces.F_s_ij)},
+                                         {"F_n", printed(exact.F_n)}});
   EXPECT_NEAR(fit.skin_radius, 30, 1e-7);
   EXPECT_NEAR(fit.gamma, 1.1, 1e-9);
   // An unknown quantity is refused before NLopt runs.
-  EXPECT_THROW(fit_table_row(50, 0.1, {{"F_x", parse_printed_value("1.0")}, {"F_s", parse_printed_value("5.0")}}), InputError);
+  EXPECT_THROW(fit_table_row(50, 0.1, {{"F_x", parse_printed_value("1.0")}, {"F_s", parse_printed_value("5.0")}}),
+               InputError);
 }
 
 TEST(Fits, ContactForcesGiveBackTheSkinRadius) {

@@ -13,8 +13,12 @@
 #include "dem/models/contact_model.hpp"
 #include "dem/models/gravity_model.hpp"
 #include "dem/simulation.hpp"
-using namespace vac; using namespace vac::dem;
-struct Atom { long id; double x, y, vx, vy, w, r, m; };
+using namespace vac;
+using namespace vac::dem;
+struct Atom {
+  long id;
+  double x, y, vx, vy, w, r, m;
+};
 int main(int argc, char** argv) {
   if (argc != 2) {
     std::fprintf(stderr, "usage: pour_release_native STEPS (reads pile.txt in the working directory)\n");
@@ -40,7 +44,8 @@ int main(int argc, char** argv) {
   for (const Atom& p : atoms) scene.particles.push_back({{p.x, p.y}, p.r});
   scene.models.push_back(std::make_shared<ContactModelSpec>());
   const LammpsContactMapping mapping = map_contact_law(scene);
-  std::fprintf(stderr, "%s\nk_n %.17g k_t %.17g\n", mapping.pair_coeff.c_str(), mapping.normal_stiffness, mapping.tangential_stiffness);
+  std::fprintf(stderr, "%s\nk_n %.17g k_t %.17g\n", mapping.pair_coeff.c_str(), mapping.normal_stiffness,
+               mapping.tangential_stiffness);
   World w;
   for (const Atom& p : atoms) {
     w.particles.add({p.x, p.y}, p.r, 1);
@@ -52,13 +57,17 @@ int main(int argc, char** argv) {
   std::vector<std::unique_ptr<Model>> models;
   models.push_back(std::make_unique<ContactModel>(mapping.law));
   models.push_back(std::make_unique<GravityModel>(Vec2{0, -1}));
-  RunControls rc; rc.relaxation = Relaxation::none; rc.time_step_s = 1e-3; rc.max_steps = steps; rc.threads = 1;
+  RunControls rc;
+  rc.relaxation = Relaxation::none;
+  rc.time_step_s = 1e-3;
+  rc.max_steps = steps;
+  rc.threads = 1;
   rc.force_time_step = true;  // the example's step; the check below reports the bound
   Simulation sim(std::move(w), std::move(models), rc);
   sim.run();
   const ParticleState& s = sim.world().particles;
   for (std::size_t i = 0; i < s.size(); ++i)
-    std::printf("%ld %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g\n", atoms[i].id, s.position[i].x, s.position[i].y, s.velocity[i].x,
-                s.velocity[i].y, s.angular_velocity[i], s.force[i].x, s.force[i].y, s.torque[i]);
+    std::printf("%ld %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g\n", atoms[i].id, s.position[i].x, s.position[i].y,
+                s.velocity[i].x, s.velocity[i].y, s.angular_velocity[i], s.force[i].x, s.force[i].y, s.torque[i]);
   std::fprintf(stderr, "contacts %zu\n", sim.world().contact_pairs().size());
 }
