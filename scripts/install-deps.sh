@@ -9,7 +9,8 @@ packages=(cmake make g++ libeigen3-dev libgsl-dev libnlopt-cxx-dev libgtest-dev 
           libpng-dev     # the PNG of a contact network too large to draw as vectors
           python3-dev python3-numpy pybind11-dev  # the Python module
           liblammps-dev openmpi-bin lammps       # the LAMMPS engine (MPI: Open MPI); lmp for tests/lammps/
-          clang-14 libclang-rt-14-dev libomp-14-dev)  # the sanitizer build (clang: 40 % less compile time than GCC)
+          clang-14 libclang-rt-14-dev libomp-14-dev  # the sanitizer build (clang: 40 % less compile time than GCC)
+          clang-format-14)  # the style check (.clang-format, ctest format.clang_format)
 for a in "$@"; do
   case "$a" in
     --fuzz) packages+=(libfuzzer-14-dev) ;;

@@ -50,3 +50,16 @@ if(NOT VACUUMATICS_SANITIZE AND VACUUMATICS_PYTHON)
       $<$<BOOL:${VACUUMATICS_LAMMPS}>:--lammps> --mpiexec "${MPIEXEC_EXECUTABLE}")
   set_tests_properties(docs.readme_and_docs_commands PROPERTIES LABELS docs TIMEOUT 600)
 endif()
+
+# The style (.clang-format): every C++ file of the repository as clang-format 14 writes it. Release build
+# only (one check is enough); scripts/install-deps.sh installs clang-format-14.
+if(NOT VACUUMATICS_SANITIZE)
+  find_program(VACUUMATICS_CLANG_FORMAT NAMES clang-format-14)
+  if(VACUUMATICS_CLANG_FORMAT)
+    add_test(NAME format.clang_format
+      COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/format/check_format.sh ${VACUUMATICS_CLANG_FORMAT} ${PROJECT_SOURCE_DIR})
+    set_tests_properties(format.clang_format PROPERTIES LABELS format)
+  else()
+    message(WARNING "clang-format-14 not found: the style check (ctest format.clang_format) is left out")
+  endif()
+endif()
