@@ -5,6 +5,7 @@
 #include <optional>
 #include <vector>
 
+#include "dem/figure_keys.hpp"
 #include "dem/snapshot.hpp"
 
 namespace vac::dem {
@@ -23,18 +24,18 @@ inline std::optional<MembraneView> membrane_view(const Snapshot& s) {
   if (!f) return std::nullopt;
   MembraneView m;
   for (const auto& [name, line] : f->polylines)
-    if (name == "bead_chain_mm") m.beads = line;
-  const auto* t = f->history("segment_tension_N_per_mm");
-  const auto* l = f->history("segment_length_mm");
-  const auto* l0 = f->history("segment_rest_length_mm");
+    if (name == figure::bead_chain_mm) m.beads = line;
+  const auto* t = f->history(figure::segment_tension_N_per_mm);
+  const auto* l = f->history(figure::segment_length_mm);
+  const auto* l0 = f->history(figure::segment_rest_length_mm);
   if (!t || !l || !l0 || m.beads.size() < 3 || t->size() != m.beads.size() || l->size() != m.beads.size() ||
       l0->size() != m.beads.size())
     return std::nullopt;
   m.tension = *t, m.length = *l, m.rest_length = *l0;
-  m.first = static_cast<std::size_t>(f->scalar("first_bead").value_or(0));
-  m.pressure = f->scalar("pressure_MPa").value_or(0);
-  m.bead_radius = f->scalar("bead_radius_mm").value_or(0);
-  m.total_length = f->scalar("membrane_length_mm").value_or(0);
+  m.first = static_cast<std::size_t>(f->scalar(figure::first_bead).value_or(0));
+  m.pressure = f->scalar(figure::pressure_MPa).value_or(0);
+  m.bead_radius = f->scalar(figure::bead_radius_mm).value_or(0);
+  m.total_length = f->scalar(figure::membrane_length_mm).value_or(0);
   return m;
 }
 

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "core/vec2.hpp"
+#include "dem/figure_keys.hpp"
 #include "dem/model_figures.hpp"
 #include "dem/run_controls.hpp"
 
@@ -57,7 +58,7 @@ struct Snapshot {
         for (std::size_t i = 0; i < sum.size() && i < v->size(); ++i) sum[i] += (*v)[i];
     return sum;
   }
-  std::vector<Vec2> prestress() const { return particle_vector_sum("prestress_N_per_mm"); }
+  std::vector<Vec2> prestress() const { return particle_vector_sum(figure::prestress_N_per_mm); }
   std::vector<Vec2> reactions() const { return particle_vector_sum("reaction_N_per_mm"); }
 };
 

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "core/number_format.hpp"
+#include "dem/figure_keys.hpp"
 #include "dem/membrane_view.hpp"
 #include "io/atomic_file.hpp"
 #include "io/svg_plot.hpp"
@@ -99,15 +100,15 @@ NetworkFigure network_of(const dem::Snapshot& s, const std::string& title, const
   f.held.assign(s.held.begin(), s.held.end());
   for (const dem::ModelFigures& m : s.models) {
     for (const auto& [name, line] : m.polylines)
-      if (name == "skin_outline_mm") {
+      if (name == dem::figure::skin_outline_mm) {
         std::vector<Vec2> points;
         for (Vec2 p : line) points.push_back(moved(p));
         f.outline.push_back(points);
       }
     for (const auto& [name, arrows] : m.arrows) {
-      std::vector<NetworkArrow>* to = name == "direct_force_N_per_mm" ? &f.direct
-                                      : name == "skin_force_N_per_mm" ? &f.skin
-                                                                      : nullptr;
+      std::vector<NetworkArrow>* to = name == dem::figure::direct_force_N_per_mm ? &f.direct
+                                      : name == dem::figure::skin_force_N_per_mm ? &f.skin
+                                                                                 : nullptr;
       if (to)
         for (const dem::FigureArrow& a : arrows) to->push_back({moved(a.at), a.vector});
     }
@@ -117,7 +118,7 @@ NetworkFigure network_of(const dem::Snapshot& s, const std::string& title, const
     f.membrane_tension = m->tension;
     f.bead_first = m->first, f.bead_count = m->beads.size();
   }
-  const std::vector<Vec2> loads = s.particle_vector_sum("point_load_N_per_mm"), reactions = s.reactions();
+  const std::vector<Vec2> loads = s.particle_vector_sum(dem::figure::point_load_N_per_mm), reactions = s.reactions();
   for (std::size_t i = 0; i < s.size(); ++i) {
     if (norm(loads[i]) > 0) f.loads.push_back({shown(i), loads[i]});
     if (norm(reactions[i]) > 0) f.reactions.push_back({shown(i), reactions[i]});

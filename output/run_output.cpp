@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstdio>
 
+#include "dem/figure_keys.hpp"
 #include "dem/membrane_view.hpp"
 #include "io/atomic_file.hpp"
 #include "io/json_writer.hpp"
@@ -181,7 +182,7 @@ void write_summary_json(const std::filesystem::path& file, const dem::Snapshot& 
       j.key("membrane")
           .begin_object()
           .field("length_mm", m->total_length)
-          .field("first_bead", static_cast<long long>(m->first));
+          .field(dem::figure::first_bead, static_cast<long long>(m->first));
       j.key("beads").begin_array();
       for (Vec2 p : m->beads) j.begin_object().field("x", p.x).field("y", p.y).field("r", m->bead_radius).end_object();
       j.end_array().key("tension_N_per_mm").begin_array();

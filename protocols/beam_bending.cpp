@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "core/input_error.hpp"
+#include "dem/figure_keys.hpp"
 #include "dem/models/contact_model.hpp"
 #include "dem/models/point_load_model.hpp"
 #include "dem/models/pressure_model.hpp"
@@ -335,8 +336,8 @@ BeamBendingResult run_beam_bending(const BeamBendingSpec& spec,
   }
   state = engine->snapshot();
   if (const dem::ModelFigures* skin = state.model("atmospheric_pressure")) {
-    if (const auto* v = skin->history("skin_length_mm")) result.skin_lengths = *v;
-    if (const auto* v = skin->history("skin_radius_mm")) result.skin_radii = *v;
+    if (const auto* v = skin->history(dem::figure::skin_length_mm)) result.skin_lengths = *v;
+    if (const auto* v = skin->history(dem::figure::skin_radius_mm)) result.skin_radii = *v;
   }
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_time).count();
   return result;

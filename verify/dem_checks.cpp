@@ -9,6 +9,7 @@
 
 #include "analytic/packing_generators.hpp"
 #include "analytic/truss_solve.hpp"
+#include "dem/figure_keys.hpp"
 #include "dem/models/contact_model.hpp"
 #include "dem/models/pressure_model.hpp"
 #include "skin/hertz_network.hpp"
@@ -50,8 +51,8 @@ DemCase dem_case(const CheckContext& ctx, const std::string& name) {
   d.initial = packing_of(d.run->initial);
   d.final = packing_of(d.run->final);
   for (const dem::SnapshotContact& c : d.run->final.contacts) d.contacts.push_back({c.i, c.j, c.normal_force, false});
-  const auto radius = d.run->final.scalar("atmospheric_pressure", "skin_radius_mm");
-  const auto pressure = d.run->final.scalar("atmospheric_pressure", "pressure_MPa");
+  const auto radius = d.run->final.scalar("atmospheric_pressure", dem::figure::skin_radius_mm);
+  const auto pressure = d.run->final.scalar("atmospheric_pressure", dem::figure::pressure_MPa);
   if (!radius || !pressure)
     throw InputError(ctx.scenario.relative(name).string() + ": the scene has no atmospheric_pressure Model");
   d.skin_radius = *radius;

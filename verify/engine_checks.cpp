@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "dem/engine.hpp"
+#include "dem/figure_keys.hpp"
 #include "dem/scene_reader.hpp"
 #include "verify/check_functions.hpp"
 #include "verify/check_helpers.hpp"
@@ -76,8 +77,8 @@ std::vector<CheckResult> engines_agree(const CheckContext& ctx) {
     std::string mismatch;
     const double contacts = worst_contact_deviation(a.final, b.final, mismatch);
     const double prestress = worst_vector_deviation(a.final.prestress(), b.final.prestress());
-    const double rs_a = a.final.scalar("atmospheric_pressure", "skin_radius_mm").value_or(NAN);
-    const double rs_b = b.final.scalar("atmospheric_pressure", "skin_radius_mm").value_or(NAN);
+    const double rs_a = a.final.scalar("atmospheric_pressure", dem::figure::skin_radius_mm).value_or(NAN);
+    const double rs_b = b.final.scalar("atmospheric_pressure", dem::figure::skin_radius_mm).value_or(NAN);
     const double skin = std::fabs(rs_a - rs_b) / std::fabs(rs_a);
     std::string not_relaxed;
     if (!a.report.converged)

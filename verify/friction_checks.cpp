@@ -5,6 +5,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "dem/figure_keys.hpp"
 #include "verify/check_functions.hpp"
 #include "verify/check_helpers.hpp"
 
@@ -31,7 +32,8 @@ std::vector<CheckResult> dem_free_cluster_balances(const CheckContext& ctx) {
     const double F = s.residual.mean_contact_force;
     const std::vector<Vec2> prestress = s.prestress();
     const dem::ModelFigures* skin = s.model("atmospheric_pressure");
-    const std::vector<double>* skin_torque = skin ? skin->particle_scalar("prestress_torque_N_mm_per_mm") : nullptr;
+    const std::vector<double>* skin_torque =
+        skin ? skin->particle_scalar(dem::figure::prestress_torque_N_mm_per_mm) : nullptr;
     // Each particle's net force and torque, from its contacts and its prestress alone.
     std::vector<Vec2> force = prestress;
     std::vector<double> torque = skin_torque ? *skin_torque : std::vector<double>(s.size());

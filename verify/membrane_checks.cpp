@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "analytic/contact_laws.hpp"
+#include "dem/figure_keys.hpp"
 #include "dem/models/bead_chain_model.hpp"
 #include "dem/models/pressure_model.hpp"
 #include "dem/scene_reader.hpp"
@@ -148,7 +149,7 @@ std::vector<CheckResult> bead_chain_wrapped_disk(const CheckContext& ctx) {
   if (m.first != 1)
     throw InputError(name + ": bead_chain_wrapped_disk needs a scene of one particle wrapped by the chain");
   const dem::ModelFigures* chain = s.model("bead_chain");
-  const double L0 = chain->scalar("membrane_rest_length_mm").value_or(0);
+  const double L0 = chain->scalar(dem::figure::membrane_rest_length_mm).value_or(0);
   double EA = 0;
   for (const auto& spec : run.spec.models)
     if (const auto* c = dynamic_cast<const dem::BeadChainSpec*>(spec.get())) EA = c->axial_stiffness_N_per_mm;
@@ -175,7 +176,7 @@ std::vector<CheckResult> bead_chain_wrapped_disk(const CheckContext& ctx) {
   std::size_t touching = 0;
   for (const dem::SnapshotContact& c : s.contacts)
     if (c.i == 0) f_dem += c.normal_force / n, ++touching;
-  const std::vector<Vec2> on_disk = s.particle_vector_sum("membrane_force_N_per_mm");
+  const std::vector<Vec2> on_disk = s.particle_vector_sum(dem::figure::membrane_force_N_per_mm);
   std::vector<CheckResult> results;
   auto add = [&](const std::string& item, double expected, double got, const std::string& unit,
                  const std::string& note) {
@@ -301,7 +302,7 @@ std::vector<CheckResult> bead_chain_converges_to_apm(const CheckContext& ctx) {
           "(mm) | R_s APM (mm) | "
           "ΔR_s/R_s vs APM |\n|---|---|---|---|---|---|---|---|---|---|\n";
     const SceneRun& plain = ctx.cache.scene(base);
-    const double Rs_apm = plain.final.scalar("atmospheric_pressure", "skin_radius_mm").value_or(NAN);
+    const double Rs_apm = plain.final.scalar("atmospheric_pressure", dem::figure::skin_radius_mm).value_or(NAN);
     std::vector<double> x, e_same, e_limit, e_radius;
     for (double fraction : bead_fractions) {
       const auto [inflated, chained] = bead_chain_case(base, *apm, at, fraction, Rp);

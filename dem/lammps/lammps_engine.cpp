@@ -15,6 +15,7 @@
 
 #include "core/input_error.hpp"
 #include "core/number_format.hpp"
+#include "dem/figure_keys.hpp"
 #include "dem/lammps/mpi_context.hpp"
 #include "dem/models/contact_model.hpp"
 #include "dem/models/support_model.hpp"
@@ -393,8 +394,8 @@ Snapshot LammpsEngine::snapshot() const {
         stiffest = std::max(stiffest, e.stiffness);
         deepest = std::max(deepest, c.overlap / std::min(ri, rj));
       }
-      figures.scalars.push_back({"stiffest_contact_N_per_mm_per_mm", stiffest});
-      figures.scalars.push_back({"largest_overlap_fraction", deepest});
+      figures.scalars.push_back({figure::stiffest_contact_N_per_mm_per_mm, stiffest});
+      figures.scalars.push_back({figure::largest_overlap_fraction, deepest});
     } else {
       m->report(figures, w);
     }

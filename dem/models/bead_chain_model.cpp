@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "dem/figure_keys.hpp"
 #include "dem/scene_spec.hpp"
 #include "dem/simulation_error.hpp"
 #include "io/csv_reader.hpp"
@@ -269,20 +270,20 @@ void BeadChainModel::report(ModelFigures& f, const World& w) const {
     largest = std::max(largest, tension_[k]);
     sum += tension_[k];
   }
-  f.scalars.push_back({"pressure_MPa", pressure_});
-  f.scalars.push_back({"bead_radius_mm", bead_radius_});
-  f.scalars.push_back({"bead_count", static_cast<double>(n)});
-  f.scalars.push_back({"first_bead", static_cast<double>(first_)});
-  f.scalars.push_back({"membrane_length_mm", length});
-  f.scalars.push_back({"membrane_rest_length_mm", rest});
-  f.scalars.push_back({"largest_tension_N_per_mm", largest});
-  f.scalars.push_back({"mean_tension_N_per_mm", sum / static_cast<double>(n)});
-  f.scalars.push_back({"bead_mass_t_per_mm", layout_.bead_mass});
-  f.scalars.push_back({"bead_mass_scale", layout_.bead_mass / layout_.physical_bead_mass});
-  f.series.push_back({"segment_tension_N_per_mm", tension_});
-  f.series.push_back({"segment_length_mm", lengths});
-  f.series.push_back({"segment_rest_length_mm", layout_.rest_length});
-  f.polylines.push_back({"bead_chain_mm", beads});
+  f.scalars.push_back({figure::pressure_MPa, pressure_});
+  f.scalars.push_back({figure::bead_radius_mm, bead_radius_});
+  f.scalars.push_back({figure::bead_count, static_cast<double>(n)});
+  f.scalars.push_back({figure::first_bead, static_cast<double>(first_)});
+  f.scalars.push_back({figure::membrane_length_mm, length});
+  f.scalars.push_back({figure::membrane_rest_length_mm, rest});
+  f.scalars.push_back({figure::largest_tension_N_per_mm, largest});
+  f.scalars.push_back({figure::mean_tension_N_per_mm, sum / static_cast<double>(n)});
+  f.scalars.push_back({figure::bead_mass_t_per_mm, layout_.bead_mass});
+  f.scalars.push_back({figure::bead_mass_scale, layout_.bead_mass / layout_.physical_bead_mass});
+  f.series.push_back({figure::segment_tension_N_per_mm, tension_});
+  f.series.push_back({figure::segment_length_mm, lengths});
+  f.series.push_back({figure::segment_rest_length_mm, layout_.rest_length});
+  f.polylines.push_back({figure::bead_chain_mm, beads});
   // What the membrane puts on each particle: its beads' contact forces (the bead chain's counterpart of
   // the APM's prestress).
   std::vector<Vec2> on_particles(w.particles.size());
@@ -294,7 +295,7 @@ void BeadChainModel::report(ModelFigures& f, const World& w) const {
     else
       on_particles[c.j] += c.force_on_j;
   }
-  f.particle_vectors.push_back({"membrane_force_N_per_mm", on_particles});
+  f.particle_vectors.push_back({figure::membrane_force_N_per_mm, on_particles});
 }
 
 void BeadChainModel::save(StateWriter& out) const {

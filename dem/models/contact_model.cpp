@@ -5,6 +5,7 @@
 
 #include <algorithm>
 
+#include "dem/figure_keys.hpp"
 #include "dem/scene_spec.hpp"
 #include "dem/simulation_error.hpp"
 
@@ -517,8 +518,8 @@ void ContactModel::check_health(const World& w, const RunControls& controls) con
 }
 
 void ContactModel::report(ModelFigures& f, const World&) const {
-  f.scalars.push_back({"stiffest_contact_N_per_mm_per_mm", stiffest_});
-  f.scalars.push_back({"largest_overlap_fraction", deepest_});
+  f.scalars.push_back({figure::stiffest_contact_N_per_mm_per_mm, stiffest_});
+  f.scalars.push_back({figure::largest_overlap_fraction, deepest_});
 }
 
 }  // namespace vac::dem

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "dem/figure_keys.hpp"
 #include "dem/scene_spec.hpp"
 
 namespace vac::dem {
@@ -71,9 +72,9 @@ void PointLoadModel::report(ModelFigures& f, const World& w) const {
   std::vector<double> torque(w.particles.size());
   const double k = factor_ * ramp_factor(w.step);
   for (const PointLoad& l : loads_) applied[l.particle] += k * l.force, torque[l.particle] += k * l.torque;
-  f.scalars.push_back({"load_factor", k});
-  f.particle_vectors.push_back({"point_load_N_per_mm", applied});
-  f.particle_scalars.push_back({"point_torque_N_mm_per_mm", torque});
+  f.scalars.push_back({figure::load_factor, k});
+  f.particle_vectors.push_back({figure::point_load_N_per_mm, applied});
+  f.particle_scalars.push_back({figure::point_torque_N_mm_per_mm, torque});
 }
 
 }  // namespace vac::dem

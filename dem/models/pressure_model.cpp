@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cmath>
 
+#include "dem/figure_keys.hpp"
 #include "dem/scene_spec.hpp"
 #include "skin/compute.hpp"
 #include "skin/length_solve.hpp"
@@ -120,16 +121,16 @@ void PressureModel::add_forces(World& w) {
 }
 
 void PressureModel::report(ModelFigures& f, const World& w) const {
-  f.scalars.push_back({"pressure_MPa", skin_.pressure_MPa});
-  f.scalars.push_back({"skin_radius_mm", radius_});
-  f.scalars.push_back({"skin_length_mm", length()});
-  if (skin_.mode == SkinMode::constant_length) f.scalars.push_back({"target_length_mm", target_length_});
-  if (skin_.mode == SkinMode::elastic) f.scalars.push_back({"rest_length_mm", rest_length_});
-  f.particle_vectors.push_back({"prestress_N_per_mm", prestress_});
-  f.particle_scalars.push_back({"prestress_torque_N_mm_per_mm", torque_});
+  f.scalars.push_back({figure::pressure_MPa, skin_.pressure_MPa});
+  f.scalars.push_back({figure::skin_radius_mm, radius_});
+  f.scalars.push_back({figure::skin_length_mm, length()});
+  if (skin_.mode == SkinMode::constant_length) f.scalars.push_back({figure::target_length_mm, target_length_});
+  if (skin_.mode == SkinMode::elastic) f.scalars.push_back({figure::rest_length_mm, rest_length_});
+  f.particle_vectors.push_back({figure::prestress_N_per_mm, prestress_});
+  f.particle_scalars.push_back({figure::prestress_torque_N_mm_per_mm, torque_});
   if (skin_.record_history) {
-    f.series.push_back({"skin_length_mm", lengths_});
-    f.series.push_back({"skin_radius_mm", radii_});
+    f.series.push_back({figure::skin_length_mm, lengths_});
+    f.series.push_back({figure::skin_radius_mm, radii_});
   }
   // The skin on the current positions, for drawings: its outline, and the direct (through the centre)
   // and skin (at the inflection points) forces of every covered arc.
@@ -141,7 +142,7 @@ void PressureModel::report(ModelFigures& f, const World& w) const {
     disks.push_back({w.particles.position[particle_of(k)], w.particles.radius[particle_of(k)] + skin_.inflation_mm});
   try {
     const Skin skin = compute_skin(disks, radius_, skin_.pressure_MPa);
-    f.polylines.push_back({"skin_outline_mm", skin_outline(skin, disks)});
+    f.polylines.push_back({figure::skin_outline_mm, skin_outline(skin, disks)});
     std::vector<FigureArrow> direct, tension;
     for (const CoveredArc& a : skin.covered) {
       const Disk& d = disks[a.particle];
@@ -149,8 +150,8 @@ void PressureModel::report(ModelFigures& f, const World& w) const {
       tension.push_back({a.start_point, a.prestress.skin_start});
       tension.push_back({a.end_point, a.prestress.skin_end});
     }
-    f.arrows.push_back({"direct_force_N_per_mm", direct});
-    f.arrows.push_back({"skin_force_N_per_mm", tension});
+    f.arrows.push_back({figure::direct_force_N_per_mm, direct});
+    f.arrows.push_back({figure::skin_force_N_per_mm, tension});
   } catch (const InputError&) {
     // A state whose skin no longer closes (a run that blew up) is drawn without it.
   }
