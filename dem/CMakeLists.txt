@@ -18,6 +18,7 @@ add_library(vacuumatics_dem
   scene_reader.cpp
   simulation.cpp
   native_engine.cpp
+  snapshot_builder.cpp
   lammps/lammps_mapping.cpp
   lammps/mpi_context.cpp)
 target_link_libraries(vacuumatics_dem PUBLIC vacuumatics_skin vacuumatics_io OpenMP::OpenMP_CXX)

@@ -10,6 +10,9 @@ namespace vac::dem::figure {
 inline constexpr char stiffest_contact_N_per_mm_per_mm[] = "stiffest_contact_N_per_mm_per_mm";
 inline constexpr char largest_overlap_fraction[] = "largest_overlap_fraction";
 
+// The supports (one vector per supports Model; the Snapshot sums them).
+inline constexpr char reaction_N_per_mm[] = "reaction_N_per_mm";
+
 // The point loads.
 inline constexpr char load_factor[] = "load_factor";
 inline constexpr char point_load_N_per_mm[] = "point_load_N_per_mm";

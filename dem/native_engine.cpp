@@ -9,6 +9,7 @@
 #ifdef VACUUMATICS_HAVE_LAMMPS
 #include "dem/lammps/lammps_engine.hpp"
 #endif
+#include "dem/snapshot_builder.hpp"
 #include "io/atomic_file.hpp"
 
 namespace vac::dem {
@@ -53,30 +54,7 @@ RunReport NativeEngine::run(const RunObserver& o) {
 
 Snapshot NativeEngine::snapshot() const {
   const World& w = sim_.world();
-  const ParticleState& p = w.particles;
-  Snapshot s;
-  s.engine = name();
-  s.position = p.position;
-  s.velocity = p.velocity;
-  s.radius = p.radius;
-  s.angle = p.angle;
-  s.angular_velocity = p.angular_velocity;
-  s.held = p.constraint;
-  s.force = p.force;
-  s.torque = p.torque;
-  for (const ContactPair& c : w.contact_pairs())
-    s.contacts.push_back({c.i, c.j, c.normal_force, c.force_on_j, c.overlap});
-  for (const auto& m : sim_.models()) {
-    ModelFigures f;
-    f.model = m->name();
-    m->report(f, w);
-    s.models.push_back(std::move(f));
-  }
-  s.step = w.step;
-  s.time_s = w.time;
-  s.time_step_s = w.time_step;
-  s.residual = sim_.residual();
-  return s;
+  return build_snapshot(name(), motion_of(w), w, sim_.models(), sim_.residual());
 }
 
 bool NativeEngine::set_control(std::string_view name, double value) {

@@ -59,7 +59,7 @@ struct Snapshot {
     return sum;
   }
   std::vector<Vec2> prestress() const { return particle_vector_sum(figure::prestress_N_per_mm); }
-  std::vector<Vec2> reactions() const { return particle_vector_sum("reaction_N_per_mm"); }
+  std::vector<Vec2> reactions() const { return particle_vector_sum(figure::reaction_N_per_mm); }
 };
 
 }  // namespace vac::dem

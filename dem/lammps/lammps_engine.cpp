@@ -20,6 +20,7 @@
 #include "dem/models/contact_model.hpp"
 #include "dem/models/support_model.hpp"
 #include "dem/native_engine.hpp"
+#include "dem/snapshot_builder.hpp"
 
 namespace vac::dem {
 namespace {
@@ -366,46 +367,36 @@ Snapshot LammpsEngine::snapshot() const {
   const std::vector<double> x = gather_per_atom(lammps_, "x", 3, n), v = gather_per_atom(lammps_, "v", 3, n),
                             omega = gather_per_atom(lammps_, "omega", 3, n), f = gather_per_atom(lammps_, "f", 3, n),
                             torque = gather_per_atom(lammps_, "torque", 3, n);
-  Snapshot s;
-  s.engine = name();
+  SnapshotMotion motion;
   for (std::size_t i = 0; i < n; ++i) {
-    s.position.push_back({x[3 * i], x[3 * i + 1]});
-    s.velocity.push_back({v[3 * i], v[3 * i + 1]});
-    s.angular_velocity.push_back(omega[3 * i + 2]);
-    s.force.push_back({f[3 * i], f[3 * i + 1]});
-    s.torque.push_back(torque[3 * i + 2]);
+    motion.position.push_back({x[3 * i], x[3 * i + 1]});
+    motion.velocity.push_back({v[3 * i], v[3 * i + 1]});
+    motion.angular_velocity.push_back(omega[3 * i + 2]);
+    motion.force.push_back({f[3 * i], f[3 * i + 1]});
+    motion.torque.push_back(torque[3 * i + 2]);
   }
-  s.radius = w.particles.radius;
-  s.angle = w.particles.angle;
-  s.held = w.particles.constraint;
-  s.contacts = contacts();
-  for (const auto& m : shadow_.models()) {
-    ModelFigures figures;
-    figures.model = m->name();
-    if (figures.model == "contact") {
-      // The contact Model's figures from LAMMPS' contacts: the stiffest tangent stiffness and the deepest overlap.
-      const ContactLawParameters& p = setup_.contact.law;
-      double stiffest = 0, deepest = 0;
-      for (const SnapshotContact& c : s.contacts) {
-        const double ri = s.radius[c.i], rj = s.radius[c.j];
-        const ElasticResponse e = p.law == NormalLaw::linear
-                                      ? linear_response(p.linear_stiffness_MPa, c.overlap)
-                                      : hertz_response(hertz_coefficient(p.hertz, ri, rj), c.overlap);
-        stiffest = std::max(stiffest, e.stiffness);
-        deepest = std::max(deepest, c.overlap / std::min(ri, rj));
-      }
-      figures.scalars.push_back({figure::stiffest_contact_N_per_mm_per_mm, stiffest});
-      figures.scalars.push_back({figure::largest_overlap_fraction, deepest});
-    } else {
-      m->report(figures, w);
+  motion.angle = w.particles.angle;
+  motion.contacts = contacts();
+  // The contact Model's figures from LAMMPS' contacts (the World's contact list is not LAMMPS'): the
+  // stiffest tangent stiffness and the deepest overlap.
+  const std::vector<SnapshotContact>& pairs = motion.contacts;
+  const ContactLawParameters& p = setup_.contact.law;
+  auto contact_figures = [&](const Model& m, ModelFigures& figures) {
+    if (std::string_view(m.name()) != "contact") return false;
+    double stiffest = 0, deepest = 0;
+    for (const SnapshotContact& c : pairs) {
+      const double ri = w.particles.radius[c.i], rj = w.particles.radius[c.j];
+      const ElasticResponse e = p.law == NormalLaw::linear
+                                    ? linear_response(p.linear_stiffness_MPa, c.overlap)
+                                    : hertz_response(hertz_coefficient(p.hertz, ri, rj), c.overlap);
+      stiffest = std::max(stiffest, e.stiffness);
+      deepest = std::max(deepest, c.overlap / std::min(ri, rj));
     }
-    s.models.push_back(std::move(figures));
-  }
-  s.step = w.step;
-  s.time_s = w.time;
-  s.time_step_s = w.time_step;
-  s.residual = shadow_.residual();
-  return s;
+    figures.scalars.push_back({figure::stiffest_contact_N_per_mm_per_mm, stiffest});
+    figures.scalars.push_back({figure::largest_overlap_fraction, deepest});
+    return true;
+  };
+  return build_snapshot(name(), std::move(motion), w, shadow_.models(), shadow_.residual(), contact_figures);
 }
 
 bool LammpsEngine::set_control(std::string_view name, double value) {

@@ -7,6 +7,7 @@
 // Scene entry: type = "supports", particles = [indices], hold = "all" | "x" | "y" | "xy" | "rotation".
 #include <vector>
 
+#include "dem/figure_keys.hpp"
 #include "dem/model.hpp"
 #include "io/toml_reader.hpp"
 
@@ -43,7 +44,7 @@ public:
     }
   }
   void report(ModelFigures& f, const World&) const override {
-    f.particle_vectors.push_back({"reaction_N_per_mm", reaction_});
+    f.particle_vectors.push_back({figure::reaction_N_per_mm, reaction_});
   }
 
 private:
