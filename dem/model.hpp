@@ -14,6 +14,7 @@
 #include <string>
 #include <string_view>
 
+#include "dem/contact_force.hpp"
 #include "dem/model_figures.hpp"
 #include "dem/run_controls.hpp"
 #include "dem/spec_writer.hpp"
@@ -50,11 +51,26 @@ public:
   // Restart: the state the next step reads, in this Model's own records.
   virtual void save(StateWriter&) const {}
   virtual void restore(StateReader&, const World&) {}
+  // Whether this Model finds the contacts and their forces (an engine with contacts of its own, LAMMPS,
+  // reports this Model's figures from those).
+  virtual bool computes_contacts() const { return false; }
   // A protocol's control of a running scene (the point loads' "load_factor"); false: not this Model's.
   virtual bool set_control(std::string_view /*name*/, double /*value*/) { return false; }
 };
 
 struct SceneSpec;
+
+// What a Model is, for the code that reasons about a scene's Models without knowing their types (the
+// scene reader, the LAMMPS mapping, the run diagnosis): each Model's spec says it of itself.
+struct ModelTraits {
+  bool skin = false;        // a model of the vacuum's skin: a scene takes one (the APM, the bead chain)
+  bool body_force = false;  // a load on every particle with a net resultant (gravity): it needs supports
+  bool holds = false;       // holds degrees of freedom (supports)
+  bool damps = false;       // damps the motion globally (relaxation = "damped" needs one)
+  // Reads only the particles' state and its own parameters: no contact list, no bodies of its own (so
+  // it runs unchanged inside LAMMPS' fix external callback, on the state gathered there).
+  bool state_only = false;
+};
 
 class ModelSpec {
 public:
@@ -66,6 +82,9 @@ public:
   virtual void describe(SpecWriter& out) const = 0;
   // The vacuum pressure this Model applies (MPa), for the plausibility warnings; none for most Models.
   virtual std::optional<double> vacuum_pressure_MPa() const { return std::nullopt; }
+  virtual ModelTraits traits() const { return {}; }
+  // The contact law this Model applies on the scene's material; none but for the contact Model.
+  virtual std::optional<ContactLawParameters> contact_law(const SceneSpec& /*scene*/) const { return std::nullopt; }
 };
 
 }  // namespace vac::dem

@@ -116,14 +116,11 @@ void read_models(const TomlTable& root, SceneSpec& scene) {
         if (std::string_view(earlier->type()) == type)
           entry.fail("type", "a second '" + type + "' Model: a scene may list it once");
     // Two models of one skin: the APM would trace the beads as particles, and the vacuum would act twice.
-    for (const auto& earlier : scene.models) {
-      const std::string_view other = earlier->type();
-      if ((type == "bead_chain" && other == "atmospheric_pressure") ||
-          (type == "atmospheric_pressure" && other == "bead_chain"))
-        entry.fail("type", "'" + type + "' after '" + std::string(other) +
-                               "': the bead chain and the atmospheric pressure Model "
-                               "are two models of the same skin; a scene takes one");
-    }
+    if (spec->traits().skin)
+      for (const auto& earlier : scene.models)
+        if (earlier->traits().skin)
+          entry.fail("type", "'" + type + "' after '" + std::string(earlier->type()) +
+                                 "': two models of the same skin (the vacuum's); a scene takes one");
     scene.models.push_back(std::move(spec));
   }
 }
@@ -136,9 +133,8 @@ RunControls read_run(const std::optional<TomlTable>& table, const SceneSpec& sce
                  "residual_interval", "threads", "runaway_overlap_fraction", "engine"});
   const std::string relax = run.choice("relaxation", "fire", {"fire", "damped", "none"});
   c.relaxation = relax == "fire" ? Relaxation::fire : relax == "damped" ? Relaxation::damped : Relaxation::none;
-  if (c.relaxation == Relaxation::damped && std::none_of(scene.models.begin(), scene.models.end(), [](const auto& m) {
-        return std::string_view(m->type()) == "damping";
-      }))
+  if (c.relaxation == Relaxation::damped &&
+      std::none_of(scene.models.begin(), scene.models.end(), [](const auto& m) { return m->traits().damps; }))
     run.fail("relaxation", "'damped' needs a damping Model in [[models]]");
   c.max_steps = static_cast<std::uint64_t>(run.integer_in("max_steps", 200000, 1, max_run_steps));
   c.time_step_s = run.number("time_step_s", 0);

@@ -10,9 +10,17 @@
 namespace vac::output {
 namespace {
 
-bool has_model(const dem::SceneSpec& spec, std::string_view type) {
+bool has_contact_model(const dem::SceneSpec& spec) {
   return std::any_of(spec.models.begin(), spec.models.end(),
-                     [&](const auto& m) { return std::string_view(m->type()) == type; });
+                     [&](const auto& m) { return m->contact_law(spec).has_value(); });
+}
+
+// Gravity (a body force) with nothing that holds the packing: it falls and cannot come to rest.
+bool falls_freely(const dem::SceneSpec& spec) {
+  auto any = [&](bool dem::ModelTraits::*trait) {
+    return std::any_of(spec.models.begin(), spec.models.end(), [&](const auto& m) { return m->traits().*trait; });
+  };
+  return any(&dem::ModelTraits::body_force) && !any(&dem::ModelTraits::holds);
 }
 
 }  // namespace
@@ -66,15 +74,13 @@ std::string diagnose_unrelaxed(const dem::SceneSpec& spec, const dem::Snapshot& 
                                  ") mm: " + significant(worst_force / F, 3) + " of the mean contact force, with " +
                                  count_of(contacts_of_worst, "contact", "contacts") + trend);
   std::string hint;
-  if (!has_model(spec, "contact"))
+  if (!has_contact_model(spec))
     hint = "the scene has no contact Model: nothing keeps the particles apart";
-  else if (has_model(spec, "gravity") && !has_model(spec, "supports"))
+  else if (falls_freely(spec))
     hint = "the scene has gravity and no supports: the packing falls; hold some particles with a supports Model";
   else if (contacts_of_worst == 0)
     hint = "particle " + std::to_string(worst) + " touches nothing and is still loaded" +
-           (has_model(spec, "gravity") && !has_model(spec, "supports")
-                ? ": under gravity with no supports it keeps falling"
-                : "");
+           (falls_freely(spec) ? ": under gravity with no supports it keeps falling" : "");
   else if (trend.find("grew") != std::string::npos)
     hint =
         "a residual that grows means a mechanism (a particle or a group free to move: add supports or more contacts) "
@@ -87,11 +93,11 @@ std::string diagnose_unrelaxed(const dem::SceneSpec& spec, const dem::Snapshot& 
 
 std::vector<std::string> scene_warnings(const dem::SceneSpec& spec) {
   std::vector<std::string> w;
-  if (!has_model(spec, "contact"))
+  if (!has_contact_model(spec))
     w.push_back(
         "the scene has no contact Model: the particles will pass through each other (did you mean to add "
         "[[models]] type = \"contact\"?)");
-  if (has_model(spec, "gravity") && !has_model(spec, "supports"))
+  if (falls_freely(spec))
     w.push_back("the scene has gravity but no supports: nothing holds the packing up, so it falls and cannot relax");
   return w;
 }

@@ -193,7 +193,7 @@ void LammpsEngine::on_forces(std::int64_t step, int nlocal, const int* ids, doub
                                 " has a non-finite position or force (NaN): the run blew up");
       auto run_stage = [&](ModelStage stage) {
         for (auto& m : shadow_.models()) {
-          if (m->stage() != stage || std::string_view(m->name()) == "contact") continue;
+          if (m->stage() != stage || m->computes_contacts()) continue;  // LAMMPS has the contacts
           try {
             m->add_forces(w);
           } catch (const InputError& e) {
@@ -382,7 +382,7 @@ Snapshot LammpsEngine::snapshot() const {
   const std::vector<SnapshotContact>& pairs = motion.contacts;
   const ContactLawParameters& p = setup_.contact.law;
   auto contact_figures = [&](const Model& m, ModelFigures& figures) {
-    if (std::string_view(m.name()) != "contact") return false;
+    if (!m.computes_contacts()) return false;
     double stiffest = 0, deepest = 0;
     for (const SnapshotContact& c : pairs) {
       const double ri = w.particles.radius[c.i], rj = w.particles.radius[c.j];

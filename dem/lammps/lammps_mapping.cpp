@@ -20,18 +20,12 @@ std::string exact(double v) {
   return s.str();
 }
 
-const ContactModelSpec* contact_spec_of(const SceneSpec& scene) {
-  const ContactModelSpec* found = nullptr;
+// The law of the scene's contact Model, if it has one.
+std::optional<ContactLawParameters> contact_law_of_scene(const SceneSpec& scene) {
+  std::optional<ContactLawParameters> found;
   for (const auto& m : scene.models)
-    if (const auto* c = dynamic_cast<const ContactModelSpec*>(m.get())) found = c;
+    if (auto law = m->contact_law(scene)) found = law;
   return found;
-}
-
-// The Models that run inside fix external's callback, unchanged: they need only the particles' state
-// and their own parameters, which the callback hands them.
-bool runs_in_callback(std::string_view type) {
-  return type == "atmospheric_pressure" || type == "gravity" || type == "point_loads" || type == "supports" ||
-         type == "damping";
 }
 
 }  // namespace
@@ -59,13 +53,13 @@ double lammps_tsuji_restitution_for_alpha(double alpha) {
 }
 
 LammpsContactMapping map_contact_law(const SceneSpec& scene) {
-  const ContactModelSpec* contact = contact_spec_of(scene);
+  const std::optional<ContactLawParameters> contact = contact_law_of_scene(scene);
   if (!contact)
     throw InputError(
         "engine \"lammps\": the scene has no contact Model; LAMMPS computes the contacts, so the scene needs one "
         "([[models]] type = \"contact\")");
   LammpsContactMapping m;
-  m.law = contact_law_of(scene.material, contact->law, contact->linear_stiffness_MPa);
+  m.law = *contact;
   const ContactLawParameters& law = m.law;
   std::string normal;
   // Our dashpot is c = 2 zeta sqrt(m* k_tangent); LAMMPS' tsuji dashpot is alpha sqrt(m* k_secant). The
@@ -133,12 +127,14 @@ void check_lammps_can_run(const SceneSpec& scene) {
         "min_style fire stops on its own criterion, not on ours. Use relaxation = \"damped\" with a damping "
         "Model (as data/scenes/beam_4x20.toml does), or \"none\"");
   std::size_t contacts = 0;
+  // LAMMPS computes the contacts (pair granular); the other Models run in fix external's callback on
+  // the gathered state, which only a Model that reads nothing else can (ModelTraits::state_only).
   for (const auto& m : scene.models) {
-    const std::string_view type = m->type();
-    if (type == "contact")
+    if (m->contact_law(scene))
       ++contacts;
-    else if (!runs_in_callback(type))
-      throw InputError("engine \"lammps\": the " + std::string(type) + " Model has no LAMMPS mapping");
+    else if (!m->traits().state_only)
+      throw InputError("engine \"lammps\": the " + std::string(m->type()) +
+                       " Model has no LAMMPS mapping (it reads more than the particles' state)");
   }
   if (contacts != 1)
     throw InputError(

@@ -50,6 +50,7 @@ struct BeadChainSpec final : ModelSpec {
 
   const char* type() const override { return "bead_chain"; }
   std::optional<double> vacuum_pressure_MPa() const override { return pressure_MPa; }
+  ModelTraits traits() const override { return {.skin = true}; }
   std::unique_ptr<Model> create(const SceneSpec& scene) const override;
   void describe(SpecWriter& out) const override;
   double spacing() const { return bead_spacing_mm.value_or(2 * bead_radius_mm); }

@@ -22,6 +22,10 @@ ContactLawParameters contact_law_of(const MaterialSpec& m, NormalLaw law, double
   return p;
 }
 
+std::optional<ContactLawParameters> ContactModelSpec::contact_law(const SceneSpec& scene) const {
+  return contact_law_of(scene.material, law, linear_stiffness_MPa);
+}
+
 std::unique_ptr<Model> ContactModelSpec::create(const SceneSpec& scene) const {
   return std::make_unique<ContactModel>(contact_law_of(scene.material, law, linear_stiffness_MPa));
 }

@@ -22,6 +22,7 @@ struct ContactModelSpec final : ModelSpec {
   NormalLaw law = NormalLaw::hertz;
   double linear_stiffness_MPa = 1e4;
   const char* type() const override { return "contact"; }
+  std::optional<ContactLawParameters> contact_law(const SceneSpec& scene) const override;
   std::unique_ptr<Model> create(const SceneSpec& scene) const override;
   void describe(SpecWriter& out) const override;
 };
@@ -35,6 +36,7 @@ class ContactModel final : public Model {
 public:
   explicit ContactModel(ContactLawParameters parameters) : parameters_(parameters) {}
   const char* name() const override { return "contact"; }
+  bool computes_contacts() const override { return true; }
   void initialise(World& world) override;
   void add_forces(World& world) override;
   // The stiffest contact expected: the law's tangent stiffness at 10x the largest Model force

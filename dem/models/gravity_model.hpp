@@ -9,6 +9,7 @@ namespace vac::dem {
 struct GravityModelSpec final : ModelSpec {
   Vec2 acceleration_mm_s2{0, -9810};
   const char* type() const override { return "gravity"; }
+  ModelTraits traits() const override { return {.body_force = true, .state_only = true}; }
   std::unique_ptr<Model> create(const SceneSpec& scene) const override;
   void describe(SpecWriter& out) const override {
     out.value("gx", acceleration_mm_s2.x);

@@ -21,6 +21,7 @@ struct PressureModelSpec final : ModelSpec {
   std::unique_ptr<Model> create(const SceneSpec& scene) const override;
   void describe(SpecWriter& out) const override;
   std::optional<double> vacuum_pressure_MPa() const override { return skin.pressure_MPa; }
+  ModelTraits traits() const override { return {.skin = true, .state_only = true}; }
 };
 std::shared_ptr<const ModelSpec> read_pressure_model(const io::TomlTable& entry, const SceneSpec& scene);
 

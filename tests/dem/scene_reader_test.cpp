@@ -49,6 +49,35 @@ axial_stiffness_N_per_mm = 100.0
   for (std::size_t k = 0; k < s.models.size(); ++k) EXPECT_EQ(s.models[k]->type(), model_types()[k].type);
   EXPECT_EQ(chained.models[0]->type(), model_types().back().type);
   EXPECT_EQ(s.particles.size(), 3u);
+
+  // Each Model says what it is (dem/model.hpp's ModelTraits): the scene reader, the LAMMPS mapping and
+  // the run diagnosis ask these instead of the type names.
+  auto traits_of = [&](std::string_view type) {
+    for (const auto* scene : {&s, &chained})
+      for (const auto& m : scene->models)
+        if (m->type() == type) return std::pair{m->traits(), m->contact_law(*scene).has_value()};
+    ADD_FAILURE() << "no " << type;
+    return std::pair{ModelTraits{}, false};
+  };
+  struct Expected {
+    const char* type;
+    bool skin, body_force, holds, damps, state_only, contact_law;
+  };
+  for (const Expected& e : {Expected{"contact", false, false, false, false, false, true},
+                            Expected{"atmospheric_pressure", true, false, false, false, true, false},
+                            Expected{"gravity", false, true, false, false, true, false},
+                            Expected{"point_loads", false, false, false, false, true, false},
+                            Expected{"supports", false, false, true, false, true, false},
+                            Expected{"damping", false, false, false, true, true, false},
+                            Expected{"bead_chain", true, false, false, false, false, false}}) {
+    const auto [t, law] = traits_of(e.type);
+    EXPECT_EQ(t.skin, e.skin) << e.type;
+    EXPECT_EQ(t.body_force, e.body_force) << e.type;
+    EXPECT_EQ(t.holds, e.holds) << e.type;
+    EXPECT_EQ(t.damps, e.damps) << e.type;
+    EXPECT_EQ(t.state_only, e.state_only) << e.type;
+    EXPECT_EQ(law, e.contact_law) << e.type;
+  }
 }
 
 TEST(SceneReader, AMissingTypeOrGeneratorNamesTheLineAndTheKey) {
