@@ -366,6 +366,262 @@ ConnectivityCertificate connectivity_certificate_from_pairs(std::size_t n, const
   return certificate;
 }
 
+namespace {
+
+// The radii's extremes, and the walk's start: the disk reaching furthest in +x is on the outer boundary,
+// at angle 0 (the first of equals).
+struct RadiiAndStart {
+  double r_min = INFINITY, r_max = 0;
+  std::size_t start = 0;
+};
+RadiiAndStart radii_and_start(const Packing& disks) {
+  RadiiAndStart r;
+  double furthest = disks[0].centre.x + disks[0].radius;
+  for (std::size_t i = 0; i < disks.size(); ++i) {
+    const double radius = disks[i].radius, reach = disks[i].centre.x + radius;
+    r.r_min = radius < r.r_min ? radius : r.r_min;
+    r.r_max = radius > r.r_max ? radius : r.r_max;
+    if (reach > furthest) furthest = reach, r.start = i;
+  }
+  return r;
+}
+
+// Beyond a few radii, the walk's neighbour cells hold most of the packing: restrict them to the disks
+// that can reach the outer boundary at all.
+std::vector<std::size_t> walk_candidates(const Packing& disks, double skin_radius, const RadiiAndStart& radii,
+                                         double filter_inflation, WalkRecord* record) {
+  std::vector<std::size_t> candidates;
+  if (skin_radius > 2.0 * radii.r_max && disks.size() > 256) {
+    candidates = exterior_candidates(disks, std::max(radii.r_max, filter_inflation), radii.r_min);
+    if (record) record->certifiable = false;  // a disk left out now may join the outline later
+  } else {
+    candidates.resize(disks.size());
+    std::iota(candidates.begin(), candidates.end(), 0);
+  }
+  return candidates;
+}
+
+// Ties: where the probe touches three disks at once (exact lattices at R_s = R_p, e.g. the notch at a
+// beam's end), the circle of i enters two inflated disks a and b at the same point P, and rounding
+// alone would decide which comes first. The outer boundary goes on along the circle whose
+// counter-clockwise arc from P leaves the other disk: moving from P along a by e t_a (t_a the unit
+// tangent, P - c_a turned by +90 degrees) changes |x - c_b|^2 by 2 e t_a.(P - c_b), which is
+// 2 e cross(P - c_a, P - c_b) / |P - c_a|. So a goes on where cross(P - c_a, P - c_b) > 0. Turns within
+// 1e-12 rad (1e4 times the angles' rounding) count as ties; the sign of the cross product at a genuine
+// triple point is that of a finite angle between the two radii, far above rounding.
+constexpr double walk_tie_tolerance = 1e-12;
+// With a record: the screen's error taken for the margins (rad), and the turns' own rounding.
+constexpr double walk_screen_error = 1e-6, walk_turn_rounding = 1e-13;
+
+// The walk around the outer boundary of the inflated disks' union, counter-clockwise, one visit after
+// another: from where the circle of a disk is entered, the first point where it enters another
+// inflated disk (next_step), until the first transition comes round again (close_from).
+class OutlineWalk {
+public:
+  // From angle `theta` on the inflated circle of disk i, walking counter-clockwise, the first point where
+  // the circle enters another inflated disk `next`: at exit_angle = phi_i,next - beta_i,next.
+  struct Step {
+    std::size_t next;
+    double exit_angle;
+  };
+
+  OutlineWalk(const Packing& disks, double skin_radius, double r_max, std::vector<std::size_t> candidates,
+              WalkRecord* record)
+      : disks_(disks),
+        skin_radius_(skin_radius),
+        r_max_(r_max),
+        candidates_(std::move(candidates)),
+        grid_(centres_of_candidates(), 2.0 * (r_max + skin_radius)),
+        record_(record) {}
+
+  // The cyclic sequence of visits from `start`, whose first step is `first`.
+  SkinTopology close_from(std::size_t start, const Step& first);
+  Step next_step(std::size_t i, double theta);
+
+private:
+  struct Screened {
+    std::size_t disk;
+    double turn;         // pseudo-angle, skin/walk_screen.hpp
+    double exact = NAN;  // rad, where evaluated
+    double d = 0;
+  };
+  std::vector<Vec2> centres_of_candidates() const {
+    std::vector<Vec2> c(candidates_.size());
+    for (std::size_t k = 0; k < candidates_.size(); ++k) c[k] = disks_[candidates_[k]].centre;
+    return c;
+  }
+  // Every inflated disk the circle of i enters, by its screened turn from `from`; the smallest turn.
+  // With a record, far_slack: how far the nearest disk that does not compete is beyond reach.
+  double screen_neighbours(std::size_t i, Vec2 from, double& far_slack);
+  // The first of those, by the exact turns of every one the screen cannot rule out, ties broken by the
+  // outline's side (above).
+  Step choose(std::size_t i, double theta, double smallest, double& best_turn);
+  // The bounds of this choice (skin/walk_certificate.hpp), kept in pending_ for the visit.
+  void record_choice(std::size_t i, const Step& best, double best_turn, double far_slack);
+
+  const Packing& disks_;
+  const double skin_radius_, r_max_;
+  const std::vector<std::size_t> candidates_;
+  const CellGrid grid_;
+  WalkRecord* record_;
+  std::vector<Screened> screened_;
+  WalkVisitBound pending_;  // the last choice's bounds, for the loop to keep with its visit
+};
+
+double OutlineWalk::screen_neighbours(std::size_t i, Vec2 from, double& far_slack) {
+  const Disk& di = disks_[i];
+  screened_.clear();
+  double smallest = INFINITY;
+  grid_.for_each_near(di.centre, [&](std::size_t k) {
+    const std::size_t j = candidates_[k];
+    if (j == i) return;
+    const Disk& dj = disks_[j];
+    const Vec2 v = dj.centre - di.centre;
+    // Clearly apart without the square root (a relative margin of 1e-12, far above the squares'
+    // rounding, leaves every near case to the exact test below).
+    const double reach = di.radius + dj.radius + 2.0 * skin_radius_;
+    const double squared = v.x * v.x + v.y * v.y;
+    if (squared > reach * reach * (1.0 + 1e-12)) {
+      // (A disk further than reach + the slack so far cannot lower it: no square root for it.)
+      if (record_ && squared < (reach + far_slack) * (reach + far_slack))
+        far_slack = std::min(far_slack, std::sqrt(squared) - reach);
+      return;
+    }
+    const double d = norm(v);
+    if (d >= reach) {  // inflated disks apart (or just touching)
+      if (record_) far_slack = std::min(far_slack, d - reach);
+      return;
+    }
+    if (d <= std::fabs(di.radius - dj.radius)) {  // one inflated disk inside the other
+      if (record_) far_slack = std::min(far_slack, std::fabs(di.radius - dj.radius) - d);
+      return;
+    }
+    const double turn = screened_turn(from, v, d, di.radius, dj.radius, skin_radius_);
+    screened_.push_back({j, turn, NAN, d});
+    smallest = std::min(smallest, turn);
+  });
+  return smallest;
+}
+
+OutlineWalk::Step OutlineWalk::choose(std::size_t i, double theta, double smallest, double& best_turn) {
+  Step best{i, 0};
+  best_turn = INFINITY;
+  const Disk& di = disks_[i];
+  auto point_on_i = [&](double angle) { return di.centre + (di.radius + skin_radius_) * unit_at_angle(angle); };
+  for (Screened& c : screened_) {
+    if (c.turn > smallest + screen_window && c.turn < 4.0 - screen_window) continue;  // cannot be first
+    const std::size_t j = c.disk;
+    const Disk& dj = disks_[j];
+    const Vec2 v = dj.centre - di.centre;
+    const double d = norm(v);
+    const double entry = std::atan2(v.y, v.x) - skin_contact_angle(di.radius, dj.radius, d, skin_radius_).angle;
+    const double turn = detail::wrap_positive(entry - theta);
+    c.exact = turn;
+    if (best.next != i && std::fabs(turn - best_turn) <= walk_tie_tolerance) {
+      const Vec2 p = point_on_i(best.exit_angle);
+      if (cross(p - dj.centre, p - disks_[best.next].centre) > 0) best_turn = turn, best = {j, entry};
+    } else if (turn < best_turn) {
+      best_turn = turn, best = {j, entry};
+    }
+  }
+  return best;
+}
+
+void OutlineWalk::record_choice(std::size_t i, const Step& best, double best_turn, double far_slack) {
+  const Disk& di = disks_[i];
+  const double a = di.radius + skin_radius_;
+  pending_ = {};
+  // Disks beyond the 3 x 3 block are at least its clearance away, which may be a hair over reach
+  // (the cells are reach wide): then the next ring of cells is measured too.
+  const double reach_max = di.radius + r_max_ + 2.0 * skin_radius_;
+  double clearance = grid_.unvisited_clearance(di.centre) - reach_max;
+  if (clearance < 0.25 * grid_.cell_size()) {
+    grid_.for_each_on_ring(di.centre, 2, [&](std::size_t k) {
+      const Disk& dj = disks_[candidates_[k]];
+      const Vec2 v = dj.centre - di.centre;
+      const double reach = di.radius + dj.radius + 2.0 * skin_radius_, squared = v.x * v.x + v.y * v.y;
+      if (squared < (reach + far_slack) * (reach + far_slack))
+        far_slack = std::min(far_slack, std::sqrt(squared) - reach);
+    });
+    clearance = grid_.unvisited_clearance(di.centre, 2) - reach_max;
+  }
+  pending_.far_slack = std::min(far_slack, clearance);
+  pending_.covered_low = best_turn - 1e-13 - walk_turn_rounding;  // the loop's empty-arc threshold, 1e-13 rad
+  pending_.covered_high = two_pi - best_turn - 1e-13 - walk_turn_rounding;
+  double winner_pseudo = 0;
+  for (const Screened& c : screened_)
+    if (c.disk == best.next) winner_pseudo = c.turn, pending_.winner = {c.d, a, disks_[c.disk].radius + skin_radius_};
+  pending_.competitors_begin = static_cast<std::uint32_t>(record_->competitors.size());
+  for (const Screened& c : screened_) {
+    if (c.disk == best.next) continue;
+    WalkCompetitor w;
+    w.triangle = {c.d, a, disks_[c.disk].radius + skin_radius_};
+    const bool exact = !std::isnan(c.exact);
+    w.order_margin = (exact ? c.exact - best_turn : c.turn - winner_pseudo - 2.0 * walk_screen_error) -
+                     walk_tie_tolerance - walk_turn_rounding;
+    w.wrap_margin = exact ? two_pi - c.exact - walk_turn_rounding : 4.0 - c.turn - walk_screen_error;
+    record_->competitors.push_back(w);
+  }
+  pending_.competitors_end = static_cast<std::uint32_t>(record_->competitors.size());
+}
+
+OutlineWalk::Step OutlineWalk::next_step(std::size_t i, double theta) {
+  double far_slack = INFINITY;  // recorded only
+  const double smallest = screen_neighbours(i, unit_at_angle(theta), far_slack);
+  double best_turn;
+  const Step best = choose(i, theta, smallest, best_turn);
+  if (record_ && best.next != i) record_choice(i, best, best_turn, far_slack);
+  return best;
+}
+
+SkinTopology OutlineWalk::close_from(std::size_t start, const Step& first) {
+  SkinTopology topology;
+  topology.particle.push_back(start);
+  if (record_) record_->visits.emplace_back();  // the start's bounds: its choice from where the walk closes
+  std::size_t current = first.next;
+  std::size_t previous = start;
+  // Bounds: an outline visits a disk at most 2 (N - 1) times in all (the boundary of a union of N disks
+  // has at most 6 N - 12 arcs, and each visit here ends one), so 4 N + 16 visits, and as many again
+  // skipped empty arcs, mean the walk is not closing.
+  const std::size_t step_limit = 4 * disks_.size() + 16, turn_limit = 2 * step_limit;
+  for (std::size_t turn = 0;; ++turn) {
+    if (turn > turn_limit)
+      throw InputError("the skin walk did not close after " + std::to_string(turn_limit) +
+                       " turns (degenerate packing: several disks touch the probe at once?)");
+    // Enter `current` where it leaves the inflated disk of `previous`: at phi_ji + beta_ji.
+    const Disk& dc = disks_[current];
+    const Vec2 back = disks_[previous].centre - dc.centre;
+    const double enter = std::atan2(back.y, back.x) +
+                         skin_contact_angle(dc.radius, disks_[previous].radius, norm(back), skin_radius_).angle;
+    const Step s = next_step(current, enter);
+    pending_.entered_from = {norm(back), dc.radius + skin_radius_, disks_[previous].radius + skin_radius_};
+    if (current == start && s.next == first.next) {  // the first transition again: closed
+      if (record_) record_->visits.front() = pending_;
+      break;
+    }
+    // A probe that touches three disks at once (exact lattices at special R_s) may hand us a disk whose
+    // covered arc is empty, or a rounding error below zero. Such a disk carries no skin: go on from the
+    // disk before it. 1e-13 rad is ~100x the angles' rounding, and a genuine arc that small carries at
+    // most 1e-13 (R_p + R_s) P_v.
+    const double covered = detail::wrap_positive(s.exit_angle - enter);
+    if ((covered < 1e-13 || covered > two_pi - 1e-13) && current != start && s.next != previous) {
+      if (record_) record_->certifiable = false;
+      current = s.next;
+      continue;
+    }
+    topology.particle.push_back(current);
+    if (record_) record_->visits.push_back(pending_);
+    if (topology.particle.size() > step_limit)
+      throw InputError("the skin walk did not close after " + std::to_string(step_limit) +
+                       " visits (degenerate packing: several disks touch the probe at once?)");
+    previous = current;
+    current = s.next;
+  }
+  return topology;
+}
+
+}  // namespace
+
 namespace detail {
 
 double validate_packing(const Packing& disks, double skin_radius) { return validate(disks, skin_radius); }
@@ -390,215 +646,37 @@ double connectivity_slack(const Packing& disks, const ConnectivityCertificate& c
   return std::max(slack, 0.0);
 }
 
+// The trace in its steps: the radii and the start, the connectivity proof, the walk's candidates, the
+// walk.
 SkinTopology trace_skin_unscaled(const Packing& disks, double skin_radius, double unit,
                                  ConnectivityCertificate* certificate, WalkRecord* record) {
   if (record) *record = {};
-  // The radii's extremes, and the start: the disk reaching furthest in +x is on the outer boundary, at
-  // angle 0 (the first of equals).
-  double r_min = INFINITY, r_max = 0, furthest = disks[0].centre.x + disks[0].radius;
-  std::size_t start = 0;
-  for (std::size_t i = 0; i < disks.size(); ++i) {
-    const double r = disks[i].radius, reach = disks[i].centre.x + r;
-    r_min = r < r_min ? r : r_min;
-    r_max = r > r_max ? r : r_max;
-    if (reach > furthest) furthest = reach, start = i;
-  }
+  const RadiiAndStart radii = radii_and_start(disks);
+  const std::size_t start = radii.start;
 
   // Whether the inflated disks are one cluster, tested at s_check <= R_s first (connected there implies
   // connected at R_s); a certificate from an earlier trace of this packing spares the search.
-  const double s_check = std::min(skin_radius, r_max);
+  const double s_check = std::min(skin_radius, radii.r_max);
   double filter_inflation = s_check;
   if (certificate && tree_still_connects(disks, certificate->edges, s_check)) {
     ++certificate->reuses;
   } else {
     if (certificate) ++certificate->searches, certificate->edges.clear();
-    trace_connectivity(disks, skin_radius, r_max, s_check, start, unit, filter_inflation,
+    trace_connectivity(disks, skin_radius, radii.r_max, s_check, start, unit, filter_inflation,
                        certificate ? &certificate->edges : nullptr);
   }
 
-  SkinTopology topology;
   if (disks.size() == 1) {
+    SkinTopology topology;
     topology.particle = {0};
     return topology;
   }
 
-  // Beyond a few radii, the walk's neighbour cells hold most of the packing; restrict them to the disks
-  // that can reach the outer boundary at all.
-  std::vector<std::size_t> candidates;
-  if (skin_radius > 2.0 * r_max && disks.size() > 256) {
-    candidates = exterior_candidates(disks, std::max(r_max, filter_inflation), r_min);
-    if (record) record->certifiable = false;  // a disk left out now may join the outline later
-  } else {
-    candidates.resize(disks.size());
-    std::iota(candidates.begin(), candidates.end(), 0);
-  }
-  std::vector<Vec2> candidate_centres(candidates.size());
-  for (std::size_t k = 0; k < candidates.size(); ++k) candidate_centres[k] = disks[candidates[k]].centre;
-  const CellGrid grid(candidate_centres, 2.0 * (r_max + skin_radius));
-
-  // From angle `theta` on the inflated circle of disk i, walking counter-clockwise, the first point
-  // where the circle enters another inflated disk j: at phi_ij - beta_ij (beta = skin_contact_angle).
-  struct Step {
-    std::size_t next;
-    double exit_angle;
-  };
-  //
-  // Ties: where the probe touches three disks at once (exact lattices at R_s = R_p, e.g. the notch at a
-  // beam's end), the circle of i enters two inflated disks a and b at the same point P, and rounding
-  // alone would decide which comes first. The outer boundary goes on along the circle whose
-  // counter-clockwise arc from P leaves the other disk: moving from P along a by e t_a (t_a the unit
-  // tangent, P - c_a turned by +90 degrees) changes |x - c_b|^2 by 2 e t_a.(P - c_b), which is
-  // 2 e cross(P - c_a, P - c_b) / |P - c_a|. So a goes on where cross(P - c_a, P - c_b) > 0. Turns within
-  // 1e-12 rad (1e4 times the angles' rounding) count as ties; the sign of the cross product at a genuine
-  // triple point is that of a finite angle between the two radii, far above rounding.
-  constexpr double tie_tolerance = 1e-12;
-  struct Screened {
-    std::size_t disk;
-    double turn;         // pseudo-angle, skin_walk_screen.hpp
-    double exact = NAN;  // rad, where evaluated
-    double d = 0;
-  };
-  std::vector<Screened> screened;
-  // With a record: the bounds of the last call's choice (skin/walk_certificate.hpp), for the loop to keep
-  // with its visit. The screen's error taken for the margins (rad), and the turns' own rounding.
-  constexpr double screen_error = 1e-6, turn_rounding = 1e-13;
-  WalkVisitBound pending;
-  auto next_step = [&](std::size_t i, double theta) -> Step {
-    Step best{i, 0};
-    double best_turn = INFINITY;
-    const Disk& di = disks[i];
-    auto point_on_i = [&](double angle) { return di.centre + (di.radius + skin_radius) * unit_at_angle(angle); };
-    const Vec2 from = unit_at_angle(theta);
-    screened.clear();
-    double smallest = INFINITY;
-    double far_slack = INFINITY;  // recorded only
-    grid.for_each_near(di.centre, [&](std::size_t k) {
-      const std::size_t j = candidates[k];
-      if (j == i) return;
-      const Disk& dj = disks[j];
-      const Vec2 v = dj.centre - di.centre;
-      // Clearly apart without the square root (a relative margin of 1e-12, far above the squares'
-      // rounding, leaves every near case to the exact test below).
-      const double reach = di.radius + dj.radius + 2.0 * skin_radius;
-      const double squared = v.x * v.x + v.y * v.y;
-      if (squared > reach * reach * (1.0 + 1e-12)) {
-        // (A disk further than reach + the slack so far cannot lower it: no square root for it.)
-        if (record && squared < (reach + far_slack) * (reach + far_slack))
-          far_slack = std::min(far_slack, std::sqrt(squared) - reach);
-        return;
-      }
-      const double d = norm(v);
-      if (d >= reach) {  // inflated disks apart (or just touching)
-        if (record) far_slack = std::min(far_slack, d - reach);
-        return;
-      }
-      if (d <= std::fabs(di.radius - dj.radius)) {  // one inflated disk inside the other
-        if (record) far_slack = std::min(far_slack, std::fabs(di.radius - dj.radius) - d);
-        return;
-      }
-      const double turn = screened_turn(from, v, d, di.radius, dj.radius, skin_radius);
-      screened.push_back({j, turn, NAN, d});
-      smallest = std::min(smallest, turn);
-    });
-    for (Screened& c : screened) {
-      if (c.turn > smallest + screen_window && c.turn < 4.0 - screen_window) continue;  // cannot be first
-      const std::size_t j = c.disk;
-      const Disk& dj = disks[j];
-      const Vec2 v = dj.centre - di.centre;
-      const double d = norm(v);
-      const double entry = std::atan2(v.y, v.x) - skin_contact_angle(di.radius, dj.radius, d, skin_radius).angle;
-      const double turn = detail::wrap_positive(entry - theta);
-      c.exact = turn;
-      if (best.next != i && std::fabs(turn - best_turn) <= tie_tolerance) {
-        const Vec2 p = point_on_i(best.exit_angle);
-        if (cross(p - dj.centre, p - disks[best.next].centre) > 0) best_turn = turn, best = {j, entry};
-      } else if (turn < best_turn) {
-        best_turn = turn, best = {j, entry};
-      }
-    }
-    if (record && best.next != i) {
-      const double a = di.radius + skin_radius;
-      pending = {};
-      // Disks beyond the 3 x 3 block are at least its clearance away, which may be a hair over reach
-      // (the cells are reach wide): then the next ring of cells is measured too.
-      const double reach_max = di.radius + r_max + 2.0 * skin_radius;
-      double clearance = grid.unvisited_clearance(di.centre) - reach_max;
-      if (clearance < 0.25 * grid.cell_size()) {
-        grid.for_each_on_ring(di.centre, 2, [&](std::size_t k) {
-          const Disk& dj = disks[candidates[k]];
-          const Vec2 v = dj.centre - di.centre;
-          const double reach = di.radius + dj.radius + 2.0 * skin_radius, squared = v.x * v.x + v.y * v.y;
-          if (squared < (reach + far_slack) * (reach + far_slack))
-            far_slack = std::min(far_slack, std::sqrt(squared) - reach);
-        });
-        clearance = grid.unvisited_clearance(di.centre, 2) - reach_max;
-      }
-      pending.far_slack = std::min(far_slack, clearance);
-      pending.covered_low = best_turn - 1e-13 - turn_rounding;  // the loop's empty-arc threshold, 1e-13 rad
-      pending.covered_high = two_pi - best_turn - 1e-13 - turn_rounding;
-      double winner_pseudo = 0;
-      for (const Screened& c : screened)
-        if (c.disk == best.next) winner_pseudo = c.turn, pending.winner = {c.d, a, disks[c.disk].radius + skin_radius};
-      pending.competitors_begin = static_cast<std::uint32_t>(record->competitors.size());
-      for (const Screened& c : screened) {
-        if (c.disk == best.next) continue;
-        WalkCompetitor w;
-        w.triangle = {c.d, a, disks[c.disk].radius + skin_radius};
-        const bool exact = !std::isnan(c.exact);
-        w.order_margin =
-            (exact ? c.exact - best_turn : c.turn - winner_pseudo - 2.0 * screen_error) - tie_tolerance - turn_rounding;
-        w.wrap_margin = exact ? two_pi - c.exact - turn_rounding : 4.0 - c.turn - screen_error;
-        record->competitors.push_back(w);
-      }
-      pending.competitors_end = static_cast<std::uint32_t>(record->competitors.size());
-    }
-    return best;
-  };
-
-  const Step first = next_step(start, 0.0);
+  OutlineWalk walk(disks, skin_radius, radii.r_max,
+                   walk_candidates(disks, skin_radius, radii, filter_inflation, record), record);
+  const OutlineWalk::Step first = walk.next_step(start, 0.0);
   if (first.next == start) throw InputError("disk " + std::to_string(start) + " touches no other inflated disk");
-  topology.particle.push_back(start);
-  if (record) record->visits.emplace_back();  // the start's bounds: its choice from where the walk closes
-  std::size_t current = first.next;
-  std::size_t previous = start;
-  // Bounds: an outline visits a disk at most 2 (N - 1) times in all (the boundary of a union of N disks
-  // has at most 6 N - 12 arcs, and each visit here ends one), so 4 N + 16 visits, and as many again
-  // skipped empty arcs, mean the walk is not closing.
-  const std::size_t step_limit = 4 * disks.size() + 16, turn_limit = 2 * step_limit;
-  for (std::size_t turn = 0;; ++turn) {
-    if (turn > turn_limit)
-      throw InputError("the skin walk did not close after " + std::to_string(turn_limit) +
-                       " turns (degenerate packing: several disks touch the probe at once?)");
-    // Enter `current` where it leaves the inflated disk of `previous`: at phi_ji + beta_ji.
-    const Disk& dc = disks[current];
-    const Vec2 back = disks[previous].centre - dc.centre;
-    const double enter = std::atan2(back.y, back.x) +
-                         skin_contact_angle(dc.radius, disks[previous].radius, norm(back), skin_radius).angle;
-    const Step s = next_step(current, enter);
-    pending.entered_from = {norm(back), dc.radius + skin_radius, disks[previous].radius + skin_radius};
-    if (current == start && s.next == first.next) {  // the first transition again: closed
-      if (record) record->visits.front() = pending;
-      break;
-    }
-    // A probe that touches three disks at once (exact lattices at special R_s) may hand us a disk whose
-    // covered arc is empty, or a rounding error below zero. Such a disk carries no skin: go on from the
-    // disk before it. 1e-13 rad is ~100x the angles' rounding, and a genuine arc that small carries at
-    // most 1e-13 (R_p + R_s) P_v.
-    const double covered = detail::wrap_positive(s.exit_angle - enter);
-    if ((covered < 1e-13 || covered > two_pi - 1e-13) && current != start && s.next != previous) {
-      if (record) record->certifiable = false;
-      current = s.next;
-      continue;
-    }
-    topology.particle.push_back(current);
-    if (record) record->visits.push_back(pending);
-    if (topology.particle.size() > step_limit)
-      throw InputError("the skin walk did not close after " + std::to_string(step_limit) +
-                       " visits (degenerate packing: several disks touch the probe at once?)");
-    previous = current;
-    current = s.next;
-  }
-  return topology;
+  return walk.close_from(start, first);
 }
 
 }  // namespace detail
