@@ -37,8 +37,10 @@ endif()
 
 # The native half of the outside reference problem tests/lammps/pour_release/run.sh (not a test: it needs
 # LAMMPS' examples and takes a few seconds).
-add_executable(pour_release_native lammps/pour_release/pour_release_native.cpp)
-target_link_libraries(pour_release_native PRIVATE vacuumatics_dem)
+if(NOT VACUUMATICS_SANITIZE)  # (a program to run by hand, not a test: the sanitizer build has no use for it)
+  add_executable(pour_release_native lammps/pour_release/pour_release_native.cpp)
+  target_link_libraries(pour_release_native PRIVATE vacuumatics_dem)
+endif()
 
 # The README and docs/ tested: every command of their shell and Python blocks is run and, where a block
 # shows its output, compared to it (tests/docs/check_docs.py). Release build only: the sanitizer build's
