@@ -1,7 +1,7 @@
 // Four gaps' ends at once: the operations of skin_contact_turns (analytic/edge_particle.cpp) and of the
 // gap's direction in skin/evaluate.cpp, lane by lane in the same order. The build has no -march and
 // contracts nothing (-ffp-contract=off), so each lane rounds as the scalar code does;
-// tests/skin/gap_turns_test.cpp compares them bit for bit.
+// tests/skin/skin_gap_turns_test.cpp compares them bit for bit.
 #include "skin/gap_turns.hpp"
 
 #include <immintrin.h>
