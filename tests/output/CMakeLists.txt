@@ -1,4 +1,4 @@
 vacuumatics_test(test_output
-  SOURCES network_figure_test.cpp
+  SOURCES network_figure_test.cpp figure_columns_test.cpp
   LIBS vacuumatics_output
   LABELS output)
