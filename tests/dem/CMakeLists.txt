@@ -3,7 +3,7 @@ vacuumatics_test(test_dem_physics
   LIBS vacuumatics_dem GSL::gsl
   LABELS dem)
 vacuumatics_test(test_dem_engine
-  SOURCES contact_list_test.cpp contact_model_test.cpp restart_test.cpp scene_reader_test.cpp friction_test.cpp
+  SOURCES contact_list_test.cpp contact_model_test.cpp contact_force_3d_test.cpp restart_test.cpp scene_reader_test.cpp friction_test.cpp
   LIBS vacuumatics_dem
   LABELS dem)
 
