@@ -201,10 +201,10 @@ TEST(SphereContact, InAPlaneTheLawIsTheTwoDimensionalOne) {
 // Oblique frictional impacts of two free spheres (solid, I = 2/5 m r^2), by velocity Verlet with the
 // kernel. At every evaluation the pair's moment about the origin, x_i x F_i + x_j x F_j + tau_i + tau_j,
 // is zero to round-off (1e-15 of d |F|: the arms add up to the centre distance; arms r_i and r_j would
-// leave a couple delta |F_t|: 5e-5 of it, measured here). Verlet then conserves both momenta exactly but for rounding, which
-// accumulates as a random walk over the 16000 kicks (sqrt(16000) eps = 1.4e-14): the linear momentum to
-// 1e-14 of m v, the angular one about the origin (sum m x x v + I w) to 1e-13 of its scale (1.4e-14 to
-// 1.6e-14 measured).
+// leave a couple delta |F_t|, 5e-5 of it here). Verlet then conserves both momenta exactly but for
+// rounding, which accumulates as a random walk over the 16000 kicks (sqrt(16000) eps = 1.4e-14): the
+// linear momentum to 1e-14 of m v, the angular one about the origin (sum m x x v + I w) to 1e-13 of its
+// scale (1.4e-14 to 1.6e-14 measured).
 TEST(SphereContact, FrictionalImpactsConserveLinearAndAngularMomentum) {
   SphereLawParameters p;
   p.damping_ratio = damping_ratio_from_restitution(0.6);
