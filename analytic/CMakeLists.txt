@@ -5,5 +5,6 @@ add_library(vacuumatics_analytic
   packing_generators.cpp
   contact_network.cpp
   truss_solve.cpp
-  supported_network.cpp)
+  supported_network.cpp
+  sphere_packings.cpp)
 target_link_libraries(vacuumatics_analytic PUBLIC vacuumatics_core GSL::gsl Eigen3::Eigen)

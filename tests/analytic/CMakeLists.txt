@@ -10,3 +10,7 @@ vacuumatics_test(test_cell_grid
   SOURCES cell_grid_test.cpp
   LIBS vacuumatics_core
   LABELS analytic)
+vacuumatics_test(test_sphere_packings
+  SOURCES sphere_packings_test.cpp
+  LIBS vacuumatics_analytic
+  LABELS analytic)
