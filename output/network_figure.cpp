@@ -178,200 +178,268 @@ std::string escaped(const std::string& text) {
 
 }  // namespace
 
-void render_network_svg(const NetworkFigure& f, std::ostream& out) {
+namespace {
+
+// Where the drawing goes: its extent over what can be drawn, the canvas, the force scale.
+struct NetworkLayout {
+  double half_w = 0, half_h = 0, r_mean = 1, drawing_h = 0;
+  std::size_t drawn_particles = 0;
+  Canvas canvas{0, 0, 1, 0};
+  ForceScale forces;
+  bool raster = false;  // above max_vector_particles the drawing is pixels (output/network_raster.hpp)
+};
+
+constexpr double figure_width = 960, figure_margin = 20, figure_max_height = 1600;
+
+NetworkLayout layout_of(const NetworkFigure& f) {
+  NetworkLayout l;
   // The drawing's extent, over what can be drawn (non-finite particles are counted and named below).
   double x0 = INFINITY, x1 = -INFINITY, y0 = INFINITY, y1 = -INFINITY, r_sum = 0;
-  std::size_t drawn_particles = 0;
   for (const Disk& d : f.particles) {
     if (!drawable(d)) continue;
     x0 = std::min(x0, d.centre.x - d.radius), x1 = std::max(x1, d.centre.x + d.radius);
     y0 = std::min(y0, d.centre.y - d.radius), y1 = std::max(y1, d.centre.y + d.radius);
-    r_sum += d.radius, ++drawn_particles;
+    r_sum += d.radius, ++l.drawn_particles;
   }
-  const double r_mean = drawn_particles ? r_sum / static_cast<double>(drawn_particles) : 1.0;
+  l.r_mean = l.drawn_particles ? r_sum / static_cast<double>(l.drawn_particles) : 1.0;
   for (const auto& line : f.outline)
     for (Vec2 p : line)
       if (finite(p)) x0 = std::min(x0, p.x), x1 = std::max(x1, p.x), y0 = std::min(y0, p.y), y1 = std::max(y1, p.y);
   if (!(x1 > x0)) x0 = 0, x1 = 1;
   if (!(y1 > y0)) y0 = 0, y1 = 1;
   // Room for the arrows; halves wherever a span could overflow (coordinates near 1.8e308).
-  x0 -= 2 * r_mean, x1 += 2 * r_mean, y0 -= 2 * r_mean, y1 += 2 * r_mean;
-  const double width = 960, margin = 20, max_height = 1600;
-  const double half_w = 0.5 * x1 - 0.5 * x0, half_h = 0.5 * y1 - 0.5 * y0;
-  const double scale =
-      std::min((width - 2 * margin) / (2 * half_w), (max_height - 2 * margin) / (2 * half_h));  // px per mm
-  const Canvas c{x0, y1, scale, margin};
-  const double drawing_h = 2 * half_h * scale + 2 * margin;
-  const ForceScale forces = force_scale(f);
+  x0 -= 2 * l.r_mean, x1 += 2 * l.r_mean, y0 -= 2 * l.r_mean, y1 += 2 * l.r_mean;
+  l.half_w = 0.5 * x1 - 0.5 * x0, l.half_h = 0.5 * y1 - 0.5 * y0;
+  const double scale = std::min((figure_width - 2 * figure_margin) / (2 * l.half_w),
+                                (figure_max_height - 2 * figure_margin) / (2 * l.half_h));  // px per mm
+  l.canvas = Canvas{x0, y1, scale, figure_margin};
+  l.drawing_h = 2 * l.half_h * scale + 2 * figure_margin;
+  l.forces = force_scale(f);
+  l.raster = l.drawn_particles > max_vector_particles;
+  return l;
+}
 
-  // Which keys the legend needs.
-  const bool any_tension =
-      std::any_of(f.contacts.begin(), f.contacts.end(), [](const NetworkContact& k) { return k.tension; });
-  bool any_support = false, any_roller_x = false, any_roller_y = false, any_rotation = false;
-  auto is_bead = [&](std::size_t i) { return i >= f.bead_first && i < f.bead_first + f.bead_count; };
+// What the legend shows: which holds and marks occur, and the arrows' scales (mm per N/mm).
+struct LegendNeeds {
+  bool any_tension = false, any_support = false, any_roller_x = false, any_roller_y = false, any_rotation = false;
+  double p_max = 0, l_max = 0, p_mm = 0, l_mm = 0;  // prestress and load arrows: largest (N/mm), mm per N/mm
+  double t_max = 0;                                 // the membrane's largest tension (N/mm): its scale of widths
+  int keys = 0;
+};
+
+bool is_bead(const NetworkFigure& f, std::size_t i) { return i >= f.bead_first && i < f.bead_first + f.bead_count; }
+
+LegendNeeds legend_needs(const NetworkFigure& f, const NetworkLayout& l) {
+  LegendNeeds n;
+  n.any_tension = std::any_of(f.contacts.begin(), f.contacts.end(), [](const NetworkContact& k) { return k.tension; });
   for (std::size_t i = 0; i < f.held.size() && i < f.particles.size(); ++i) {
-    if (is_bead(i)) continue;
+    if (is_bead(f, i)) continue;
     const std::uint8_t h = f.held[i];
-    any_support |= (h & 3) == 3, any_roller_x |= (h & 3) == 1, any_roller_y |= (h & 3) == 2,
-        any_rotation |= (h & 4) != 0;
+    n.any_support |= (h & 3) == 3, n.any_roller_x |= (h & 3) == 1, n.any_roller_y |= (h & 3) == 2,
+        n.any_rotation |= (h & 4) != 0;
   }
-  const double p_max = largest_arrow({&f.direct, &f.skin}), l_max = largest_arrow({&f.loads, &f.reactions});
-  const double p_mm = p_max > 0 ? 1.5 * r_mean / p_max : 0, l_mm = l_max > 0 ? 3 * r_mean / l_max : 0;  // mm per N/mm
-  const std::size_t not_drawn = f.particles.size() - drawn_particles;
-  const int keys = 2 * (p_mm > 0) + !f.loads.empty() + !f.reactions.empty() + !f.membrane.empty() + !f.opened.empty() +
-                   any_tension + any_support + any_roller_x + any_roller_y + any_rotation + (f.bead_count > 0) +
-                   (forces.not_finite > 0);
-  const double legend_h = std::max(110.0, 52.0 + 18.0 * std::ceil(keys / 2.0)) + (not_drawn ? 16 : 0) +
-                          (drawn_particles > max_vector_particles ? 16 : 0),
-               H = drawing_h + legend_h;
-  out << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << width
-      << "\" height=\"" << H << "\" viewBox=\"0 0 " << width << ' ' << H
-      << "\" font-family=\"sans-serif\" font-size=\"12\">\n"
-      << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
-
-  auto both_drawable = [&](const NetworkContact& k) {
-    return k.i < f.particles.size() && k.j < f.particles.size() && drawable(f.particles[k.i]) &&
-           drawable(f.particles[k.j]);
-  };
-  double t_max = 0;  // the membrane's largest tension (N/mm): its scale of widths
+  n.p_max = largest_arrow({&f.direct, &f.skin}), n.l_max = largest_arrow({&f.loads, &f.reactions});
+  n.p_mm = n.p_max > 0 ? 1.5 * l.r_mean / n.p_max : 0, n.l_mm = n.l_max > 0 ? 3 * l.r_mean / n.l_max : 0;
+  n.keys = 2 * (n.p_mm > 0) + !f.loads.empty() + !f.reactions.empty() + !f.membrane.empty() + !f.opened.empty() +
+           n.any_tension + n.any_support + n.any_roller_x + n.any_roller_y + n.any_rotation + (f.bead_count > 0) +
+           (l.forces.not_finite > 0);
   for (double t : f.membrane_tension)
-    if (std::isfinite(t)) t_max = std::max(t_max, t);
-  // Above max_vector_particles the drawing is pixels (output/network_raster.hpp), the legend vectors.
-  const bool raster = drawn_particles > max_vector_particles;
-  if (raster) {
-    std::vector<RasterLine> lines;
-    for (const NetworkContact& k : f.contacts)
-      if (both_drawable(k) && !k.tension && std::isfinite(k.force) && k.force > 0) {
-        const Vec2 a = f.particles[k.i].centre, b = f.particles[k.j].centre;
-        lines.push_back({{c.px(a), c.py(a)}, {c.px(b), c.py(b)}, forces.t(k.force)});
-      }
-    for (const auto& line : f.outline)
-      for (std::size_t k = 0; k + 1 < line.size(); ++k)
-        if (finite(line[k]) && finite(line[k + 1]))
-          lines.push_back({{c.px(line[k]), c.py(line[k])}, {c.px(line[k + 1]), c.py(line[k + 1])}, -1});
-    out << "<image x=\"0\" y=\"0\" width=\"" << width << "\" height=\"" << std::ceil(drawing_h) << "\" href=\""
-        << network_png_data_uri(static_cast<int>(width), static_cast<int>(std::ceil(drawing_h)), lines, colour_at)
-        << "\"/>\n";
-  } else {
-    // Particles: a support (x and y held) dark with a ground triangle under it, a roller (one direction
-    // held) with its guide on the held side, a rotation lock as a small square at the centre; a bead
-    // chain's beads in the membrane's colour, whatever they hold.
-    for (std::size_t i = 0; i < f.particles.size(); ++i) {
-      const Disk& d = f.particles[i];
-      if (!drawable(d)) continue;
-      const std::uint8_t h = i < f.held.size() && !is_bead(i) ? f.held[i] : 0;
-      const double cx = c.px(d.centre), cy = c.py(d.centre), r = d.radius * c.scale;
-      const bool support = (h & 3) == 3;
-      out << "<circle cx=\"" << cx << "\" cy=\"" << cy << "\" r=\"" << r << "\" fill=\""
-          << (is_bead(i) ? "#fde3c8"
-              : support  ? "#9a9a9a"
-                         : "#f2f2f2")
-          << "\" stroke=\"" << (is_bead(i) ? "#e6770b" : "#999") << "\" stroke-width=\"0.7\"/>\n";
-      const double g = std::max(4.0, 0.6 * r);  // the symbols' size (px)
-      if (support)
-        out << "<polygon points=\"" << cx << ',' << cy + r << ' ' << cx - g << ',' << cy + r + g << ' ' << cx + g << ','
-            << cy + r + g << "\" fill=\"#555\"/>\n";
-      else if ((h & 3) == 1)  // x held: a vertical guide left of the disk
-        out << "<line x1=\"" << cx - r - 2 << "\" y1=\"" << cy - g << "\" x2=\"" << cx - r - 2 << "\" y2=\"" << cy + g
-            << "\" stroke=\"#555\" stroke-width=\"2.5\"/>\n";
-      else if ((h & 3) == 2)  // y held: a horizontal guide under it
-        out << "<line x1=\"" << cx - g << "\" y1=\"" << cy + r + 2 << "\" x2=\"" << cx + g << "\" y2=\"" << cy + r + 2
-            << "\" stroke=\"#555\" stroke-width=\"2.5\"/>\n";
-      if (h & 4) {
-        const double q = std::clamp(0.25 * r, 1.5, 5.0);
-        out << "<rect x=\"" << cx - q << "\" y=\"" << cy - q << "\" width=\"" << 2 * q << "\" height=\"" << 2 * q
-            << "\" fill=\"#555\"/>\n";
-      }
-    }
-    // Contacts: width and colour by F_n on one scale.
-    const double max_px = std::clamp(0.35 * r_mean * c.scale, 2.0, 12.0);
-    for (const NetworkContact& k : f.contacts) {
-      if (!both_drawable(k)) continue;
-      const Vec2 a = f.particles[k.i].centre, b = f.particles[k.j].centre;
-      const std::string line = "<line x1=\"" + std::to_string(c.px(a)) + "\" y1=\"" + std::to_string(c.py(a)) +
-                               "\" x2=\"" + std::to_string(c.px(b)) + "\" y2=\"" + std::to_string(c.py(b)) + "\"";
-      if (k.tension) {
-        out << line << " stroke=\"#d62728\" stroke-width=\"2\" stroke-dasharray=\"5 3\"/>\n";
-      } else if (!std::isfinite(k.force)) {
-        out << line << " stroke=\"#000\" stroke-width=\"1.5\" stroke-dasharray=\"1 2\"/>\n";
-      } else if (k.force > 0) {
-        const double t = forces.t(k.force);
-        out << line << " stroke=\"" << colour_at(t) << "\" stroke-width=\"" << 0.8 + (max_px - 0.8) * t
-            << "\" stroke-linecap=\"round\"/>\n";
-      }
-    }
-    for (const auto& [i, j] : f.opened) {
-      if (i >= f.particles.size() || j >= f.particles.size() || !drawable(f.particles[i]) || !drawable(f.particles[j]))
-        continue;
-      const Vec2 a = f.particles[i].centre, b = f.particles[j].centre, m = 0.5 * (a + b);
-      out << "<line x1=\"" << c.px(a) << "\" y1=\"" << c.py(a) << "\" x2=\"" << c.px(b) << "\" y2=\"" << c.py(b)
-          << "\" stroke=\"#d62728\" stroke-width=\"1.2\" stroke-dasharray=\"2 3\"/>\n<text x=\"" << c.px(m) << "\" y=\""
-          << c.py(m) + 5
-          << "\" text-anchor=\"middle\" fill=\"#d62728\" font-size=\"14\" font-weight=\"bold\">×</text>\n";
-    }
-    for (const auto& line : f.outline) {
-      out << "<polyline fill=\"none\" stroke=\"black\" stroke-width=\"1.4\" points=\"";
-      for (Vec2 p : line)
-        if (finite(p)) out << c.px(p) << ',' << c.py(p) << ' ';
-      out << "\"/>\n";
-    }
-    // The membrane: each segment's width by its tension, on a scale of its own.
-    for (std::size_t k = 0; k < f.membrane.size(); ++k) {
-      const Vec2 a = f.membrane[k], b = f.membrane[(k + 1) % f.membrane.size()];
-      if (!finite(a) || !finite(b)) continue;
-      const double tension = k < f.membrane_tension.size() ? f.membrane_tension[k] : 0.0;
-      const double t = t_max > 0 && tension > 0 ? std::min(tension / t_max, 1.0) : 0.0;
-      out << "<line x1=\"" << c.px(a) << "\" y1=\"" << c.py(a) << "\" x2=\"" << c.px(b) << "\" y2=\"" << c.py(b)
-          << "\" stroke=\"#e6770b\" stroke-width=\"" << 0.6 + 3.4 * t << "\" stroke-linecap=\"round\"/>\n";
-    }
-    // Arrows: prestress on one scale (the largest 1.5 mean radii long), loads and reactions on another.
-    auto arrows = [&](const std::vector<NetworkArrow>& list, double mm, const char* colour, double w, bool ending_at) {
-      for (const NetworkArrow& a : list)
-        if (finite(a.at) && finite(a.force) && std::isfinite(norm(a.force)))
-          arrow(out, c, ending_at ? a.at - mm * a.force : a.at, a.force, mm, colour, w);
-    };
-    arrows(f.direct, p_mm, "#d62728", 1.6, false);
-    arrows(f.skin, p_mm, "#1f77b4", 1.6, false);
-    arrows(f.loads, l_mm, "#2ca02c", 2.4, true);
-    arrows(f.reactions, l_mm, "#9467bd", 2.4, true);
-    // Particle numbers on top of everything, with a white halo so lines do not hide them.
-    if (f.numbers)
-      for (std::size_t i = 0; i < f.particles.size(); ++i)
-        if (drawable(f.particles[i]))
-          out << "<text x=\"" << c.px(f.particles[i].centre) << "\" y=\"" << c.py(f.particles[i].centre) + 5
-              << "\" text-anchor=\"middle\" font-size=\""
-              << std::clamp(0.6 * f.particles[i].radius * c.scale, 8.0, 15.0)
-              << "\" font-weight=\"bold\" fill=\"#111\" stroke=\"white\" stroke-width=\"3\" paint-order=\"stroke\">"
-              << i << "</text>\n";
-  }
-  // The length scale bar, bottom left of the drawing: a round length near a fifth of the width.
-  {
-    const double bar_mm = round_length(0.2 * 2 * half_w), bar_px = bar_mm * c.scale, bx = margin, by = drawing_h - 8;
-    out << "<line x1=\"" << bx << "\" y1=\"" << by << "\" x2=\"" << bx + bar_px << "\" y2=\"" << by
-        << "\" stroke=\"#222\" stroke-width=\"2\"/>\n<line x1=\"" << bx << "\" y1=\"" << by - 4 << "\" x2=\"" << bx
-        << "\" y2=\"" << by + 4 << "\" stroke=\"#222\"/>\n<line x1=\"" << bx + bar_px << "\" y1=\"" << by - 4
-        << "\" x2=\"" << bx + bar_px << "\" y2=\"" << by + 4 << "\" stroke=\"#222\"/>\n<text x=\"" << bx + bar_px + 6
-        << "\" y=\"" << by + 4 << "\">" << significant(bar_mm) << " mm</text>\n";
-  }
+    if (std::isfinite(t)) n.t_max = std::max(n.t_max, t);
+  return n;
+}
 
-  // Legend: the title, the colour bar of F_n with its ticks, then the keys in two columns.
-  const double ly = drawing_h + 8;
-  out << "<text x=\"" << margin << "\" y=\"" << ly + 12 << "\" font-size=\"14\">" << escaped(f.title) << "</text>\n";
-  const double bar_x = margin, bar_y = ly + 34, bar_w = 260, bar_h = 10;
+// The figure written in the paper's style, one part after another: the drawing (pixels, or particles,
+// contacts, openings, outline, membrane, arrows and numbers as vectors), the scale bar, the legend's
+// colour bar and keys, and the notes on what was left out.
+class NetworkSvg {
+public:
+  NetworkSvg(const NetworkFigure& f, std::ostream& out)
+      : f_(f), out_(out), l_(layout_of(f)), c_(l_.canvas), n_(legend_needs(f, l_)) {}
+  void render();
+
+private:
+  bool both_drawable(const NetworkContact& k) const {
+    return k.i < f_.particles.size() && k.j < f_.particles.size() && drawable(f_.particles[k.i]) &&
+           drawable(f_.particles[k.j]);
+  }
+  void raster_drawing();
+  void particles();
+  void contacts();
+  void openings();
+  void outline();
+  void membrane();
+  void arrows();
+  void numbers();
+  void scale_bar();
+  void colour_bar(double ly);
+  void keys(double ly);
+  void notes(double H, std::size_t not_drawn);
+
+  const NetworkFigure& f_;
+  std::ostream& out_;
+  const NetworkLayout l_;
+  const Canvas& c_;
+  const LegendNeeds n_;
+  static constexpr double bar_w = 260, bar_h = 10;
+};
+
+void NetworkSvg::raster_drawing() {
+  std::vector<RasterLine> lines;
+  for (const NetworkContact& k : f_.contacts)
+    if (both_drawable(k) && !k.tension && std::isfinite(k.force) && k.force > 0) {
+      const Vec2 a = f_.particles[k.i].centre, b = f_.particles[k.j].centre;
+      lines.push_back({{c_.px(a), c_.py(a)}, {c_.px(b), c_.py(b)}, l_.forces.t(k.force)});
+    }
+  for (const auto& line : f_.outline)
+    for (std::size_t k = 0; k + 1 < line.size(); ++k)
+      if (finite(line[k]) && finite(line[k + 1]))
+        lines.push_back({{c_.px(line[k]), c_.py(line[k])}, {c_.px(line[k + 1]), c_.py(line[k + 1])}, -1});
+  out_ << "<image x=\"0\" y=\"0\" width=\"" << figure_width << "\" height=\"" << std::ceil(l_.drawing_h) << "\" href=\""
+       << network_png_data_uri(static_cast<int>(figure_width), static_cast<int>(std::ceil(l_.drawing_h)), lines,
+                               colour_at)
+       << "\"/>\n";
+}
+
+// Particles: a support (x and y held) dark with a ground triangle under it, a roller (one direction held)
+// with its guide on the held side, a rotation lock as a small square at the centre; a bead chain's beads
+// in the membrane's colour, whatever they hold.
+void NetworkSvg::particles() {
+  for (std::size_t i = 0; i < f_.particles.size(); ++i) {
+    const Disk& d = f_.particles[i];
+    if (!drawable(d)) continue;
+    const std::uint8_t h = i < f_.held.size() && !is_bead(f_, i) ? f_.held[i] : 0;
+    const double cx = c_.px(d.centre), cy = c_.py(d.centre), r = d.radius * c_.scale;
+    const bool support = (h & 3) == 3;
+    out_ << "<circle cx=\"" << cx << "\" cy=\"" << cy << "\" r=\"" << r << "\" fill=\""
+         << (is_bead(f_, i) ? "#fde3c8"
+             : support      ? "#9a9a9a"
+                            : "#f2f2f2")
+         << "\" stroke=\"" << (is_bead(f_, i) ? "#e6770b" : "#999") << "\" stroke-width=\"0.7\"/>\n";
+    const double g = std::max(4.0, 0.6 * r);  // the symbols' size (px)
+    if (support)
+      out_ << "<polygon points=\"" << cx << ',' << cy + r << ' ' << cx - g << ',' << cy + r + g << ' ' << cx + g << ','
+           << cy + r + g << "\" fill=\"#555\"/>\n";
+    else if ((h & 3) == 1)  // x held: a vertical guide left of the disk
+      out_ << "<line x1=\"" << cx - r - 2 << "\" y1=\"" << cy - g << "\" x2=\"" << cx - r - 2 << "\" y2=\"" << cy + g
+           << "\" stroke=\"#555\" stroke-width=\"2.5\"/>\n";
+    else if ((h & 3) == 2)  // y held: a horizontal guide under it
+      out_ << "<line x1=\"" << cx - g << "\" y1=\"" << cy + r + 2 << "\" x2=\"" << cx + g << "\" y2=\"" << cy + r + 2
+           << "\" stroke=\"#555\" stroke-width=\"2.5\"/>\n";
+    if (h & 4) {
+      const double q = std::clamp(0.25 * r, 1.5, 5.0);
+      out_ << "<rect x=\"" << cx - q << "\" y=\"" << cy - q << "\" width=\"" << 2 * q << "\" height=\"" << 2 * q
+           << "\" fill=\"#555\"/>\n";
+    }
+  }
+}
+
+// Contacts: width and colour by F_n on one scale.
+void NetworkSvg::contacts() {
+  const double max_px = std::clamp(0.35 * l_.r_mean * c_.scale, 2.0, 12.0);
+  for (const NetworkContact& k : f_.contacts) {
+    if (!both_drawable(k)) continue;
+    const Vec2 a = f_.particles[k.i].centre, b = f_.particles[k.j].centre;
+    const std::string line = "<line x1=\"" + std::to_string(c_.px(a)) + "\" y1=\"" + std::to_string(c_.py(a)) +
+                             "\" x2=\"" + std::to_string(c_.px(b)) + "\" y2=\"" + std::to_string(c_.py(b)) + "\"";
+    if (k.tension) {
+      out_ << line << " stroke=\"#d62728\" stroke-width=\"2\" stroke-dasharray=\"5 3\"/>\n";
+    } else if (!std::isfinite(k.force)) {
+      out_ << line << " stroke=\"#000\" stroke-width=\"1.5\" stroke-dasharray=\"1 2\"/>\n";
+    } else if (k.force > 0) {
+      const double t = l_.forces.t(k.force);
+      out_ << line << " stroke=\"" << colour_at(t) << "\" stroke-width=\"" << 0.8 + (max_px - 0.8) * t
+           << "\" stroke-linecap=\"round\"/>\n";
+    }
+  }
+}
+
+void NetworkSvg::openings() {
+  for (const auto& [i, j] : f_.opened) {
+    if (i >= f_.particles.size() || j >= f_.particles.size() || !drawable(f_.particles[i]) ||
+        !drawable(f_.particles[j]))
+      continue;
+    const Vec2 a = f_.particles[i].centre, b = f_.particles[j].centre, m = 0.5 * (a + b);
+    out_ << "<line x1=\"" << c_.px(a) << "\" y1=\"" << c_.py(a) << "\" x2=\"" << c_.px(b) << "\" y2=\"" << c_.py(b)
+         << "\" stroke=\"#d62728\" stroke-width=\"1.2\" stroke-dasharray=\"2 3\"/>\n<text x=\"" << c_.px(m) << "\" y=\""
+         << c_.py(m) + 5
+         << "\" text-anchor=\"middle\" fill=\"#d62728\" font-size=\"14\" font-weight=\"bold\">×</text>\n";
+  }
+}
+
+void NetworkSvg::outline() {
+  for (const auto& line : f_.outline) {
+    out_ << "<polyline fill=\"none\" stroke=\"black\" stroke-width=\"1.4\" points=\"";
+    for (Vec2 p : line)
+      if (finite(p)) out_ << c_.px(p) << ',' << c_.py(p) << ' ';
+    out_ << "\"/>\n";
+  }
+}
+
+// The membrane: each segment's width by its tension, on a scale of its own.
+void NetworkSvg::membrane() {
+  for (std::size_t k = 0; k < f_.membrane.size(); ++k) {
+    const Vec2 a = f_.membrane[k], b = f_.membrane[(k + 1) % f_.membrane.size()];
+    if (!finite(a) || !finite(b)) continue;
+    const double tension = k < f_.membrane_tension.size() ? f_.membrane_tension[k] : 0.0;
+    const double t = n_.t_max > 0 && tension > 0 ? std::min(tension / n_.t_max, 1.0) : 0.0;
+    out_ << "<line x1=\"" << c_.px(a) << "\" y1=\"" << c_.py(a) << "\" x2=\"" << c_.px(b) << "\" y2=\"" << c_.py(b)
+         << "\" stroke=\"#e6770b\" stroke-width=\"" << 0.6 + 3.4 * t << "\" stroke-linecap=\"round\"/>\n";
+  }
+}
+
+// Arrows: prestress on one scale (the largest 1.5 mean radii long), loads and reactions on another.
+void NetworkSvg::arrows() {
+  auto draw = [&](const std::vector<NetworkArrow>& list, double mm, const char* colour, double w, bool ending_at) {
+    for (const NetworkArrow& a : list)
+      if (finite(a.at) && finite(a.force) && std::isfinite(norm(a.force)))
+        arrow(out_, c_, ending_at ? a.at - mm * a.force : a.at, a.force, mm, colour, w);
+  };
+  draw(f_.direct, n_.p_mm, "#d62728", 1.6, false);
+  draw(f_.skin, n_.p_mm, "#1f77b4", 1.6, false);
+  draw(f_.loads, n_.l_mm, "#2ca02c", 2.4, true);
+  draw(f_.reactions, n_.l_mm, "#9467bd", 2.4, true);
+}
+
+// Particle numbers on top of everything, with a white halo so lines do not hide them.
+void NetworkSvg::numbers() {
+  if (!f_.numbers) return;
+  for (std::size_t i = 0; i < f_.particles.size(); ++i)
+    if (drawable(f_.particles[i]))
+      out_ << "<text x=\"" << c_.px(f_.particles[i].centre) << "\" y=\"" << c_.py(f_.particles[i].centre) + 5
+           << "\" text-anchor=\"middle\" font-size=\"" << std::clamp(0.6 * f_.particles[i].radius * c_.scale, 8.0, 15.0)
+           << "\" font-weight=\"bold\" fill=\"#111\" stroke=\"white\" stroke-width=\"3\" paint-order=\"stroke\">" << i
+           << "</text>\n";
+}
+
+// The length scale bar, bottom left of the drawing: a round length near a fifth of the width.
+void NetworkSvg::scale_bar() {
+  const double bar_mm = round_length(0.2 * 2 * l_.half_w), bar_px = bar_mm * c_.scale, bx = figure_margin,
+               by = l_.drawing_h - 8;
+  out_ << "<line x1=\"" << bx << "\" y1=\"" << by << "\" x2=\"" << bx + bar_px << "\" y2=\"" << by
+       << "\" stroke=\"#222\" stroke-width=\"2\"/>\n<line x1=\"" << bx << "\" y1=\"" << by - 4 << "\" x2=\"" << bx
+       << "\" y2=\"" << by + 4 << "\" stroke=\"#222\"/>\n<line x1=\"" << bx + bar_px << "\" y1=\"" << by - 4
+       << "\" x2=\"" << bx + bar_px << "\" y2=\"" << by + 4 << "\" stroke=\"#222\"/>\n<text x=\"" << bx + bar_px + 6
+       << "\" y=\"" << by + 4 << "\">" << significant(bar_mm) << " mm</text>\n";
+}
+
+// The colour bar of F_n with its ticks (or, for forces equal to within uniform_force_width, one colour
+// and one width, said so).
+void NetworkSvg::colour_bar(double ly) {
+  const ForceScale& forces = l_.forces;
+  const double bar_x = figure_margin, bar_y = ly + 34;
   if (forces.drawn > 0 && forces.uniform()) {
-    // Forces equal to within uniform_force_width: one colour and one width, said so.
-    out << "<rect x=\"" << bar_x << "\" y=\"" << bar_y << "\" width=\"" << 40 << "\" height=\"" << bar_h << "\" fill=\""
-        << colour_at(0.5) << "\" stroke=\"#666\" stroke-width=\"0.5\"/>\n<text x=\"" << bar_x << "\" y=\"" << bar_y - 4
-        << "\">contact force F_n (N/mm)</text>\n"
-        << "<text x=\"" << bar_x + 48 << "\" y=\"" << bar_y + 9 << "\">all "
-        << count_of(forces.drawn, "contact", "contacts") << ": " << significant(0.5 * forces.lo + 0.5 * forces.hi, 6)
-        << " N/mm (equal to within " << significant(100 * uniform_force_width) << " %: one colour)</text>\n";
+    out_ << "<rect x=\"" << bar_x << "\" y=\"" << bar_y << "\" width=\"" << 40 << "\" height=\"" << bar_h
+         << "\" fill=\"" << colour_at(0.5) << "\" stroke=\"#666\" stroke-width=\"0.5\"/>\n<text x=\"" << bar_x
+         << "\" y=\"" << bar_y - 4 << "\">contact force F_n (N/mm)</text>\n"
+         << "<text x=\"" << bar_x + 48 << "\" y=\"" << bar_y + 9 << "\">all "
+         << count_of(forces.drawn, "contact", "contacts") << ": " << significant(0.5 * forces.lo + 0.5 * forces.hi, 6)
+         << " N/mm (equal to within " << significant(100 * uniform_force_width) << " %: one colour)</text>\n";
   } else if (forces.drawn > 0) {
-    out << "<defs><linearGradient id=\"fn\">";
+    out_ << "<defs><linearGradient id=\"fn\">";
     for (int k = 0; k <= 8; ++k)
-      out << "<stop offset=\"" << k / 8.0 << "\" stop-color=\"" << colour_at(k / 8.0) << "\"/>";
-    out << "</linearGradient></defs>\n<rect x=\"" << bar_x << "\" y=\"" << bar_y << "\" width=\"" << bar_w
-        << "\" height=\"" << bar_h << "\" fill=\"url(#fn)\" stroke=\"#666\" stroke-width=\"0.5\"/>\n";
+      out_ << "<stop offset=\"" << k / 8.0 << "\" stop-color=\"" << colour_at(k / 8.0) << "\"/>";
+    out_ << "</linearGradient></defs>\n<rect x=\"" << bar_x << "\" y=\"" << bar_y << "\" width=\"" << bar_w
+         << "\" height=\"" << bar_h << "\" fill=\"url(#fn)\" stroke=\"#666\" stroke-width=\"0.5\"/>\n";
     // The ends labelled with the smallest and largest force, the nice ticks between them where they do
     // not crowd an end or each other; every label with the digits its neighbours need to differ.
     const std::vector<double> ticks = io::nice_ticks(forces.lo, forces.hi, 4);
@@ -387,14 +455,18 @@ void render_network_svg(const NetworkFigure& f, std::ostream& out) {
     }
     for (const auto& [t, text] : labels) {
       const double x = bar_x + bar_w * forces.t(t);
-      out << "<line x1=\"" << x << "\" y1=\"" << bar_y + bar_h << "\" x2=\"" << x << "\" y2=\"" << bar_y + bar_h + 4
-          << "\" stroke=\"#333\"/>\n<text x=\"" << x << "\" y=\"" << bar_y + bar_h + 16 << "\" text-anchor=\"middle\">"
-          << text << "</text>\n";
+      out_ << "<line x1=\"" << x << "\" y1=\"" << bar_y + bar_h << "\" x2=\"" << x << "\" y2=\"" << bar_y + bar_h + 4
+           << "\" stroke=\"#333\"/>\n<text x=\"" << x << "\" y=\"" << bar_y + bar_h + 16 << "\" text-anchor=\"middle\">"
+           << text << "</text>\n";
     }
-    out << "<text x=\"" << bar_x << "\" y=\"" << bar_y - 4
-        << "\">contact force F_n (N/mm): " << (raster ? "colour" : "line width and colour") << "</text>\n";
+    out_ << "<text x=\"" << bar_x << "\" y=\"" << bar_y - 4
+         << "\">contact force F_n (N/mm): " << (l_.raster ? "colour" : "line width and colour") << "</text>\n";
   }
-  // Keys: a sample and its text, in two columns right of the colour bar; an arrow key carries its scale.
+}
+
+// Keys: a sample and its text, in two columns right of the colour bar; an arrow key carries its scale.
+void NetworkSvg::keys(double ly) {
+  const double bar_x = figure_margin;
   int placed = 0;
   auto next_key = [&](double& kx, double& ky) {
     kx = bar_x + bar_w + 36 + (placed % 2) * 320.0, ky = ly + 30 + (placed / 2) * 18.0;
@@ -403,18 +475,18 @@ void render_network_svg(const NetworkFigure& f, std::ostream& out) {
   auto key = [&](const std::string& colour, const std::string& text, const char* dash) {
     double kx, ky;
     next_key(kx, ky);
-    out << "<line x1=\"" << kx << "\" y1=\"" << ky - 4 << "\" x2=\"" << kx + 22 << "\" y2=\"" << ky - 4
-        << "\" stroke=\"" << colour << "\" stroke-width=\"2\""
-        << (dash ? std::string(" stroke-dasharray=\"") + dash + "\"" : "") << "/>\n<text x=\"" << kx + 28 << "\" y=\""
-        << ky << "\">" << text << "</text>\n";
+    out_ << "<line x1=\"" << kx << "\" y1=\"" << ky - 4 << "\" x2=\"" << kx + 22 << "\" y2=\"" << ky - 4
+         << "\" stroke=\"" << colour << "\" stroke-width=\"2\""
+         << (dash ? std::string(" stroke-dasharray=\"") + dash + "\"" : "") << "/>\n<text x=\"" << kx + 28 << "\" y=\""
+         << ky << "\">" << text << "</text>\n";
   };
   auto arrow_key = [&](const char* colour, const std::string& text, double largest, double mm, double w) {
     double kx, ky;
     next_key(kx, ky);
-    const double value = round_down(largest), length_px = std::min(value * mm * c.scale, 90.0);
-    arrow(out, Canvas{0, 0, 1, 0}, {kx, -(ky - 4)}, {1, 0}, length_px, colour, w);
-    out << "<text x=\"" << kx + length_px + 6 << "\" y=\"" << ky << "\">" << text << ": "
-        << significant(length_px / (mm * c.scale)) << " N/mm</text>\n";
+    const double value = round_down(largest), length_px = std::min(value * mm * c_.scale, 90.0);
+    arrow(out_, Canvas{0, 0, 1, 0}, {kx, -(ky - 4)}, {1, 0}, length_px, colour, w);
+    out_ << "<text x=\"" << kx + length_px + 6 << "\" y=\"" << ky << "\">" << text << ": "
+         << significant(length_px / (mm * c_.scale)) << " N/mm</text>\n";
   };
   auto symbol_key = [&](const std::string& svg, const std::string& text) {
     double kx, ky;
@@ -423,40 +495,80 @@ void render_network_svg(const NetworkFigure& f, std::ostream& out) {
     for (const char* xy : {"@X", "@Y"})
       for (std::size_t at; (at = shape.find(xy)) != std::string::npos;)
         shape.replace(at, 2, std::to_string(xy[1] == 'X' ? kx + 11 : ky - 4));
-    out << shape << "<text x=\"" << kx + 28 << "\" y=\"" << ky << "\">" << text << "</text>\n";
+    out_ << shape << "<text x=\"" << kx + 28 << "\" y=\"" << ky << "\">" << text << "</text>\n";
   };
-  if (p_mm > 0 && !raster) {
-    arrow_key("#d62728", "direct force (eq. 2)", p_max, p_mm, 1.6);
-    arrow_key("#1f77b4", "skin force (eq. 1)", p_max, p_mm, 1.6);
+  const bool raster = l_.raster;
+  if (n_.p_mm > 0 && !raster) {
+    arrow_key("#d62728", "direct force (eq. 2)", n_.p_max, n_.p_mm, 1.6);
+    arrow_key("#1f77b4", "skin force (eq. 1)", n_.p_max, n_.p_mm, 1.6);
   }
-  if (!f.loads.empty() && l_mm > 0 && !raster) arrow_key("#2ca02c", "point load", l_max, l_mm, 2.4);
-  if (!f.reactions.empty() && l_mm > 0 && !raster) arrow_key("#9467bd", "support reaction", l_max, l_mm, 2.4);
-  if (!f.membrane.empty())
-    key("#e6770b", "membrane, width by tension (max " + significant(t_max, 3) + " N/mm)", nullptr);
-  if (f.bead_count > 0)
+  if (!f_.loads.empty() && n_.l_mm > 0 && !raster) arrow_key("#2ca02c", "point load", n_.l_max, n_.l_mm, 2.4);
+  if (!f_.reactions.empty() && n_.l_mm > 0 && !raster) arrow_key("#9467bd", "support reaction", n_.l_max, n_.l_mm, 2.4);
+  if (!f_.membrane.empty())
+    key("#e6770b", "membrane, width by tension (max " + significant(n_.t_max, 3) + " N/mm)", nullptr);
+  if (f_.bead_count > 0)
     symbol_key("<circle cx=\"@X\" cy=\"@Y\" r=\"5\" fill=\"#fde3c8\" stroke=\"#e6770b\"/>\n", "membrane bead");
-  if (!f.opened.empty()) key("#d62728", "opened contact (×)", "4 2");
-  if (any_tension) key("#d62728", "would pull (tension)", "5 3");
-  if (forces.not_finite > 0) key("#000", std::to_string(forces.not_finite) + " contact force(s) not finite", "1 2");
-  if (any_support)
+  if (!f_.opened.empty()) key("#d62728", "opened contact (×)", "4 2");
+  if (n_.any_tension) key("#d62728", "would pull (tension)", "5 3");
+  if (l_.forces.not_finite > 0)
+    key("#000", std::to_string(l_.forces.not_finite) + " contact force(s) not finite", "1 2");
+  if (n_.any_support)
     symbol_key("<circle cx=\"@X\" cy=\"@Y\" r=\"6\" fill=\"#9a9a9a\" stroke=\"#999\"/>\n", "support (x and y held)");
-  if (any_roller_x)
+  if (n_.any_roller_x)
     symbol_key("<circle cx=\"@X\" cy=\"@Y\" r=\"6\" fill=\"#f2f2f2\" stroke=\"#999\"/>\n",
                "roller (x held, y free): guide at its side");
-  if (any_roller_y)
+  if (n_.any_roller_y)
     symbol_key("<circle cx=\"@X\" cy=\"@Y\" r=\"6\" fill=\"#f2f2f2\" stroke=\"#999\"/>\n",
                "roller (y held, x free): guide under it");
-  if (any_rotation)
+  if (n_.any_rotation)
     symbol_key("<rect x=\"@X\" y=\"@Y\" width=\"6\" height=\"6\" fill=\"#555\"/>\n", "rotation held (square)");
-  if (raster)
-    out << "<text x=\"" << margin << "\" y=\"" << H - (not_drawn ? 24 : 8) << "\" font-size=\"11\" fill=\"#555\">"
-        << drawn_particles << " particles (over " << max_vector_particles
-        << "): drawn as pixels, each contact one pixel in its force's colour; particles and arrows left out</text>\n";
-  if (not_drawn)
-    out << "<text x=\"" << margin << "\" y=\"" << H - 8 << "\" font-size=\"11\" fill=\"#555\">not drawn: " << not_drawn
-        << " particle(s) whose position or radius is not finite</text>\n";
-  out << "</svg>\n";
 }
+
+void NetworkSvg::notes(double H, std::size_t not_drawn) {
+  if (l_.raster)
+    out_ << "<text x=\"" << figure_margin << "\" y=\"" << H - (not_drawn ? 24 : 8)
+         << "\" font-size=\"11\" fill=\"#555\">" << l_.drawn_particles << " particles (over " << max_vector_particles
+         << "): drawn as pixels, each contact one pixel in its force's colour; particles and arrows left out</text>\n";
+  if (not_drawn)
+    out_ << "<text x=\"" << figure_margin << "\" y=\"" << H - 8
+         << "\" font-size=\"11\" fill=\"#555\">not drawn: " << not_drawn
+         << " particle(s) whose position or radius is not finite</text>\n";
+}
+
+void NetworkSvg::render() {
+  const std::size_t not_drawn = f_.particles.size() - l_.drawn_particles;
+  const double legend_h = std::max(110.0, 52.0 + 18.0 * std::ceil(n_.keys / 2.0)) + (not_drawn ? 16 : 0) +
+                          (l_.drawn_particles > max_vector_particles ? 16 : 0),
+               H = l_.drawing_h + legend_h;
+  out_ << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<svg xmlns=\"http://www.w3.org/2000/svg\" width=\""
+       << figure_width << "\" height=\"" << H << "\" viewBox=\"0 0 " << figure_width << ' ' << H
+       << "\" font-family=\"sans-serif\" font-size=\"12\">\n"
+       << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
+  if (l_.raster) {
+    raster_drawing();
+  } else {
+    particles();
+    contacts();
+    openings();
+    outline();
+    membrane();
+    arrows();
+    numbers();
+  }
+  scale_bar();
+  // The legend: the title, the colour bar, then the keys in two columns.
+  const double ly = l_.drawing_h + 8;
+  out_ << "<text x=\"" << figure_margin << "\" y=\"" << ly + 12 << "\" font-size=\"14\">" << escaped(f_.title)
+       << "</text>\n";
+  colour_bar(ly);
+  keys(ly);
+  notes(H, not_drawn);
+  out_ << "</svg>\n";
+}
+
+}  // namespace
+
+void render_network_svg(const NetworkFigure& f, std::ostream& out) { NetworkSvg(f, out).render(); }
 
 void write_network_svg(const std::filesystem::path& file, const NetworkFigure& figure) {
   io::write_file_atomically(file, [&](std::ostream& out) { render_network_svg(figure, out); });
