@@ -99,5 +99,56 @@ TEST(ClosePackedBlock, CountsBeyondTheBoundAndBadSizesAreRefusedByName) {
   EXPECT_NE(error_of([] { beam_block(1e300, 10, 10, 2.5); }).find("length"), std::string::npos);
 }
 
+// Random sequential addition: no two spheres overlap, all lie inside the box, the volume reaches the
+// stated fraction within one sphere's (the last one placed), the same seed gives the same spheres, and
+// what placement cannot reach is refused by name.
+TEST(RandomSpherePacking, NoOverlapInsideTheBoxAtTheStatedFractionFromItsSeed) {
+  const double L = 60, W = 40, H = 30, r_min = 1.5, r_max = 2.5, phi = 0.25;
+  const auto s = random_sphere_packing(L, W, H, r_min, r_max, phi, 42);
+  double volume = 0, smallest_gap = INFINITY;
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    const Sphere& a = s[i];
+    EXPECT_GE(a.radius, r_min);
+    EXPECT_LE(a.radius, r_max);
+    EXPECT_GE(a.centre.x - a.radius, 0.0);
+    EXPECT_LE(a.centre.x + a.radius, L);
+    EXPECT_GE(a.centre.y - a.radius, 0.0);
+    EXPECT_LE(a.centre.y + a.radius, W);
+    EXPECT_GE(a.centre.z - a.radius, 0.0);
+    EXPECT_LE(a.centre.z + a.radius, H);
+    volume += 4.0 / 3.0 * 3.14159265358979323846 * a.radius * a.radius * a.radius;
+    for (std::size_t j = i + 1; j < s.size(); ++j)
+      smallest_gap = std::min(smallest_gap, norm(s[j].centre - a.centre) - a.radius - s[j].radius);
+  }
+  EXPECT_GE(smallest_gap, 0.0) << "two spheres overlap";
+  const double box = L * W * H, last = 4.0 / 3.0 * 3.14159265358979323846 * std::pow(s.back().radius, 3);
+  EXPECT_GE(volume, phi * box);
+  EXPECT_LT(volume - last, phi * box) << "one sphere more than needed";
+  const auto again = random_sphere_packing(L, W, H, r_min, r_max, phi, 42);
+  ASSERT_EQ(again.size(), s.size());
+  for (std::size_t i = 0; i < s.size(); ++i) EXPECT_EQ(again[i].centre.x, s[i].centre.x);
+  const auto other = random_sphere_packing(L, W, H, r_min, r_max, phi, 43);
+  EXPECT_NE(other.front().centre.x, s.front().centre.x);
+}
+
+TEST(RandomSpherePacking, WhatPlacementCannotReachIsRefusedByName) {
+  EXPECT_NE(
+      error_of([] { random_sphere_packing(50, 50, 50, 1, 2, 0.5, 1); }).find("solid_fraction 0.5 is not in (0, 0.3]"),
+      std::string::npos);
+  EXPECT_NE(error_of([] { random_sphere_packing(50, 50, -1, 1, 2, 0.2, 1); }).find("height"), std::string::npos);
+  EXPECT_NE(error_of([] { random_sphere_packing(50, 50, 50, 2, 1, 0.2, 1); }).find("r_min <= r_max"),
+            std::string::npos);
+  EXPECT_NE(error_of([] { random_sphere_packing(3, 50, 50, 1, 2, 0.2, 1); }).find("narrower than a sphere"),
+            std::string::npos);
+  EXPECT_NE(error_of([] { random_sphere_packing(1e6, 1e6, 1e6, 1, 1, 0.3, 1); }).find("more than 10000000 spheres"),
+            std::string::npos);
+  // A box whose fraction needs two spheres of r = 2 mm where centres can lie only 3.9 mm apart: the bound
+  // on tries ends the search.
+  EXPECT_NE(error_of([] {
+              random_sphere_packing(7.9, 4.2, 4.2, 2, 2, 0.3, 1);
+            }).find("found no room for a sphere in 10000 tries"),
+            std::string::npos);
+}
+
 }  // namespace
 }  // namespace vac
