@@ -75,8 +75,7 @@ int run_bending(const SimulateOptions& o) {
         [&] { return interrupt.requested(); });
   }
   protocols::write_bending_outputs(directory, scene, result);
-  const double skin_radius =
-      scene.spec.bead_chain ? scene.spec.bead_chain->skin_radius_mm : scene.spec.skin.skin_radius_mm;
+  const double skin_radius = scene.spec.skin_radius_mm();
   if (result.interrupted) {
     std::fprintf(stderr, "vacuumatics: interrupted by %s after %zu of %zu levels; the levels done are in %s\n",
                  interrupt.name(), result.load.empty() ? 0 : result.load.size() - 1, scene.spec.levels.size(),

@@ -44,8 +44,6 @@ inline v2d splat<v2d>(double x) {
 
 inline double sqrt_of(double x) { return std::sqrt(x); }
 inline v2d sqrt_of(v2d x) { return v2d{std::sqrt(x[0]), std::sqrt(x[1])}; }
-inline double abs_of(double x) { return std::fabs(x); }
-inline v2d abs_of(v2d x) { return v2d{std::fabs(x[0]), std::fabs(x[1])}; }
 // The element of `yes` where `c` holds, of `no` elsewhere.
 inline double select(bool c, double yes, double no) { return c ? yes : no; }
 inline v2d select(v2mask c, v2d yes, v2d no) { return c ? yes : no; }

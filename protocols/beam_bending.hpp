@@ -59,6 +59,9 @@ struct BeamBendingSpec {
   // the first with one open, to this fraction of the opening load (of the level value: load or displacement).
   double opening_tolerance = 0.01;
   std::string engine = "native";
+
+  // R_s of the skin in use (mm): the bead chain's layout radius, or the APM skin's.
+  double skin_radius_mm() const { return bead_chain ? bead_chain->skin_radius_mm : skin.skin_radius_mm; }
 };
 
 struct ContactOpening {

@@ -173,8 +173,7 @@ void write_bending_outputs(output::OutputDirectory& dir, const BendingScene& sce
         .field("first_opening_load_N_per_mm", res.first_opening_load ? *res.first_opening_load : NAN)
         .field("first_opening_lower_N_per_mm", res.opening_lower)
         .field("opening_tolerance", scene.spec.opening_tolerance)
-        .field("skin_radius_mm",
-               scene.spec.bead_chain ? scene.spec.bead_chain->skin_radius_mm : scene.spec.skin.skin_radius_mm)
+        .field("skin_radius_mm", scene.spec.skin_radius_mm())
         .field("unstable_level", res.unstable_level)
         .field("peak_load_lower_N_per_mm", res.peak_lower)
         .field("peak_load_upper_N_per_mm", res.peak_upper)

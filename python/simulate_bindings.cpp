@@ -140,7 +140,7 @@ py::dict bending_dict(const protocols::BendingScene& scene, const protocols::Bea
     openings.append(od);
   }
   d["first_openings"] = openings;
-  d["skin_radius_mm"] = scene.spec.bead_chain ? scene.spec.bead_chain->skin_radius_mm : scene.spec.skin.skin_radius_mm;
+  d["skin_radius_mm"] = scene.spec.skin_radius_mm();
   d["unstable_level"] = r.unstable_level;
   d["peak_load_lower_N_per_mm"] = r.peak_lower;
   d["peak_load_upper_N_per_mm"] = r.peak_upper;

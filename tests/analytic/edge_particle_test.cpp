@@ -11,6 +11,7 @@
 #include "analytic/edge_particle.hpp"
 #include "analytic/prestress_kernels.hpp"
 #include "core/input_error.hpp"
+#include "tests/support/input_error_of.hpp"
 
 namespace vac {
 namespace {
@@ -183,27 +184,19 @@ TEST(EdgeParticle, TheArcKernelFromDirectionsAgreesWithTheAngleForm) {
   std::printf("%d arcs; worst error %.3g of the force scale\n", cases, worst);
 }
 
-template <class F>
-std::string error_of(F&& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "(no error)";
-}
+using test::input_error_of;
 
 TEST(EdgeParticle, BadInputNamesTheParameterAndItsValue) {
   EdgeParticleGeometry g{50, 50, 50, 100, 100, 100, 50, 50};
   auto with = [&](auto change) {
     EdgeParticleGeometry h = g;
     change(h);
-    return error_of([&] { evaluate_edge_particle(h, P_v); });
+    return input_error_of([&] { evaluate_edge_particle(h, P_v); });
   };
   EXPECT_EQ(with([](auto& h) { h.R_j = -1; }), "R_p;j = -1 mm: must be positive and finite");
   EXPECT_EQ(with([](auto& h) { h.d_ik = NAN; }), "d_ik = nan mm: must be positive and finite");
   EXPECT_EQ(with([](auto& h) { h.Rs_ik = INFINITY; }), "R_s;i-k = inf mm: must be positive and finite");
-  EXPECT_EQ(error_of([&] { evaluate_edge_particle(g, 0.0); }), "P_v = 0 MPa: must be positive and finite");
+  EXPECT_EQ(input_error_of([&] { evaluate_edge_particle(g, 0.0); }), "P_v = 0 MPa: must be positive and finite");
   EXPECT_NE(with([](auto& h) { h.d_jk = 250; }).find("violate the triangle inequality"), std::string::npos);
   // Gap i-j of 20 mm under a skin of radius 5 mm: 2 R_s = 10 mm < 20 mm.
   EXPECT_EQ(with([](auto& h) {
@@ -212,11 +205,12 @@ TEST(EdgeParticle, BadInputNamesTheParameterAndItsValue) {
             }),
             "gap i-j = 20 mm is wider than 2 R_s;i-j = 10 mm: no skin arc of that radius touches both particles");
   // A small particle between two large ones under a large skin radius is not reached by the skin.
-  EXPECT_NE(error_of([] {
+  EXPECT_NE(input_error_of([] {
               evaluate_edge_particle({1, 100, 100, 101, 101, 101, 1000, 1000}, P_v);
             }).find("the skin does not reach particle i"),
             std::string::npos);
-  EXPECT_NE(error_of([] { evaluate_regular_edge_particle(50, 0.0, 5, 0.1); }).find("gamma = 0 rad"), std::string::npos);
+  EXPECT_NE(input_error_of([] { evaluate_regular_edge_particle(50, 0.0, 5, 0.1); }).find("gamma = 0 rad"),
+            std::string::npos);
 }
 
 // Forces or a torque beyond 1.8e308 are refused, whether the lengths are evaluated as they are (the
@@ -227,12 +221,16 @@ TEST(EdgeParticle, ForcesBeyondTheRangeOfADoubleAreRefused) {
   };
   const std::string beyond = "beyond the range of a double";
   // Unscaled: forces of about 1e10 mm x 1e300 MPa.
-  EXPECT_NE(error_of([&] { evaluate_edge_particle(geometry(1e10, 1.0), 1e300); }).find(beyond), std::string::npos);
+  EXPECT_NE(input_error_of([&] { evaluate_edge_particle(geometry(1e10, 1.0), 1e300); }).find(beyond),
+            std::string::npos);
   // The torque alone: (R_s;i-k - R_s;i-j) P_v R_p = 1e10 x 1e290 x 1e10 mm.
-  EXPECT_NE(error_of([&] { evaluate_edge_particle(geometry(1e10, 2.0), 1e290); }).find(beyond), std::string::npos);
+  EXPECT_NE(input_error_of([&] { evaluate_edge_particle(geometry(1e10, 2.0), 1e290); }).find(beyond),
+            std::string::npos);
   // Scaled: lengths of 1e200 mm, the torque 1e400 x 1e-50.
-  EXPECT_NE(error_of([&] { evaluate_edge_particle(geometry(1e200, 2.0), 1e-50); }).find(beyond), std::string::npos);
-  EXPECT_NE(error_of([] { evaluate_regular_edge_particle(1e10, 2.0, 1e10, 1e300); }).find(beyond), std::string::npos);
+  EXPECT_NE(input_error_of([&] { evaluate_edge_particle(geometry(1e200, 2.0), 1e-50); }).find(beyond),
+            std::string::npos);
+  EXPECT_NE(input_error_of([] { evaluate_regular_edge_particle(1e10, 2.0, 1e10, 1e300); }).find(beyond),
+            std::string::npos);
   // Inside: forces near 4e300 N/mm and no torque (equal skin radii).
   const EdgeParticleForces f = evaluate_edge_particle(geometry(1e10, 1.0), 1e290);
   EXPECT_TRUE(std::isfinite(f.F_v) && f.F_v > 1e300) << f.F_v;

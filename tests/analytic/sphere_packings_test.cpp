@@ -8,6 +8,7 @@
 
 #include "analytic/sphere_packings.hpp"
 #include "core/input_error.hpp"
+#include "tests/support/input_error_of.hpp"
 
 namespace vac {
 namespace {
@@ -75,28 +76,21 @@ TEST(BeamBlock, FillsItsBoxAndStaysInside) {
   }
 }
 
-std::string error_of(auto&& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "(accepted)";
-}
+using test::input_error_of;
 
 TEST(ClosePackedBlock, CountsBeyondTheBoundAndBadSizesAreRefusedByName) {
-  EXPECT_NE(error_of([] {
+  EXPECT_NE(input_error_of([] {
               close_packed_block(10000000, 10000000, 10000000, 1.0, Stacking::fcc);
             }).find("rows x columns x layers = 10000000 x 10000000 x 10000000 is more than 10000000"),
             std::string::npos);
-  EXPECT_NE(error_of([] { close_packed_block(1000, 1000, 11, 1.0, Stacking::hcp); }).find("is more than"),
+  EXPECT_NE(input_error_of([] { close_packed_block(1000, 1000, 11, 1.0, Stacking::hcp); }).find("is more than"),
             std::string::npos);
-  EXPECT_NE(error_of([] { close_packed_block(0, 2, 2, 1.0, Stacking::fcc); }).find("at least one row"),
+  EXPECT_NE(input_error_of([] { close_packed_block(0, 2, 2, 1.0, Stacking::fcc); }).find("at least one row"),
             std::string::npos);
-  EXPECT_NE(error_of([] { close_packed_block(2, 2, 2, -1.0, Stacking::fcc); }).find("radius"), std::string::npos);
-  EXPECT_NE(error_of([] { close_packed_block(2, 2, 2, NAN, Stacking::fcc); }).find("radius"), std::string::npos);
-  EXPECT_NE(error_of([] { beam_block(100, 3, 20, 2.5); }).find("width 3 mm holds no sphere"), std::string::npos);
-  EXPECT_NE(error_of([] { beam_block(1e300, 10, 10, 2.5); }).find("length"), std::string::npos);
+  EXPECT_NE(input_error_of([] { close_packed_block(2, 2, 2, -1.0, Stacking::fcc); }).find("radius"), std::string::npos);
+  EXPECT_NE(input_error_of([] { close_packed_block(2, 2, 2, NAN, Stacking::fcc); }).find("radius"), std::string::npos);
+  EXPECT_NE(input_error_of([] { beam_block(100, 3, 20, 2.5); }).find("width 3 mm holds no sphere"), std::string::npos);
+  EXPECT_NE(input_error_of([] { beam_block(1e300, 10, 10, 2.5); }).find("length"), std::string::npos);
 }
 
 // Random sequential addition: no two spheres overlap, all lie inside the box, the volume reaches the
@@ -132,19 +126,21 @@ TEST(RandomSpherePacking, NoOverlapInsideTheBoxAtTheStatedFractionFromItsSeed) {
 }
 
 TEST(RandomSpherePacking, WhatPlacementCannotReachIsRefusedByName) {
+  EXPECT_NE(input_error_of([] {
+              random_sphere_packing(50, 50, 50, 1, 2, 0.5, 1);
+            }).find("solid_fraction 0.5 is not in (0, 0.3]"),
+            std::string::npos);
+  EXPECT_NE(input_error_of([] { random_sphere_packing(50, 50, -1, 1, 2, 0.2, 1); }).find("height"), std::string::npos);
+  EXPECT_NE(input_error_of([] { random_sphere_packing(50, 50, 50, 2, 1, 0.2, 1); }).find("r_min <= r_max"),
+            std::string::npos);
+  EXPECT_NE(input_error_of([] { random_sphere_packing(3, 50, 50, 1, 2, 0.2, 1); }).find("narrower than a sphere"),
+            std::string::npos);
   EXPECT_NE(
-      error_of([] { random_sphere_packing(50, 50, 50, 1, 2, 0.5, 1); }).find("solid_fraction 0.5 is not in (0, 0.3]"),
+      input_error_of([] { random_sphere_packing(1e6, 1e6, 1e6, 1, 1, 0.3, 1); }).find("more than 10000000 spheres"),
       std::string::npos);
-  EXPECT_NE(error_of([] { random_sphere_packing(50, 50, -1, 1, 2, 0.2, 1); }).find("height"), std::string::npos);
-  EXPECT_NE(error_of([] { random_sphere_packing(50, 50, 50, 2, 1, 0.2, 1); }).find("r_min <= r_max"),
-            std::string::npos);
-  EXPECT_NE(error_of([] { random_sphere_packing(3, 50, 50, 1, 2, 0.2, 1); }).find("narrower than a sphere"),
-            std::string::npos);
-  EXPECT_NE(error_of([] { random_sphere_packing(1e6, 1e6, 1e6, 1, 1, 0.3, 1); }).find("more than 10000000 spheres"),
-            std::string::npos);
   // A box whose fraction needs two spheres of r = 2 mm where centres can lie only 3.9 mm apart: the bound
   // on tries ends the search.
-  EXPECT_NE(error_of([] {
+  EXPECT_NE(input_error_of([] {
               random_sphere_packing(7.9, 4.2, 4.2, 2, 2, 0.3, 1);
             }).find("found no room for a sphere in 10000 tries"),
             std::string::npos);
