@@ -34,6 +34,12 @@ inline double hertz_coefficient(const HertzContactLaw& law, double r_i, double r
   const double depth = law.depth_mm > 0 ? law.depth_mm : r_i + r_j;
   return 4.0 / 3.0 * e_star * std::sqrt(r_star) / depth;  // N/mm^(5/2) per mm of depth
 }
+// Two spheres (3D): K = (4/3) E* sqrt(R*) in N/mm^(3/2), no depth.
+inline double hertz_coefficient_3d(const HertzContactLaw& law, double r_i, double r_j) {
+  const double e_star = law.young_modulus_MPa / (2.0 * (1.0 - law.poisson_ratio * law.poisson_ratio));
+  const double r_star = r_i * r_j / (r_i + r_j);
+  return 4.0 / 3.0 * e_star * std::sqrt(r_star);
+}
 // F = K delta^(3/2), dF/d delta = 1.5 K delta^(1/2).
 inline ElasticResponse hertz_response(double K, double overlap) {
   if (!(overlap > 0)) return {};

@@ -8,6 +8,7 @@ add_library(vacuumatics_dem
   model_parsing.cpp
   model_registry.cpp
   models/contact_model.cpp
+  models/contact_model_3d.cpp
   models/pressure_model.cpp
   models/gravity_model.cpp
   models/point_load_model.cpp

@@ -86,7 +86,7 @@ struct SpherePairInput {
   L overlap;                       // mm; <= 0 out of contact (zero forces, history lost)
   L radius_i, radius_j;            // mm
   L reduced_mass;                  // t
-  L hertz_coefficient;             // K = (4/3) E* sqrt(R*), N/mm^1.5
+  L hertz_coefficient;             // K = (4/3) E* sqrt(R*), N/mm^1.5 (the linear law: its stiffness, N/mm)
   Vec3Lanes<L> relative_velocity;  // v_j - v_i at the centres, mm/s
   Vec3Lanes<L> omega_i, omega_j;   // rad/s
 };
@@ -94,11 +94,14 @@ struct SpherePairInput {
 struct SphereLawParameters {
   double damping_ratio = 0;                  // zeta, from the restitution coefficient
   double tangential_stiffness_ratio = 0.79;  // k_t / k_n
+  // The linear law instead of Hertz: F_el = K delta with K the pair's stiffness (N/mm), k = K.
+  bool linear = false;
 };
 
 template <class L>
 struct SpherePairOutput {
   Vec3Lanes<L> force_on_j;          // N, normal + tangential; i gets the opposite
+  Vec3Lanes<L> tangential_force;    // N, on j (in the tangent plane)
   Vec3Lanes<L> torque_i, torque_j;  // N mm
   L normal_force;                   // N, compression positive
   L stiffness;                      // N/mm, the normal tangent stiffness (for the time-step check)
@@ -113,9 +116,10 @@ inline SpherePairOutput<L> sphere_contact_force(const SphereLawParameters& p, co
   const auto touching = in.overlap > zero;
   const L overlap = lanes::select(touching, in.overlap, zero);
   const Vec3Lanes<L>& n = in.normal;
-  const L root = lanes::sqrt_of(overlap);
+  // Hertz: K delta^(3/2) and 1.5 K delta^(1/2); linear: K delta and K (the same expressions with root 1).
+  const L root = p.linear ? lanes::splat<L>(1.0) : lanes::sqrt_of(overlap);
   const L elastic = in.hertz_coefficient * overlap * root;
-  const L k = lanes::splat<L>(1.5) * in.hertz_coefficient * root;
+  const L k = lanes::splat<L>(p.linear ? 1.0 : 1.5) * in.hertz_coefficient * root;
   const L v_n = dot(in.relative_velocity, n);
   L fn = elastic - lanes::splat<L>(2.0 * p.damping_ratio) * lanes::sqrt_of(in.reduced_mass * k) * v_n;
   fn = lanes::select(fn > zero, fn, zero);
@@ -148,6 +152,7 @@ inline SpherePairOutput<L> sphere_contact_force(const SphereLawParameters& p, co
   out.normal_force = fn;
   out.stiffness = k;
   out.force_on_j = fn * n + ft;
+  out.tangential_force = ft;
   const Vec3Lanes<L> n_cross_ft = cross(n, ft);
   const L half = lanes::splat<L>(0.5);
   out.torque_i = (zero - (in.radius_i - half * overlap)) * n_cross_ft;

@@ -12,7 +12,8 @@ namespace vac::dem {
 
 std::size_t pairing_block_size(std::size_t n) { return std::max<std::size_t>(1024, (n + 15) / 16); }
 
-void ContactList::update(const ParticleState& s, const ChainBodies& chain, int threads) {
+template <class S>
+void BasicContactList<S>::update(const ParticleState& s, const ChainBodies& chain, int threads) {
   bool stale = force_rebuild_ || searched_at_.size() != s.size();
   const int checked = checked_;
   checked_ = 0;
@@ -21,12 +22,12 @@ void ContactList::update(const ParticleState& s, const ChainBodies& chain, int t
   } else if (!stale) {
     const double limit = 0.25 * skin_ * skin_;  // (skin/2)^2
     const long n = static_cast<long>(s.size());
-    const Vec2* now = s.position.data();
-    const Vec2* then = searched_at_.data();
+    const Vector* now = s.position.data();
+    const Vector* then = searched_at_.data();
 #pragma omp parallel for schedule(static) num_threads(threads) if (threads > 1) reduction(|| : stale)
     for (long i = 0; i < n; ++i) {
-      const Vec2 d = now[i] - then[i];
-      stale = stale || d.x * d.x + d.y * d.y > limit;
+      const Vector d = now[i] - then[i];
+      stale = stale || dot(d, d) > limit;
     }
   }
   if (!stale) return;
@@ -51,13 +52,14 @@ void sort_few(std::uint32_t* begin, std::uint32_t* end) {
 
 }  // namespace
 
-void ContactList::rebuild(const ParticleState& s, const ChainBodies& chain, int threads) {
+template <class S>
+void BasicContactList<S>::rebuild(const ParticleState& s, const ChainBodies& chain, int threads) {
   const std::size_t n = s.size();
   double r_min = INFINITY, r_max = 0;
   for (double r : s.radius) r_min = std::min(r_min, r), r_max = std::max(r_max, r);
   skin_ = 0.2 * r_min;
   grid_.rebuild(s.position, 2.0 * r_max + skin_);
-  const CellGrid& grid = grid_;
+  const auto& grid = grid_;
   const double skin = skin_;
   partners_.resize(static_cast<std::size_t>(std::max(threads, 1)));
   offset_.resize(n + 1);
@@ -79,14 +81,14 @@ void ContactList::rebuild(const ParticleState& s, const ChainBodies& chain, int 
     for (std::uint32_t i = from; i < to; ++i) {
       const std::size_t before = mine.size();
       const bool bead_i = chain.count > 0 && chain.contains(i);
-      const Vec2 xi = s.position[i];
+      const Vector xi = s.position[i];
       const double ri = s.radius[i];
       grid.for_each_near(xi, [&](std::size_t j) {
         if (j <= i) return;
         if (bead_i && chain.contains(j) && chain.joined(i - chain.first, j - chain.first)) return;
-        const Vec2 d = s.position[j] - xi;
+        const Vector d = s.position[j] - xi;
         const double reach = ri + s.radius[j] + skin;
-        if (d.x * d.x + d.y * d.y < reach * reach) mine.push_back(static_cast<std::uint32_t>(j));
+        if (dot(d, d) < reach * reach) mine.push_back(static_cast<std::uint32_t>(j));
       });
       sort_few(mine.data() + before, mine.data() + mine.size());
       offset_[i + 1] = mine.size() - before;
@@ -112,7 +114,7 @@ void ContactList::rebuild(const ParticleState& s, const ChainBodies& chain, int 
         const bool persists = old < old_count && first_[old] == i && second_[old] == j;
         next_first_[c] = i;
         next_second_[c] = j;
-        next_spring_[c] = persists ? spring_[old] : 0.0;
+        next_spring_[c] = persists ? spring_[old] : Tangent{};
         next_cache_[c] = persists ? cache_[old] : NAN;
       }
   }
@@ -133,7 +135,8 @@ void ContactList::rebuild(const ParticleState& s, const ChainBodies& chain, int 
   active_valid_ = false;
 }
 
-void ContactList::rebuild_blocks(std::size_t n) {
+template <class S>
+void BasicContactList<S>::rebuild_blocks(std::size_t n) {
   block_size_ = pairing_block_size(n);
   const std::size_t blocks = (n + block_size_ - 1) / block_size_;
   block_start_.assign(blocks + 1, 0);
@@ -174,12 +177,14 @@ namespace {
 }
 }  // namespace
 
-const std::vector<double>& ContactList::normal_force() const {
+template <class S>
+const std::vector<double>& BasicContactList<S>::normal_force() const {
   if (!forces_recorded_) throw_not_recorded();
   return normal_force_;
 }
 
-double ContactList::mean_normal_force() const {
+template <class S>
+double BasicContactList<S>::mean_normal_force() const {
   if (!normal_sums_valid_)
     throw std::logic_error(
         "the contact pairs' normal forces were not summed at the last evaluation (World::sum_normal_forces "
@@ -190,14 +195,15 @@ double ContactList::mean_normal_force() const {
   return count ? sum / static_cast<double>(count) : 0.0;
 }
 
-const std::vector<ContactPair>& ContactList::pairs(const ParticleState& s) const {
+template <class S>
+const std::vector<BasicContactPair<S>>& BasicContactList<S>::pairs(const ParticleState& s) const {
   if (!forces_recorded_) throw_not_recorded();
   if (!active_valid_) {
     active_.clear();
     for (std::size_t c = 0; c < first_.size(); ++c) {
       const std::uint32_t i = first_[c], j = second_[c];
       // The same expressions as the pair loop's, so the same pairs are in contact.
-      const Vec2 d = s.position[j] - s.position[i];
+      const Vector d = s.position[j] - s.position[i];
       const double distance = norm(d);
       const double overlap = s.radius[i] + s.radius[j] - distance;
       if (!(overlap > 0)) continue;
@@ -209,10 +215,18 @@ const std::vector<ContactPair>& ContactList::pairs(const ParticleState& s) const
       p.overlap = overlap;
       p.normal_force = normal_force_[c];
       p.tangential_force = tangential_force_[c];
-      p.force_on_j = p.normal_force * p.normal + p.tangential_force * Vec2{-p.normal.y, p.normal.x};
-      const PairTorques t = pair_torques(s.radius[i], s.radius[j], overlap, p.tangential_force);
-      p.torque_on_i = t.on_i;
-      p.torque_on_j = t.on_j;
+      if constexpr (S::dimension == 2) {
+        p.force_on_j = p.normal_force * p.normal + p.tangential_force * Vec2{-p.normal.y, p.normal.x};
+        const PairTorques t = pair_torques(s.radius[i], s.radius[j], overlap, p.tangential_force);
+        p.torque_on_i = t.on_i;
+        p.torque_on_j = t.on_j;
+      } else {
+        // As the pair loop's kernel (dem/contact_force_3d.hpp): the arms to the contact point.
+        p.force_on_j = p.normal_force * p.normal + p.tangential_force;
+        const Vec3 n_cross_ft = vac::cross(p.normal, p.tangential_force);
+        p.torque_on_i = -(s.radius[i] - 0.5 * overlap) * n_cross_ft;
+        p.torque_on_j = -(s.radius[j] - 0.5 * overlap) * n_cross_ft;
+      }
       active_.push_back(p);
     }
     active_valid_ = true;
@@ -220,7 +234,8 @@ const std::vector<ContactPair>& ContactList::pairs(const ParticleState& s) const
   return active_;
 }
 
-void ContactList::restore(const std::vector<ContactPair>& pairs) {
+template <class S>
+void BasicContactList<S>::restore(const std::vector<ContactPair>& pairs) {
   first_.resize(pairs.size());
   second_.resize(pairs.size());
   spring_.resize(pairs.size());
@@ -242,5 +257,8 @@ void ContactList::restore(const std::vector<ContactPair>& pairs) {
   block_normal_sums_.clear();
   normal_sums_valid_ = true;
 }
+
+template class BasicContactList<Planar>;
+template class BasicContactList<Spatial>;
 
 }  // namespace vac::dem

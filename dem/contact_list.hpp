@@ -1,5 +1,6 @@
 #pragma once
-// Contacts between overlapping disks, with the tangential spring of each pair (Coulomb friction needs
+// Contacts between overlapping particles (disks or spheres: the list is templated on the dimension,
+// dem/space.hpp), with the tangential spring of each pair (Coulomb friction needs
 // that history).
 //
 // A Verlet list: candidate pairs are those within r_i + r_j + skin, found on a cell grid, and found
@@ -21,8 +22,10 @@
 #include <cstdint>
 #include <vector>
 
+#include <type_traits>
+
 #include "core/cell_grid.hpp"
-#include "core/vec2.hpp"
+#include "core/cell_grid_3d.hpp"
 #include "dem/chain_bodies.hpp"
 #include "dem/particle_state.hpp"
 
@@ -30,23 +33,35 @@ namespace vac::dem {
 
 // One pair in contact at the last force evaluation, with its derived figures (for reports, restarts
 // and checks; the pair loop does not use this record).
-struct ContactPair {
+// In 2D the tangential figures are lengths along t = n rotated by +90 degrees; in 3D vectors in the
+// tangent plane. Forces N/mm and torques N mm/mm in 2D; N and N mm in 3D.
+template <class S>
+struct BasicContactPair {
+  using Vector = typename S::Vector;
+  using Tangent = typename S::Tangent;
   std::uint32_t i = 0, j = 0;
-  double tangential_spring = 0;  // mm along t (t = n rotated by +90 degrees), the elastic tangential displacement
-  Vec2 normal;                   // unit, from i to j
-  double overlap = 0;            // mm
-  double normal_force = 0;       // N/mm, elastic + viscous, compression positive
-  double tangential_force = 0;   // N/mm along t, on j
-  Vec2 force_on_j;               // N/mm, total (normal + tangential); i gets the opposite
-  double torque_on_i = 0, torque_on_j = 0;  // N mm/mm, from the tangential force
+  Tangent tangential_spring{};                    // mm, the elastic tangential displacement
+  Vector normal;                                  // unit, from i to j
+  double overlap = 0;                             // mm
+  double normal_force = 0;                        // elastic + viscous, compression positive
+  Tangent tangential_force{};                     // on j
+  Vector force_on_j;                              // total (normal + tangential); i gets the opposite
+  typename S::Spin torque_on_i{}, torque_on_j{};  // from the tangential force
 };
+using ContactPair = BasicContactPair<Planar>;
+using ContactPair3D = BasicContactPair<Spatial>;
 
 // Particles per block of the deterministic parallel sums: at least 1024, and at most 16 blocks (enough
 // to balance a few threads; larger blocks make fewer cross pairs, which cost a scratch record each).
 std::size_t pairing_block_size(std::size_t particle_count);
 
-class ContactList {
+template <class S>
+class BasicContactList {
 public:
+  using Vector = typename S::Vector;
+  using Tangent = typename S::Tangent;
+  using ContactPair = BasicContactPair<S>;
+  using ParticleState = BasicParticleState<S>;
   // Refreshes the candidates if any particle moved more than skin/2 since the last search. Pairs of
   // beads that `chain` joins are never candidates.
   void update(const ParticleState& state, const ChainBodies& chain, int threads);
@@ -55,7 +70,7 @@ public:
   // For an integrator that checks the displacements in its own pass over the particles (instead of
   // update's): the positions of the last search (empty before the first) and (skin/2)^2. It reports
   // what it found with displacements_checked; the next update alone trusts that report.
-  const std::vector<Vec2>& searched_at() const { return searched_at_; }
+  const std::vector<Vector>& searched_at() const { return searched_at_; }
   double half_skin_squared() const { return 0.25 * skin_ * skin_; }
   void displacements_checked(bool some_moved_past_half_skin) { checked_ = some_moved_past_half_skin ? 2 : 1; }
 
@@ -63,14 +78,14 @@ public:
   std::size_t candidate_count() const { return first_.size(); }
   const std::vector<std::uint32_t>& first() const { return first_; }    // i
   const std::vector<std::uint32_t>& second() const { return second_; }  // j > i
-  std::vector<double>& spring() { return spring_; }                     // mm along t; 0 for a pair not in contact
+  std::vector<Tangent>& spring() { return spring_; }                    // mm; 0 for a pair not in contact
   // One value a candidate that the contact Model derives from the pair's two bodies alone (its Hertz
   // coefficient; the radii do not change during a run): carried across a rebuild for a pair that
   // persists, NaN for a new pair, which the Model fills in.
   std::vector<double>& pair_cache() { return cache_; }
-  std::vector<double>& normal_force() { return normal_force_; }          // N/mm of the last evaluation
-  std::vector<double>& tangential_force() { return tangential_force_; }  // N/mm along t
-  const std::vector<double>& normal_force() const;                       // throws as pairs() does when not recorded
+  std::vector<double>& normal_force() { return normal_force_; }  // N/mm of the last evaluation
+  std::vector<Tangent>& tangential_force() { return tangential_force_; }
+  const std::vector<double>& normal_force() const;  // throws as pairs() does when not recorded
 
   // The blocks (see above): the pairs whose i lies in block b are [block_start()[b], block_start()[b + 1]).
   std::size_t block_size() const { return block_size_; }
@@ -122,7 +137,8 @@ private:
   void rebuild(const ParticleState& state, const ChainBodies& chain, int threads);
   void rebuild_blocks(std::size_t particle_count);
   std::vector<std::uint32_t> first_, second_;
-  std::vector<double> spring_, normal_force_, tangential_force_, cache_;
+  std::vector<Tangent> spring_, tangential_force_;
+  std::vector<double> normal_force_, cache_;
   // A rebuild's scratch, kept for the next: each thread's partners, the prefix of their counts, and the
   // candidates' arrays of the other generation (swapped in).
   struct alignas(64) ThreadPartners {  // a cache line each: a push_back writes its vector's end
@@ -131,10 +147,11 @@ private:
   std::vector<ThreadPartners> partners_;
   std::vector<std::size_t> offset_;
   std::vector<std::uint32_t> next_first_, next_second_;
-  std::vector<double> next_spring_, next_cache_;
+  std::vector<Tangent> next_spring_;
+  std::vector<double> next_cache_;
   std::size_t block_size_ = 1;
   std::vector<std::uint32_t> block_start_, cross_, cross_particles_, cross_incident_start_, cross_incident_, fill_;
-  std::vector<Vec2> searched_at_;
+  std::vector<Vector> searched_at_;
   double skin_ = 0;
   bool force_rebuild_ = true;
   bool forces_recorded_ = true;
@@ -142,10 +159,15 @@ private:
   bool normal_sums_valid_ = true;  // no evaluation yet: no pairs, a mean of 0
   int checked_ = 0;  // 0: not checked since the last update; 1: checked, none moved past skin/2; 2: some did
   std::uint64_t generation_ = 0;
-  CellGrid grid_;
+  std::conditional_t<S::dimension == 2, CellGrid, CellGrid3> grid_;
   mutable std::vector<ContactPair> active_;
   mutable bool active_valid_ = false;
   RebuildStats stats_;
 };
+
+using ContactList = BasicContactList<Planar>;
+using ContactList3D = BasicContactList<Spatial>;
+extern template class BasicContactList<Planar>;
+extern template class BasicContactList<Spatial>;
 
 }  // namespace vac::dem

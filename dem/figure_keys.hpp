@@ -9,14 +9,18 @@ namespace vac::dem::figure {
 // The contact Model (and the LAMMPS engine's stand-in for it).
 inline constexpr char stiffest_contact_N_per_mm_per_mm[] = "stiffest_contact_N_per_mm_per_mm";
 inline constexpr char largest_overlap_fraction[] = "largest_overlap_fraction";
+inline constexpr char stiffest_contact_N_per_mm[] = "stiffest_contact_N_per_mm";  // 3D: N per mm of overlap
 
 // The supports (one vector per supports Model; the Snapshot sums them).
 inline constexpr char reaction_N_per_mm[] = "reaction_N_per_mm";
+inline constexpr char reaction_N[] = "reaction_N";  // 3D
 
 // The point loads.
 inline constexpr char load_factor[] = "load_factor";
 inline constexpr char point_load_N_per_mm[] = "point_load_N_per_mm";
 inline constexpr char point_torque_N_mm_per_mm[] = "point_torque_N_mm_per_mm";
+inline constexpr char point_load_N[] = "point_load_N";            // 3D
+inline constexpr char point_torque_N_mm[] = "point_torque_N_mm";  // 3D
 
 // The atmospheric pressure Model (and the bead chain's pressure_MPa, bead_radius_mm).
 inline constexpr char pressure_MPa[] = "pressure_MPa";

@@ -25,9 +25,13 @@ namespace vac::dem {
 
 enum class ModelStage { force, support, damping };
 
-class Model {
+// A Model is written for a dimension (dem/space.hpp): Model for 2D scenes, Model3D for 3D ones. A spec
+// that has both creates the one its scene needs (ModelSpec::create, create_3d).
+template <class S>
+class BasicModel {
 public:
-  virtual ~Model() = default;
+  using World = BasicWorld<S>;
+  virtual ~BasicModel() = default;
   virtual const char* name() const = 0;  // the scene's type name
   virtual ModelStage stage() const { return ModelStage::force; }
   // Once, before any Model is initialised: bodies this Model brings, appended after the scene's
@@ -58,6 +62,9 @@ public:
   virtual bool set_control(std::string_view /*name*/, double /*value*/) { return false; }
 };
 
+using Model = BasicModel<Planar>;
+using Model3D = BasicModel<Spatial>;
+
 struct SceneSpec;
 
 // What a Model is, for the code that reasons about a scene's Models without knowing their types (the
@@ -70,6 +77,7 @@ struct ModelTraits {
   // Reads only the particles' state and its own parameters: no contact list, no bodies of its own (so
   // it runs unchanged inside LAMMPS' fix external callback, on the state gathered there).
   bool state_only = false;
+  bool three_d = false;  // runs in a 3D scene too (create_3d); the others are 2D only
 };
 
 class ModelSpec {
@@ -79,6 +87,8 @@ public:
   // A scene may list this type once at most (two contact laws, or two skins, would count twice).
   virtual bool once_per_scene() const { return true; }
   virtual std::unique_ptr<Model> create(const SceneSpec& scene) const = 0;
+  // The Model of a 3D scene, for a type whose traits say three_d (the scene reader refuses the others).
+  virtual std::unique_ptr<Model3D> create_3d(const SceneSpec& scene) const;
   virtual void describe(SpecWriter& out) const = 0;
   // The vacuum pressure this Model applies (MPa), for the plausibility warnings; none for most Models.
   virtual std::optional<double> vacuum_pressure_MPa() const { return std::nullopt; }

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "core/vec2.hpp"
+#include "core/vec3.hpp"
 
 namespace vac::dem {
 
@@ -21,7 +22,8 @@ struct FigureArrow {
 struct ModelFigures {
   std::string model;  // the Model's type name, as in a scene's [[models]] type
   std::vector<std::pair<std::string, double>> scalars;
-  std::vector<std::pair<std::string, std::vector<Vec2>>> particle_vectors;
+  std::vector<std::pair<std::string, std::vector<Vec2>>> particle_vectors;     // 2D scenes
+  std::vector<std::pair<std::string, std::vector<Vec3>>> particle_vectors_3d;  // 3D scenes
   std::vector<std::pair<std::string, std::vector<double>>> particle_scalars;
   std::vector<std::pair<std::string, std::vector<double>>> series;
   // For drawings: lines (the skin's outline) and forces at points (the skin forces at the inflection
@@ -36,6 +38,11 @@ struct ModelFigures {
   }
   const std::vector<Vec2>* particle_vector(std::string_view name) const {
     for (const auto& [n, v] : particle_vectors)
+      if (n == name) return &v;
+    return nullptr;
+  }
+  const std::vector<Vec3>* particle_vector_3d(std::string_view name) const {
+    for (const auto& [n, v] : particle_vectors_3d)
       if (n == name) return &v;
     return nullptr;
   }

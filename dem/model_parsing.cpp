@@ -34,4 +34,22 @@ Vec2 read_vec2(const io::TomlTable& t, std::string_view key, Vec2 fallback, cons
   return {v[0], v[1]};
 }
 
+Vec3 read_vec3(const io::TomlTable& t, std::string_view key, Vec3 fallback, const char* unit) {
+  const toml::node* n = t.node(key);
+  if (!n) return fallback;
+  const toml::array* a = n->as_array();
+  if (a && a->size() == 2)
+    t.fail(key,
+           std::string("has two components, but the scene is 3D ([scene] dimension = 3): give [x, y, z] in ") + unit);
+  double v[3] = {0, 0, 0};
+  bool ok = a && a->size() == 3;
+  for (std::size_t k = 0; ok && k < 3; ++k) {
+    const auto x = (*a)[k].value<double>();
+    ok = x && std::isfinite(*x);
+    if (ok) v[k] = *x;
+  }
+  if (!ok) t.fail(key, std::string("must be [x, y, z] in ") + unit + ", finite");
+  return {v[0], v[1], v[2]};
+}
+
 }  // namespace vac::dem

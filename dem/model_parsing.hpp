@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "core/vec2.hpp"
+#include "core/vec3.hpp"
 #include "io/toml_reader.hpp"
 
 namespace vac::dem {
@@ -12,5 +13,7 @@ namespace vac::dem {
 std::vector<std::size_t> read_particle_indices(const io::TomlTable& t, std::string_view key, std::size_t count);
 // [x, y], finite.
 Vec2 read_vec2(const io::TomlTable& t, std::string_view key, Vec2 fallback, const char* unit);
+// [x, y, z], finite: a key of a 3D scene (two components are refused, naming the scene's dimension).
+Vec3 read_vec3(const io::TomlTable& t, std::string_view key, Vec3 fallback, const char* unit);
 
 }  // namespace vac::dem

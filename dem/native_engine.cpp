@@ -15,10 +15,24 @@
 namespace vac::dem {
 namespace {
 
-std::vector<std::unique_ptr<Model>> create_models(const SceneSpec& spec) {
-  std::vector<std::unique_ptr<Model>> models;
-  for (const auto& m : spec.models) models.push_back(m->create(spec));
+template <class S>
+std::vector<std::unique_ptr<BasicModel<S>>> create_models(const SceneSpec& spec) {
+  std::vector<std::unique_ptr<BasicModel<S>>> models;
+  for (const auto& m : spec.models) {
+    if constexpr (S::dimension == 2)
+      models.push_back(m->create(spec));
+    else
+      models.push_back(m->create_3d(spec));
+  }
   return models;
+}
+
+template <class S>
+BasicWorld<S> world_of(const SceneSpec& spec) {
+  if constexpr (S::dimension == 2)
+    return build_world(spec);
+  else
+    return build_world_3d(spec);
 }
 
 constexpr const char* restart_magic = "vacuumatics-restart";
@@ -27,17 +41,28 @@ constexpr int restart_version = 3;
 
 }  // namespace
 
+World3D build_world_3d(const SceneSpec& spec) {
+  if (spec.dimension != 3) throw InputError("build_world_3d: the scene is 2D");
+  validate_particles(spec);
+  World3D w;
+  for (const Sphere& b : spec.spheres) w.particles.add(b.centre, b.radius, spec.material.density_t_per_mm3());
+  return w;
+}
+
 World build_world(const SceneSpec& spec) {
+  if (spec.dimension != 2) throw InputError("build_world: the scene is 3D");
   validate_particles(spec);
   World w;
   for (const Disk& d : spec.particles) w.particles.add(d.centre, d.radius, spec.material.density_t_per_mm3());
   return w;
 }
 
-NativeEngine::NativeEngine(const SceneSpec& spec)
-    : fingerprint_(spec.fingerprint()), sim_(build_world(spec), create_models(spec), spec.run) {}
+template <class S>
+BasicNativeEngine<S>::BasicNativeEngine(const SceneSpec& spec)
+    : fingerprint_(spec.fingerprint()), sim_(world_of<S>(spec), create_models<S>(spec), spec.run) {}
 
-RunReport NativeEngine::run(const RunObserver& o) {
+template <class S>
+RunReport BasicNativeEngine<S>::run(const RunObserver& o) {
   const std::uint64_t first = sim_.world().step;
   const auto frame_after = [&](std::uint64_t step) {
     return o.on_frame && o.frame_interval > 0 && step % o.frame_interval == 0;
@@ -52,37 +77,47 @@ RunReport NativeEngine::run(const RunObserver& o) {
       frame_after);
 }
 
-Snapshot NativeEngine::snapshot() const {
-  const World& w = sim_.world();
+template <class S>
+Snapshot BasicNativeEngine<S>::snapshot() const {
+  const auto& w = sim_.world();
   return build_snapshot(name(), motion_of(w), w, sim_.models(), sim_.residual());
 }
 
-bool NativeEngine::set_control(std::string_view name, double value) {
+template <class S>
+bool BasicNativeEngine<S>::set_control(std::string_view name, double value) {
   bool taken = false;
   for (auto& m : sim_.models()) taken = m->set_control(name, value) || taken;
   return taken;
 }
 
-void NativeEngine::add_supports(const std::vector<std::size_t>& particles, std::uint8_t hold) {
+template <class S>
+void BasicNativeEngine<S>::add_supports(const std::vector<std::size_t>& particles, std::uint8_t hold) {
   for (std::size_t i : particles)
     if (i >= sim_.world().particles.size())
       throw InputError("add_supports: particle " + std::to_string(i) + " does not exist");
-  sim_.add_model(std::make_unique<SupportModel>(particles, hold));
+  sim_.add_model(std::make_unique<BasicSupportModel<S>>(particles, hold));
 }
 
-void NativeEngine::place(const std::vector<std::size_t>& particles, const std::vector<Vec2>& positions) {
-  if (particles.size() != positions.size()) throw InputError("place: one position per particle");
-  for (std::size_t k = 0; k < particles.size(); ++k) sim_.world().particles.position.at(particles[k]) = positions[k];
+template <class S>
+void BasicNativeEngine<S>::place(const std::vector<std::size_t>& particles, const std::vector<Vec2>& positions) {
+  if constexpr (S::dimension == 3) {
+    throw InputError("place: a 3D scene's particles are not placed by 2D positions");
+  } else {
+    if (particles.size() != positions.size()) throw InputError("place: one position per particle");
+    for (std::size_t k = 0; k < particles.size(); ++k) sim_.world().particles.position.at(particles[k]) = positions[k];
+  }
 }
 
-void NativeEngine::write_restart(const std::filesystem::path& file) const {
+template <class S>
+void BasicNativeEngine<S>::write_restart(const std::filesystem::path& file) const {
   const std::string text = checkpoint();
   io::write_file_atomically(file, [&](std::ostream& f) { f << text; });
 }
 
-std::string NativeEngine::checkpoint() const {
-  const World& w = sim_.world();
-  const ParticleState& s = w.particles;
+template <class S>
+std::string BasicNativeEngine<S>::checkpoint() const {
+  const auto& w = sim_.world();
+  const auto& s = w.particles;
   std::ostringstream text;
   {
     StateWriter out(text);
@@ -97,17 +132,30 @@ std::string NativeEngine::checkpoint() const {
         .real(res.max_torque_relative)
         .real(res.mean_torque_relative)
         .real(res.mean_contact_force);
-    for (std::size_t i = 0; i < s.size(); ++i)
-      out.record("p")
-          .vec(s.position[i])
-          .vec(s.velocity[i])
-          .real(s.angle[i])
-          .real(s.angular_velocity[i])
-          .vec(s.force[i])
-          .real(s.torque[i]);
+    for (std::size_t i = 0; i < s.size(); ++i) {
+      if constexpr (S::dimension == 2)
+        out.record("p")
+            .vec(s.position[i])
+            .vec(s.velocity[i])
+            .real(s.angle[i])
+            .real(s.angular_velocity[i])
+            .vec(s.force[i])
+            .real(s.torque[i]);
+      else
+        out.record("p")
+            .vec(s.position[i])
+            .vec(s.velocity[i])
+            .vec(s.angular_velocity[i])
+            .vec(s.force[i])
+            .vec(s.torque[i]);
+    }
     out.record("contacts").count(w.contact_pairs().size());
-    for (const ContactPair& c : w.contact_pairs())
-      out.record("c").count(c.i).count(c.j).real(c.tangential_spring).real(c.normal_force).real(c.tangential_force);
+    for (const auto& c : w.contact_pairs()) {
+      if constexpr (S::dimension == 2)
+        out.record("c").count(c.i).count(c.j).real(c.tangential_spring).real(c.normal_force).real(c.tangential_force);
+      else
+        out.record("c").count(c.i).count(c.j).vec(c.tangential_spring).real(c.normal_force).vec(c.tangential_force);
+    }
     std::size_t k = 0;
     for (const auto& m : sim_.models()) {
       out.record("model").count(k++).word(m->name());
@@ -120,7 +168,8 @@ std::string NativeEngine::checkpoint() const {
   return body + "checksum " + fingerprint_of(body) + "\n";
 }
 
-void NativeEngine::read_restart(const std::filesystem::path& file) {
+template <class S>
+void BasicNativeEngine<S>::read_restart(const std::filesystem::path& file) {
   std::ifstream in(file, std::ios::binary);
   if (!in) throw InputError(file.string() + ": cannot open the restart file");
   std::stringstream whole;
@@ -128,7 +177,8 @@ void NativeEngine::read_restart(const std::filesystem::path& file) {
   read_restart_content(whole.str(), file);
 }
 
-void NativeEngine::read_restart_content(const std::string& content, const std::filesystem::path& file) {
+template <class S>
+void BasicNativeEngine<S>::read_restart_content(const std::string& content, const std::filesystem::path& file) {
   // The checksum line ends the file; everything before it is what it sums.
   const std::size_t at = content.rfind("checksum ");
   if (at == std::string::npos || (at > 0 && content[at - 1] != '\n'))
@@ -149,8 +199,8 @@ void NativeEngine::read_restart_content(const std::string& content, const std::f
   const std::string fingerprint = r.word();
   const std::uint64_t n = r.count();
   // Work on a copy: nothing of the run changes unless the whole file reads.
-  World w = sim_.world();
-  ParticleState& s = w.particles;
+  auto w = sim_.world();
+  auto& s = w.particles;
   if (fingerprint != fingerprint_ || n != s.size())
     r.fail("it was written by another scene (fingerprint " + fingerprint + ", " + std::to_string(n) +
            " particles; this scene: " + fingerprint_ + ", " + std::to_string(s.size()) +
@@ -176,24 +226,37 @@ void NativeEngine::read_restart_content(const std::string& content, const std::f
   residual.mean_contact_force = r.finite();
   for (std::size_t i = 0; i < n; ++i) {
     r.record("p");
-    s.position[i] = r.vec();
-    s.velocity[i] = r.vec();
-    s.angle[i] = r.finite();
-    s.angular_velocity[i] = r.finite();
-    s.force[i] = r.vec();
-    s.torque[i] = r.finite();
+    if constexpr (S::dimension == 2) {
+      s.position[i] = r.vec();
+      s.velocity[i] = r.vec();
+      s.angle[i] = r.finite();
+      s.angular_velocity[i] = r.finite();
+      s.force[i] = r.vec();
+      s.torque[i] = r.finite();
+    } else {
+      s.position[i] = r.vec3();
+      s.velocity[i] = r.vec3();
+      s.angular_velocity[i] = r.vec3();
+      s.force[i] = r.vec3();
+      s.torque[i] = r.vec3();
+    }
   }
   r.record("contacts");
   const std::uint64_t m = r.count();
   if (m > 64 * n + 64) r.fail(std::to_string(m) + " contacts for " + std::to_string(n) + " particles is not plausible");
-  std::vector<ContactPair> pairs(m);
-  for (ContactPair& c : pairs) {
+  std::vector<BasicContactPair<S>> pairs(m);
+  for (auto& c : pairs) {
     r.record("c");
     const std::uint64_t i = r.count(), j = r.count();
     if (i >= n || j >= n || i >= j) r.fail("a contact's particle indices are out of range or out of order");
     c.i = static_cast<std::uint32_t>(i);
     c.j = static_cast<std::uint32_t>(j);
-    if (version == 2) {
+    if constexpr (S::dimension == 3) {
+      if (version != static_cast<std::uint64_t>(restart_version)) r.fail("a 3D restart is of version 3 or later");
+      c.tangential_spring = r.vec3();
+      c.normal_force = r.finite();
+      c.tangential_force = r.vec3();
+    } else if (version == 2) {
       // The spring and the force as vectors, with the pair's normal: their lengths along the tangent,
       // the spring's signed as the next evaluation of version 2 would have taken it.
       const Vec2 spring = r.vec(), normal = r.vec();
@@ -229,6 +292,9 @@ void NativeEngine::read_restart_content(const std::string& content, const std::f
   sim_.restore_clock(f, initial, residual);
 }
 
+template class BasicNativeEngine<Planar>;
+template class BasicNativeEngine<Spatial>;
+
 std::unique_ptr<Engine> make_engine(const SceneSpec& spec, std::string_view engine) {
   const std::string_view chosen = engine.empty() ? std::string_view(spec.engine) : engine;
   if (chosen == "native") {
@@ -236,6 +302,7 @@ std::unique_ptr<Engine> make_engine(const SceneSpec& spec, std::string_view engi
     if (mpi_size() > 1)
       throw InputError("engine \"native\" runs on one process; under mpirun (" + std::to_string(mpi_size()) +
                        " ranks) use --engine lammps, or run without mpirun");
+    if (spec.dimension == 3) return std::make_unique<NativeEngine3D>(spec);
     return std::make_unique<NativeEngine>(spec);
   }
   if (chosen == "lammps") {

@@ -1,19 +1,23 @@
 #pragma once
-// The native engine: this toolkit's own 2D DEM (dem/simulation.hpp) behind the engine seam.
+// The native engine: this toolkit's own DEM (dem/simulation.hpp) behind the engine seam, instantiated for
+// the scene's dimension (make_engine picks NativeEngine or NativeEngine3D; dem/space.hpp).
 //
 // Restart file: text records (dem/state_io.hpp), hexadecimal doubles, in this order: a version line,
 // the scene's fingerprint and particle count, the clock, FIRE, the residual, every particle, the contact
 // pairs with their tangential springs, each Model's own records, and a checksum (FNV-1a over every byte
-// before it). A file from another scene, a damaged file and a truncated one are refused, naming the
+// before it). A 3D particle's record holds its position, velocity, angular velocity, force and torque as
+// 3-vectors, a contact's its spring and tangential force. A file from another scene, a damaged file and a truncated one are refused, naming the
 // reason, before anything of the run is changed.
 #include "dem/engine.hpp"
 #include "dem/simulation.hpp"
 
 namespace vac::dem {
 
-class NativeEngine final : public Engine {
+template <class S>
+class BasicNativeEngine final : public Engine {
 public:
-  explicit NativeEngine(const SceneSpec& spec);
+  using Simulation = BasicSimulation<S>;
+  explicit BasicNativeEngine(const SceneSpec& spec);
   const char* name() const override { return "native"; }
   RunReport run(const RunObserver& observer) override;
   Snapshot snapshot() const override;
@@ -34,7 +38,13 @@ private:
   Simulation sim_;
 };
 
+using NativeEngine = BasicNativeEngine<Planar>;
+using NativeEngine3D = BasicNativeEngine<Spatial>;
+extern template class BasicNativeEngine<Planar>;
+extern template class BasicNativeEngine<Spatial>;
+
 // The World of a scene: its particles with the material's density.
 World build_world(const SceneSpec& spec);
+World3D build_world_3d(const SceneSpec& spec);
 
 }  // namespace vac::dem

@@ -6,7 +6,32 @@
 
 namespace vac::dem {
 
+namespace {
+
+void validate_spheres(const SceneSpec& spec) {
+  const double rho = spec.material.density_t_per_mm3();
+  for (std::size_t i = 0; i < spec.spheres.size(); ++i) {
+    const Sphere& b = spec.spheres[i];
+    const double m = Spatial::mass_of(rho, b.radius), inertia = Spatial::inertia_of(m, b.radius);
+    if (!std::isfinite(b.centre.x) || !std::isfinite(b.centre.y) || !std::isfinite(b.centre.z))
+      throw InputError("particle " + std::to_string(i) + ": centre (" + format_number(b.centre.x) + ", " +
+                       format_number(b.centre.y) + ", " + format_number(b.centre.z) + ") mm is not finite");
+    if (!std::isnormal(m) || !std::isnormal(inertia))
+      throw InputError("particle " + std::to_string(i) + ": radius " + format_number(b.radius) + " mm with density " +
+                       format_number(spec.material.density_kg_m3) + " kg/m^3 gives a mass of " + format_number(m) +
+                       " t and an inertia of " + format_number(inertia) +
+                       " t mm^2, outside the range of doubles the integrator divides by");
+  }
+}
+
+}  // namespace
+
+std::unique_ptr<Model3D> ModelSpec::create_3d(const SceneSpec&) const {
+  throw InputError(std::string("Model type '") + type() + "' runs in 2D scenes only");
+}
+
 void validate_particles(const SceneSpec& spec) {
+  if (spec.dimension == 3) return validate_spheres(spec);
   const double rho = spec.material.density_t_per_mm3();
   for (std::size_t i = 0; i < spec.particles.size(); ++i) {
     const Disk& d = spec.particles[i];
@@ -25,11 +50,19 @@ void validate_particles(const SceneSpec& spec) {
 std::string SceneSpec::describe() const {
   SpecWriter out;
   out.section("particles");
-  out.value("count", static_cast<std::uint64_t>(particles.size()));
+  // A 2D scene's text is what it was before scenes had a dimension (its restart fingerprints stay).
+  if (dimension == 3) out.value("dimension", 3);
+  out.value("count", static_cast<std::uint64_t>(particle_count()));
   for (const Disk& d : particles) {
     out.value("x", d.centre.x);
     out.value("y", d.centre.y);
     out.value("r", d.radius);
+  }
+  for (const Sphere& b : spheres) {
+    out.value("x", b.centre.x);
+    out.value("y", b.centre.y);
+    out.value("z", b.centre.z);
+    out.value("r", b.radius);
   }
   material.describe(out);
   for (const auto& m : models) {

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "core/disk.hpp"
+#include "core/vec3.hpp"
 #include "dem/material.hpp"
 #include "dem/model.hpp"
 #include "dem/run_controls.hpp"
@@ -23,7 +24,11 @@ struct OutputOptions {
 struct SceneSpec {
   std::filesystem::path file;  // where it was read from (empty: built in code)
   std::string name;
-  Packing particles;                  // mm; the index is the particle's identity
+  // 2: disks per mm of depth (`particles`); 3: spheres (`spheres`), forces in N, torques in N mm.
+  int dimension = 2;
+  Packing particles;            // mm, 2D; the index is the particle's identity
+  std::vector<Sphere> spheres;  // mm, 3D
+  std::size_t particle_count() const { return dimension == 3 ? spheres.size() : particles.size(); }
   double max_initial_overlap = 0.01;  // fraction of the smaller radius
   MaterialSpec material;
   std::vector<std::shared_ptr<const ModelSpec>> models;  // in scene order
@@ -38,9 +43,10 @@ struct SceneSpec {
   std::string fingerprint() const { return fingerprint_of(describe()); }
 };
 
-// Throws InputError unless every particle has a finite centre and a mass (density x pi r^2) and an
-// inertia (m r^2 / 2) that are normal, finite doubles: a radius of 1e-308 mm has a mass of 0, one of
-// 1e150 mm an infinite inertia, and the integrator divides by both.
+// Throws InputError unless every particle has a finite centre and a mass (density x pi r^2 per mm of
+// depth in 2D, density x 4/3 pi r^3 in 3D) and an inertia (m r^2 / 2; 2/5 m r^2) that are normal, finite
+// doubles: a radius of 1e-308 mm has a mass of 0, one of 1e150 mm an infinite inertia, and the
+// integrator divides by both.
 void validate_particles(const SceneSpec& spec);
 
 }  // namespace vac::dem

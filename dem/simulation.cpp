@@ -14,6 +14,9 @@ namespace {
 constexpr double fire_f_inc = 1.1, fire_f_dec = 0.5, fire_alpha_start = 0.1, fire_f_alpha = 0.99;
 constexpr std::uint64_t fire_n_min = 5;
 
+bool finite_vector(Vec2 x) { return std::isfinite(x.x) && std::isfinite(x.y); }
+bool finite_vector(Vec3 x) { return std::isfinite(x.x) && std::isfinite(x.y) && std::isfinite(x.z); }
+
 }  // namespace
 
 int automatic_threads(std::size_t particles, int cores) {
@@ -21,7 +24,8 @@ int automatic_threads(std::size_t particles, int cores) {
       std::clamp<std::size_t>(particles / particles_per_thread, 1, static_cast<std::size_t>(std::max(cores, 1))));
 }
 
-Simulation::Simulation(World world, std::vector<std::unique_ptr<Model>> models, RunControls controls)
+template <class S>
+BasicSimulation<S>::BasicSimulation(World world, std::vector<std::unique_ptr<Model>> models, RunControls controls)
     : world_(std::move(world)), models_(std::move(models)), controls_(controls) {
   for (auto& m : models_) m->add_bodies(world_);
   world_.threads =
@@ -50,24 +54,27 @@ Simulation::Simulation(World world, std::vector<std::unique_ptr<Model>> models, 
   compute_forces(false);  // forces at t = 0, for the first half kick, on the springs as given
 }
 
-void Simulation::take_inverse_masses() {
-  const ParticleState& s = world_.particles;
+template <class S>
+void BasicSimulation<S>::take_inverse_masses() {
+  const auto& s = world_.particles;
   inverse_mass_.resize(s.size());
   inverse_inertia_.resize(s.size());
   for (std::size_t i = 0; i < s.size(); ++i)
     inverse_mass_[i] = 1.0 / s.mass[i], inverse_inertia_[i] = 1.0 / s.inertia[i];
 }
 
-void Simulation::add_model(std::unique_ptr<Model> model) {
+template <class S>
+void BasicSimulation<S>::add_model(std::unique_ptr<Model> model) {
   model->initialise(world_);
   models_.push_back(std::move(model));
 }
 
-void Simulation::compute_forces(bool zeroed) {
-  ParticleState& s = world_.particles;
+template <class S>
+void BasicSimulation<S>::compute_forces(bool zeroed) {
+  auto& s = world_.particles;
   if (!zeroed) {
-    std::fill(s.force.begin(), s.force.end(), Vec2{});
-    std::fill(s.torque.begin(), s.torque.end(), 0.0);
+    std::fill(s.force.begin(), s.force.end(), typename S::Vector{});
+    std::fill(s.torque.begin(), s.torque.end(), typename S::Spin{});
   }
   // A Model that cannot evaluate (a skin that no longer closes around particles that flew apart) stops
   // the run, naming the step and the Model.
@@ -82,8 +89,7 @@ void Simulation::compute_forces(bool zeroed) {
         // A Model that fails because the particles flew apart reports the blow-up, not its symptom.
         std::string cause;
         for (std::size_t i = 0; i < s.size() && cause.empty(); ++i)
-          if (!std::isfinite(s.position[i].x) || !std::isfinite(s.position[i].y))
-            cause = "particle " + std::to_string(i) + " has a non-finite position";
+          if (!finite_vector(s.position[i])) cause = "particle " + std::to_string(i) + " has a non-finite position";
         const double critical = std::min(current_critical_time_step(), expected_critical_);
         if (cause.empty() && world_.time_step > critical)
           cause = "the time step " + format_number(world_.time_step) + " s is above the stable " +
@@ -113,16 +119,17 @@ constexpr std::size_t residual_chunk = 1024;
 
 std::size_t chunk_count(std::size_t n) { return (n + residual_chunk - 1) / residual_chunk; }
 
-UnbalancedSums unbalanced_chunk(const ParticleState& s, std::size_t begin, std::size_t end) {
+template <class S>
+UnbalancedSums unbalanced_chunk(const BasicParticleState<S>& s, std::size_t begin, std::size_t end) {
   UnbalancedSums u;
   for (std::size_t i = begin; i < end; ++i) {
     if (!(s.constraint[i] & hold_rotation)) {
-      const double t = std::fabs(s.torque[i]) / s.radius[i];
+      const double t = spin_norm(s.torque[i]) / s.radius[i];
       u.max_torque = std::max(u.max_torque, t);
       u.sum_torque += t;
       ++u.turning;
     }
-    if ((s.constraint[i] & (hold_x | hold_y)) == (hold_x | hold_y)) continue;
+    if ((s.constraint[i] & hold_translation<S>) == hold_translation<S>) continue;
     const double f = norm(s.force[i]);
     u.max_force = std::max(u.max_force, f);
     u.sum_force += f;
@@ -133,7 +140,8 @@ UnbalancedSums unbalanced_chunk(const ParticleState& s, std::size_t begin, std::
 
 }  // namespace
 
-UnbalancedSums unbalanced_sums(const ParticleState& s, int threads) {
+template <class S>
+UnbalancedSums unbalanced_sums(const BasicParticleState<S>& s, int threads) {
   const std::size_t chunks = chunk_count(s.size());
   std::vector<UnbalancedSums> part(chunks);
 #pragma omp parallel for schedule(static) num_threads(threads) if (threads > 1 && chunks > 1)
@@ -161,11 +169,16 @@ Residual residual_of(const UnbalancedSums& u, double mean_contact_force) {
   return r;
 }
 
-void Simulation::measure_residual() {
+template UnbalancedSums unbalanced_sums(const BasicParticleState<Planar>&, int);
+template UnbalancedSums unbalanced_sums(const BasicParticleState<Spatial>&, int);
+
+template <class S>
+void BasicSimulation<S>::measure_residual() {
   residual_ = residual_of(unbalanced_sums(world_.particles, world_.threads), world_.contacts.mean_normal_force());
 }
 
-double Simulation::current_critical_time_step() const {
+template <class S>
+double BasicSimulation<S>::current_critical_time_step() const {
   double critical = INFINITY;
   for (const auto& m : models_) critical = std::min(critical, m->current_critical_time_step(world_));
   return critical;
@@ -180,26 +193,44 @@ bool finite_state(Vec2 x, Vec2 f) {
          (std::isfinite(x.x) && std::isfinite(x.y) && std::isfinite(f.x) && std::isfinite(f.y));
 }
 
+bool finite_state(Vec3 x, Vec3 f) {
+  return std::isfinite(x.x + x.y + x.z + f.x + f.y + f.z) ||
+         (std::isfinite(x.x) && std::isfinite(x.y) && std::isfinite(x.z) && std::isfinite(f.x) && std::isfinite(f.y) &&
+          std::isfinite(f.z));
+}
+
 // One body's half kick on values: v += h F/m and omega += h tau/I (h = dt/2), or zero where it is held.
 inline void half_kick(std::uint8_t c, Vec2 f, double t, double to_v, double to_w, double h, Vec2& v, double& w) {
   v.x = c & hold_x ? 0.0 : v.x + h * f.x * to_v;
   v.y = c & hold_y ? 0.0 : v.y + h * f.y * to_v;
   w = c & hold_rotation ? 0.0 : w + h * t * to_w;
 }
+inline void half_kick(std::uint8_t c, Vec3 f, Vec3 t, double to_v, double to_w, double h, Vec3& v, Vec3& w) {
+  v.x = c & hold_x ? 0.0 : v.x + h * f.x * to_v;
+  v.y = c & hold_y ? 0.0 : v.y + h * f.y * to_v;
+  v.z = c & hold_z ? 0.0 : v.z + h * f.z * to_v;
+  const bool held = c & hold_rotation;
+  w.x = held ? 0.0 : w.x + h * t.x * to_w;
+  w.y = held ? 0.0 : w.y + h * t.y * to_w;
+  w.z = held ? 0.0 : w.z + h * t.z * to_w;
+}
 
 // The half kick of body i, in the state's arrays.
+template <class S>
 struct HalfKick {
-  Vec2* v;
-  double* w;
-  Vec2* f;  // read by the kick; the first pass clears it after
-  double* torque;
+  using Vector = typename S::Vector;
+  using Spin = typename S::Spin;
+  Vector* v;
+  Spin* w;
+  Vector* f;  // read by the kick; the first pass clears it after
+  Spin* torque;
   const double* inverse_m;
   const double* inverse_inertia;
   const std::uint8_t* constraint;
   double h;
   void operator()(long i) const {
-    Vec2 vi = v[i];
-    double wi = w[i];
+    Vector vi = v[i];
+    Spin wi = w[i];
     half_kick(constraint[i], f[i], torque[i], inverse_m[i], inverse_inertia[i], h, vi, wi);
     v[i] = vi, w[i] = wi;
   }
@@ -213,11 +244,14 @@ struct FirstPassResult {
 // The step's first pass: [the previous step's pending second half kick and its finite check,] the half
 // kick, the drift, the clearing of the forces and the Verlet displacement check. One loop for each case,
 // so the common one carries no test of the pending kick.
+template <class S>
 struct FirstPass {
-  HalfKick kick;
-  Vec2* x;
-  double* angle;
-  const Vec2* then;  // positions at the last search; nullptr: no check
+  using Vector = typename S::Vector;
+  using Spin = typename S::Spin;
+  HalfKick<S> kick;
+  Vector* x;
+  double* angle;       // 2D only
+  const Vector* then;  // positions at the last search; nullptr: no check
   double limit, dt;
   long n;
   int threads;
@@ -227,15 +261,15 @@ struct FirstPass {
     long first_non_finite = n;
     // Locals, not members: the stores below could alias a member double, which would then be reloaded
     // at every particle.
-    const HalfKick k = kick;
-    Vec2* const position = x;
+    const HalfKick<S> k = kick;
+    Vector* const position = x;
     double* const turned = angle;
-    const Vec2* const searched = then;
+    const Vector* const searched = then;
     const double skin_limit = limit, step = dt;
-    Vec2* const velocity = k.v;
-    double* const spin = k.w;
-    Vec2* const force = k.f;
-    double* const torque = k.torque;
+    Vector* const velocity = k.v;
+    Spin* const spin = k.w;
+    Vector* const force = k.f;
+    Spin* const torque = k.torque;
     const double* const inverse_m = k.inverse_m;
     const double* const inverse_inertia = k.inverse_inertia;
     const std::uint8_t* const constraint = k.constraint;
@@ -250,11 +284,12 @@ struct FirstPass {
       // The kicks on locals: through HalfKick, every store to a velocity made the compiler reload the
       // kick's members, and the two kicks went through memory in between.
       const std::uint8_t c = constraint[i];
-      const Vec2 f = force[i];
-      const double t = torque[i], to_v = inverse_m[i], to_w = inverse_inertia[i];
-      Vec2 v = velocity[i];
-      double w = spin[i];
-      Vec2 at = position[i];
+      const Vector f = force[i];
+      const Spin t = torque[i];
+      const double to_v = inverse_m[i], to_w = inverse_inertia[i];
+      Vector v = velocity[i];
+      Spin w = spin[i];
+      Vector at = position[i];
       if constexpr (Pending) {
         first_non_finite = finite_state(at, f) ? first_non_finite : std::min(first_non_finite, i);
         half_kick(c, f, t, to_v, to_w, h, v, w);
@@ -264,12 +299,12 @@ struct FirstPass {
       spin[i] = w;
       at += step * v;
       position[i] = at;
-      turned[i] += step * w;
+      if constexpr (S::dimension == 2) turned[i] += step * w;
       force[i] = {};
-      torque[i] = 0;
+      torque[i] = {};
       if (searched) {
-        const Vec2 d = at - searched[i];
-        moved |= d.x * d.x + d.y * d.y > skin_limit;
+        const Vector d = at - searched[i];
+        moved |= dot(d, d) > skin_limit;
       }
     }
     return {moved, first_non_finite};
@@ -278,12 +313,14 @@ struct FirstPass {
 
 }  // namespace
 
-void Simulation::throw_non_finite(long particle) const {
+template <class S>
+void BasicSimulation<S>::throw_non_finite(long particle) const {
   throw SimulationError("step " + std::to_string(world_.step) + ": particle " + std::to_string(particle) +
                         " has a non-finite position or force (NaN): the run blew up");
 }
 
-void Simulation::check_models_health() const {
+template <class S>
+void BasicSimulation<S>::check_models_health() const {
   for (const auto& m : models_) m->check_health(world_, controls_);
   const double critical = current_critical_time_step();
   if (!controls_.force_time_step && world_.time_step > critical)
@@ -292,18 +329,19 @@ void Simulation::check_models_health() const {
                           " s");
 }
 
-void Simulation::fire_mix() {
-  ParticleState& s = world_.particles;
+template <class S>
+void BasicSimulation<S>::fire_mix() {
+  auto& s = world_.particles;
   // The power counts rotations too, and the mixing turns each kind of velocity towards its own force
   // with its own scale, |v|/|F| for translations and |w|/|tau| for rotations (mm/s per N/mm, rad/s per
   // N mm/mm): one shared scale would mix incommensurable units.
   double power = 0, v2 = 0, f2 = 0, w2 = 0, t2 = 0;
   for (std::size_t i = 0; i < s.size(); ++i) {
-    power += dot(s.force[i], s.velocity[i]) + s.torque[i] * s.angular_velocity[i];
+    power += dot(s.force[i], s.velocity[i]) + spin_dot(s.torque[i], s.angular_velocity[i]);
     v2 += dot(s.velocity[i], s.velocity[i]);
     f2 += dot(s.force[i], s.force[i]);
-    w2 += s.angular_velocity[i] * s.angular_velocity[i];
-    t2 += s.torque[i] * s.torque[i];
+    w2 += spin_dot(s.angular_velocity[i], s.angular_velocity[i]);
+    t2 += spin_dot(s.torque[i], s.torque[i]);
   }
   if (power > 0) {
     const double mix = f2 > 0 ? fire_.alpha * std::sqrt(v2 / f2) : 0.0;
@@ -312,10 +350,10 @@ void Simulation::fire_mix() {
     // depend on the thread count).
     const double keep = 1 - fire_.alpha;
     const long n = static_cast<long>(s.size());
-    Vec2* velocity = s.velocity.data();
-    double* angular_velocity = s.angular_velocity.data();
-    const Vec2* force = s.force.data();
-    const double* torque = s.torque.data();
+    auto* velocity = s.velocity.data();
+    auto* angular_velocity = s.angular_velocity.data();
+    const auto* force = s.force.data();
+    const auto* torque = s.torque.data();
 #pragma omp parallel for schedule(static) num_threads(world_.threads) if (world_.threads > 1)
     for (long i = 0; i < n; ++i) {
       velocity[i] = keep * velocity[i] + mix * force[i];
@@ -331,8 +369,8 @@ void Simulation::fire_mix() {
     fire_.time_step *= fire_f_dec;
     fire_.alpha = fire_alpha_start;
     fire_.positive_steps = 0;
-    std::fill(s.velocity.begin(), s.velocity.end(), Vec2{});
-    std::fill(s.angular_velocity.begin(), s.angular_velocity.end(), 0.0);
+    std::fill(s.velocity.begin(), s.velocity.end(), typename S::Vector{});
+    std::fill(s.angular_velocity.begin(), s.angular_velocity.end(), typename S::Spin{});
   }
   world_.time_step = fire_.time_step;
 }
@@ -342,29 +380,31 @@ void Simulation::fire_mix() {
 // used; then, after the forces, the second half kick with the check that every position and force is
 // finite (the particle named only when one is not). Inside run() the second pass may ride in the next
 // step's first (simulation.hpp, advance).
-void Simulation::step() {
+template <class S>
+void BasicSimulation<S>::step() {
   advance(true);
   finish_kick();
 }
 
-void Simulation::advance(bool record_pair_forces) {
-  ParticleState& s = world_.particles;
+template <class S>
+void BasicSimulation<S>::advance(bool record_pair_forces) {
+  auto& s = world_.particles;
   const double dt = world_.time_step;
   const long n = static_cast<long>(s.size());
   if (inverse_mass_.size() != s.size()) take_inverse_masses();
-  const HalfKick kick{s.velocity.data(),    s.angular_velocity.data(), s.force.data(),      s.torque.data(),
-                      inverse_mass_.data(), inverse_inertia_.data(),   s.constraint.data(), 0.5 * dt};
+  const HalfKick<S> kick{s.velocity.data(),    s.angular_velocity.data(), s.force.data(),      s.torque.data(),
+                         inverse_mass_.data(), inverse_inertia_.data(),   s.constraint.data(), 0.5 * dt};
   // The contact list's displacement check rides in this pass too (dem/contact_list.hpp).
-  const std::vector<Vec2>& searched = world_.contacts.searched_at();
-  const FirstPass pass{kick,
-                       s.position.data(),
-                       s.angle.data(),
-                       searched.size() == s.size() ? searched.data() : nullptr,
-                       world_.contacts.half_skin_squared(),
-                       dt,
-                       n,
-                       world_.threads};
-  const FirstPassResult result = kick_pending_ ? pass.run<true>() : pass.run<false>();
+  const auto& searched = world_.contacts.searched_at();
+  const FirstPass<S> pass{kick,
+                          s.position.data(),
+                          s.angle.data(),
+                          searched.size() == s.size() ? searched.data() : nullptr,
+                          world_.contacts.half_skin_squared(),
+                          dt,
+                          n,
+                          world_.threads};
+  const FirstPassResult result = kick_pending_ ? pass.template run<true>() : pass.template run<false>();
   kick_pending_ = false;
   if (result.first_non_finite < n) throw_non_finite(result.first_non_finite);  // the previous step's state
   if (pass.then) world_.contacts.displacements_checked(result.moved);
@@ -378,14 +418,15 @@ void Simulation::advance(bool record_pair_forces) {
   check_models_health();
 }
 
-void Simulation::finish_kick() {
+template <class S>
+void BasicSimulation<S>::finish_kick() {
   if (!kick_pending_) return;
-  ParticleState& s = world_.particles;
+  auto& s = world_.particles;
   const double h = 0.5 * world_.time_step;
   const long n = static_cast<long>(s.size());
-  const Vec2* x = s.position.data();
-  const HalfKick kick{s.velocity.data(),    s.angular_velocity.data(), s.force.data(),      s.torque.data(),
-                      inverse_mass_.data(), inverse_inertia_.data(),   s.constraint.data(), h};
+  const auto* x = s.position.data();
+  const HalfKick<S> kick{s.velocity.data(),    s.angular_velocity.data(), s.force.data(),      s.torque.data(),
+                         inverse_mass_.data(), inverse_inertia_.data(),   s.constraint.data(), h};
   long first_non_finite = n;
 // clang-format off (it breaks an OpenMP clause list at its colons)
 #pragma omp parallel for schedule(static) num_threads(world_.threads) if (world_.threads > 1) \
@@ -401,8 +442,9 @@ void Simulation::finish_kick() {
   if (controls_.relaxation == Relaxation::fire) fire_mix();
 }
 
-RunReport Simulation::run(const std::function<bool(const Simulation&)>& on_step,
-                          const std::function<bool(std::uint64_t)>& reads_state_after) {
+template <class S>
+RunReport BasicSimulation<S>::run(const std::function<bool(const BasicSimulation&)>& on_step,
+                                  const std::function<bool(std::uint64_t)>& reads_state_after) {
   const auto start = std::chrono::steady_clock::now();
   RunReport report;
   const std::uint64_t first = world_.step;
@@ -433,5 +475,8 @@ RunReport Simulation::run(const std::function<bool(const Simulation&)>& on_step,
   report.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return report;
 }
+
+template class BasicSimulation<Planar>;
+template class BasicSimulation<Spatial>;
 
 }  // namespace vac::dem

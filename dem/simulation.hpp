@@ -40,7 +40,8 @@ struct UnbalancedSums {
 };
 // Summed over fixed chunks of particles, the chunks' sums added in order: the same figures on any
 // number of `threads` (up to 4096 particles, the plain sum in index order).
-UnbalancedSums unbalanced_sums(const ParticleState& particles, int threads = 1);
+template <class S>
+UnbalancedSums unbalanced_sums(const BasicParticleState<S>& particles, int threads = 1);
 Residual residual_of(const UnbalancedSums& sums, double mean_contact_force);
 
 // FIRE, with the defaults of Bitzek et al. (2006): N_min 5, f_inc 1.1, f_dec 0.5, alpha_start 0.1,
@@ -50,9 +51,14 @@ struct FireState {
   std::uint64_t positive_steps = 0;
 };
 
-class Simulation {
+// Templated on the dimension (dem/space.hpp); instantiated for Planar (Simulation) and Spatial
+// (Simulation3D) in simulation.cpp.
+template <class S>
+class BasicSimulation {
 public:
-  Simulation(World world, std::vector<std::unique_ptr<Model>> models, RunControls controls);
+  using World = BasicWorld<S>;
+  using Model = BasicModel<S>;
+  BasicSimulation(World world, std::vector<std::unique_ptr<Model>> models, RunControls controls);
 
   // Runs until relaxed (or max_steps; with relaxation none, exactly max_steps). `on_step` is called
   // after every step; it returns false to stop the run there (an interrupt). `reads_state_after(step)`
@@ -60,7 +66,7 @@ public:
   // after every step. Between such steps a run without relaxation leaves each step's second half kick
   // to the next step's first pass (below) and does not record the pairs' forces;
   // run() returns with every kick done and the last step's pair forces recorded.
-  RunReport run(const std::function<bool(const Simulation&)>& on_step = {},
+  RunReport run(const std::function<bool(const BasicSimulation&)>& on_step = {},
                 const std::function<bool(std::uint64_t)>& reads_state_after = {});
   // One whole step: the state is synchronous when it returns.
   void step();
@@ -110,5 +116,10 @@ private:
   void take_inverse_masses();
   double expected_critical_ = INFINITY;  // s, the Models' bound before the run
 };
+
+using Simulation = BasicSimulation<Planar>;
+using Simulation3D = BasicSimulation<Spatial>;
+extern template class BasicSimulation<Planar>;
+extern template class BasicSimulation<Spatial>;
 
 }  // namespace vac::dem

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "core/vec2.hpp"
+#include "core/vec3.hpp"
 #include "dem/figure_keys.hpp"
 #include "dem/model_figures.hpp"
 #include "dem/run_controls.hpp"
@@ -17,13 +18,25 @@ namespace vac::dem {
 
 struct SnapshotContact {
   std::uint32_t i = 0, j = 0;  // i < j
-  double normal_force = 0;     // N/mm, compression positive
-  Vec2 force_on_j;             // N/mm, normal + tangential; i gets the opposite
+  double normal_force = 0;     // N/mm (3D: N), compression positive
+  Vec2 force_on_j;             // N/mm, normal + tangential; i gets the opposite (2D)
   double overlap = 0;          // mm
+  Vec3 force_on_j_3d;          // N, the same in a 3D scene
+};
+
+// A 3D scene's motion, as 3-vectors (a 2D scene leaves these empty, and a 3D one the 2D fields).
+struct SpatialMotion {
+  std::vector<Vec3> position;          // mm
+  std::vector<Vec3> velocity;          // mm/s
+  std::vector<Vec3> angular_velocity;  // rad/s
+  std::vector<Vec3> force;             // N, net of the last evaluation (after supports, damping)
+  std::vector<Vec3> torque;            // N mm
 };
 
 struct Snapshot {
   std::string engine;
+  int dimension = 2;                      // 3: the motion is in `spatial`, forces in N and torques in N mm
+  SpatialMotion spatial;                  // 3D only
   std::vector<Vec2> position;             // mm
   std::vector<Vec2> velocity;             // mm/s
   std::vector<double> radius;             // mm
@@ -38,7 +51,7 @@ struct Snapshot {
   double time_s = 0, time_step_s = 0;
   Residual residual;  // of the last residual check
 
-  std::size_t size() const { return position.size(); }
+  std::size_t size() const { return dimension == 3 ? spatial.position.size() : position.size(); }
   // The first Model of that type, or nullptr.
   const ModelFigures* model(std::string_view type) const {
     for (const ModelFigures& m : models)
@@ -55,6 +68,13 @@ struct Snapshot {
     std::vector<Vec2> sum(size());
     for (const ModelFigures& m : models)
       if (const auto* v = m.particle_vector(name))
+        for (std::size_t i = 0; i < sum.size() && i < v->size(); ++i) sum[i] += (*v)[i];
+    return sum;
+  }
+  std::vector<Vec3> particle_vector_sum_3d(std::string_view name) const {
+    std::vector<Vec3> sum(size());
+    for (const ModelFigures& m : models)
+      if (const auto* v = m.particle_vector_3d(name))
         for (std::size_t i = 0; i < sum.size() && i < v->size(); ++i) sum[i] += (*v)[i];
     return sum;
   }

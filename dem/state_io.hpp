@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "core/vec2.hpp"
+#include "core/vec3.hpp"
 
 namespace vac::dem {
 
@@ -20,6 +21,7 @@ public:
   StateWriter& record(const std::string& tag);  // starts a line
   StateWriter& real(double v);
   StateWriter& vec(Vec2 v) { return real(v.x).real(v.y); }
+  StateWriter& vec(Vec3 v) { return real(v.x).real(v.y).real(v.z); }
   StateWriter& count(std::uint64_t v);
   StateWriter& word(const std::string& w);
   void reals(const std::string& tag, const std::vector<double>& values);  // a counted list, one line
@@ -39,6 +41,11 @@ public:
   Vec2 vec() {
     const double x = finite();
     return {x, finite()};
+  }
+  Vec3 vec3() {
+    const double x = finite();
+    const double y = finite();
+    return {x, y, finite()};
   }
   std::uint64_t count();
   std::string word();

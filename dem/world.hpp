@@ -10,10 +10,12 @@
 
 namespace vac::dem {
 
-struct World {
-  ParticleState particles;
-  ChainBodies chain;
-  ContactList contacts;
+template <class S>
+struct BasicWorld {
+  using Space = S;
+  BasicParticleState<S> particles;
+  ChainBodies chain;  // a 2D bead chain's beads (none in 3D)
+  BasicContactList<S> contacts;
   double time = 0;       // s
   double time_step = 0;  // s
   // s since the state of the last force evaluation: the time over which the contacts' tangential springs
@@ -31,7 +33,10 @@ struct World {
   bool sum_normal_forces = false;
 
   // The pairs in contact at the last force evaluation, with their forces (ContactList::pairs).
-  const std::vector<ContactPair>& contact_pairs() const { return contacts.pairs(particles); }
+  const std::vector<BasicContactPair<S>>& contact_pairs() const { return contacts.pairs(particles); }
 };
+
+using World = BasicWorld<Planar>;
+using World3D = BasicWorld<Spatial>;
 
 }  // namespace vac::dem

@@ -290,7 +290,7 @@ std::vector<SnapshotContact> LammpsEngine::contacts() const {
     // The normal from i to j, from the positions of the last callback (those of this step).
     const Vec2 d = s.position[b] - s.position[a];
     const Vec2 n = (1.0 / norm(d)) * d;
-    out.push_back({a, b, normal_force, normal_force * n - tangential_on_a, overlap});
+    out.push_back({a, b, normal_force, normal_force * n - tangential_on_a, overlap, {}});
   }
   std::sort(out.begin(), out.end(),
             [](const SnapshotContact& p, const SnapshotContact& q) { return p.i != q.i ? p.i < q.i : p.j < q.j; });
@@ -396,7 +396,8 @@ Snapshot LammpsEngine::snapshot() const {
     figures.scalars.push_back({figure::largest_overlap_fraction, deepest});
     return true;
   };
-  return build_snapshot(name(), std::move(motion), w, shadow_.models(), shadow_.residual(), contact_figures);
+  return build_snapshot(name(), std::move(motion), w, shadow_.models(), shadow_.residual(),
+                        FigureOverride(contact_figures));
 }
 
 bool LammpsEngine::set_control(std::string_view name, double value) {

@@ -6,6 +6,7 @@
 #include <algorithm>
 
 #include "dem/figure_keys.hpp"
+#include "dem/models/contact_model_3d.hpp"
 #include "dem/scene_spec.hpp"
 #include "dem/simulation_error.hpp"
 
@@ -30,14 +31,29 @@ std::unique_ptr<Model> ContactModelSpec::create(const SceneSpec& scene) const {
   return std::make_unique<ContactModel>(contact_law_of(scene.material, law, linear_stiffness_MPa));
 }
 
+std::unique_ptr<Model3D> ContactModelSpec::create_3d(const SceneSpec& scene) const {
+  return std::make_unique<ContactModel3D>(contact_law_of(scene.material, law, linear_stiffness_MPa),
+                                          linear_stiffness_N_per_mm);
+}
+
 void ContactModelSpec::describe(SpecWriter& out) const {
   out.value("law", law == NormalLaw::hertz ? "hertz" : "linear");
   out.value("normal_stiffness_MPa", linear_stiffness_MPa);
+  if (linear_stiffness_N_per_mm > 0) out.value("normal_stiffness_N_per_mm", linear_stiffness_N_per_mm);
 }
 
-std::shared_ptr<const ModelSpec> read_contact_model(const io::TomlTable& t, const SceneSpec&) {
-  t.only_keys({"type", "law", "normal_stiffness_MPa"});
+std::shared_ptr<const ModelSpec> read_contact_model(const io::TomlTable& t, const SceneSpec& scene) {
   auto spec = std::make_shared<ContactModelSpec>();
+  if (scene.dimension == 3) {
+    t.only_keys({"type", "law", "normal_stiffness_N_per_mm"});
+    spec->law = t.choice("law", "hertz", {"hertz", "linear"}) == "hertz" ? NormalLaw::hertz : NormalLaw::linear;
+    if (spec->law == NormalLaw::hertz && t.has("normal_stiffness_N_per_mm"))
+      t.fail("normal_stiffness_N_per_mm",
+             "belongs to law = \"linear\"; the Hertz law takes its stiffness from [material]");
+    spec->linear_stiffness_N_per_mm = t.positive("normal_stiffness_N_per_mm", 1e4);
+    return spec;
+  }
+  t.only_keys({"type", "law", "normal_stiffness_MPa"});
   spec->law = t.choice("law", "hertz", {"hertz", "linear"}) == "hertz" ? NormalLaw::hertz : NormalLaw::linear;
   if (spec->law == NormalLaw::hertz && t.has("normal_stiffness_MPa"))
     t.fail("normal_stiffness_MPa", "belongs to law = \"linear\"; the Hertz law takes its stiffness from [material]");

@@ -6,8 +6,9 @@
 // A bead chain's contacts (dem/models/bead_chain_model.hpp) use the same law with the chain's friction
 // (skin_friction); beads joined by the chain's springs do not touch.
 //
-// Scene entry: type = "contact", law = "hertz" | "linear", normal_stiffness_MPa (linear law); the rest
-// of the law comes from [material].
+// Scene entry: type = "contact", law = "hertz" | "linear", normal_stiffness_MPa (linear law; in 3D
+// normal_stiffness_N_per_mm); the rest of the law comes from [material]. A 3D scene's contact Model is
+// dem/models/contact_model_3d.hpp.
 #include <algorithm>
 #include <cstdint>
 #include <vector>
@@ -20,10 +21,13 @@ namespace vac::dem {
 
 struct ContactModelSpec final : ModelSpec {
   NormalLaw law = NormalLaw::hertz;
-  double linear_stiffness_MPa = 1e4;
+  double linear_stiffness_MPa = 1e4;     // 2D: N/mm per mm of overlap
+  double linear_stiffness_N_per_mm = 0;  // 3D (normal_stiffness_N_per_mm); 0 in 2D scenes
   const char* type() const override { return "contact"; }
+  ModelTraits traits() const override { return {.three_d = true}; }
   std::optional<ContactLawParameters> contact_law(const SceneSpec& scene) const override;
   std::unique_ptr<Model> create(const SceneSpec& scene) const override;
+  std::unique_ptr<Model3D> create_3d(const SceneSpec& scene) const override;
   void describe(SpecWriter& out) const override;
 };
 std::shared_ptr<const ModelSpec> read_contact_model(const io::TomlTable& entry, const SceneSpec& scene);

@@ -18,8 +18,9 @@ struct DampingModelSpec final : ModelSpec {
   DampingKind kind = DampingKind::cundall;
   double coefficient = 0.7;
   const char* type() const override { return "damping"; }
-  ModelTraits traits() const override { return {.damps = true, .state_only = true}; }
+  ModelTraits traits() const override { return {.damps = true, .state_only = true, .three_d = true}; }
   std::unique_ptr<Model> create(const SceneSpec& scene) const override;
+  std::unique_ptr<Model3D> create_3d(const SceneSpec& scene) const override;
   void describe(SpecWriter& out) const override {
     out.value("kind", kind == DampingKind::cundall ? "cundall" : "viscous");
     out.value("coefficient", coefficient);
@@ -27,9 +28,11 @@ struct DampingModelSpec final : ModelSpec {
 };
 std::shared_ptr<const ModelSpec> read_damping_model(const io::TomlTable& entry, const SceneSpec& scene);
 
-class DampingModel final : public Model {
+template <class S>
+class BasicDampingModel final : public BasicModel<S> {
 public:
-  DampingModel(DampingKind kind, double coefficient) : kind_(kind), c_(coefficient) {}
+  using World = BasicWorld<S>;
+  BasicDampingModel(DampingKind kind, double coefficient) : kind_(kind), c_(coefficient) {}
   const char* name() const override { return "damping"; }
   ModelStage stage() const override { return ModelStage::damping; }
   void add_forces(World& w) override;
@@ -38,5 +41,8 @@ private:
   DampingKind kind_;
   double c_;
 };
+using DampingModel = BasicDampingModel<Planar>;
+extern template class BasicDampingModel<Planar>;
+extern template class BasicDampingModel<Spatial>;
 
 }  // namespace vac::dem

@@ -3,7 +3,7 @@
 // protocol scales them with the control "load_factor" (load control of a bending test).
 //
 // Scene entry: type = "point_loads", loads = [{particle, fx_N_per_mm, fy_N_per_mm, torque_N_mm_per_mm}],
-// ramp_steps.
+// ramp_steps. In 3D: loads = [{particle, fx_N, fy_N, fz_N, torque_N_mm = [tx, ty, tz]}].
 #include <vector>
 
 #include "dem/model.hpp"
@@ -11,27 +11,35 @@
 
 namespace vac::dem {
 
-struct PointLoad {
+template <class S>
+struct BasicPointLoad {
   std::size_t particle = 0;
-  Vec2 force;         // N/mm at full load
-  double torque = 0;  // N mm/mm at full load
+  typename S::Vector force;   // N/mm (2D) or N (3D) at full load
+  typename S::Spin torque{};  // N mm/mm (2D) or N mm (3D) at full load
 };
+using PointLoad = BasicPointLoad<Planar>;
+using PointLoad3D = BasicPointLoad<Spatial>;
 
 struct PointLoadModelSpec final : ModelSpec {
-  std::vector<PointLoad> loads;
+  std::vector<PointLoad> loads;       // 2D
+  std::vector<PointLoad3D> loads_3d;  // 3D
   std::uint64_t ramp_steps = 0;
   double initial_factor = 1.0;  // of the given forces, until a protocol sets another
   const char* type() const override { return "point_loads"; }
-  ModelTraits traits() const override { return {.state_only = true}; }
+  ModelTraits traits() const override { return {.state_only = true, .three_d = true}; }
   bool once_per_scene() const override { return false; }
   std::unique_ptr<Model> create(const SceneSpec& scene) const override;
+  std::unique_ptr<Model3D> create_3d(const SceneSpec& scene) const override;
   void describe(SpecWriter& out) const override;
 };
 std::shared_ptr<const ModelSpec> read_point_load_model(const io::TomlTable& entry, const SceneSpec& scene);
 
-class PointLoadModel final : public Model {
+template <class S>
+class BasicPointLoadModel final : public BasicModel<S> {
 public:
-  PointLoadModel(std::vector<PointLoad> loads, std::uint64_t ramp_steps, double factor)
+  using World = BasicWorld<S>;
+  using PointLoad = BasicPointLoad<S>;
+  BasicPointLoadModel(std::vector<PointLoad> loads, std::uint64_t ramp_steps, double factor)
       : loads_(std::move(loads)), ramp_(ramp_steps), factor_(factor) {}
   const char* name() const override { return "point_loads"; }
   void add_forces(World& w) override;
@@ -52,5 +60,8 @@ private:
   std::uint64_t ramp_;
   double factor_;
 };
+using PointLoadModel = BasicPointLoadModel<Planar>;
+extern template class BasicPointLoadModel<Planar>;
+extern template class BasicPointLoadModel<Spatial>;
 
 }  // namespace vac::dem

@@ -1,0 +1,60 @@
+#pragma once
+// The contact Model of a 3D scene: Hertz (or linear) normal force with the 2D law's dashpot, and
+// Mindlin's tangential spring with history and a Coulomb cap, between spheres. The pair law is
+// dem/contact_force_3d.hpp, written once over a lane type; this Model runs it two pairs at a time
+// (SSE2 lanes) with the scalar path for a block's odd pair, bit-identical to the scalar path alone.
+//
+// Each particle's sum runs in one order for any number of threads (dem/contact_list.hpp: interior
+// pairs by blocks, then cross pairs), so results are bit-identical on 1 and 2 threads.
+//
+// Time step: the normal mode of a pair, omega^2 = k (1/m_i + 1/m_j) <= 2 k / m_min; the tangential one
+// moves the slip, whose inverse mass is 1/m_i + 1/m_j + r_i^2/I_i + r_j^2/I_j = 3.5 (1/m_i + 1/m_j) for
+// solid spheres (I = 2/5 m r^2): omega^2 = 3.5 k_t (1/m_i + 1/m_j). With friction the faster sets the
+// step; a dashpot lowers the limit by sqrt(1 + zeta^2) - zeta, as in 2D (dem/models/contact_model.hpp).
+#include <vector>
+
+#include "dem/contact_force.hpp"
+#include "dem/contact_force_3d.hpp"
+#include "dem/model.hpp"
+
+namespace vac::dem {
+
+class ContactModel3D final : public Model3D {
+public:
+  // `linear_stiffness_N_per_mm`: the linear law's k_n (law = linear); Hertz takes K from the material.
+  ContactModel3D(ContactLawParameters parameters, double linear_stiffness_N_per_mm);
+  const char* name() const override { return "contact"; }
+  bool computes_contacts() const override { return true; }
+  void initialise(World& world) override;
+  void add_forces(World& world) override;
+  double critical_time_step(const World& world, double load_scale) const override;
+  double current_critical_time_step(const World& world) const override;
+  void check_health(const World& world, const RunControls& controls) const override;
+  void report(ModelFigures& figures, const World& world) const override;
+  // The two-lane path (on by default); off, every pair takes the scalar one (the test that says they agree).
+  void use_lanes(bool on) { use_lanes_ = on; }
+
+  // One pair's effect on its two particles (N, N mm).
+  struct PairEffect {
+    Vec3 on_j, torque_i, torque_j;
+  };
+
+private:
+  void refresh_coefficients(World& world);
+  double critical_for_stiffness(double k) const {
+    return damping_factor_ * 2.0 / std::sqrt(2.0 * mode_factor_ * k / min_mass_);
+  }
+  ContactLawParameters parameters_;
+  double linear_stiffness_;  // N/mm
+  SphereLawParameters law_;
+  bool use_lanes_ = true;
+  std::uint64_t generation_ = ~std::uint64_t{0};
+  std::vector<double> inverse_radius_;
+  std::vector<PairEffect> cross_effects_;
+  double stiffest_ = 0;  // N/mm, the largest normal tangent stiffness of the last evaluation
+  double deepest_ = 0;   // the largest overlap over the smaller radius
+  double min_mass_ = INFINITY;
+  double mode_factor_, damping_factor_;
+};
+
+}  // namespace vac::dem
