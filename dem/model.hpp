@@ -77,7 +77,6 @@ struct ModelTraits {
   // Reads only the particles' state and its own parameters: no contact list, no bodies of its own (so
   // it runs unchanged inside LAMMPS' fix external callback, on the state gathered there).
   bool state_only = false;
-  bool three_d = false;  // runs in a 3D scene too (create_3d); the others are 2D only
 };
 
 class ModelSpec {
@@ -87,7 +86,7 @@ public:
   // A scene may list this type once at most (two contact laws, or two skins, would count twice).
   virtual bool once_per_scene() const { return true; }
   virtual std::unique_ptr<Model> create(const SceneSpec& scene) const = 0;
-  // The Model of a 3D scene, for a type whose traits say three_d (the scene reader refuses the others).
+  // The Model of a 3D scene, for a type the registry lists as three_d (the scene reader refuses the others).
   virtual std::unique_ptr<Model3D> create_3d(const SceneSpec& scene) const;
   virtual void describe(SpecWriter& out) const = 0;
   // The vacuum pressure this Model applies (MPa), for the plausibility warnings; none for most Models.

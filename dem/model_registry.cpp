@@ -12,9 +12,9 @@ namespace vac::dem {
 
 const std::vector<ModelType>& model_types() {
   static const std::vector<ModelType> types = {
-      {"contact", read_contact_model},       {"atmospheric_pressure", read_pressure_model},
-      {"gravity", read_gravity_model},       {"point_loads", read_point_load_model},
-      {"supports", read_support_model},      {"damping", read_damping_model},
+      {"contact", read_contact_model, true},  {"atmospheric_pressure", read_pressure_model},
+      {"gravity", read_gravity_model, true},  {"point_loads", read_point_load_model, true},
+      {"supports", read_support_model, true}, {"damping", read_damping_model, true},
       {"bead_chain", read_bead_chain_model},
   };
   return types;

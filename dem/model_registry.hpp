@@ -17,6 +17,9 @@ using ModelParser = std::shared_ptr<const ModelSpec> (*)(const io::TomlTable& en
 struct ModelType {
   std::string_view type;
   ModelParser parse;
+  // Runs in 3D scenes too (its spec's create_3d); a 3D scene naming any other type is refused before
+  // the entry is parsed.
+  bool three_d = false;
 };
 
 const std::vector<ModelType>& model_types();

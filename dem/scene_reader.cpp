@@ -4,9 +4,11 @@
 #include <cmath>
 
 #include "analytic/packing_generators.hpp"
+#include "analytic/sphere_packings.hpp"
 #include "dem/contact_list.hpp"
 #include "dem/model_registry.hpp"
 #include "io/disk_csv.hpp"
+#include "io/sphere_csv.hpp"
 
 namespace vac::dem {
 namespace {
@@ -84,11 +86,82 @@ Packing read_particles(const TomlTable& t) {
   return p;
 }
 
+std::size_t count_of(const TomlTable& t, std::string_view key) {
+  return static_cast<std::size_t>(t.integer_in(key, 1, static_cast<long long>(max_packing_particles)));
+}
+
+// A 3D scene's spheres: generated (fcc, hcp, beam_block, random), from a CSV file (x,y,z,r) or inline.
+std::vector<Sphere> read_spheres(const TomlTable& t) {
+  const std::string source = t.choice("source", "generator", {"generator", "csv", "inline"});
+  if (source == "generator") {
+    const std::string g = t.choice("generator", {"fcc", "hcp", "beam_block", "random"});
+    try {
+      if (g == "fcc" || g == "hcp") {
+        t.only_keys({"source", "generator", "rows", "columns", "layers", "radius_mm", "max_initial_overlap"});
+        const std::size_t rows = count_of(t, "rows"), columns = count_of(t, "columns"), layers = count_of(t, "layers");
+        // Each is at most max_packing_particles, so the product of two fits; the third is checked by division.
+        if (rows * columns > max_packing_particles / layers)
+          t.fail_here("rows x columns x layers = " + std::to_string(rows) + " x " + std::to_string(columns) + " x " +
+                      std::to_string(layers) + " is more than " + std::to_string(max_packing_particles) + " particles");
+        return close_packed_block(rows, columns, layers, t.positive("radius_mm", 5),
+                                  g == "fcc" ? Stacking::fcc : Stacking::hcp);
+      }
+      if (g == "beam_block") {
+        t.only_keys({"source", "generator", "length_mm", "width_mm", "height_mm", "radius_mm", "stacking",
+                     "max_initial_overlap"});
+        const Stacking stacking = t.choice("stacking", "fcc", {"fcc", "hcp"}) == "fcc" ? Stacking::fcc : Stacking::hcp;
+        return beam_block(t.positive("length_mm"), t.positive("width_mm"), t.positive("height_mm"),
+                          t.positive("radius_mm", 5), stacking);
+      }
+      t.only_keys({"source", "generator", "length_mm", "width_mm", "height_mm", "radius_min_mm", "radius_max_mm",
+                   "solid_fraction", "seed", "max_initial_overlap"});
+      return random_sphere_packing(t.positive("length_mm"), t.positive("width_mm"), t.positive("height_mm"),
+                                   t.positive("radius_min_mm"), t.positive("radius_max_mm"),
+                                   t.positive("solid_fraction", 0.2),
+                                   static_cast<std::uint64_t>(t.integer_in("seed", 1, 0, 1LL << 62)));
+    } catch (const io::TomlError&) {
+      throw;
+    } catch (const InputError& e) {
+      t.fail_here(e.what());
+    }
+  }
+  if (source == "csv") {
+    t.only_keys({"source", "file", "max_initial_overlap"});
+    const std::string file = t.string("file");
+    try {
+      return read_spheres_csv(t.reader().file().parent_path() / file);
+    } catch (const InputError& e) {
+      t.fail("file", e.what());
+    }
+  }
+  t.only_keys({"source", "spheres", "max_initial_overlap"});
+  const toml::node* list = t.node("spheres");
+  if (!list || !list->as_array())
+    t.fail("spheres", "inline particles of a 3D scene need spheres = [[x_mm, y_mm, z_mm, r_mm], ...]");
+  std::vector<Sphere> spheres;
+  const std::string key = t.key_path("spheres");
+  for (const toml::node& row : *list->as_array()) {
+    const toml::array* a = row.as_array();
+    if (!a || a->size() != 4) t.fail_at(row, key, "each sphere is [x_mm, y_mm, z_mm, r_mm]");
+    double v[4];
+    for (std::size_t k = 0; k < 4; ++k) {
+      auto x = (*a)[k].value<double>();
+      if (!x || !std::isfinite(*x)) t.fail_at(row, key, "each value must be a finite number");
+      v[k] = *x;
+    }
+    if (!(v[3] > 0)) t.fail_at(row, key, "radius " + format_number(v[3]) + " mm must be positive");
+    spheres.push_back({{v[0], v[1], v[2]}, v[3]});
+  }
+  if (spheres.empty()) t.fail("spheres", "no spheres");
+  return spheres;
+}
+
 // Initial overlaps beyond a stated fraction mean a broken packing, not a prestress.
-void check_initial_overlaps(const TomlTable& t, const Packing& packing, double limit) {
-  ParticleState s;
-  for (const Disk& d : packing) s.add(d.centre, d.radius, 1.0);
-  ContactList probe;
+template <class S, class Particles>
+void check_initial_overlaps(const TomlTable& t, const Particles& packing, double limit) {
+  BasicParticleState<S> s;
+  for (const auto& d : packing) s.add(d.centre, d.radius, 1.0);
+  BasicContactList<S> probe;
   probe.update(s, 1);
   for (std::size_t c = 0; c < probe.candidate_count(); ++c) {
     const std::uint32_t i = probe.first()[c], j = probe.second()[c];
@@ -110,6 +183,16 @@ void read_models(const TomlTable& root, SceneSpec& scene) {
     const std::string type = entry.string("type");
     const ModelType* found = find_model_type(type);
     if (!found) entry.fail("type", "'" + type + "' is not one of " + names);
+    if (scene.dimension == 3 && !found->three_d) {
+      std::string three_d;
+      for (const ModelType& m : model_types())
+        if (m.three_d) three_d += (three_d.empty() ? "" : ", ") + std::string(m.type);
+      entry.fail("type", "'" + type +
+                             "' is a 2D Model and this scene is 3D ([scene] dimension = 3); a 3D scene takes " +
+                             three_d +
+                             ". The vacuum's skin in 3D is a membrane: the 3D membrane Model (a triangulated skin), "
+                             "not built yet, will take its place");
+    }
     auto spec = found->parse(entry, scene);
     if (spec->once_per_scene())
       for (const auto& earlier : scene.models)
@@ -160,12 +243,16 @@ SceneSpec read(const io::TomlReader& reader) {
   scene.file = reader.file();
   scene.name = reader.file().stem().string();
   if (const auto s = root.table("scene")) {
-    s->only_keys({"name", "title"});
+    s->only_keys({"name", "title", "dimension"});
     scene.name = s->string("name", scene.name);
     s->string("title", "");
+    scene.dimension = static_cast<int>(s->integer_in("dimension", 2, 2, 3));
   }
   const TomlTable particles = root.required_table("particles");
-  scene.particles = read_particles(particles);
+  if (scene.dimension == 3)
+    scene.spheres = read_spheres(particles);
+  else
+    scene.particles = read_particles(particles);
   scene.max_initial_overlap = particles.positive("max_initial_overlap", 0.01);
   scene.material = read_material(root.table("material"));
   try {
@@ -175,17 +262,23 @@ SceneSpec read(const io::TomlReader& reader) {
   } catch (const InputError& e) {
     particles.fail_here(e.what());
   }
-  check_initial_overlaps(particles, scene.particles, scene.max_initial_overlap);
+  if (scene.dimension == 3)
+    check_initial_overlaps<Spatial>(particles, scene.spheres, scene.max_initial_overlap);
+  else
+    check_initial_overlaps<Planar>(particles, scene.particles, scene.max_initial_overlap);
   read_models(root, scene);
   const auto run = root.table("run");
   scene.run = read_run(run, scene);
   if (run) scene.engine = run->choice("engine", "native", {"native", "lammps"});
   if (const auto out = root.table("output")) {
-    out->only_keys({"frame_interval", "csv", "vtk", "svg"});
+    out->only_keys({"frame_interval", "csv", "vtk", "svg", "projection"});
     scene.output.frame_interval = static_cast<std::uint64_t>(out->integer_in("frame_interval", 0, 0, max_run_steps));
     scene.output.csv = out->boolean("csv", true);
     scene.output.vtk = out->boolean("vtk", true);
     scene.output.svg = out->boolean("svg", true);
+    if (out->has("projection") && scene.dimension != 3)
+      out->fail("projection", "belongs to a 3D scene (a 2D scene's network figure is its plane)");
+    scene.output.projection = out->choice("projection", "xz", {"xy", "xz", "yz"});
   }
   return scene;
 }

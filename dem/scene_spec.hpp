@@ -19,6 +19,8 @@ namespace vac::dem {
 struct OutputOptions {
   std::uint64_t frame_interval = 0;  // steps between frames; 0: the final frame only
   bool csv = true, vtk = true, svg = true;
+  // A 3D scene's network figure: the contact network projected on this plane ("xy", "xz" or "yz").
+  std::string projection = "xz";
 };
 
 struct SceneSpec {

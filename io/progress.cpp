@@ -34,7 +34,11 @@ void Progress::update(double done, const std::string& detail) {
   if (done >= 0)
     line += significant(100 * done, 3) + " %" +
             (done > 0 && done < 1 ? ", about " + significant(elapsed * (1 - done) / done, 2) + " s left" : "") + " ";
-  line += "(" + significant(elapsed, 3) + " s)";
+  // Appended piece by piece: GCC 12 warns of an overlapping copy (-Wrestrict, a false positive) in
+  // "(" + std::string once this file shares a unity translation unit with others.
+  line += '(';
+  line += significant(elapsed, 3);
+  line += " s)";
   if (!detail.empty()) line += "; " + detail;
   if (display_width(line) > terminal_width - 1) line = wrap(line, terminal_width - 4, "", 1)[0] + "...";
   if (terminal_)

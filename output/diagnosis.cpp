@@ -35,8 +35,8 @@ std::string run_summary(const std::string& scene_name, const dem::SceneSpec& spe
                                  " s; " + count_of(s.size(), "particle", "particles") + ", " +
                                  count_of(s.contacts.size(), "contact", "contacts"));
   text += io::wrapped("residual, of the mean contact force " + significant(report.residual.mean_contact_force) +
-                      " N/mm: force " + significant(report.residual.max_relative, 3) + " max, " +
-                      significant(report.residual.mean_relative, 3) + " mean; torque/r " +
+                      (s.dimension == 3 ? " N" : " N/mm") + ": force " + significant(report.residual.max_relative, 3) +
+                      " max, " + significant(report.residual.mean_relative, 3) + " mean; torque/r " +
                       significant(report.residual.max_torque_relative, 3) + " max, " +
                       significant(report.residual.mean_torque_relative, 3) + " mean (tolerance " +
                       significant(spec.run.tolerance, 3) + ")");
@@ -55,9 +55,11 @@ std::string diagnose_unrelaxed(const dem::SceneSpec& spec, const dem::Snapshot& 
   const double F = s.residual.mean_contact_force > 0 ? s.residual.mean_contact_force : 1.0;
   std::size_t worst = 0;
   double worst_force = -1;
+  const bool three_d = s.dimension == 3;
+  const std::uint8_t translation = three_d ? dem::hold_translation<dem::Spatial> : dem::hold_translation<dem::Planar>;
   for (std::size_t i = 0; i < s.size(); ++i) {
-    if ((s.held[i] & (dem::hold_x | dem::hold_y)) == (dem::hold_x | dem::hold_y)) continue;
-    const double f = norm(s.force[i]);
+    if ((s.held[i] & translation) == translation) continue;
+    const double f = three_d ? norm(s.spatial.force[i]) : norm(s.force[i]);
     if (f > worst_force) worst_force = f, worst = i;
   }
   std::size_t contacts_of_worst = 0;
@@ -69,10 +71,14 @@ std::string diagnose_unrelaxed(const dem::SceneSpec& spec, const dem::Snapshot& 
     const double end = history.back();
     trend = end > mid ? "; the residual grew over the second half of the run" : "; the residual was still falling";
   }
-  std::string text = io::wrapped("the largest unbalanced force is on particle " + std::to_string(worst) + " at (" +
-                                 significant(s.position[worst].x) + ", " + significant(s.position[worst].y) +
-                                 ") mm: " + significant(worst_force / F, 3) + " of the mean contact force, with " +
-                                 count_of(contacts_of_worst, "contact", "contacts") + trend);
+  const std::string where = three_d ? significant(s.spatial.position[worst].x) + ", " +
+                                          significant(s.spatial.position[worst].y) + ", " +
+                                          significant(s.spatial.position[worst].z)
+                                    : significant(s.position[worst].x) + ", " + significant(s.position[worst].y);
+  std::string text =
+      io::wrapped("the largest unbalanced force is on particle " + std::to_string(worst) + " at (" + where +
+                  ") mm: " + significant(worst_force / F, 3) + " of the mean contact force, with " +
+                  count_of(contacts_of_worst, "contact", "contacts") + trend);
   std::string hint;
   if (!has_contact_model(spec))
     hint = "the scene has no contact Model: nothing keeps the particles apart";

@@ -430,10 +430,11 @@ void NetworkSvg::colour_bar(double ly) {
   if (forces.drawn > 0 && forces.uniform()) {
     out_ << "<rect x=\"" << bar_x << "\" y=\"" << bar_y << "\" width=\"" << 40 << "\" height=\"" << bar_h
          << "\" fill=\"" << colour_at(0.5) << "\" stroke=\"#666\" stroke-width=\"0.5\"/>\n<text x=\"" << bar_x
-         << "\" y=\"" << bar_y - 4 << "\">contact force F_n (N/mm)</text>\n"
+         << "\" y=\"" << bar_y - 4 << "\">contact force F_n (" << f_.force_unit << ")</text>\n"
          << "<text x=\"" << bar_x + 48 << "\" y=\"" << bar_y + 9 << "\">all "
          << count_of(forces.drawn, "contact", "contacts") << ": " << significant(0.5 * forces.lo + 0.5 * forces.hi, 6)
-         << " N/mm (equal to within " << significant(100 * uniform_force_width) << " %: one colour)</text>\n";
+         << " " << f_.force_unit << " (equal to within " << significant(100 * uniform_force_width)
+         << " %: one colour)</text>\n";
   } else if (forces.drawn > 0) {
     out_ << "<defs><linearGradient id=\"fn\">";
     for (int k = 0; k <= 8; ++k)
@@ -459,8 +460,8 @@ void NetworkSvg::colour_bar(double ly) {
            << "\" stroke=\"#333\"/>\n<text x=\"" << x << "\" y=\"" << bar_y + bar_h + 16 << "\" text-anchor=\"middle\">"
            << text << "</text>\n";
     }
-    out_ << "<text x=\"" << bar_x << "\" y=\"" << bar_y - 4
-         << "\">contact force F_n (N/mm): " << (l_.raster ? "colour" : "line width and colour") << "</text>\n";
+    out_ << "<text x=\"" << bar_x << "\" y=\"" << bar_y - 4 << "\">contact force F_n (" << f_.force_unit
+         << "): " << (l_.raster ? "colour" : "line width and colour") << "</text>\n";
   }
 }
 
@@ -486,7 +487,7 @@ void NetworkSvg::keys(double ly) {
     const double value = round_down(largest), length_px = std::min(value * mm * c_.scale, 90.0);
     arrow(out_, Canvas{0, 0, 1, 0}, {kx, -(ky - 4)}, {1, 0}, length_px, colour, w);
     out_ << "<text x=\"" << kx + length_px + 6 << "\" y=\"" << ky << "\">" << text << ": "
-         << significant(length_px / (mm * c_.scale)) << " N/mm</text>\n";
+         << significant(length_px / (mm * c_.scale)) << " " << f_.force_unit << "</text>\n";
   };
   auto symbol_key = [&](const std::string& svg, const std::string& text) {
     double kx, ky;

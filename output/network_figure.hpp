@@ -59,6 +59,7 @@ struct NetworkFigure {
   std::vector<std::uint8_t> held;              // per particle: dem::Constraint flags (1 x, 2 y, 4 rotation)
   std::size_t bead_first = 0, bead_count = 0;  // a bead chain's beads among the particles
   bool numbers = false;                        // label every particle with its index (the generators' numbering)
+  std::string force_unit = "N/mm";             // of the contact forces and arrows: "N" for a 3D scene's
 };
 
 void render_network_svg(const NetworkFigure& figure, std::ostream& out);

@@ -8,6 +8,7 @@
 #include "io/atomic_file.hpp"
 #include "io/json_writer.hpp"
 #include "output/figure_columns.hpp"
+#include "output/network_projection.hpp"
 #include "output/network_svg.hpp"
 
 namespace vac::output {
@@ -62,6 +63,12 @@ RunOutput::RunOutput(OutputDirectory& directory, dem::OutputOptions options) : d
 void RunOutput::write_frame(const dem::Snapshot& s) {
   last_frame_step_ = s.step;
   const std::string tag = padded(s.step);
+  if (s.dimension == 3) {
+    const std::string name = "frame_" + tag + ".vtp";
+    write_frame_files_3d(dir_, s, options_, tag, name);
+    if (options_.vtk) add_to_collection(s.time_s, name);
+    return;
+  }
   const auto vectors = vector_columns(s);
   const auto scalars = scalar_columns(s);
   if (options_.csv) {
@@ -128,14 +135,18 @@ void RunOutput::write_frame(const dem::Snapshot& s) {
       for (std::size_t k = 0; k < s.contacts.size(); ++k) out << 2 * (k + 1) << '\n';
       out << "</DataArray></Lines>\n</Piece>\n</PolyData>\n</VTKFile>\n";
     });
-    vtk_frames_.emplace_back(s.time_s, name);
-    io::write_file_atomically(dir_.file("run.pvd"), [&](std::ostream& out) {
-      out.precision(17);
-      out << "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\">\n<Collection>\n";
-      for (const auto& [t, f] : vtk_frames_) out << "<DataSet timestep=\"" << t << "\" file=\"" << f << "\"/>\n";
-      out << "</Collection>\n</VTKFile>\n";
-    });
+    add_to_collection(s.time_s, name);
   }
+}
+
+void RunOutput::add_to_collection(double time_s, const std::string& name) {
+  vtk_frames_.emplace_back(time_s, name);
+  io::write_file_atomically(dir_.file("run.pvd"), [&](std::ostream& out) {
+    out.precision(17);
+    out << "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\">\n<Collection>\n";
+    for (const auto& [t, f] : vtk_frames_) out << "<DataSet timestep=\"" << t << "\" file=\"" << f << "\"/>\n";
+    out << "</Collection>\n</VTKFile>\n";
+  });
 }
 
 void write_summary_json(const std::filesystem::path& file, const dem::Snapshot& s, const dem::RunReport& report,
@@ -215,6 +226,16 @@ void write_summary_json(const std::filesystem::path& file, const dem::Snapshot& 
 
 void RunOutput::finish(const dem::Snapshot& s, const dem::RunReport& report, const std::string& scene_name) {
   if (s.step != last_frame_step_) write_frame(s);
+  if (s.dimension == 3) {
+    write_summary_json_3d(dir_.file("summary.json"), s, report, scene_name);
+    if (options_.svg)
+      write_network_svg(dir_.file("network.svg"),
+                        projected_network_of(s,
+                                             scene_name + ": step " + std::to_string(s.step) + ", " +
+                                                 std::to_string(s.contacts.size()) + " contacts",
+                                             options_.projection));
+    return;
+  }
   write_summary_json(dir_.file("summary.json"), s, report, scene_name);
   if (options_.svg)
     write_network_svg(

@@ -13,6 +13,7 @@
 
 #include "dem/scene_spec.hpp"
 #include "dem/snapshot.hpp"
+#include "output/figure_columns.hpp"
 #include "output/output_directory.hpp"
 
 namespace vac::output {
@@ -28,11 +29,24 @@ public:
 private:
   OutputDirectory& dir_;
   dem::OutputOptions options_;
+  void add_to_collection(double time_s, const std::string& vtk_name);  // run.pvd, rewritten
   std::uint64_t last_frame_step_ = ~std::uint64_t{0};
   std::vector<std::pair<double, std::string>> vtk_frames_;  // (time, file) for run.pvd
 };
 
 void write_summary_json(const std::filesystem::path& file, const dem::Snapshot& s, const dem::RunReport& report,
                         const std::string& scene_name);
+
+// A 3D scene's (output/run_output_3d.cpp): the frame's CSVs and VTK file, the summary, the per-particle
+// vector figures (reactions in N) summed over the Models that report them.
+struct VectorColumn3D {
+  std::string name;
+  std::vector<Vec3> values;
+};
+std::vector<VectorColumn3D> vector_columns_3d(const dem::Snapshot& s);
+void write_frame_files_3d(OutputDirectory& dir, const dem::Snapshot& s, const dem::OutputOptions& options,
+                          const std::string& tag, const std::string& vtk_name);
+void write_summary_json_3d(const std::filesystem::path& file, const dem::Snapshot& s, const dem::RunReport& report,
+                           const std::string& scene_name);
 
 }  // namespace vac::output

@@ -24,7 +24,6 @@ struct ContactModelSpec final : ModelSpec {
   double linear_stiffness_MPa = 1e4;     // 2D: N/mm per mm of overlap
   double linear_stiffness_N_per_mm = 0;  // 3D (normal_stiffness_N_per_mm); 0 in 2D scenes
   const char* type() const override { return "contact"; }
-  ModelTraits traits() const override { return {.three_d = true}; }
   std::optional<ContactLawParameters> contact_law(const SceneSpec& scene) const override;
   std::unique_ptr<Model> create(const SceneSpec& scene) const override;
   std::unique_ptr<Model3D> create_3d(const SceneSpec& scene) const override;

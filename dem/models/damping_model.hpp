@@ -18,7 +18,7 @@ struct DampingModelSpec final : ModelSpec {
   DampingKind kind = DampingKind::cundall;
   double coefficient = 0.7;
   const char* type() const override { return "damping"; }
-  ModelTraits traits() const override { return {.damps = true, .state_only = true, .three_d = true}; }
+  ModelTraits traits() const override { return {.damps = true, .state_only = true}; }
   std::unique_ptr<Model> create(const SceneSpec& scene) const override;
   std::unique_ptr<Model3D> create_3d(const SceneSpec& scene) const override;
   void describe(SpecWriter& out) const override {

@@ -10,7 +10,7 @@ struct GravityModelSpec final : ModelSpec {
   Vec3 acceleration_mm_s2{0, -9810, 0};  // z: 3D scenes only
   bool three_d = false;
   const char* type() const override { return "gravity"; }
-  ModelTraits traits() const override { return {.body_force = true, .state_only = true, .three_d = true}; }
+  ModelTraits traits() const override { return {.body_force = true, .state_only = true}; }
   std::unique_ptr<Model> create(const SceneSpec& scene) const override;
   std::unique_ptr<Model3D> create_3d(const SceneSpec& scene) const override;
   void describe(SpecWriter& out) const override {

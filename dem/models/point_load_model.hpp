@@ -26,7 +26,7 @@ struct PointLoadModelSpec final : ModelSpec {
   std::uint64_t ramp_steps = 0;
   double initial_factor = 1.0;  // of the given forces, until a protocol sets another
   const char* type() const override { return "point_loads"; }
-  ModelTraits traits() const override { return {.state_only = true, .three_d = true}; }
+  ModelTraits traits() const override { return {.state_only = true}; }
   bool once_per_scene() const override { return false; }
   std::unique_ptr<Model> create(const SceneSpec& scene) const override;
   std::unique_ptr<Model3D> create_3d(const SceneSpec& scene) const override;

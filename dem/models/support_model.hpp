@@ -18,7 +18,7 @@ struct SupportModelSpec final : ModelSpec {
   std::vector<std::size_t> particles;
   std::uint8_t hold = hold_all;
   const char* type() const override { return "supports"; }
-  ModelTraits traits() const override { return {.holds = true, .state_only = true, .three_d = true}; }
+  ModelTraits traits() const override { return {.holds = true, .state_only = true}; }
   bool once_per_scene() const override { return false; }
   std::unique_ptr<Model> create(const SceneSpec& scene) const override;
   std::unique_ptr<Model3D> create_3d(const SceneSpec& scene) const override;
