@@ -14,6 +14,7 @@ add_library(vacuumatics_dem
   models/point_load_model.cpp
   models/support_model.cpp
   models/damping_model.cpp
+  models/wall_model.cpp
   models/bead_chain_layout.cpp
   models/bead_chain_model.cpp
   scene_reader.cpp

@@ -33,7 +33,7 @@ enum class NormalLaw { linear, hertz };
 
 struct ContactLawParameters {
   NormalLaw law = NormalLaw::hertz;
-  double linear_stiffness_MPa = 1e4;  // k_n of the linear law [N/mm per mm of overlap]
+  double linear_stiffness_MPa = 1e4;  // k_n of the linear law [N/mm per mm of overlap; in 3D: N/mm]
   HertzContactLaw hertz;
   double damping_ratio = 0;                  // zeta, from the restitution coefficient
   double friction = 0;                       // mu

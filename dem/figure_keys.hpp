@@ -22,6 +22,12 @@ inline constexpr char point_torque_N_mm_per_mm[] = "point_torque_N_mm_per_mm";
 inline constexpr char point_load_N[] = "point_load_N";            // 3D
 inline constexpr char point_torque_N_mm[] = "point_torque_N_mm";  // 3D
 
+// The walls (3D): each sphere's force from the walls, and their sum on the packing.
+inline constexpr char wall_force_N[] = "wall_force_N";
+inline constexpr char wall_force_x_N[] = "wall_force_x_N";
+inline constexpr char wall_force_y_N[] = "wall_force_y_N";
+inline constexpr char wall_force_z_N[] = "wall_force_z_N";
+
 // The atmospheric pressure Model (and the bead chain's pressure_MPa, bead_radius_mm).
 inline constexpr char pressure_MPa[] = "pressure_MPa";
 inline constexpr char skin_radius_mm[] = "skin_radius_mm";

@@ -7,6 +7,7 @@
 #include "dem/models/point_load_model.hpp"
 #include "dem/models/pressure_model.hpp"
 #include "dem/models/support_model.hpp"
+#include "dem/models/wall_model.hpp"
 
 namespace vac::dem {
 
@@ -15,7 +16,7 @@ const std::vector<ModelType>& model_types() {
       {"contact", read_contact_model, true},  {"atmospheric_pressure", read_pressure_model},
       {"gravity", read_gravity_model, true},  {"point_loads", read_point_load_model, true},
       {"supports", read_support_model, true}, {"damping", read_damping_model, true},
-      {"bead_chain", read_bead_chain_model},
+      {"bead_chain", read_bead_chain_model},  {"walls", read_wall_model, true},
   };
   return types;
 }

@@ -46,6 +46,8 @@ World3D build_world_3d(const SceneSpec& spec) {
   validate_particles(spec);
   World3D w;
   for (const Sphere& b : spec.spheres) w.particles.add(b.centre, b.radius, spec.material.density_t_per_mm3());
+  if (!spec.initial_velocity_mm_s.empty()) w.particles.velocity = spec.initial_velocity_mm_s;
+  if (!spec.initial_angular_velocity_rad_s.empty()) w.particles.angular_velocity = spec.initial_angular_velocity_rad_s;
   return w;
 }
 
@@ -307,6 +309,7 @@ std::unique_ptr<Engine> make_engine(const SceneSpec& spec, std::string_view engi
   }
   if (chosen == "lammps") {
 #ifdef VACUUMATICS_HAVE_LAMMPS
+    if (spec.dimension == 3) return std::make_unique<LammpsEngine3D>(spec);
     return std::make_unique<LammpsEngine>(spec);
 #else
     check_lammps_can_run(spec);  // a scene LAMMPS could not run is told so, with or without LAMMPS

@@ -90,6 +90,28 @@ std::size_t count_of(const TomlTable& t, std::string_view key) {
   return static_cast<std::size_t>(t.integer_in(key, 1, static_cast<long long>(max_packing_particles)));
 }
 
+// Inline per-sphere 3-vectors (initial velocities): one row a sphere, finite.
+std::vector<Vec3> read_rows_3(const TomlTable& t, std::string_view key, std::size_t count, const char* unit) {
+  const toml::node* list = t.node(key);
+  if (!list) return {};
+  const std::string path = t.key_path(key);
+  if (!list->as_array() || list->as_array()->size() != count)
+    t.fail(key, "needs one [x, y, z] row in " + std::string(unit) + " per sphere (" + std::to_string(count) + ")");
+  std::vector<Vec3> rows;
+  for (const toml::node& row : *list->as_array()) {
+    const toml::array* a = row.as_array();
+    if (!a || a->size() != 3) t.fail_at(row, path, "each row is [x, y, z] in " + std::string(unit));
+    double v[3];
+    for (std::size_t k = 0; k < 3; ++k) {
+      auto x = (*a)[k].value<double>();
+      if (!x || !std::isfinite(*x)) t.fail_at(row, path, "each value must be a finite number");
+      v[k] = *x;
+    }
+    rows.push_back({v[0], v[1], v[2]});
+  }
+  return rows;
+}
+
 // A 3D scene's spheres: generated (fcc, hcp, beam_block, random), from a CSV file (x,y,z,r) or inline.
 std::vector<Sphere> read_spheres(const TomlTable& t) {
   const std::string source = t.choice("source", "generator", {"generator", "csv", "inline"});
@@ -134,7 +156,7 @@ std::vector<Sphere> read_spheres(const TomlTable& t) {
       t.fail("file", e.what());
     }
   }
-  t.only_keys({"source", "spheres", "max_initial_overlap"});
+  t.only_keys({"source", "spheres", "velocities_mm_s", "angular_velocities_rad_s", "max_initial_overlap"});
   const toml::node* list = t.node("spheres");
   if (!list || !list->as_array())
     t.fail("spheres", "inline particles of a 3D scene need spheres = [[x_mm, y_mm, z_mm, r_mm], ...]");
@@ -249,9 +271,12 @@ SceneSpec read(const io::TomlReader& reader) {
     scene.dimension = static_cast<int>(s->integer_in("dimension", 2, 2, 3));
   }
   const TomlTable particles = root.required_table("particles");
-  if (scene.dimension == 3)
+  if (scene.dimension == 3) {
     scene.spheres = read_spheres(particles);
-  else
+    scene.initial_velocity_mm_s = read_rows_3(particles, "velocities_mm_s", scene.spheres.size(), "mm/s");
+    scene.initial_angular_velocity_rad_s =
+        read_rows_3(particles, "angular_velocities_rad_s", scene.spheres.size(), "rad/s");
+  } else
     scene.particles = read_particles(particles);
   scene.max_initial_overlap = particles.positive("max_initial_overlap", 0.01);
   scene.material = read_material(root.table("material"));

@@ -64,6 +64,8 @@ std::string SceneSpec::describe() const {
     out.value("z", b.centre.z);
     out.value("r", b.radius);
   }
+  for (const Vec3& v : initial_velocity_mm_s) out.value("vx", v.x), out.value("vy", v.y), out.value("vz", v.z);
+  for (const Vec3& w : initial_angular_velocity_rad_s) out.value("wx", w.x), out.value("wy", w.y), out.value("wz", w.z);
   material.describe(out);
   for (const auto& m : models) {
     out.section(std::string("model ") + m->type());

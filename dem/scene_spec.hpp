@@ -30,6 +30,8 @@ struct SceneSpec {
   int dimension = 2;
   Packing particles;            // mm, 2D; the index is the particle's identity
   std::vector<Sphere> spheres;  // mm, 3D
+  // 3D: each sphere's velocity (mm/s) and angular velocity (rad/s) at t = 0; empty: at rest.
+  std::vector<Vec3> initial_velocity_mm_s, initial_angular_velocity_rad_s;
   std::size_t particle_count() const { return dimension == 3 ? spheres.size() : particles.size(); }
   double max_initial_overlap = 0.01;  // fraction of the smaller radius
   MaterialSpec material;

@@ -320,13 +320,24 @@ void BasicSimulation<S>::throw_non_finite(long particle) const {
 }
 
 template <class S>
-void BasicSimulation<S>::check_models_health() const {
+void BasicSimulation<S>::check_models_health() {
   for (const auto& m : models_) m->check_health(world_, controls_);
   const double critical = current_critical_time_step();
-  if (!controls_.force_time_step && world_.time_step > critical)
+  if (!controls_.force_time_step && world_.time_step > critical) {
+    // FIRE grew its step while the contacts were soft (or not yet loaded: a packing that settles under
+    // gravity starts with unloaded contacts, which bound nothing), and they have stiffened since: FIRE's
+    // step is its own choice, not the scene's, so it falls back to the largest safe one instead of
+    // stopping the run. A step the scene chose, or FIRE's first, still stops it.
+    if (controls_.relaxation == Relaxation::fire && initial_time_step_ <= critical) {
+      fire_.time_step = std::max(initial_time_step_, 0.5 * critical);
+      fire_.alpha = fire_alpha_start;
+      fire_.positive_steps = 0;
+      return;
+    }
     throw SimulationError("step " + std::to_string(world_.step) + ": time step " + format_number(world_.time_step) +
                           " s is too large for the contacts: the stiffest needs at most " + format_number(critical) +
                           " s");
+  }
 }
 
 template <class S>

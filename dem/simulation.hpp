@@ -100,7 +100,7 @@ private:
   void compute_forces(bool zeroed);  // zeroed: the forces and torques are cleared already
   void measure_residual();
   [[noreturn]] void throw_non_finite(long particle) const;  // its position or force is not finite
-  void check_models_health() const;  // each Model's own checks, and the time step against the contacts
+  void check_models_health();  // each Model's own checks, and the time step against the contacts
   double current_critical_time_step() const;
   void fire_mix();
 

@@ -27,12 +27,17 @@
 
 namespace vac::dem {
 
-class LammpsEngine final : public Engine {
+// Templated on the dimension (dem/space.hpp), as the native engine: LammpsEngine for 2D scenes (dimension 2,
+// fix enforce2d), LammpsEngine3D for 3D ones (dimension 3, every component of the state gathered: 16
+// doubles a particle).
+template <class S>
+class BasicLammpsEngine final : public Engine {
 public:
-  explicit LammpsEngine(const SceneSpec& spec);
-  ~LammpsEngine() override;
-  LammpsEngine(const LammpsEngine&) = delete;
-  LammpsEngine& operator=(const LammpsEngine&) = delete;
+  using Simulation = BasicSimulation<S>;
+  explicit BasicLammpsEngine(const SceneSpec& spec);
+  ~BasicLammpsEngine() override;
+  BasicLammpsEngine(const BasicLammpsEngine&) = delete;
+  BasicLammpsEngine& operator=(const BasicLammpsEngine&) = delete;
 
   const char* name() const override { return "lammps"; }
   RunReport run(const RunObserver& observer) override;
@@ -55,6 +60,7 @@ private:
   static void forces_callback(void* self, std::int64_t step, int nlocal, int* ids, double** x, double** f_external);
   void on_forces(std::int64_t step, int nlocal, const int* ids, double** f_external);
   void command(const std::string& line) const;
+  void place_planar(const std::vector<std::size_t>& particles, const std::vector<Vec2>& positions);  // 2D
   std::vector<SnapshotContact> contacts() const;  // collective: every rank gets all of them
   void measure_residual();                        // collective, at the end of a checked step
   void throw_if_failed() const;
@@ -72,5 +78,10 @@ private:
   double callback_seconds_ = 0;
   double min_radius_ = INFINITY;  // mm
 };
+
+using LammpsEngine = BasicLammpsEngine<Planar>;
+using LammpsEngine3D = BasicLammpsEngine<Spatial>;
+extern template class BasicLammpsEngine<Planar>;
+extern template class BasicLammpsEngine<Spatial>;
 
 }  // namespace vac::dem

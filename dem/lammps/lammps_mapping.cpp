@@ -65,7 +65,13 @@ LammpsContactMapping map_contact_law(const SceneSpec& scene) {
   // Our dashpot is c = 2 zeta sqrt(m* k_tangent); LAMMPS' tsuji dashpot is alpha sqrt(m* k_secant). The
   // linear law has k_tangent = k_secant; Hertz has k_tangent = 1.5 K sqrt(delta) = 1.5 k_secant.
   const double tangent_over_secant = law.law == NormalLaw::hertz ? 1.5 : 1.0;
-  if (law.law == NormalLaw::hertz) {
+  if (law.law == NormalLaw::hertz && scene.dimension == 3) {
+    // Ours: F = K delta^(3/2), K = (4/3) E* sqrt(R*); LAMMPS' hertz: F = k_n sqrt(R* delta) delta, so
+    // k_n = (4/3) E* for every pair, polydisperse or not.
+    m.normal_stiffness =
+        4.0 / 3.0 * law.hertz.young_modulus_MPa / (2.0 * (1.0 - law.hertz.poisson_ratio * law.hertz.poisson_ratio));
+    normal = "hertz";
+  } else if (law.law == NormalLaw::hertz) {
     // Ours: F = K delta^(3/2), K = (4/3) E* sqrt(R*) / depth. LAMMPS' hertz: F = k_n sqrt(R* delta) delta.
     // So k_n = (4/3) E* / depth: one constant only when every pair has the same depth.
     double depth = scene.material.depth_mm;
@@ -143,8 +149,57 @@ void check_lammps_can_run(const SceneSpec& scene) {
   map_contact_law(scene);
 }
 
+namespace {
+
+// A 3D scene: boundaries shrink-wrapped with a minimum in x, y and z; mass 4/3 pi r^3 rho (set density);
+// fix nve/sphere on 3D spheres (I = 2/5 m r^2, as ParticleState3D), no enforce2d. Units as in 2D but
+// without the depth: forces N, masses t (lj units read as mm, s, N).
+LammpsSetup lammps_setup_3d(const SceneSpec& scene, double time_step_s) {
+  LammpsSetup s;
+  s.contact = map_contact_law(scene);
+  Vec3 lo{INFINITY, INFINITY, INFINITY}, hi{-INFINITY, -INFINITY, -INFINITY};
+  double r_min = INFINITY, r_max = 0;
+  for (const Sphere& b : scene.spheres) {
+    lo = {std::min(lo.x, b.centre.x - b.radius), std::min(lo.y, b.centre.y - b.radius),
+          std::min(lo.z, b.centre.z - b.radius)};
+    hi = {std::max(hi.x, b.centre.x + b.radius), std::max(hi.y, b.centre.y + b.radius),
+          std::max(hi.z, b.centre.z + b.radius)};
+    r_min = std::min(r_min, b.radius), r_max = std::max(r_max, b.radius);
+  }
+  const double margin = std::max({4 * r_max, 0.25 * (hi.x - lo.x), 0.25 * (hi.y - lo.y), 0.25 * (hi.z - lo.z)});
+  s.before_atoms = {
+      "units lj",
+      "dimension 3",
+      "atom_style sphere",
+      "atom_modify map array",
+      "boundary m m m",
+      "comm_modify vel yes",
+      "newton on",
+      "region vacuumatics_box block " + exact(lo.x - margin) + " " + exact(hi.x + margin) + " " + exact(lo.y - margin) +
+          " " + exact(hi.y + margin) + " " + exact(lo.z - margin) + " " + exact(hi.z + margin),
+      "create_box 1 vacuumatics_box",
+  };
+  s.after_atoms = {
+      "set type 1 density " + exact(scene.material.density_t_per_mm3()),
+      "pair_style granular",
+      s.contact.pair_coeff,
+      "neighbor " + exact(0.2 * r_min) + " bin",
+      "neigh_modify delay 0 every 1 check yes one 10000 page 200000",
+      "fix vacuumatics_integrate all nve/sphere",
+      "fix vacuumatics_models all external pf/callback 1 1",
+      "timestep " + exact(time_step_s),
+      "compute vacuumatics_pairs all pair/local dist force p1 p2 p3",
+      "compute vacuumatics_pair_ids all property/local patom1 patom2",
+      "thermo 0",
+  };
+  return s;
+}
+
+}  // namespace
+
 LammpsSetup lammps_setup(const SceneSpec& scene, double time_step_s) {
   check_lammps_can_run(scene);
+  if (scene.dimension == 3) return lammps_setup_3d(scene, time_step_s);
   LammpsSetup s;
   s.contact = map_contact_law(scene);
   double x_lo = INFINITY, x_hi = -INFINITY, y_lo = INFINITY, y_hi = -INFINITY, r_min = INFINITY, r_max = 0;

@@ -6,6 +6,7 @@
 #include "dem/figure_keys.hpp"
 #include "dem/scene_spec.hpp"
 #include "dem/simulation_error.hpp"
+#include "dem/skin_spec.hpp"
 #include "io/csv_reader.hpp"
 
 namespace vac::dem {

@@ -24,7 +24,7 @@ ContactLawParameters contact_law_of(const MaterialSpec& m, NormalLaw law, double
 }
 
 std::optional<ContactLawParameters> ContactModelSpec::contact_law(const SceneSpec& scene) const {
-  return contact_law_of(scene.material, law, linear_stiffness_MPa);
+  return contact_law_of(scene.material, law, scene.dimension == 3 ? linear_stiffness_N_per_mm : linear_stiffness_MPa);
 }
 
 std::unique_ptr<Model> ContactModelSpec::create(const SceneSpec& scene) const {

@@ -10,6 +10,12 @@ vacuumatics_test(test_dem_engine
 # The LAMMPS engine: its mapping (no LAMMPS needed) and its runs against the native engine (skipped,
 # with the reason, in a build without LAMMPS). No leak checking: Open MPI and LAMMPS keep their state
 # until exit (tests/cli/run_command.hpp, allow_mpi_leaks, says more); the rest of ASan and UBSan run.
+vacuumatics_test(test_engine_3d
+  SOURCES engine_3d_test.cpp
+  LIBS vacuumatics_dem
+  LABELS dem)
+target_compile_definitions(test_engine_3d PRIVATE VACUUMATICS_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+
 vacuumatics_test(test_lammps_engine
   SOURCES lammps_mapping_test.cpp lammps_engine_test.cpp
   LIBS vacuumatics_dem

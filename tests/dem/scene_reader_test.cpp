@@ -45,15 +45,27 @@ bead_radius_mm = 0.5
 axial_stiffness_N_per_mm = 100.0
 )",
                                             "c.toml");
-  ASSERT_EQ(s.models.size() + chained.models.size(), model_types().size());
+  // The walls are planes of a 3D scene.
+  const SceneSpec walled = read_scene_text(R"([scene]
+dimension = 3
+[particles]
+source = "inline"
+spheres = [[0.0, 0.0, 5.0, 5.0]]
+[[models]]
+type = "walls"
+planes = [{point_mm = [0.0, 0.0, 0.0], normal = [0.0, 0.0, 2.0]}]
+)",
+                                           "w.toml");
+  ASSERT_EQ(s.models.size() + chained.models.size() + walled.models.size(), model_types().size());
   for (std::size_t k = 0; k < s.models.size(); ++k) EXPECT_EQ(s.models[k]->type(), model_types()[k].type);
-  EXPECT_EQ(chained.models[0]->type(), model_types().back().type);
+  EXPECT_EQ(chained.models[0]->type(), model_types()[s.models.size()].type);
+  EXPECT_EQ(walled.models[0]->type(), model_types().back().type);
   EXPECT_EQ(s.particles.size(), 3u);
 
   // Each Model says what it is (dem/model.hpp's ModelTraits): the scene reader, the LAMMPS mapping and
   // the run diagnosis ask these instead of the type names.
   auto traits_of = [&](std::string_view type) {
-    for (const auto* scene : {&s, &chained})
+    for (const auto* scene : {&s, &chained, &walled})
       for (const auto& m : scene->models)
         if (m->type() == type) return std::pair{m->traits(), m->contact_law(*scene).has_value()};
     ADD_FAILURE() << "no " << type;
@@ -69,7 +81,8 @@ axial_stiffness_N_per_mm = 100.0
                             Expected{"point_loads", false, false, false, false, true, false},
                             Expected{"supports", false, false, true, false, true, false},
                             Expected{"damping", false, false, false, true, true, false},
-                            Expected{"bead_chain", true, false, false, false, false, false}}) {
+                            Expected{"bead_chain", true, false, false, false, false, false},
+                            Expected{"walls", false, false, true, false, true, false}}) {
     const auto [t, law] = traits_of(e.type);
     EXPECT_EQ(t.skin, e.skin) << e.type;
     EXPECT_EQ(t.body_force, e.body_force) << e.type;
@@ -84,7 +97,7 @@ TEST(SceneReader, AMissingTypeOrGeneratorNamesTheLineAndTheKey) {
   EXPECT_EQ(
       error_of(particles + "[[models]]\nlaw = \"hertz\"\n"),
       "s.toml:4: key 'models[0].type': missing (every Model names its type: one of contact, atmospheric_pressure, "
-      "gravity, point_loads, supports, damping, bead_chain)");
+      "gravity, point_loads, supports, damping, bead_chain, walls)");
   EXPECT_EQ(
       error_of(particles + "[[models]]\ntyve = \"contact\"\n").rfind("s.toml:4: key 'models[0].type': missing", 0), 0u);
   EXPECT_EQ(error_of("[particles]\nsource = \"generator\"\n[[models]]\ntype = \"contact\"\n"),
