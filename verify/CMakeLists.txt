@@ -10,6 +10,7 @@ add_library(vacuumatics_verify
   run_cache.cpp
   fit_checks.cpp
   friction_checks.cpp
+  dem_3d_checks.cpp
   dem_checks.cpp
   beam_checks.cpp
   membrane_measures.cpp

@@ -22,5 +22,10 @@ std::vector<CheckResult> bead_chain_young_laplace(const CheckContext&);
 std::vector<CheckResult> bead_chain_wrapped_disk(const CheckContext&);
 std::vector<CheckResult> bead_chain_converges_to_apm(const CheckContext&);
 std::vector<CheckResult> bead_chain_beam_bending(const CheckContext&);
+std::vector<CheckResult> hertz_sphere_pair(const CheckContext&);
+std::vector<CheckResult> statics_closed_form(const CheckContext&);
+std::vector<CheckResult> momentum_conserved(const CheckContext&);
+std::vector<CheckResult> stays_in_plane(const CheckContext&);
+std::vector<CheckResult> lammps_script_agrees(const CheckContext&);
 
 }  // namespace vac::verify

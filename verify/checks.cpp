@@ -136,6 +136,12 @@ const std::map<std::string, CheckType>& check_registry() {
         {"bead_chain_scene", "apm_scenes", "skin_friction", "axial_stiffness_N_per_mm"},
         {},
         {}}},
+      {"hertz_sphere_pair", {hertz_sphere_pair, {"tolerance_relative", "reason"}, {}, {}, {}}},
+      {"statics_closed_form",
+       {statics_closed_form, {"scene", "closed_form", "tolerance_relative", "reason"}, {}, {}, {}}},
+      {"momentum_conserved", {momentum_conserved, {"scene", "tolerance_relative", "reason"}, {}, {}, {}}},
+      {"stays_in_plane", {stays_in_plane, {"scene", "tolerance_relative", "reason"}, {}, {}, {}}},
+      {"lammps_script_agrees", {lammps_script_agrees, {"script", "scene", "tolerance_relative", "reason"}, {}, {}, {}}},
   };
   return registry;
 }
