@@ -15,6 +15,17 @@ py::array_t<double> to_array(const std::vector<Vec2>& vectors) {
   return a;
 }
 
+py::array_t<double> to_array(const std::vector<Vec3>& vectors) {
+  py::array_t<double> a({static_cast<py::ssize_t>(vectors.size()), py::ssize_t{3}});
+  auto out = a.mutable_unchecked<2>();
+  for (std::size_t k = 0; k < vectors.size(); ++k) {
+    out(static_cast<py::ssize_t>(k), 0) = vectors[k].x;
+    out(static_cast<py::ssize_t>(k), 1) = vectors[k].y;
+    out(static_cast<py::ssize_t>(k), 2) = vectors[k].z;
+  }
+  return a;
+}
+
 Packing disks_from_arrays(const DoubleArray& x, const DoubleArray& y, const DoubleArray& r) {
   if (x.ndim() != 1 || y.ndim() != 1 || r.ndim() != 1)
     throw InputError("x, y, r: give 1-D arrays (mm), not arrays of " + std::to_string(x.ndim()) + ", " +

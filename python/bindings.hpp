@@ -11,6 +11,7 @@
 
 #include "core/disk.hpp"
 #include "core/vec2.hpp"
+#include "core/vec3.hpp"
 
 namespace vac::python {
 namespace py = pybind11;
@@ -33,7 +34,8 @@ py::array_t<T> to_array(const std::vector<T>& values) {
 }
 
 // An (n, 2) array of the vectors' x and y.
-py::array_t<double> to_array(const std::vector<Vec2>& vectors);
+py::array_t<double> to_array(const std::vector<Vec2>& vectors);  // (n, 2)
+py::array_t<double> to_array(const std::vector<Vec3>& vectors);  // (n, 3): a 3D scene's
 
 // Disks from equally long 1-D arrays x, y, r (mm). ValueError naming the arrays when they differ in
 // length or are not 1-D.

@@ -49,18 +49,20 @@ py::dict contacts_dict(const dem::Snapshot& s) {
   std::vector<std::uint32_t> i(n), j(n);
   std::vector<double> F_n(n), overlap(n);
   std::vector<Vec2> force(n);
+  std::vector<Vec3> force_3d(n);
   for (std::size_t c = 0; c < n; ++c) {
     i[c] = s.contacts[c].i;
     j[c] = s.contacts[c].j;
     F_n[c] = s.contacts[c].normal_force;
     overlap[c] = s.contacts[c].overlap;
     force[c] = s.contacts[c].force_on_j;
+    force_3d[c] = s.contacts[c].force_on_j_3d;
   }
   py::dict d;
   d["i"] = to_array(i);
   d["j"] = to_array(j);
   d["F_n"] = to_array(F_n);
-  d["force_on_j"] = to_array(force);
+  d["force_on_j"] = s.dimension == 3 ? to_array(force_3d) : to_array(force);
   d["overlap"] = to_array(overlap);
   return d;
 }
@@ -75,6 +77,16 @@ py::dict residual_dict(const dem::Residual& r) {
   return d;
 }
 
+py::dict residual_dict_3d(const dem::Residual& r) {
+  py::dict d;
+  d["max_relative"] = r.max_relative;
+  d["mean_relative"] = r.mean_relative;
+  d["max_torque_relative"] = r.max_torque_relative;
+  d["mean_torque_relative"] = r.mean_torque_relative;
+  d["mean_contact_force_N"] = r.mean_contact_force;
+  return d;
+}
+
 py::list models_list(const dem::Snapshot& s) {
   py::list models;
   for (const dem::ModelFigures& m : s.models) {
@@ -82,6 +94,7 @@ py::list models_list(const dem::Snapshot& s) {
     d["type"] = m.model;
     for (const auto& [name, v] : m.scalars) d[name.c_str()] = v;
     for (const auto& [name, v] : m.particle_vectors) d[name.c_str()] = to_array(v);
+    for (const auto& [name, v] : m.particle_vectors_3d) d[name.c_str()] = to_array(v);
     for (const auto& [name, v] : m.particle_scalars) d[name.c_str()] = to_array(v);
     for (const auto& [name, v] : m.series) d[name.c_str()] = to_array(v);
     models.append(d);
@@ -89,9 +102,36 @@ py::list models_list(const dem::Snapshot& s) {
   return models;
 }
 
-py::dict snapshot_dict(const dem::Snapshot& s) {
+// A 3D scene's: (n, 3) arrays with z, spins as vectors, forces in N.
+py::dict snapshot_dict_3d(const dem::Snapshot& s) {
   py::dict d;
   d["engine"] = s.engine;
+  d["dimension"] = 3;
+  d["steps"] = s.step;
+  d["time_s"] = s.time_s;
+  d["time_step_s"] = s.time_step_s;
+  d["position"] = to_array(s.spatial.position);
+  d["velocity"] = to_array(s.spatial.velocity);
+  d["radius"] = to_array(s.radius);
+  d["angular_velocity"] = to_array(s.spatial.angular_velocity);
+  d["force"] = to_array(s.spatial.force);
+  d["torque"] = to_array(s.spatial.torque);
+  d["held"] = to_array(s.held);
+  d["reactions"] = to_array(s.particle_vector_sum_3d(dem::figure::reaction_N));
+  d["contacts"] = contacts_dict(s);
+  d["residual"] = residual_dict_3d(s.residual);
+  for (const dem::ModelFigures& m : s.models)
+    for (const auto& [name, v] : m.scalars)
+      if (!d.contains(name.c_str())) d[name.c_str()] = v;
+  d["models"] = models_list(s);
+  return d;
+}
+
+py::dict snapshot_dict(const dem::Snapshot& s) {
+  if (s.dimension == 3) return snapshot_dict_3d(s);
+  py::dict d;
+  d["engine"] = s.engine;
+  d["dimension"] = 2;
   d["steps"] = s.step;
   d["time_s"] = s.time_s;
   d["time_step_s"] = s.time_step_s;
@@ -249,7 +289,7 @@ py::dict simulate(const py::object& scene, const std::string& engine, std::optio
   d["run_steps"] = report.steps;
   d["wall_seconds"] = report.wall_seconds;
   d["converged"] = report.converged;
-  d["residual"] = residual_dict(report.residual);
+  d["residual"] = spec.dimension == 3 ? residual_dict_3d(report.residual) : residual_dict(report.residual);
   return d;
 }
 
@@ -274,7 +314,11 @@ angular_velocity [rad/s], force ((n, 2) [N/mm]), torque [N mm/mm], held (support
 reactions ((n, 2) [N/mm]); contacts: i, j, F_n [N/mm, compression positive], force_on_j ((m, 2)
 [N/mm]), overlap [mm]; residual: max_relative, mean_relative, max_torque_relative,
 mean_torque_relative, mean_contact_force_N_per_mm; every Model's scalars by name (skin_radius_mm, ...);
-models: one dict per Model with its figures.
+models: one dict per Model with its figures; dimension 2.
+
+A 3D scene ([scene] dimension = 3) returns the same keys with dimension 3: position, velocity,
+angular_velocity, force ((n, 3) [mm], [mm/s], [rad/s], [N]), torque ((n, 3) [N mm]), reactions
+((n, 3) [N]), contacts' F_n [N] and force_on_j ((m, 3) [N]), mean_contact_force_N; no angle or prestress.
 
 A bending scene (one with [bending]) runs its whole protocol and returns span_mm, load_N_per_mm,
 deflection_mm, flexural_rigidity_N_mm2_per_mm, first_opening_load_N_per_mm, the peak bracket, the

@@ -12,6 +12,10 @@
 // Units: LAMMPS' `lj` units read as mm, s, N per mm of depth; the mass unit is then N s^2/mm = t per mm
 // of depth, so `set density/disc` takes the density in t/mm^3 (rho [kg/m^3] x 1e-12), which LAMMPS
 // multiplies by pi r^2 in 2D, as ParticleState does.
+//
+// A 3D scene: `dimension 3`, boundaries m m m, `set density` (4/3 pi r^3 rho), fix nve/sphere without
+// enforce2d; forces in N. Hertz's k_n is 4/3 E* for every pair (no depth), Mindlin's k_t = 1.5 ratio
+// k_n as in 2D; compute pair/local's p1 p2 p3 give the tangential force's three components.
 #include <string>
 #include <vector>
 

@@ -64,6 +64,31 @@ double worst_contact_deviation(const nlohmann::json& a, const nlohmann::json& b)
   return worst / largest;
 }
 
+// The largest centre distance between two runs' final particles (mm).
+double worst_position_deviation(const nlohmann::json& a, const nlohmann::json& b) {
+  EXPECT_EQ(a["particles"].size(), b["particles"].size());
+  double worst = 0;
+  for (std::size_t k = 0; k < a["particles"].size() && k < b["particles"].size(); ++k)
+    for (const char* c : {"x", "y", "z"})
+      worst = std::max(worst, std::fabs(a["particles"][k][c].get<double>() - b["particles"][k][c].get<double>()));
+  return worst;
+}
+
+TEST(LammpsCommand, A3DPourAgreesWithTheNativeEngineOnOneAndTwoRanks) {
+  REQUIRE_LAMMPS();
+  // 150 spheres falling into a box of walls for 30000 steps (data/scenes/3d/pour_3d.toml): the same
+  // state to rounding amplified by the collisions, measured 2.0e-12 mm on 1 and 2 ranks in a 36 mm box;
+  // 1e-9 mm is 3e-11 of the box and would fail any difference of the laws.
+  const auto native = run("3d/pour_3d.toml", "native");
+  const auto one = run("3d/pour_3d.toml", "lammps");
+  const auto two = run("3d/pour_3d.toml", "lammps", mpirun(2));
+  ASSERT_FALSE(native.is_null() || one.is_null() || two.is_null());
+  EXPECT_EQ(two["dimension"], 3);
+  EXPECT_EQ(one["steps"], 30000);
+  EXPECT_LT(worst_position_deviation(native, one), 1e-9);
+  EXPECT_LT(worst_position_deviation(native, two), 1e-9);
+}
+
 TEST(LammpsCommand, TheTriangleAgreesWithTheNativeEngineOnOneAndTwoRanks) {
   REQUIRE_LAMMPS();
   const auto native = run("engines/triangle_rs50.toml", "native");

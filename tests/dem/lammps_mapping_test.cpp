@@ -109,6 +109,26 @@ TEST(LammpsMapping, TheDefaultHertzDepthMapsOnlyWhenEveryPairHasTheSameDepth) {
   EXPECT_NO_THROW(map_contact_law(scene(polydisperse, "depth_mm = 20.0")));
 }
 
+TEST(LammpsMapping, A3DSceneIsDimension3WithKnFourThirdsEStarForEveryPair) {
+  // Spheres: F = K delta^1.5 with K = 4/3 E* sqrt(R*) and LAMMPS' hertz k_n sqrt(R* delta) delta give
+  // k_n = 4/3 E* for any pair, so a polydisperse packing maps without a depth; Mindlin k_t = 1.5 ratio k_n.
+  const SceneSpec s = read_scene_text(
+      "[scene]\ndimension = 3\n[particles]\nsource = \"inline\"\nspheres = [[0.0, 0.0, 0.0, 10.0], [18.0, 0.0, 0.0, "
+      "8.0]]\n[material]\nyoung_modulus_MPa = 3000\npoisson_ratio = 0.35\nfriction = 0.5\nrestitution = 1.0\n"
+      "[[models]]\ntype = \"contact\"\n[run]\nrelaxation = \"none\"\n",
+      "spheres.toml");
+  const LammpsSetup setup = lammps_setup(s, 1e-7);
+  EXPECT_DOUBLE_EQ(setup.contact.normal_stiffness, 4.0 / 3.0 * e_star(3000, 0.35));
+  EXPECT_DOUBLE_EQ(setup.contact.tangential_stiffness, 1.5 * 0.79 * setup.contact.normal_stiffness);
+  auto has = [&](const std::vector<std::string>& commands, const std::string& c) {
+    return std::find(commands.begin(), commands.end(), c) != commands.end();
+  };
+  EXPECT_TRUE(has(setup.before_atoms, "dimension 3"));
+  EXPECT_TRUE(has(setup.before_atoms, "boundary m m m"));
+  EXPECT_TRUE(has(setup.after_atoms, "fix vacuumatics_integrate all nve/sphere"));
+  for (const std::string& c : setup.after_atoms) EXPECT_EQ(c.find("enforce2d"), std::string::npos) << c;
+}
+
 TEST(LammpsMapping, EveryModelOfTheSceneHasItsPlaceAndFireIsRefused) {
   const std::string all_models =
       "[[models]]\ntype = \"atmospheric_pressure\"\npressure_MPa = 0.1\nskin_radius_mm = 50.0\n"

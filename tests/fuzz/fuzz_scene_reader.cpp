@@ -11,7 +11,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const std::string_view text(reinterpret_cast<const char*>(data), size);
   try {
     vac::dem::SceneSpec spec = vac::dem::read_scene_text(text, "fuzz.toml");
-    if (spec.particles.size() <= 2000) {  // building a huge generated packing is slow, not a finding
+    if (spec.particle_count() <= 2000) {  // building a huge generated packing is slow, not a finding
       spec.run.threads = 1;
       vac::dem::make_engine(spec, "native");
     }

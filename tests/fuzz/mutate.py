@@ -125,6 +125,9 @@ def main():
     program = os.path.abspath(a.program)
     rng = random.Random(a.seed)
     scenes = [os.path.join(DATA, "scenes", f) for f in sorted(os.listdir(os.path.join(DATA, "scenes"))) if f.endswith(".toml")]
+    # The 3D scenes too (their dimension, sphere sources, three-component vectors, walls).
+    scenes += [os.path.join(DATA, "scenes", "3d", f) for f in sorted(os.listdir(os.path.join(DATA, "scenes", "3d")))
+               if f.endswith(".toml")]
     # The disk CSVs: the data's packings and the fuzzers' regressions (among them the cluster with one
     # subnormal radius on which `skin --length` once searched for ever).
     regressions = os.path.join(HERE, "regressions", "disk_csv")

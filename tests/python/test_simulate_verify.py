@@ -190,6 +190,25 @@ class Simulate(unittest.TestCase):
         for key in ("i", "j", "y_mm"):
             self.assertIn(key, first)
 
+    def test_a_3d_scene_returns_arrays_with_a_z_column(self):
+        # The tetrahedron of four spheres: (4, 3) arrays, forces in N, the same state as summary.json.
+        scene = os.path.join(DATA, "scenes", "3d", "tetrahedron.toml")
+        out = os.path.join(self.tmp.name, "tetrahedron")
+        code, _, err = run_cli("simulate", scene, "--out", out, "--quiet")
+        self.assertEqual(code, 0, err)
+        with open(os.path.join(out, "summary.json")) as f:
+            summary = json.load(f)
+        got = vac.simulate(scene)
+        self.assertEqual(got["dimension"], 3)
+        self.assertEqual(got["position"].shape, (4, 3))
+        self.assertEqual(got["angular_velocity"].shape, (4, 3))
+        self.assertEqual(got["contacts"]["force_on_j"].shape, (6, 3))
+        for k, p in enumerate(summary["particles"]):
+            self.assertEqual(list(got["position"][k]), [p["x"], p["y"], p["z"]])
+        self.assertEqual(got["residual"]["mean_contact_force_N"], summary["residual"]["mean_contact_force_N"])
+        # Every contact carries P / sqrt 6 of its 10 N loads, to the relaxation's 1e-10.
+        np.testing.assert_allclose(got["contacts"]["F_n"], 10 / np.sqrt(6), rtol=1e-9)
+
     def test_a_missing_scene_raises_file_not_found(self):
         with self.assertRaises(FileNotFoundError):
             vac.simulate("/no/such/scene.toml")
