@@ -10,6 +10,7 @@
 
 #include "analytic/packing_generators.hpp"
 #include "dem/models/contact_model.hpp"
+#include "dem/models/contact_model_3d.hpp"
 #include "dem/models/damping_model.hpp"
 #include "dem/models/pressure_model.hpp"
 #include "dem/simulation.hpp"
@@ -135,6 +136,60 @@ void BM_SideBySideWorkload(benchmark::State& state) {
 }
 BENCHMARK(BM_SideBySideWorkload)
     ->ArgsProduct({{10000, 100000, 1000000}, {1, 2}, {0, 20}})
+    ->UseRealTime()
+    ->Unit(benchmark::kMillisecond);
+
+// The 3D counterpart (issue 33), the workload bench/dem_vs_lammps.py --dimension 3 runs on both engines:
+// spheres on an FCC lattice of nearest-neighbour distance 1.99 mm, diameters uniform in [1.95, 2.05] mm
+// (jammed, about 7.3 contacts a sphere), Hertz with Mindlin history (E 3000 MPa, nu 0.35), friction
+// 0.5, no dashpot, dt 1e-7 s, through run() of 20 steps an iteration. Arguments: spheres, threads, and
+// 1 for the pair loop's two-lane path (0: the scalar one, the same bits).
+void BM_SideBySideWorkload3D(benchmark::State& state) {
+  const std::size_t n = static_cast<std::size_t>(state.range(0));
+  const double before = heap_bytes();
+  vac::dem::World3D w;
+  {
+    const double a = 1.99 * std::sqrt(2.0);
+    const auto cells = static_cast<std::size_t>(std::ceil(std::cbrt(static_cast<double>(n) / 4)));
+    const double base[4][3] = {{0, 0, 0}, {0.5, 0.5, 0}, {0.5, 0, 0.5}, {0, 0.5, 0.5}};
+    std::mt19937_64 rng(2026);
+    std::uniform_real_distribution<double> diameter(1.95, 2.05);
+    for (std::size_t k = 0; k < n; ++k) {
+      const std::size_t cell = k / 4, site = k % 4;
+      const double i = static_cast<double>(cell / (cells * cells)), j = static_cast<double>((cell / cells) % cells),
+                   l = static_cast<double>(cell % cells);
+      w.particles.add({a * (i + base[site][0]), a * (j + base[site][1]), a * (l + base[site][2])}, diameter(rng) / 2,
+                      1000e-12);
+    }
+  }
+  vac::dem::ContactLawParameters law;
+  law.hertz.young_modulus_MPa = 3000;
+  law.hertz.poisson_ratio = 0.35;
+  law.friction = 0.5;
+  std::vector<std::unique_ptr<vac::dem::Model3D>> models;
+  auto contact = std::make_unique<vac::dem::ContactModel3D>(law, 0.0);
+  contact->use_lanes(state.range(2) != 0);
+  models.push_back(std::move(contact));
+  vac::dem::RunControls rc;
+  rc.relaxation = vac::dem::Relaxation::none;
+  rc.threads = static_cast<int>(state.range(1));
+  rc.time_step_s = 1e-7;
+  rc.max_steps = 20;
+  vac::dem::Simulation3D sim(std::move(w), std::move(models), rc);
+  for (int k = 0; k < 3; ++k) sim.step();
+  for (auto _ : state) sim.run();
+  state.counters["bytes_per_particle"] = (heap_bytes() - before) / static_cast<double>(n);
+  state.counters["cross_share"] = static_cast<double>(sim.world().contacts.cross().size()) /
+                                  static_cast<double>(sim.world().contacts.candidate_count());
+  state.counters["candidates_per_sphere"] =
+      static_cast<double>(sim.world().contacts.candidate_count()) / static_cast<double>(n);
+  state.counters["contacts_per_sphere"] =
+      2.0 * static_cast<double>(sim.world().contact_pairs().size()) / static_cast<double>(n);
+  state.counters["ns_per_particle_step"] = benchmark::Counter(
+      static_cast<double>(n) * 20 * 1e-9, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+}
+BENCHMARK(BM_SideBySideWorkload3D)
+    ->ArgsProduct({{100000, 1000000}, {1, 2}, {1, 0}})
     ->UseRealTime()
     ->Unit(benchmark::kMillisecond);
 

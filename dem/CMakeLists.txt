@@ -9,6 +9,7 @@ add_library(vacuumatics_dem
   model_registry.cpp
   models/contact_model.cpp
   models/contact_model_3d.cpp
+  models/contact_model_3d_avx512.cpp
   models/pressure_model.cpp
   models/gravity_model.cpp
   models/point_load_model.cpp
@@ -23,10 +24,18 @@ add_library(vacuumatics_dem
   snapshot_builder.cpp
   lammps/lammps_mapping.cpp
   lammps/mpi_context.cpp)
+# The 3D pair loop's eight-wide path: this file alone is built for AVX-512F (called only where the
+# processor has it), outside the unity build so that no other file shares its instruction set.
+set_source_files_properties(models/contact_model_3d_avx512.cpp PROPERTIES COMPILE_OPTIONS "-mavx512f"
+                            SKIP_UNITY_BUILD_INCLUSION ON)
 target_link_libraries(vacuumatics_dem PUBLIC vacuumatics_skin vacuumatics_io OpenMP::OpenMP_CXX)
 # The LAMMPS engine, when Debian's liblammps-dev is installed (CMake package LAMMPS, with Open MPI).
 if(VACUUMATICS_LAMMPS)
   target_sources(vacuumatics_dem PRIVATE lammps/lammps_engine.cpp)
   target_compile_definitions(vacuumatics_dem PUBLIC VACUUMATICS_HAVE_LAMMPS)
-  target_link_libraries(vacuumatics_dem PUBLIC LAMMPS::lammps MPI::MPI_CXX)
+  # The 3D pair loop's eight-wide path: this file alone is built for AVX-512F (called only where the
+# processor has it), outside the unity build so that no other file shares its instruction set.
+set_source_files_properties(models/contact_model_3d_avx512.cpp PROPERTIES COMPILE_OPTIONS "-mavx512f"
+                            SKIP_UNITY_BUILD_INCLUSION ON)
+target_link_libraries(vacuumatics_dem PUBLIC LAMMPS::lammps MPI::MPI_CXX)
 endif()

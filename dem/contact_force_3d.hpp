@@ -43,7 +43,8 @@ inline v2d splat<v2d>(double x) {
 }
 
 inline double sqrt_of(double x) { return std::sqrt(x); }
-inline v2d sqrt_of(v2d x) { return v2d{std::sqrt(x[0]), std::sqrt(x[1])}; }
+// SSE2's sqrtpd: both lanes' correctly rounded roots in one instruction, the same bits as std::sqrt.
+inline v2d sqrt_of(v2d x) { return __builtin_ia32_sqrtpd(x); }
 // The element of `yes` where `c` holds, of `no` elsewhere.
 inline double select(bool c, double yes, double no) { return c ? yes : no; }
 inline v2d select(v2mask c, v2d yes, v2d no) { return c ? yes : no; }
@@ -121,7 +122,10 @@ inline SpherePairOutput<L> sphere_contact_force(const SphereLawParameters& p, co
   const L elastic = in.hertz_coefficient * overlap * root;
   const L k = lanes::splat<L>(p.linear ? 1.0 : 1.5) * in.hertz_coefficient * root;
   const L v_n = dot(in.relative_velocity, n);
-  L fn = elastic - lanes::splat<L>(2.0 * p.damping_ratio) * lanes::sqrt_of(in.reduced_mass * k) * v_n;
+  // Without a dashpot the term is 0 (and its root is not taken: m* is 0 then).
+  L fn = p.damping_ratio > 0
+             ? elastic - lanes::splat<L>(2.0 * p.damping_ratio) * lanes::sqrt_of(in.reduced_mass * k) * v_n
+             : elastic;
   fn = lanes::select(fn > zero, fn, zero);
 
   // The old spring onto the new tangent plane, at its old length (zero where it had none left).

@@ -137,7 +137,10 @@ void BasicContactList<S>::rebuild(const ParticleState& s, const ChainBodies& cha
 
 template <class S>
 void BasicContactList<S>::rebuild_blocks(std::size_t n) {
-  block_size_ = pairing_block_size(n);
+  // 3D: a sphere's neighbours lie up to a lattice plane's worth of indices away (thousands, in a
+  // packing generated layer by layer), so blocks of a sixteenth made half the pairs cross pairs; four
+  // blocks keep them to a few in a hundred and still give two threads two blocks each.
+  block_size_ = S::dimension == 2 ? pairing_block_size(n) : std::max<std::size_t>(1024, (n + 3) / 4);
   const std::size_t blocks = (n + block_size_ - 1) / block_size_;
   block_start_.assign(blocks + 1, 0);
   cross_.clear();

@@ -1,8 +1,9 @@
 #pragma once
 // The contact Model of a 3D scene: Hertz (or linear) normal force with the 2D law's dashpot, and
 // Mindlin's tangential spring with history and a Coulomb cap, between spheres. The pair law is
-// dem/contact_force_3d.hpp, written once over a lane type; this Model runs it two pairs at a time
-// (SSE2 lanes) with the scalar path for a block's odd pair, bit-identical to the scalar path alone.
+// dem/contact_force_3d.hpp, written once over a lane type; this Model runs it eight pairs at a time
+// (AVX-512) or two (SSE2), a block's last pairs through the scalar path, bit-identical to the scalar
+// path alone (dem/models/sphere_pair_loop.hpp).
 //
 // Each particle's sum runs in one order for any number of threads (dem/contact_list.hpp: interior
 // pairs by blocks, then cross pairs), so results are bit-identical on 1 and 2 threads.
@@ -16,6 +17,7 @@
 #include "dem/contact_force.hpp"
 #include "dem/contact_force_3d.hpp"
 #include "dem/model.hpp"
+#include "dem/models/sphere_pair_loop.hpp"
 
 namespace vac::dem {
 
@@ -31,13 +33,11 @@ public:
   double current_critical_time_step(const World& world) const override;
   void check_health(const World& world, const RunControls& controls) const override;
   void report(ModelFigures& figures, const World& world) const override;
-  // The two-lane path (on by default); off, every pair takes the scalar one (the test that says they agree).
+  // The lane paths (on by default): eight pairs a time where the processor has AVX-512F, else two
+  // (SSE2); off, every pair takes the scalar path. use_avx512(false): the two-lane path even there. Each
+  // gives the scalar path's bits (tests/dem/engine_3d_test.cpp).
   void use_lanes(bool on) { use_lanes_ = on; }
-
-  // One pair's effect on its two particles (N, N mm).
-  struct PairEffect {
-    Vec3 on_j, torque_i, torque_j;
-  };
+  void use_avx512(bool on) { use_avx512_ = on && __builtin_cpu_supports("avx512f"); }
 
 private:
   void refresh_coefficients(World& world);
@@ -48,9 +48,10 @@ private:
   double linear_stiffness_;  // N/mm
   SphereLawParameters law_;
   bool use_lanes_ = true;
+  bool use_avx512_ = __builtin_cpu_supports("avx512f");
   std::uint64_t generation_ = ~std::uint64_t{0};
   std::vector<double> inverse_radius_;
-  std::vector<PairEffect> cross_effects_;
+  std::vector<sphere_pairs::Effect> cross_effects_;
   double stiffest_ = 0;  // N/mm, the largest normal tangent stiffness of the last evaluation
   double deepest_ = 0;   // the largest overlap over the smaller radius
   double min_mass_ = INFINITY;

@@ -186,11 +186,17 @@ bool same_bits(const std::vector<Vec3>& a, const std::vector<Vec3>& b) {
 TEST(Engine3D, LanesThreadsAndRestartsGiveTheSameBits) {
   const SceneSpec one = settling_scene(1);
   ASSERT_GT(one.spheres.size(), 2048u) << "the packing should span several blocks of the pair loop";
-  NativeEngine3D scalar(one), lanes(one), two(settling_scene(2));
+  // The default path (eight lanes where the processor has AVX-512F, else two), the two-lane path and the
+  // scalar one, and the default on two threads.
+  NativeEngine3D scalar(one), lanes(one), two_lanes(one), two(settling_scene(2));
   for (auto& m : scalar.simulation().models())
-    if (auto* c = dynamic_cast<ContactModel3D*>(m.get())) c->use_lanes(false);  // the test's own switch
-  scalar.run({}), lanes.run({}), two.run({});
-  const Snapshot a = scalar.snapshot(), b = lanes.snapshot(), c = two.snapshot();
+    if (auto* c = dynamic_cast<ContactModel3D*>(m.get())) c->use_lanes(false);  // the test's own switches
+  for (auto& m : two_lanes.simulation().models())
+    if (auto* c = dynamic_cast<ContactModel3D*>(m.get())) c->use_avx512(false);
+  scalar.run({}), lanes.run({}), two_lanes.run({}), two.run({});
+  const Snapshot a = scalar.snapshot(), b = lanes.snapshot(), c = two.snapshot(), d = two_lanes.snapshot();
+  EXPECT_TRUE(same_bits(a.spatial.velocity, d.spatial.velocity));
+  EXPECT_TRUE(same_bits(a.spatial.angular_velocity, d.spatial.angular_velocity));
   ASSERT_GT(a.contacts.size(), 100u);
   EXPECT_TRUE(same_bits(a.spatial.position, b.spatial.position));
   EXPECT_TRUE(same_bits(a.spatial.velocity, b.spatial.velocity));
