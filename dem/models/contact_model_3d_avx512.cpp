@@ -48,6 +48,29 @@ struct Lanes<lanes::v8d> {
     return _mm512_mask_i32gather_pd(_mm512_setzero_pd(), 0xFF, at, a, 8);
   }
   static double get(lanes::v8d x, int q) { return x[q]; }
+  static void store(double* to, lanes::v8d x) { _mm512_storeu_pd(to, x); }
+  // Eight consecutive Vec3 (24 doubles) as x, y and z lanes, by two permutes a component; and back.
+  static Vec3Lanes<lanes::v8d> load3(const Vec3* p) {
+    const double* d = &p->x;
+    const __m512d a = _mm512_loadu_pd(d), b = _mm512_loadu_pd(d + 8), c = _mm512_loadu_pd(d + 16);
+    const auto pick = [&](__m512i from_ab, __m512i with_c) {
+      return _mm512_permutex2var_pd(_mm512_permutex2var_pd(a, from_ab, b), with_c, c);
+    };
+    return {pick(_mm512_setr_epi64(0, 3, 6, 9, 12, 15, 0, 0), _mm512_setr_epi64(0, 1, 2, 3, 4, 5, 10, 13)),
+            pick(_mm512_setr_epi64(1, 4, 7, 10, 13, 0, 0, 0), _mm512_setr_epi64(0, 1, 2, 3, 4, 8, 11, 14)),
+            pick(_mm512_setr_epi64(2, 5, 8, 11, 14, 0, 0, 0), _mm512_setr_epi64(0, 1, 2, 3, 4, 9, 12, 15))};
+  }
+  static void store3(Vec3* p, const Vec3Lanes<lanes::v8d>& v) {
+    double* d = &p->x;
+    const auto put = [&](__m512i from_xy, __m512i with_z) {
+      return _mm512_permutex2var_pd(_mm512_permutex2var_pd(v.x, from_xy, v.y), with_z, v.z);
+    };
+    _mm512_storeu_pd(d, put(_mm512_setr_epi64(0, 8, 0, 1, 9, 0, 2, 10), _mm512_setr_epi64(0, 1, 8, 3, 4, 9, 6, 7)));
+    _mm512_storeu_pd(d + 8,
+                     put(_mm512_setr_epi64(0, 3, 11, 0, 4, 12, 0, 5), _mm512_setr_epi64(10, 1, 2, 11, 4, 5, 12, 7)));
+    _mm512_storeu_pd(d + 16,
+                     put(_mm512_setr_epi64(13, 0, 6, 14, 0, 7, 15, 0), _mm512_setr_epi64(0, 13, 2, 3, 14, 5, 6, 15)));
+  }
 };
 
 __attribute__((flatten)) void sum_block_avx512(const Arrays& a, std::size_t begin, std::size_t end, std::uint32_t last,

@@ -48,6 +48,10 @@ struct Lanes<double> {
   }
   static double load(const double* a, int stride, int k) { return a[k + 0 * stride]; }
   static double get(double x, int) { return x; }
+  static void store(double* to, double x) { *to = x; }
+  // W consecutive Vec3 as lanes of x, y and z, and back.
+  static Vec3Lanes<double> load3(const Vec3* p) { return {p->x, p->y, p->z}; }
+  static void store3(Vec3* p, const Vec3Lanes<double>& v) { *p = {v.x, v.y, v.z}; }
 };
 template <>
 struct Lanes<lanes::v2d> {
@@ -60,14 +64,32 @@ struct Lanes<lanes::v2d> {
   }
   static lanes::v2d load(const double* a, int stride, int k) { return lanes::v2d{a[k], a[stride + k]}; }
   static double get(lanes::v2d x, int q) { return x[q]; }
+  static void store(double* to, lanes::v2d x) { to[0] = x[0], to[1] = x[1]; }
+  static Vec3Lanes<lanes::v2d> load3(const Vec3* p) {
+    return {lanes::v2d{p[0].x, p[1].x}, lanes::v2d{p[0].y, p[1].y}, lanes::v2d{p[0].z, p[1].z}};
+  }
+  static void store3(Vec3* p, const Vec3Lanes<lanes::v2d>& v) {
+    p[0] = {v.x[0], v.y[0], v.z[0]};
+    p[1] = {v.x[1], v.y[1], v.z[1]};
+  }
+};
+
+// A group's results in lanes order, each quantity's W values together (vector stores, scalar reads).
+template <std::size_t W>
+struct GroupResults {
+  alignas(64) double fn[W];
+  alignas(64) double on_j[3][W], torque_i[3][W], torque_j[3][W];
+  Vec3 on_j_of(std::size_t q) const { return {on_j[0][q], on_j[1][q], on_j[2][q]}; }
+  Vec3 torque_i_of(std::size_t q) const { return {torque_i[0][q], torque_i[1][q], torque_i[2][q]}; }
+  Vec3 torque_j_of(std::size_t q) const { return {torque_j[0][q], torque_j[1][q], torque_j[2][q]}; }
+  Effect effect(std::size_t q) const { return {on_j_of(q), torque_i_of(q), torque_j_of(q)}; }
 };
 
 // Pairs c .. c + W - 1, each lane the same operations as the scalar path (so the same bits): their
 // effects, their normal forces (N, 0 out of contact) and the largest stiffness and overlap.
-template <class L>
-inline void evaluate(const Arrays& a, std::size_t c, Effect* effect, double* fn, double& stiffest, double& deepest) {
+template <class L, std::size_t W>
+inline void evaluate(const Arrays& a, std::size_t c, GroupResults<W>& r, L& stiffest, L& deepest) {
   using Ln = Lanes<L>;
-  constexpr int W = Ln::width;
   const std::uint32_t* i = a.first + c;
   const std::uint32_t* j = a.second + c;
   const auto vector_of = [&](const Vec3* v, const std::uint32_t* index) {
@@ -90,22 +112,28 @@ inline void evaluate(const Arrays& a, std::size_t c, Effect* effect, double* fn,
   in.relative_velocity = vector_of(a.velocity, j) - vector_of(a.velocity, i);
   in.omega_i = vector_of(a.omega, i);
   in.omega_j = vector_of(a.omega, j);
-  const double* spring = &a.spring[c].x;
-  Vec3Lanes<L> xi{Ln::load(spring, 3, 0), Ln::load(spring, 3, 1), Ln::load(spring, 3, 2)};
+  Vec3Lanes<L> xi = Ln::load3(a.spring + c);
   const SpherePairOutput<L> out =
       sphere_contact_force(a.law, lanes::splat<L>(a.friction), lanes::splat<L>(a.elapsed), in, xi);
-  const auto vec = [](const Vec3Lanes<L>& v, int q) { return Vec3{Ln::get(v.x, q), Ln::get(v.y, q), Ln::get(v.z, q)}; };
   const L inverse_i = Ln::gather(a.inverse_radius, i, 1, 0), inverse_j = Ln::gather(a.inverse_radius, j, 1, 0);
-  for (int q = 0; q < W; ++q) {
-    a.spring[c + static_cast<std::size_t>(q)] = vec(xi, q);
-    fn[q] = Ln::get(out.normal_force, q);
-    if (a.record)
-      a.normal_force[c + static_cast<std::size_t>(q)] = fn[q],
-                         a.tangential_force[c + static_cast<std::size_t>(q)] = vec(out.tangential_force, q);
-    effect[q] = {vec(out.force_on_j, q), vec(out.torque_i, q), vec(out.torque_j, q)};
-    stiffest = std::max(stiffest, Ln::get(out.stiffness, q));
-    deepest = std::max(deepest, Ln::get(in.overlap, q) * std::max(Ln::get(inverse_i, q), Ln::get(inverse_j, q)));
+  // The largest stiffness and overlap fraction, lane by lane (the block takes the lanes' maximum at its end:
+  // a maximum does not depend on the order).
+  stiffest = lanes::select(out.stiffness > stiffest, out.stiffness, stiffest);
+  const L larger_inverse = lanes::select(inverse_i > inverse_j, inverse_i, inverse_j);
+  const L fraction = in.overlap * larger_inverse;
+  deepest = lanes::select(fraction > deepest, fraction, deepest);
+  Ln::store3(a.spring + c, xi);
+  Ln::store(r.fn, out.normal_force);
+  if (a.record) {
+    Ln::store(a.normal_force + c, out.normal_force);
+    Ln::store3(a.tangential_force + c, out.tangential_force);
   }
+  const auto store = [](double(*to)[W], const Vec3Lanes<L>& v) {
+    Ln::store(to[0], v.x), Ln::store(to[1], v.y), Ln::store(to[2], v.z);
+  };
+  store(r.on_j, out.force_on_j);
+  store(r.torque_i, out.torque_i);
+  store(r.torque_j, out.torque_j);
 }
 
 inline void add_normal(ContactList3D::NormalForceSum& s, double normal_force) {
@@ -121,25 +149,37 @@ inline void sum_block(const Arrays& a, std::size_t begin, std::size_t end, std::
                       Vec3* torque, Effect* block_cross, ContactList3D::NormalForceSum& normal_sum, bool sum_normal,
                       double& stiffest, double& deepest) {
   constexpr std::size_t W = static_cast<std::size_t>(Lanes<L>::width);
-  Effect e[W];
-  double fn[W];
-  for (std::size_t c = begin; c < end;) {
-    const std::size_t width = c + W <= end ? W : 1;
-    if (width == W)
-      evaluate<L>(a, c, e, fn, stiffest, deepest);
-    else
-      evaluate<double>(a, c, e, fn, stiffest, deepest);
-    for (std::size_t q = 0; q < width; ++q, ++c) {
-      if (sum_normal) add_normal(normal_sum, fn[q]);
-      if (a.second[c] >= last) {
-        *block_cross++ = e[q];
-        continue;
-      }
-      const std::uint32_t i = a.first[c], j = a.second[c];
-      force[i] -= e[q].on_j, torque[i] += e[q].torque_i;
-      force[j] += e[q].on_j, torque[j] += e[q].torque_j;
+  GroupResults<W> group;
+  GroupResults<1> single;
+  L stiffest_lanes = lanes::splat<L>(0.0), deepest_lanes = lanes::splat<L>(0.0);
+  double stiffest_tail = 0, deepest_tail = 0;
+  // A pair's effect to its particles (interior) or to the cross pass (j at or past `last`), in pair order.
+  const auto add = [&](const auto& r, std::size_t q, std::size_t c) {
+    if (sum_normal) add_normal(normal_sum, r.fn[q]);
+    if (a.second[c] >= last) {
+      *block_cross++ = r.effect(q);
+      return;
     }
+    const std::uint32_t i = a.first[c], j = a.second[c];
+    const Vec3 on_j = r.on_j_of(q);
+    force[i] -= on_j, torque[i] += r.torque_i_of(q);
+    force[j] += on_j, torque[j] += r.torque_j_of(q);
+  };
+  std::size_t c = begin;
+  for (; c + W <= end; c += W) {
+    evaluate<L>(a, c, group, stiffest_lanes, deepest_lanes);
+    for (std::size_t q = 0; q < W; ++q) add(group, q, c + q);
   }
+  for (; c < end; ++c) {
+    evaluate<double>(a, c, single, stiffest_tail, deepest_tail);
+    add(single, 0, c);
+  }
+  for (std::size_t q = 0; q < W; ++q) {
+    stiffest_tail = std::max(stiffest_tail, Lanes<L>::get(stiffest_lanes, static_cast<int>(q)));
+    deepest_tail = std::max(deepest_tail, Lanes<L>::get(deepest_lanes, static_cast<int>(q)));
+  }
+  stiffest = std::max(stiffest, stiffest_tail);
+  deepest = std::max(deepest, deepest_tail);
 }
 
 }  // namespace vac::dem::sphere_pairs
