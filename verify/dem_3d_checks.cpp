@@ -273,7 +273,10 @@ std::vector<CheckResult> lammps_script_agrees(const CheckContext& ctx) {
                    " spheres in its initial.txt, the largest difference " + significant(start_deviation) + " mm)";
   std::vector<std::pair<std::string, dem::SceneSpec>> engines = {{"native", scene}};
   if (lammps_engine_built()) engines.push_back({"lammps", scene});
-  for (auto& [engine, spec] : engines) {
+  for (auto& entry : engines) {
+    // (a plain name, not a structured binding: clang 14 cannot capture one in the lambda below)
+    const std::string engine = entry.first;
+    dem::SceneSpec& spec = entry.second;
     spec.engine = engine;
     const SceneRun* run = precondition.empty() ? &ctx.cache.scene(spec) : nullptr;
     const Deviation d = run ? deviation(run->final, final_state) : Deviation{NAN, NAN, NAN};
