@@ -37,7 +37,9 @@ public:
   // (SSE2); off, every pair takes the scalar path. use_avx512(false): the two-lane path even there. Each
   // gives the scalar path's bits (tests/dem/engine_3d_test.cpp).
   void use_lanes(bool on) { use_lanes_ = on; }
-  void use_avx512(bool on) { use_avx512_ = on && __builtin_cpu_supports("avx512f"); }
+  void use_avx512(bool on) {
+    use_avx512_ = on && __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512vl");
+  }
 
 private:
   void refresh_coefficients(World& world);
@@ -48,7 +50,7 @@ private:
   double linear_stiffness_;  // N/mm
   SphereLawParameters law_;
   bool use_lanes_ = true;
-  bool use_avx512_ = __builtin_cpu_supports("avx512f");
+  bool use_avx512_ = __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512vl");
   std::uint64_t generation_ = ~std::uint64_t{0};
   std::vector<double> inverse_radius_;
   std::vector<sphere_pairs::Effect> cross_effects_;

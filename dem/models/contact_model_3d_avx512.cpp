@@ -41,6 +41,25 @@ struct Lanes<lanes::v8d> {
     const __m256i at = _mm256_add_epi32(_mm256_mullo_epi32(i, _mm256_set1_epi32(stride)), _mm256_set1_epi32(k));
     return _mm512_mask_i32gather_pd(_mm512_setzero_pd(), 0xFF, at, a, 8);
   }
+  // Eight 3-vectors a[index[q]]: one masked 256-bit load each (x, y, z; the fourth double not read, so
+  // the array's last element is safe), transposed by inserts, unpacks and permutes: fewer uops than
+  // three gathers.
+  static Vec3Lanes<lanes::v8d> gather3(const Vec3* a, const std::uint32_t* index) {
+    const auto row = [&](int q) { return _mm256_maskz_loadu_pd(0x7, &a[index[q]].x); };
+    const auto two = [&](int q, int r) {
+      const __m256d low = row(q), high = row(r);
+      return __m512d(__builtin_shufflevector(low, high, 0, 1, 2, 3, 4, 5, 6, 7));
+    };
+    const __m512d r04 = two(0, 4), r15 = two(1, 5), r26 = two(2, 6), r37 = two(3, 7);
+    // [x0 x1 z0 z1 x4 x5 z4 z5], [y0 y1 . . y4 y5 . .], and the same of 2, 3, 6, 7.
+    const __m512d xz01 = _mm512_maskz_unpacklo_pd(0xFF, r04, r15), y01 = _mm512_maskz_unpackhi_pd(0xFF, r04, r15);
+    const __m512d xz23 = _mm512_maskz_unpacklo_pd(0xFF, r26, r37), y23 = _mm512_maskz_unpackhi_pd(0xFF, r26, r37);
+    const __m512i low = _mm512_setr_epi64(0, 1, 8, 9, 4, 5, 12, 13),
+                  high = _mm512_setr_epi64(2, 3, 10, 11, 6, 7, 14, 15);
+    // Lanes 0 1 | 4 5 of the first and 2 3 | 6 7 of the second, in the order 0 1 2 3 4 5 6 7.
+    return {_mm512_permutex2var_pd(xz01, low, xz23), _mm512_permutex2var_pd(y01, low, y23),
+            _mm512_permutex2var_pd(xz01, high, xz23)};
+  }
   static lanes::v8d load(const double* a, int stride, int k) {
     if (stride == 1) return _mm512_loadu_pd(a + k);
     const __m256i at = _mm256_add_epi32(

@@ -51,6 +51,8 @@ struct Lanes<double> {
   static void store(double* to, double x) { *to = x; }
   // W consecutive Vec3 as lanes of x, y and z, and back.
   static Vec3Lanes<double> load3(const Vec3* p) { return {p->x, p->y, p->z}; }
+  // The 3-vectors a[index[q]] as lanes.
+  static Vec3Lanes<double> gather3(const Vec3* a, const std::uint32_t* index) { return load3(a + index[0]); }
   static void store3(Vec3* p, const Vec3Lanes<double>& v) { *p = {v.x, v.y, v.z}; }
 };
 template <>
@@ -65,6 +67,10 @@ struct Lanes<lanes::v2d> {
   static lanes::v2d load(const double* a, int stride, int k) { return lanes::v2d{a[k], a[stride + k]}; }
   static double get(lanes::v2d x, int q) { return x[q]; }
   static void store(double* to, lanes::v2d x) { to[0] = x[0], to[1] = x[1]; }
+  static Vec3Lanes<lanes::v2d> gather3(const Vec3* a, const std::uint32_t* index) {
+    const Vec3 p = a[index[0]], q = a[index[1]];
+    return {lanes::v2d{p.x, q.x}, lanes::v2d{p.y, q.y}, lanes::v2d{p.z, q.z}};
+  }
   static Vec3Lanes<lanes::v2d> load3(const Vec3* p) {
     return {lanes::v2d{p[0].x, p[1].x}, lanes::v2d{p[0].y, p[1].y}, lanes::v2d{p[0].z, p[1].z}};
   }
@@ -92,10 +98,7 @@ inline void evaluate(const Arrays& a, std::size_t c, GroupResults<W>& r, L& stif
   using Ln = Lanes<L>;
   const std::uint32_t* i = a.first + c;
   const std::uint32_t* j = a.second + c;
-  const auto vector_of = [&](const Vec3* v, const std::uint32_t* index) {
-    const double* base = &v[0].x;
-    return Vec3Lanes<L>{Ln::gather(base, index, 3, 0), Ln::gather(base, index, 3, 1), Ln::gather(base, index, 3, 2)};
-  };
+  const auto vector_of = [&](const Vec3* v, const std::uint32_t* index) { return Ln::gather3(v, index); };
   const Vec3Lanes<L> d = vector_of(a.position, j) - vector_of(a.position, i);
   const L distance = lanes::sqrt_of(dot(d, d));
   SpherePairInput<L> in;
@@ -154,15 +157,24 @@ inline void sum_block(const Arrays& a, std::size_t begin, std::size_t end, std::
   L stiffest_lanes = lanes::splat<L>(0.0), deepest_lanes = lanes::splat<L>(0.0);
   double stiffest_tail = 0, deepest_tail = 0;
   // A pair's effect to its particles (interior) or to the cross pass (j at or past `last`), in pair order.
+  // The pairs of one i are consecutive and every pair that has i as its j comes before them (j > i), so
+  // i's sums are carried in registers from its first pair to its last: the same additions in the same
+  // order as through memory, without a reload after each store to a j.
+  std::uint32_t current = begin < end ? a.first[begin] : 0;
+  Vec3 force_i = begin < end ? force[current] : Vec3{}, torque_i = begin < end ? torque[current] : Vec3{};
   const auto add = [&](const auto& r, std::size_t q, std::size_t c) {
     if (sum_normal) add_normal(normal_sum, r.fn[q]);
-    if (a.second[c] >= last) {
+    const std::uint32_t i = a.first[c], j = a.second[c];
+    if (i != current) {
+      force[current] = force_i, torque[current] = torque_i;
+      current = i, force_i = force[i], torque_i = torque[i];
+    }
+    if (j >= last) {
       *block_cross++ = r.effect(q);
       return;
     }
-    const std::uint32_t i = a.first[c], j = a.second[c];
     const Vec3 on_j = r.on_j_of(q);
-    force[i] -= on_j, torque[i] += r.torque_i_of(q);
+    force_i -= on_j, torque_i += r.torque_i_of(q);
     force[j] += on_j, torque[j] += r.torque_j_of(q);
   };
   std::size_t c = begin;
@@ -174,6 +186,7 @@ inline void sum_block(const Arrays& a, std::size_t begin, std::size_t end, std::
     evaluate<double>(a, c, single, stiffest_tail, deepest_tail);
     add(single, 0, c);
   }
+  if (begin < end) force[current] = force_i, torque[current] = torque_i;
   for (std::size_t q = 0; q < W; ++q) {
     stiffest_tail = std::max(stiffest_tail, Lanes<L>::get(stiffest_lanes, static_cast<int>(q)));
     deepest_tail = std::max(deepest_tail, Lanes<L>::get(deepest_lanes, static_cast<int>(q)));
