@@ -48,10 +48,6 @@ void ContactModel3D::refresh_coefficients(World& w) {
   for (long c = 0; c < pairs; ++c)
     if (std::isnan(coefficient[c]))
       coefficient[c] = linear ? k_linear : hertz_coefficient_3d(hertz, s.radius[first[c]], s.radius[second[c]]);
-  if (inverse_radius_.size() != s.size()) {
-    inverse_radius_.resize(s.size());
-    for (std::size_t i = 0; i < s.size(); ++i) inverse_radius_[i] = 1.0 / s.radius[i];
-  }
   generation_ = list.generation();
 }
 
@@ -66,7 +62,6 @@ void ContactModel3D::add_forces(World& w) {
                                     list.normal_force().data(),
                                     list.tangential_force().data(),
                                     list.pair_cache().data(),
-                                    inverse_radius_.data(),
                                     s.position.data(),
                                     s.velocity.data(),
                                     s.angular_velocity.data(),

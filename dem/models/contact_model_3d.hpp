@@ -52,7 +52,6 @@ private:
   bool use_lanes_ = true;
   bool use_avx512_ = __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512vl");
   std::uint64_t generation_ = ~std::uint64_t{0};
-  std::vector<double> inverse_radius_;
   std::vector<sphere_pairs::Effect> cross_effects_;
   double stiffest_ = 0;  // N/mm, the largest normal tangent stiffness of the last evaluation
   double deepest_ = 0;   // the largest overlap over the smaller radius

@@ -26,7 +26,6 @@ struct Arrays {
   double* normal_force;
   Vec3* tangential_force;
   const double* coefficient;
-  const double* inverse_radius;
   const Vec3* position;
   const Vec3* velocity;
   const Vec3* omega;
@@ -118,12 +117,13 @@ inline void evaluate(const Arrays& a, std::size_t c, GroupResults<W>& r, L& stif
   Vec3Lanes<L> xi = Ln::load3(a.spring + c);
   const SpherePairOutput<L> out =
       sphere_contact_force(a.law, lanes::splat<L>(a.friction), lanes::splat<L>(a.elapsed), in, xi);
-  const L inverse_i = Ln::gather(a.inverse_radius, i, 1, 0), inverse_j = Ln::gather(a.inverse_radius, j, 1, 0);
+
   // The largest stiffness and overlap fraction, lane by lane (the block takes the lanes' maximum at its end:
   // a maximum does not depend on the order).
   stiffest = lanes::select(out.stiffness > stiffest, out.stiffness, stiffest);
-  const L larger_inverse = lanes::select(inverse_i > inverse_j, inverse_i, inverse_j);
-  const L fraction = in.overlap * larger_inverse;
+  // The overlap over the smaller radius, from the radii the law has (a division, not two more gathers).
+  const L smaller = lanes::select(in.radius_i < in.radius_j, in.radius_i, in.radius_j);
+  const L fraction = in.overlap / smaller;
   deepest = lanes::select(fraction > deepest, fraction, deepest);
   Ln::store3(a.spring + c, xi);
   Ln::store(r.fn, out.normal_force);
