@@ -1,6 +1,6 @@
 // The 3D pair loop eight pairs a time, for processors with AVX-512 (dem/models/sphere_pair_loop.hpp):
-// this file alone is compiled with -mavx512f (dem/CMakeLists.txt) and the contact Model calls it only
-// where the processor has AVX-512F. Each lane runs the scalar path's operations in its order, each
+// this file alone is compiled with -mavx512f -mavx512vl (dem/CMakeLists.txt) and the contact Model calls it
+// only where the processor has AVX-512F and VL. Each lane runs the scalar path's operations in its order, each
 // correctly rounded (no fused multiply-add: -ffp-contract=off), so the bits are the scalar path's.
 //
 // The one function here is flattened: everything it calls is inlined into it, so this translation unit
