@@ -15,26 +15,6 @@
 namespace vac::dem {
 namespace {
 
-template <class S>
-std::vector<std::unique_ptr<BasicModel<S>>> create_models(const SceneSpec& spec) {
-  std::vector<std::unique_ptr<BasicModel<S>>> models;
-  for (const auto& m : spec.models) {
-    if constexpr (S::dimension == 2)
-      models.push_back(m->create(spec));
-    else
-      models.push_back(m->create_3d(spec));
-  }
-  return models;
-}
-
-template <class S>
-BasicWorld<S> world_of(const SceneSpec& spec) {
-  if constexpr (S::dimension == 2)
-    return build_world(spec);
-  else
-    return build_world_3d(spec);
-}
-
 constexpr const char* restart_magic = "vacuumatics-restart";
 // 3: a contact's spring is one length along its tangent (2: a vector, still read).
 constexpr int restart_version = 3;
@@ -61,7 +41,7 @@ World build_world(const SceneSpec& spec) {
 
 template <class S>
 BasicNativeEngine<S>::BasicNativeEngine(const SceneSpec& spec)
-    : fingerprint_(spec.fingerprint()), sim_(world_of<S>(spec), create_models<S>(spec), spec.run) {}
+    : fingerprint_(spec.fingerprint()), sim_(build_world_of<S>(spec), create_models<S>(spec), spec.run) {}
 
 template <class S>
 RunReport BasicNativeEngine<S>::run(const RunObserver& o) {

@@ -46,5 +46,25 @@ extern template class BasicNativeEngine<Spatial>;
 // The World of a scene: its particles with the material's density.
 World build_world(const SceneSpec& spec);
 World3D build_world_3d(const SceneSpec& spec);
+template <class S>
+BasicWorld<S> build_world_of(const SceneSpec& spec) {
+  if constexpr (S::dimension == 2)
+    return build_world(spec);
+  else
+    return build_world_3d(spec);
+}
+
+// Every Model of a scene, created for its space (both engines build theirs so).
+template <class S>
+std::vector<std::unique_ptr<BasicModel<S>>> create_models(const SceneSpec& spec) {
+  std::vector<std::unique_ptr<BasicModel<S>>> models;
+  for (const auto& m : spec.models) {
+    if constexpr (S::dimension == 2)
+      models.push_back(m->create(spec));
+    else
+      models.push_back(m->create_3d(spec));
+  }
+  return models;
+}
 
 }  // namespace vac::dem

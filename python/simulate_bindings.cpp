@@ -67,23 +67,14 @@ py::dict contacts_dict(const dem::Snapshot& s) {
   return d;
 }
 
-py::dict residual_dict(const dem::Residual& r) {
+// `force_key`: the mean contact force's name with its unit (N/mm in 2D, N in 3D).
+py::dict residual_dict(const dem::Residual& r, const char* force_key = "mean_contact_force_N_per_mm") {
   py::dict d;
   d["max_relative"] = r.max_relative;
   d["mean_relative"] = r.mean_relative;
   d["max_torque_relative"] = r.max_torque_relative;
   d["mean_torque_relative"] = r.mean_torque_relative;
-  d["mean_contact_force_N_per_mm"] = r.mean_contact_force;
-  return d;
-}
-
-py::dict residual_dict_3d(const dem::Residual& r) {
-  py::dict d;
-  d["max_relative"] = r.max_relative;
-  d["mean_relative"] = r.mean_relative;
-  d["max_torque_relative"] = r.max_torque_relative;
-  d["mean_torque_relative"] = r.mean_torque_relative;
-  d["mean_contact_force_N"] = r.mean_contact_force;
+  d[force_key] = r.mean_contact_force;
   return d;
 }
 
@@ -119,7 +110,7 @@ py::dict snapshot_dict_3d(const dem::Snapshot& s) {
   d["held"] = to_array(s.held);
   d["reactions"] = to_array(s.particle_vector_sum_3d(dem::figure::reaction_N));
   d["contacts"] = contacts_dict(s);
-  d["residual"] = residual_dict_3d(s.residual);
+  d["residual"] = residual_dict(s.residual, "mean_contact_force_N");
   for (const dem::ModelFigures& m : s.models)
     for (const auto& [name, v] : m.scalars)
       if (!d.contains(name.c_str())) d[name.c_str()] = v;
@@ -289,7 +280,8 @@ py::dict simulate(const py::object& scene, const std::string& engine, std::optio
   d["run_steps"] = report.steps;
   d["wall_seconds"] = report.wall_seconds;
   d["converged"] = report.converged;
-  d["residual"] = spec.dimension == 3 ? residual_dict_3d(report.residual) : residual_dict(report.residual);
+  d["residual"] =
+      residual_dict(report.residual, spec.dimension == 3 ? "mean_contact_force_N" : "mean_contact_force_N_per_mm");
   return d;
 }
 

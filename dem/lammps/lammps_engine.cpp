@@ -31,24 +31,9 @@ template <class S>
 constexpr int gathered_values = S::dimension == 2 ? 9 : 16;
 
 template <class S>
-std::vector<std::unique_ptr<BasicModel<S>>> models_of(const SceneSpec& spec) {
-  std::vector<std::unique_ptr<BasicModel<S>>> models;
-  for (const auto& m : spec.models) {
-    if constexpr (S::dimension == 2)
-      models.push_back(m->create(spec));
-    else
-      models.push_back(m->create_3d(spec));
-  }
-  return models;
-}
-
-template <class S>
 BasicWorld<S> lammps_world_of(const SceneSpec& spec) {
   check_lammps_can_run(spec);
-  if constexpr (S::dimension == 2)
-    return build_world(spec);
-  else
-    return build_world_3d(spec);
+  return build_world_of<S>(spec);
 }
 
 bool finite(Vec2 v) { return std::isfinite(v.x) && std::isfinite(v.y); }
@@ -96,7 +81,7 @@ std::filesystem::path private_log() {
 template <class S>
 BasicLammpsEngine<S>::BasicLammpsEngine(const SceneSpec& spec)
     : spec_(spec),
-      shadow_(lammps_world_of<S>(spec), models_of<S>(spec), spec.run),
+      shadow_(lammps_world_of<S>(spec), create_models<S>(spec), spec.run),
       setup_(lammps_setup(spec, shadow_.world().time_step)) {
   start_mpi();
   static const bool explained = std::atexit(explain_lammps_exit) == 0;
@@ -381,11 +366,7 @@ void BasicLammpsEngine<S>::measure_residual() {
     if (p.normal_force > 0) sum += p.normal_force, ++count;
     deepest = std::max(deepest, p.overlap / std::min(s.radius[p.i], s.radius[p.j]));
   }
-  if (deepest > spec_.run.runaway_overlap_fraction)
-    throw SimulationError("step " + std::to_string(shadow_.world().step) + ": runaway overlap: a contact overlaps by " +
-                          format_number(deepest) + " of the smaller radius (limit " +
-                          format_number(spec_.run.runaway_overlap_fraction) +
-                          "); the contacts are too soft for the loads, or the time step too large");
+  check_runaway_overlap(deepest, shadow_.world().step, spec_.run.runaway_overlap_fraction);
   shadow_.restore_clock(shadow_.fire(), shadow_.initial_time_step(),
                         residual_of(unbalanced_, count ? sum / static_cast<double>(count) : 0.0));
 }

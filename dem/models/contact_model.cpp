@@ -530,11 +530,7 @@ double ContactModel::current_critical_time_step(const World&) const {
 }
 
 void ContactModel::check_health(const World& w, const RunControls& controls) const {
-  if (deepest_ > controls.runaway_overlap_fraction)
-    throw SimulationError("step " + std::to_string(w.step) + ": runaway overlap: a contact overlaps by " +
-                          format_number(deepest_) + " of the smaller radius (limit " +
-                          format_number(controls.runaway_overlap_fraction) +
-                          "); the contacts are too soft for the loads, or the time step too large");
+  check_runaway_overlap(deepest_, w.step, controls.runaway_overlap_fraction);
 }
 
 void ContactModel::report(ModelFigures& f, const World&) const {

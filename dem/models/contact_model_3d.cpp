@@ -148,11 +148,7 @@ double ContactModel3D::current_critical_time_step(const World&) const {
 }
 
 void ContactModel3D::check_health(const World& w, const RunControls& controls) const {
-  if (deepest_ > controls.runaway_overlap_fraction)
-    throw SimulationError("step " + std::to_string(w.step) + ": runaway overlap: a contact overlaps by " +
-                          format_number(deepest_) + " of the smaller radius (limit " +
-                          format_number(controls.runaway_overlap_fraction) +
-                          "); the contacts are too soft for the loads, or the time step too large");
+  check_runaway_overlap(deepest_, w.step, controls.runaway_overlap_fraction);
 }
 
 void ContactModel3D::report(ModelFigures& f, const World&) const {
